@@ -1,0 +1,74 @@
+#include "control/fuzzy/gaussian_it2_mf.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace octosim::control {
+
+GaussianIt2Mf::GaussianIt2Mf(double centre, double sigma, const Footprint& footprint)
+    : centre_(centre), sigma_(sigma), half_spread_(0.0) {
+  if (!std::isfinite(centre)) throw std::invalid_argument("GaussianIt2Mf: centre must be finite");
+  if (!(sigma > 0.0) || !std::isfinite(sigma)) {
+    throw std::invalid_argument("GaussianIt2Mf: sigma must be positive and finite");
+  }
+  double sigma_upper = sigma, sigma_lower = sigma;
+  if (footprint.type1) {
+    shape_ = Shape::type1;
+  } else {
+    switch (footprint.fou) {
+      case Fou::scaled:
+        shape_ = Shape::scaled;
+        break;
+      case Fou::uncertain_sigma:
+        if (!(footprint.delta >= 0.0 && footprint.delta < 1.0)) {
+          throw std::invalid_argument("GaussianIt2Mf: fou_delta must be in [0, 1) for uncertain_sigma");
+        }
+        shape_ = Shape::uncertain_sigma;
+        sigma_upper = sigma * (1.0 + footprint.delta);
+        sigma_lower = sigma * (1.0 - footprint.delta);
+        break;
+      case Fou::uncertain_mean:
+        if (!(footprint.delta >= 0.0) || !std::isfinite(footprint.delta)) {
+          throw std::invalid_argument("GaussianIt2Mf: fou_delta must be finite and >= 0 for uncertain_mean");
+        }
+        shape_ = Shape::uncertain_mean;
+        half_spread_ = footprint.delta * sigma;
+        break;
+      default:
+        throw std::invalid_argument("GaussianIt2Mf: unknown footprint");
+    }
+  }
+  k_upper_ = -0.5 / (sigma_upper * sigma_upper);
+  k_lower_ = -0.5 / (sigma_lower * sigma_lower);
+}
+
+LogMembership GaussianIt2Mf::log_membership(double x) const {
+  const double d = x - centre_;
+  switch (shape_) {
+    case Shape::type1: {
+      const double u = k_upper_ * d * d;
+      return {u, u};
+    }
+    case Shape::scaled: {
+      const double u = k_upper_ * d * d;  // (21)
+      return {u, u, kScaledLowerHeight};
+    }
+    case Shape::uncertain_sigma:
+      return {k_lower_ * d * d, k_upper_ * d * d};
+    case Shape::uncertain_mean: {
+      // Distance to the nearer and the farther of the centres c ± δσ.
+      const double ad = std::fabs(d);
+      const double near = ad > half_spread_ ? ad - half_spread_ : 0.0;
+      const double far = ad + half_spread_;
+      return {k_lower_ * far * far, k_upper_ * near * near};
+    }
+  }
+  return {0.0, 0.0};  // unreachable: every shape is handled above
+}
+
+Membership GaussianIt2Mf::membership(double x) const {
+  const LogMembership m = log_membership(x);
+  return {m.lower_height * std::exp(m.lower), std::exp(m.upper)};
+}
+
+}  // namespace octosim::control
