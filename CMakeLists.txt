@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.25)
+project(octosim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(OCTOSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OCTOSIM_TSAN "Build with ThreadSanitizer" OFF)
+option(OCTOSIM_BENCH "Build the Google Benchmark programs" ON)
+option(OCTOSIM_TESTS "Build the tests" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict falsely on std::string concatenation (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
+if(OCTOSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OCTOSIM_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# The git commit a build came from, recorded with every run.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE OCTOSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT OCTOSIM_GIT_COMMIT)
+  set(OCTOSIM_GIT_COMMIT "unknown")
+endif()
+
+# One library per layer, sources picked up from its folder.
+function(octosim_layer name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/${dir}/*.cpp
+       ${CMAKE_SOURCE_DIR}/server/${dir}/*/*.cpp)
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
+endfunction()
+
+octosim_layer(octosim_sim sim)
+target_link_libraries(octosim_sim PUBLIC Eigen3::Eigen)
+
+octosim_layer(octosim_control control)
+target_link_libraries(octosim_control PUBLIC Eigen3::Eigen)
+
+octosim_layer(octosim_config config)
+target_link_libraries(octosim_config PUBLIC octosim_sim octosim_control nlohmann_json::nlohmann_json)
+
+octosim_layer(octosim_engine engine)
+target_link_libraries(octosim_engine PUBLIC octosim_config)
+target_compile_definitions(octosim_engine PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
+                           OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/app/*.cpp)
+add_executable(octosim ${app_srcs})
+target_link_libraries(octosim PRIVATE octosim_engine CLI11::CLI11)
+target_compile_definitions(octosim PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
+                           OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
+
+if(OCTOSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages octosim needs. Idempotent and quiet when all is present.
+# Usage: scripts/install-deps.sh [build|runtime|test|all]...   (default: all)
+#   build    compiler, cmake, ccache and the -dev libraries
+#   runtime  the shared libraries the octosim binary links (for a slim image)
+#   test     build + test tools (GoogleTest, Benchmark, curl, jq, wrk, chromium, node, ...)
+set -euo pipefail
+
+profiles=("$@")
+[ ${#profiles[@]} -eq 0 ] && profiles=(all)
+
+build_pkgs=(g++ make cmake ccache git pkg-config libboost1.81-dev nlohmann-json3-dev libeigen3-dev
+  libsqlite3-dev libcli11-dev)
+runtime_pkgs=(libsqlite3-0 libstdc++6 ca-certificates curl)
+test_pkgs=(libgtest-dev libgmock-dev googletest libbenchmark-dev curl jq wrk sqlite3 chromium
+  mmdebstrap valgrind gnuplot-nox clang-format python3)
+
+want=()
+for p in "${profiles[@]}"; do
+  case "$p" in
+    build) want+=("${build_pkgs[@]}") ;;
+    runtime) want+=("${runtime_pkgs[@]}") ;;
+    test) want+=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;
+    all) want+=("${build_pkgs[@]}" "${runtime_pkgs[@]}" "${test_pkgs[@]}") ;;
+    *) echo "install-deps: unknown profile '$p' (build, runtime, test, all)" >&2; exit 2 ;;
+  esac
+done
+
+need_node=0
+for p in "${profiles[@]}"; do
+  case "$p" in test|all) need_node=1 ;; esac
+done
+
+missing=()
+for pkg in "${want[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$pkg")
+  fi
+done
+# A Node.js from elsewhere may already be installed; Debian's npm would conflict with it.
+if [ "$need_node" = 1 ]; then
+  command -v node >/dev/null 2>&1 || missing+=(nodejs)
+  command -v npm >/dev/null 2>&1 || missing+=(npm)
+fi
+
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  mapfile -t uniq < <(printf '%s\n' "${missing[@]}" | sort -u)
+  $SUDO apt-get install -y -q --no-install-recommends "${uniq[@]}"
+fi

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what the tests need, builds everything, and runs every test:
+#   1. the Release build's whole CTest suite (unit, command line, and the slow suites unless
+#      OCTOSIM_SLOW=0),
+#   2. the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/scripts/install-deps.sh" test
+export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+jobs=${OCTOSIM_JOBS:-$(nproc)}
+
+echo "== release build"
+"$root/scripts/build.sh" "$root/build"
+echo "== release tests"
+(cd "$root/build" && ctest --output-on-failure -j "$jobs")
+
+echo "== sanitizer build (ASan + UBSan)"
+OCTOSIM_BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF
+echo "== sanitizer unit tests"
+(cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --output-on-failure -j "$jobs" -L unit)

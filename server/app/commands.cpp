@@ -1,0 +1,203 @@
+#include "app/commands.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "config/presets.hpp"
+#include "config/run_config_json.hpp"
+#include "engine/run_report.hpp"
+#include "engine/telemetry.hpp"
+
+namespace octosim::app {
+
+using nlohmann::json;
+
+namespace {
+
+/// Thrown for a bad config or argument: exit 2 with one line.
+struct BadConfig {
+  std::string message;
+};
+
+/// Buffers CSV rows and writes them in large blocks.
+class CsvFileSink final : public engine::TelemetrySink {
+ public:
+  CsvFileSink(const std::string& path, bool with_estimates) : out_(path, std::ios::binary) {
+    if (!out_) throw std::runtime_error("cannot write " + path);
+    buf_ = engine::csv_header(with_estimates);
+    buf_.reserve(kFlushAt + 4096);
+  }
+  ~CsvFileSink() override { flush(); }
+  void row(const engine::TelemetryRow& r) override {
+    engine::append_csv_row(buf_, r);
+    if (buf_.size() >= kFlushAt) flush();
+  }
+  void flush() {
+    out_.write(buf_.data(), static_cast<std::streamsize>(buf_.size()));
+    buf_.clear();
+    out_.flush();
+  }
+
+ private:
+  static constexpr std::size_t kFlushAt = 1 << 20;
+  std::ofstream out_;
+  std::string buf_;
+};
+
+json load_document(const RunOptions& o) {
+  json doc = json::object();
+  if (!o.config_path.empty()) {
+    std::ifstream in(o.config_path);
+    if (!in) throw BadConfig{o.config_path + ": cannot read the file"};
+    std::stringstream ss;
+    ss << in.rdbuf();
+    try {
+      doc = json::parse(ss.str());
+    } catch (const json::parse_error& e) {
+      throw BadConfig{o.config_path + ": invalid JSON at byte " + std::to_string(e.byte)};
+    }
+    if (!doc.is_object()) throw BadConfig{o.config_path + ": the run config must be a JSON object"};
+  }
+  if (!o.scenario.empty()) doc["scenario"] = o.scenario;
+  if (!o.controller.empty()) {
+    if (!doc.contains("controller") || !doc["controller"].is_object()) doc["controller"] = json::object();
+    doc["controller"]["type"] = o.controller;
+  }
+  if (o.record_every) doc["record_every"] = *o.record_every;
+  for (const auto& s : o.sets)
+    if (auto err = config::apply_override(doc, s)) throw BadConfig{err->message()};
+  return doc;
+}
+
+config::RunConfig parse_or_throw(const json& doc) {
+  config::ParseResult r = config::parse_run_config(doc);
+  if (!r.ok()) {
+    std::string line;
+    for (const auto& e : r.errors) line += (line.empty() ? "" : "; ") + e.message();
+    throw BadConfig{line};
+  }
+  return *r.config;
+}
+
+int bad_config(const BadConfig& e) {
+  std::fprintf(stderr, "octosim: bad config: %s\n", e.message.c_str());
+  return kExitBadConfig;
+}
+
+json result_json(const config::RunConfig& cfg, const engine::HeadlessResult& r) {
+  json events = json::array();
+  for (const auto& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
+  json out = {{"scenario", cfg.scenario},
+              {"controller", config::to_json(cfg)["controller"]["type"]},
+              {"status", engine::status_name(r.outcome.status)},
+              {"t_end", r.outcome.t},
+              {"metrics", engine::metrics_to_json(r.metrics)},
+              {"events", events}};
+  if (!r.outcome.reason.empty()) out["reason"] = r.outcome.reason;
+  return out;
+}
+
+}  // namespace
+
+int cmd_run(const RunOptions& opts) {
+  config::RunConfig cfg;
+  try {
+    cfg = parse_or_throw(load_document(opts));
+  } catch (const BadConfig& e) {
+    return bad_config(e);
+  }
+  engine::HeadlessResult r;
+  if (!opts.csv_path.empty()) {
+    const bool estimates = cfg.controller.type == control::ControllerType::it2_adaptive ||
+                           cfg.controller.type == control::ControllerType::t1_adaptive;
+    CsvFileSink sink(opts.csv_path, estimates);
+    r = engine::run_headless(cfg, &sink);
+  } else {
+    r = engine::run_headless(cfg, nullptr);
+  }
+  const json out = result_json(cfg, r);
+  std::cout << out.dump(2) << "\n";
+  if (!opts.metrics_path.empty()) {
+    std::ofstream m(opts.metrics_path);
+    if (!m) throw std::runtime_error("cannot write " + opts.metrics_path);
+    m << out.dump(2) << "\n";
+  }
+  if (r.outcome.status == engine::RunStatus::diverged) {
+    std::fprintf(stderr, "octosim: diverged at t = %.3f s: %s\n", r.outcome.t, r.outcome.reason.c_str());
+    return kExitDiverged;
+  }
+  return kExitOk;
+}
+
+int cmd_compare(const CompareOptions& opts) {
+  std::vector<std::pair<config::RunConfig, engine::HeadlessResult>> results;
+  std::vector<config::RunConfig> configs;
+  try {
+    const json base = load_document(opts.run);
+    for (const auto& c : opts.controllers) {
+      json doc = base;
+      if (!doc.contains("controller") || !doc["controller"].is_object()) doc["controller"] = json::object();
+      doc["controller"]["type"] = c;
+      configs.push_back(parse_or_throw(doc));
+    }
+  } catch (const BadConfig& e) {
+    return bad_config(e);
+  }
+  for (const auto& cfg : configs) results.emplace_back(cfg, engine::run_headless(cfg, nullptr));
+
+  if (opts.json) {
+    json out = json::object();
+    for (std::size_t i = 0; i < results.size(); ++i)
+      out[opts.controllers[i]] = result_json(results[i].first, results[i].second);
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  struct Row {
+    const char* label;
+    double (*get)(const sim::Metrics&);
+  };
+  static const Row rows[] = {
+      {"rmse x [m]", [](const sim::Metrics& m) { return m.rmse[sim::kMx]; }},
+      {"rmse y [m]", [](const sim::Metrics& m) { return m.rmse[sim::kMy]; }},
+      {"rmse z [m]", [](const sim::Metrics& m) { return m.rmse[sim::kMz]; }},
+      {"rmse psi [rad]", [](const sim::Metrics& m) { return m.rmse[sim::kMpsi]; }},
+      {"max |e| x, t>=5 s [m]", [](const sim::Metrics& m) { return m.max_abs_error[sim::kMx]; }},
+      {"max |e| y, t>=5 s [m]", [](const sim::Metrics& m) { return m.max_abs_error[sim::kMy]; }},
+      {"max |e| z, t>=5 s [m]", [](const sim::Metrics& m) { return m.max_abs_error[sim::kMz]; }},
+      {"max tilt [rad]", [](const sim::Metrics& m) { return m.max_tilt; }},
+      {"min thrust, t>=1 s [N]", [](const sim::Metrics& m) { return m.min_thrust; }},
+      {"max thrust, t>=1 s [N]", [](const sim::Metrics& m) { return m.max_thrust; }},
+      {"chattering [N/step]", [](const sim::Metrics& m) { return m.chattering; }},
+      {"saturation fraction", [](const sim::Metrics& m) { return m.saturation_fraction; }},
+      {"effort [N^2 s]", [](const sim::Metrics& m) { return m.effort; }},
+      {"realtime factor [x]", [](const sim::Metrics& m) { return m.realtime_factor; }},
+  };
+  std::printf("%-24s", ("scenario " + configs.front().scenario).c_str());
+  for (const auto& c : opts.controllers) std::printf(" %14s", c.c_str());
+  std::printf("\n%-24s", "status");
+  for (const auto& [cfg, r] : results) std::printf(" %14s", engine::status_name(r.outcome.status));
+  std::printf("\n");
+  for (const Row& row : rows) {
+    std::printf("%-24s", row.label);
+    for (const auto& [cfg, r] : results) std::printf(" %14.6g", row.get(r.metrics));
+    std::printf("\n");
+  }
+  for (std::size_t i = 0; i < results.size(); ++i)
+    if (!results[i].second.outcome.reason.empty())
+      std::printf("%s: %s at t = %.3f s\n", opts.controllers[i].c_str(), results[i].second.outcome.reason.c_str(),
+                  results[i].second.outcome.t);
+  return kExitOk;
+}
+
+int cmd_scenarios() {
+  json out = json::array();
+  for (const auto& p : config::preset_list())
+    out.push_back({{"name", p.name}, {"description", p.description}, {"config", config::to_json(*config::preset(p.name))}});
+  std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace octosim::app

@@ -1,0 +1,36 @@
+#pragma once
+/// The command-line subcommands. Exit codes: 0 completed, 3 diverged, 2 bad config or
+/// arguments (one line on stderr naming the field), 1 any other failure.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace octosim::app {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadConfig = 2;
+inline constexpr int kExitDiverged = 3;
+
+struct RunOptions {
+  std::string config_path;
+  std::string scenario;
+  std::string controller;
+  std::vector<std::string> sets;
+  std::string csv_path;
+  std::string metrics_path;
+  std::optional<int> record_every;
+};
+
+struct CompareOptions {
+  RunOptions run;
+  std::vector<std::string> controllers;
+  bool json = false;
+};
+
+int cmd_run(const RunOptions& opts);
+int cmd_compare(const CompareOptions& opts);
+int cmd_scenarios();
+
+}  // namespace octosim::app

@@ -1,0 +1,53 @@
+// The `octosim` command line: the only place that wires the layers together.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"octosim: a coaxial octorotor flown by an interval type-2 fuzzy adaptive controller"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(OCTOSIM_VERSION) + " (" + OCTOSIM_GIT_COMMIT + ")");
+
+  octosim::app::RunOptions run_opts;
+  auto* run = app.add_subcommand("run", "fly one run headless and print its metrics (JSON)");
+  run->add_option("config", run_opts.config_path, "run config JSON file (PRODUCT.md fields)");
+  run->add_option("--scenario", run_opts.scenario, "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure");
+  run->add_option("--controller", run_opts.controller, "it2_adaptive, t1_adaptive, smc or pid");
+  run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
+  run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");
+  run->add_option("--metrics", run_opts.metrics_path, "also write the metrics JSON to this file");
+  run->add_option("--record-every", run_opts.record_every, "keep one telemetry row every N control steps");
+
+  octosim::app::CompareOptions cmp_opts;
+  auto* cmp = app.add_subcommand("compare", "fly one scenario with several controllers and compare metrics");
+  cmp->add_option("config", cmp_opts.run.config_path, "run config JSON file");
+  cmp->add_option("--scenario", cmp_opts.run.scenario, "preset name")->required();
+  cmp->add_option("--controllers", cmp_opts.controllers, "comma-separated controller types")
+      ->required()
+      ->delimiter(',');
+  cmp->add_option("--set", cmp_opts.run.sets, "override a field: key.path=value");
+  cmp->add_flag("--json", cmp_opts.json, "print JSON instead of a table");
+
+  auto* scenarios = app.add_subcommand("scenarios", "list the scenario presets with their full configs (JSON)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*run) return octosim::app::cmd_run(run_opts);
+    if (*cmp) return octosim::app::cmd_compare(cmp_opts);
+    if (*scenarios) return octosim::app::cmd_scenarios();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "octosim: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

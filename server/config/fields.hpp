@@ -1,0 +1,255 @@
+#pragma once
+/// The one description of every run-config field: its JSON name, type, range, unit and
+/// meaning. The JSON reader, the writer (normalised echo) and the reference documentation are
+/// all visitors of this description, so a field cannot be read one way and shown another.
+///
+/// A visitor provides: number, optional_number, integer, boolean, string, enumeration,
+/// numbers (a fixed-length array), object and list. See json_reader.cpp / json_writer.cpp.
+
+#include <array>
+#include <limits>
+#include <utility>
+
+#include "config/run_config.hpp"
+
+namespace octosim::config {
+
+struct Range {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;  // lo excluded
+  bool hi_open = false;
+
+  static Range any() { return {}; }
+  static Range positive(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, true, false}; }
+  static Range non_negative(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, false, false}; }
+  static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+  static Range symmetric(double m) { return {-m, m, false, false}; }
+};
+
+template <class E>
+using EnumNames = std::initializer_list<std::pair<const char*, E>>;
+
+inline constexpr double kMaxDuration = 3600.0;   // [s]
+inline constexpr double kMaxPosition = 1000.0;   // [m], the bounding box of §8
+inline constexpr std::size_t kMaxListItems = 64;
+
+template <class V>
+void describe_adaptive_axis(V& v, control::AdaptiveAxisConfig& a) {
+  v.number("c", a.c, Range::positive(1e4), "1/s", "sliding surface slope, s = ė + c e (31)");
+  v.number("eta", a.eta, Range::non_negative(1e6), "axis accel", "hitting gain η of (31)");
+  v.number("beta", a.beta, Range::positive(1e6), "axis rate", "width β of the T1 hitting FLC (8)-(13)");
+  v.numbers("gamma", a.gamma, Range::non_negative(1e9), "", "adaptation rates γ1..γ4 of (32)-(35)");
+  v.numbers("range", a.range, Range::positive(1e6), "state, rate",
+            "MF centres span [-r, r] for the state and for the rate (§5)");
+  v.numbers("theta_g_bounds", a.theta_g_bounds, Range::positive(1e9), "", "projection set [g_min, g_max] of θ_g");
+  v.number("theta_f_bound", a.theta_f_bound, Range::positive(1e9), "", "projection bound M_F on |θ_F|");
+  v.number("theta_f_init", a.theta_f_init, Range::symmetric(1e9), "", "initial consequents of F̂");
+  v.optional_number("theta_g_init", a.theta_g_init, Range::positive(1e9), "",
+                    "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)");
+}
+
+template <class V>
+void describe_controller(V& v, control::ControllerConfig& c) {
+  using control::ControllerType;
+  v.enumeration("type", c.type,
+                EnumNames<ControllerType>{{"it2_adaptive", ControllerType::it2_adaptive},
+                                          {"t1_adaptive", ControllerType::t1_adaptive},
+                                          {"smc", ControllerType::smc},
+                                          {"pid", ControllerType::pid}},
+                "which controller flies");
+  v.number("tilt_max", c.tilt_max, Range{0.0, 1.4, true, false}, "rad", "tilt limit before the inversion (§7)");
+  v.object("command_filter", "second-order filter of φ_d, θ_d (§7)", [&](V& w) {
+    w.number("wn", c.command_filter.wn, Range::positive(1e4), "rad/s", "natural frequency");
+    w.number("zeta", c.command_filter.zeta, Range::positive(10), "", "damping ratio");
+  });
+  v.object("prior", "the controller's own nominal model (never the plant's true values)", [&](V& w) {
+    w.number("mass", c.prior.mass, Range::positive(1e3), "kg", "nominal mass");
+    w.number("Ix", c.prior.Ix, Range::positive(1e3), "kg m^2", "nominal roll inertia");
+    w.number("Iy", c.prior.Iy, Range::positive(1e3), "kg m^2", "nominal pitch inertia");
+    w.number("Iz", c.prior.Iz, Range::positive(1e3), "kg m^2", "nominal yaw inertia");
+  });
+  using control::Fou;
+  v.enumeration("fou", c.adaptive.fou,
+                EnumNames<Fou>{{"scaled", Fou::scaled},
+                               {"uncertain_sigma", Fou::uncertain_sigma},
+                               {"uncertain_mean", Fou::uncertain_mean}},
+                "footprint of uncertainty of the IT2 MFs (§5)");
+  v.number("fou_delta", c.adaptive.fou_delta, Range{0.0, 1.0, false, true}, "", "δ of the uncertain_* FOUs");
+  using control::TypeReduction;
+  v.enumeration("type_reduction", c.adaptive.type_reduction,
+                EnumNames<TypeReduction>{{"fast", TypeReduction::fast}, {"km", TypeReduction::km}},
+                "type reduction: the paper's Karnik-Mendel iteration or the faster exact method");
+  v.boolean("cold_start", c.adaptive.cold_start, "θ_F = 0 and θ_g at its lower bound (§7)");
+  for (std::size_t i = 0; i < control::kAxes; ++i)
+    v.object(control::kAxisNames[i], "adaptive subsystem gains (§7)",
+             [&](V& w) { describe_adaptive_axis(w, c.adaptive.axes[i]); });
+  using control::Switching;
+  v.enumeration("switching", c.smc.switching,
+                EnumNames<Switching>{{"sat", Switching::sat}, {"sign", Switching::sign}},
+                "smc switching function: sat(s/β) or sign(s) (chatters)");
+  v.object("smc", "sliding-mode baseline gains (§9)", [&](V& w) {
+    for (std::size_t i = 0; i < control::kAxes; ++i)
+      w.object(control::kAxisNames[i], "", [&](V& a) {
+        a.number("c", c.smc.axes[i].c, Range::positive(1e4), "1/s", "surface slope");
+        a.number("k", c.smc.axes[i].k, Range::non_negative(1e6), "axis accel", "switching gain");
+        a.number("beta", c.smc.axes[i].beta, Range::positive(1e6), "axis rate", "boundary layer of sat(s/β)");
+      });
+  });
+  v.object("pid", "cascaded PID baseline gains (§9)", [&](V& w) {
+    for (std::size_t i = 0; i < control::kAxes; ++i)
+      w.object(control::kAxisNames[i], "", [&](V& a) {
+        a.number("kp", c.pid.axes[i].kp, Range::non_negative(1e6), "1/s^2", "proportional gain");
+        a.number("ki", c.pid.axes[i].ki, Range::non_negative(1e6), "1/s^3", "integral gain");
+        a.number("kd", c.pid.axes[i].kd, Range::non_negative(1e6), "1/s", "derivative gain");
+        a.number("i_limit", c.pid.axes[i].i_limit, Range::non_negative(1e6), "axis accel",
+                 "bound on the integral term (anti-windup)");
+      });
+  });
+}
+
+template <class V>
+void describe_plant(V& v, sim::PlantParams& p) {
+  v.number("mass", p.mass, Range::positive(1e3), "kg", "vehicle mass m");
+  v.number("Ix", p.Ix, Range::positive(1e3), "kg m^2", "roll inertia");
+  v.number("Iy", p.Iy, Range::positive(1e3), "kg m^2", "pitch inertia");
+  v.number("Iz", p.Iz, Range::positive(1e3), "kg m^2", "yaw inertia");
+  v.number("lift", p.lift, Range::positive(1.0), "N s^2", "lift coefficient K_p (b)");
+  v.number("drag", p.drag, Range::positive(1.0), "N m s^2", "drag-torque coefficient K_d (d)");
+  v.number("g", p.g, Range::non_negative(100), "m/s^2", "gravity");
+  v.number("arm", p.arm, Range::positive(10), "m", "arm length l");
+  v.number("K1", p.K1, Range::non_negative(100), "N/(m/s)", "translational drag, x");
+  v.number("K2", p.K2, Range::non_negative(100), "N/(m/s)", "translational drag, y");
+  v.number("K3", p.K3, Range::non_negative(100), "N/(m/s)", "translational drag, z");
+  v.number("K4", p.K4, Range::non_negative(100), "N/(rad/s)", "rotational drag, roll");
+  v.number("K5", p.K5, Range::non_negative(100), "N/(rad/s)", "rotational drag, pitch");
+  v.number("K6", p.K6, Range::non_negative(100), "N/(rad/s)", "rotational drag, yaw");
+  v.number("rotor_inertia", p.rotor_inertia, Range::non_negative(1.0), "kg m^2", "rotor inertia J_H");
+  using sim::RotationalDrag;
+  v.enumeration("rotational_drag", p.rotational_drag,
+                EnumNames<RotationalDrag>{{"paper", RotationalDrag::paper}, {"signed", RotationalDrag::signed_}},
+                "a5 φ̇² as printed, or φ̇|φ̇| opposing motion (§3)");
+  using sim::Gyroscopic;
+  v.enumeration("gyroscopic", p.gyroscopic,
+                EnumNames<Gyroscopic>{{"paper", Gyroscopic::paper}, {"physical", Gyroscopic::physical}},
+                "signs of a6, a9 as printed, or derived from ω × H (§3)");
+  v.number("thrust_max", p.thrust_max, Range::positive(1e3), "N", "per-rotor thrust limit");
+  v.number("motor_tau", p.motor_tau, Range::non_negative(1.0), "s", "first-order motor lag (0: ideal)");
+}
+
+template <class V>
+void describe_state_map(V& v, std::array<double, sim::kRigidBodyStates>& a, Range r, const char* doc) {
+  for (int i = 0; i < sim::kRigidBodyStates; ++i) v.number(sim::kStateNames[i], a[i], r, "SI", doc);
+}
+
+template <class V>
+void describe_reference(V& v, sim::ReferenceConfig& r) {
+  using sim::ReferenceType;
+  v.enumeration("type", r.type,
+                EnumNames<ReferenceType>{{"steps", ReferenceType::steps},
+                                         {"hover", ReferenceType::hover},
+                                         {"helix", ReferenceType::helix},
+                                         {"figure8", ReferenceType::figure8},
+                                         {"waypoints", ReferenceType::waypoints}},
+                "shape of the reference trajectory");
+  const Range pos = Range::symmetric(kMaxPosition);
+  switch (r.type) {
+    case ReferenceType::steps:
+      v.list("steps", r.steps, "quintic blends of one channel to a new value", [&](V& w, sim::ReferenceStep& s) {
+        w.number("t", s.t, Range::closed(0, kMaxDuration), "s", "start of the blend");
+        w.enumeration("axis", s.axis,
+                      EnumNames<int>{{"x", sim::kRefX}, {"y", sim::kRefY}, {"z", sim::kRefZ}, {"psi", sim::kRefPsi}},
+                      "channel");
+        w.number("to", s.to, pos, "m or rad", "value reached");
+        w.number("duration", s.duration, Range::positive(kMaxDuration), "s", "length of the blend");
+      });
+      break;
+    case ReferenceType::hover:
+      v.numbers("target", r.target, pos, "m, m, m, rad", "x, y, z, ψ to hold");
+      v.number("t_start", r.t_start, Range::closed(0, kMaxDuration), "s", "when the climb starts");
+      v.number("climb", r.climb, Range::positive(kMaxDuration), "s", "length of the climb blend");
+      break;
+    case ReferenceType::helix:
+    case ReferenceType::figure8:
+      v.number("radius", r.radius, Range::non_negative(kMaxPosition), "m", "helix radius / figure-8 x amplitude");
+      if (r.type == ReferenceType::figure8)
+        v.number("width", r.width, Range::non_negative(kMaxPosition), "m", "figure-8 y amplitude");
+      v.number("omega", r.omega, Range::non_negative(100), "rad/s", "angular rate along the path");
+      v.number("altitude", r.altitude, Range::closed(0, kMaxPosition), "m", "height of the path");
+      if (r.type == ReferenceType::helix)
+        v.number("climb_rate", r.climb_rate, Range::symmetric(100), "m/s", "vertical speed");
+      v.number("ramp", r.ramp, Range::positive(kMaxDuration), "s", "fade-in of the path");
+      break;
+    case ReferenceType::waypoints:
+      v.list("waypoints", r.waypoints, "rest-to-rest quintic segments", [&](V& w, sim::Waypoint& p) {
+        w.number("t", p.t, Range{0.0, kMaxDuration, true, false}, "s", "arrival time");
+        w.number("x", p.pos[sim::kRefX], pos, "m", "");
+        w.number("y", p.pos[sim::kRefY], pos, "m", "");
+        w.number("z", p.pos[sim::kRefZ], pos, "m", "");
+        w.number("psi", p.pos[sim::kRefPsi], pos, "rad", "");
+      });
+      break;
+  }
+}
+
+template <class V>
+void describe_disturbances(V& v, sim::DisturbanceConfig& d) {
+  using sim::WindModel;
+  v.enumeration("wind", d.wind,
+                EnumNames<WindModel>{{"none", WindModel::none}, {"paper", WindModel::paper},
+                                     {"constant", WindModel::constant}},
+                "wind W1..W3: none, the paper's (88), or constant");
+  using sim::TorqueModel;
+  v.enumeration("torque", d.torque,
+                EnumNames<TorqueModel>{{"none", TorqueModel::none}, {"paper", TorqueModel::paper}},
+                "torque disturbances d1..d3: none or torque_ratio × (88)");
+  using sim::WindAs;
+  v.enumeration("wind_as", d.wind_as,
+                EnumNames<WindAs>{{"acceleration", WindAs::acceleration}, {"force", WindAs::force}},
+                "W enters as an acceleration (47) or as a force (W/m)");
+  v.numbers("wind_accel", d.wind_accel, Range::symmetric(100), "m/s^2", "constant wind vector");
+  v.number("wind_start", d.wind_start, Range::closed(0, kMaxDuration), "s", "constant wind starts");
+  v.number("torque_ratio", d.torque_ratio, Range::symmetric(100), "", "d_i = ratio × W_i");
+  v.list("gusts", d.gusts, "windows of extra acceleration", [&](V& w, sim::Gust& g) {
+    w.number("t", g.t, Range::closed(0, kMaxDuration), "s", "start");
+    w.number("duration", g.duration, Range::positive(kMaxDuration), "s", "length");
+    w.numbers("accel", g.accel, Range::symmetric(100), "m/s^2", "acceleration added to ẍ, ÿ, z̈");
+  });
+}
+
+template <class V>
+void describe_run(V& v, RunConfig& c) {
+  v.string("name", c.name, 200, "a label for people");
+  v.number("duration", c.duration, Range::positive(kMaxDuration), "s", "simulated time");
+  v.number("dt_plant", c.dt_plant, Range::closed(1e-5, 0.01), "s", "RK4 step");
+  v.number("dt_control", c.dt_control, Range::closed(1e-5, 0.1), "s", "control period, a multiple of dt_plant");
+  v.integer("seed", c.seed, 0, 9007199254740991.0, "seed of every random element");
+  v.object("initial_state", "where the vehicle starts (on the ground at rest by default)",
+           [&](V& w) { describe_state_map(w, c.initial_state.v, Range::symmetric(kMaxPosition), "initial value"); });
+  v.object("controller", "the controller and its gains", [&](V& w) { describe_controller(w, c.controller); });
+  v.object("plant", "the true plant (§3, Table 2)", [&](V& w) { describe_plant(w, c.plant); });
+  v.object("sensors", "what the controller measures", [&](V& w) {
+    w.object("noise_std", "Gaussian noise per state",
+             [&](V& m) { describe_state_map(m, c.sensors.noise_std, Range::non_negative(100), "std"); });
+    w.object("bias", "bias per state", [&](V& m) { describe_state_map(m, c.sensors.bias, Range::symmetric(100), "bias"); });
+    w.number("delay", c.sensors.delay, Range::closed(0, 1.0), "s", "measurement delay");
+  });
+  v.object("reference", "the trajectory to track", [&](V& w) { describe_reference(w, c.reference); });
+  v.object("disturbances", "wind, torque and gusts", [&](V& w) { describe_disturbances(w, c.disturbances); });
+  v.list("variations", c.variations, "plant changes the controller is not told of", [&](V& w, sim::Variation& x) {
+    w.number("t", x.t, Range::closed(0, kMaxDuration), "s", "from this time");
+    w.number("mass_scale", x.mass_scale, Range::positive(100), "", "mass × nominal");
+    w.number("inertia_scale", x.inertia_scale, Range::positive(100), "", "inertias × nominal");
+  });
+  v.list("faults", c.faults, "rotor effectiveness losses", [&](V& w, sim::Fault& f) {
+    w.number("t", f.t, Range::closed(0, kMaxDuration), "s", "from this time");
+    w.integer("rotor", f.rotor, 1, 8, "rotor 1..8");
+    w.number("effectiveness", f.effectiveness, Range::closed(0, 1), "", "λ: 0 lost, 1 healthy");
+    w.boolean("known_to_allocator", f.known_to_allocator, "the allocator excludes the rotor");
+  });
+  v.number("pace", c.pace, Range::closed(0, 1000), "× real time", "0: as fast as possible");
+  v.integer("record_every", c.record_every, 1, 1e6, "keep one telemetry row every N control steps");
+  v.number("stream_hz", c.stream_hz, Range{0.0, 240.0, true, false}, "Hz", "WebSocket frame rate");
+}
+
+}  // namespace octosim::config

@@ -1,0 +1,400 @@
+#include "config/run_config_json.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "config/fields.hpp"
+#include "config/presets.hpp"
+
+namespace octosim::config {
+
+using nlohmann::json;
+
+namespace {
+
+std::string fmt(double x) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+std::string escape_pointer_token(std::string_view key) {
+  std::string out;
+  for (char ch : key) {
+    if (ch == '~')
+      out += "~0";
+    else if (ch == '/')
+      out += "~1";
+    else
+      out += ch;
+  }
+  return out;
+}
+
+std::string describe_range(const Range& r) {
+  const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
+  if (lo && hi)
+    return std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + (r.hi_open ? ")" : "]");
+  if (lo) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + fmt(r.lo);
+  if (hi) return std::string("must be ") + (r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  return "";
+}
+
+bool in_range(const Range& r, double x) {
+  if (r.lo_open ? !(x > r.lo) : !(x >= r.lo)) return false;
+  if (r.hi_open ? !(x < r.hi) : !(x <= r.hi)) return false;
+  return true;
+}
+
+std::string got(const json& j) {
+  if (j.is_string()) {
+    std::string s = j.get<std::string>();
+    if (s.size() > 40) s = s.substr(0, 40) + "...";
+    return "got \"" + s + "\"";
+  }
+  if (j.is_number()) return "got " + fmt(j.get<double>());
+  return std::string("got ") + j.type_name();
+}
+
+/// Reads the fields of one JSON object into a struct, recording errors by JSON Pointer.
+class JsonReader {
+ public:
+  JsonReader(const json& obj, std::string path, std::vector<FieldError>& errors)
+      : obj_(obj), path_(std::move(path)), errors_(errors) {}
+
+  ~JsonReader() = default;
+
+  /// Reports every key of the object that no field claimed.
+  void finish() {
+    for (auto it = obj_.begin(); it != obj_.end(); ++it) {
+      bool known = false;
+      for (const auto& k : seen_) known = known || k == it.key();
+      if (!known) error(it.key(), "unknown field");
+    }
+  }
+
+  void number(const char* key, double& x, const Range& r, const char*, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_number()) return error(key, "must be a number, " + got(*j));
+    const double v = j->get<double>();
+    if (!in_range(r, v)) return error(key, describe_range(r) + ", got " + fmt(v));
+    x = v;
+  }
+
+  void optional_number(const char* key, std::optional<double>& x, const Range& r, const char* unit, const char* doc) {
+    const json* j = find(key);
+    if (!j) return;
+    if (j->is_null()) {
+      x.reset();
+      return;
+    }
+    double v = x.value_or(0.0);
+    const std::size_t before = errors_.size();
+    number(key, v, r, unit, doc);
+    if (errors_.size() == before) x = v;
+  }
+
+  template <class I>
+  void integer(const char* key, I& x, double lo, double hi, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_number()) return error(key, "must be an integer, " + got(*j));
+    const double v = j->get<double>();
+    if (!j->is_number_integer() && std::floor(v) != v) return error(key, "must be an integer, got " + fmt(v));
+    if (v < lo || v > hi) return error(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+    x = j->is_number_unsigned() ? static_cast<I>(j->get<std::uint64_t>())
+        : j->is_number_integer() ? static_cast<I>(j->get<std::int64_t>())
+                                 : static_cast<I>(v);
+  }
+
+  void boolean(const char* key, bool& x, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_boolean()) return error(key, "must be true or false, " + got(*j));
+    x = j->get<bool>();
+  }
+
+  void string(const char* key, std::string& x, std::size_t max_len, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_string()) return error(key, "must be a string, " + got(*j));
+    const auto& s = j->get_ref<const std::string&>();
+    if (s.size() > max_len) return error(key, "must be at most " + std::to_string(max_len) + " characters");
+    x = s;
+  }
+
+  template <class E>
+  void enumeration(const char* key, E& x, EnumNames<E> names, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    std::string allowed;
+    for (const auto& [n, e] : names) allowed += std::string(allowed.empty() ? "" : ", ") + "\"" + n + "\"";
+    if (j->is_string()) {
+      const auto& s = j->get_ref<const std::string&>();
+      for (const auto& [n, e] : names)
+        if (s == n) {
+          x = e;
+          return;
+        }
+    }
+    error(key, "must be one of " + allowed + ", " + got(*j));
+  }
+
+  template <std::size_t N>
+  void numbers(const char* key, std::array<double, N>& x, const Range& r, const char*, const char*) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_array() || j->size() != N)
+      return error(key, "must be an array of " + std::to_string(N) + " numbers, " +
+                            (j->is_array() ? "got " + std::to_string(j->size()) + " items" : got(*j)));
+    std::array<double, N> v{};
+    bool ok = true;
+    for (std::size_t i = 0; i < N; ++i) {
+      const json& e = (*j)[i];
+      const std::string k = std::string(key) + "/" + std::to_string(i);
+      if (!e.is_number()) {
+        error(k, "must be a number, " + got(e));
+        ok = false;
+      } else if (!in_range(r, e.get<double>())) {
+        error(k, describe_range(r) + ", got " + fmt(e.get<double>()));
+        ok = false;
+      } else {
+        v[i] = e.get<double>();
+      }
+    }
+    if (ok) x = v;
+  }
+
+  template <class F>
+  void object(const char* key, const char*, F&& fn) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_object()) return error(key, "must be an object, " + got(*j));
+    JsonReader child(*j, child_path(key), errors_);
+    fn(child);
+    child.finish();
+  }
+
+  template <class T, class F>
+  void list(const char* key, std::vector<T>& items, const char*, F&& fn) {
+    const json* j = find(key);
+    if (!j) return;
+    if (!j->is_array()) return error(key, "must be an array, " + got(*j));
+    if (j->size() > kMaxListItems)
+      return error(key, "must have at most " + std::to_string(kMaxListItems) + " items, got " + std::to_string(j->size()));
+    std::vector<T> out;
+    for (std::size_t i = 0; i < j->size(); ++i) {
+      const json& e = (*j)[i];
+      const std::string p = child_path(key) + "/" + std::to_string(i);
+      if (!e.is_object()) {
+        errors_.push_back({p, "must be an object, " + got(e)});
+        continue;
+      }
+      T item{};
+      JsonReader child(e, p, errors_);
+      fn(child, item);
+      child.finish();
+      out.push_back(item);
+    }
+    items = std::move(out);
+  }
+
+ private:
+  const json* find(const char* key) {
+    seen_.emplace_back(key);
+    auto it = obj_.find(key);
+    return it == obj_.end() ? nullptr : &*it;
+  }
+  std::string child_path(std::string_view key) const { return path_ + "/" + escape_pointer_token(key); }
+  void error(std::string_view key, std::string detail) { errors_.push_back({child_path(key), std::move(detail)}); }
+
+  const json& obj_;
+  std::string path_;
+  std::vector<FieldError>& errors_;
+  std::vector<std::string> seen_;
+};
+
+/// Writes every field of a struct into a JSON object.
+class JsonWriter {
+ public:
+  explicit JsonWriter(json& out) : out_(out) {}
+  void number(const char* key, double& x, const Range&, const char*, const char*) { out_[key] = x; }
+  void optional_number(const char* key, std::optional<double>& x, const Range&, const char*, const char*) {
+    out_[key] = x ? json(*x) : json(nullptr);
+  }
+  template <class I>
+  void integer(const char* key, I& x, double, double, const char*) {
+    out_[key] = x;
+  }
+  void boolean(const char* key, bool& x, const char*) { out_[key] = x; }
+  void string(const char* key, std::string& x, std::size_t, const char*) { out_[key] = x; }
+  template <class E>
+  void enumeration(const char* key, E& x, EnumNames<E> names, const char*) {
+    for (const auto& [n, e] : names)
+      if (e == x) out_[key] = n;
+  }
+  template <std::size_t N>
+  void numbers(const char* key, std::array<double, N>& x, const Range&, const char*, const char*) {
+    out_[key] = x;
+  }
+  template <class F>
+  void object(const char* key, const char*, F&& fn) {
+    json child = json::object();
+    JsonWriter w(child);
+    fn(w);
+    out_[key] = std::move(child);
+  }
+  template <class T, class F>
+  void list(const char* key, std::vector<T>& items, const char*, F&& fn) {
+    json arr = json::array();
+    for (T& item : items) {
+      json child = json::object();
+      JsonWriter w(child);
+      fn(w, item);
+      arr.push_back(std::move(child));
+    }
+    out_[key] = std::move(arr);
+  }
+
+ private:
+  json& out_;
+};
+
+int depth_of(const json& j) {
+  if (!j.is_structured()) return 0;
+  int d = 0;
+  for (const auto& e : j) d = std::max(d, depth_of(e));
+  return d + 1;
+}
+
+}  // namespace
+
+std::vector<FieldError> validate(const RunConfig& c) {
+  std::vector<FieldError> errors;
+  const double ratio = c.dt_control / c.dt_plant;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+    errors.push_back({"/dt_control", "must be a whole multiple of dt_plant (" + fmt(c.dt_plant) + "), got " +
+                                         fmt(c.dt_control)});
+  if (c.dt_control > c.duration)
+    errors.push_back({"/dt_control", "must be <= duration (" + fmt(c.duration) + "), got " + fmt(c.dt_control)});
+  constexpr double kMaxPlantSteps = 1e8;
+  if (c.duration / c.dt_plant > kMaxPlantSteps)
+    errors.push_back({"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " + fmt(c.duration / c.dt_plant)});
+  for (std::size_t i = 0; i < control::kAxes; ++i) {
+    const auto& a = c.controller.adaptive.axes[i];
+    const std::string p = std::string("/controller/") + control::kAxisNames[i];
+    if (!(a.theta_g_bounds[0] < a.theta_g_bounds[1]))
+      errors.push_back({p + "/theta_g_bounds", "lower bound must be < upper bound, got [" + fmt(a.theta_g_bounds[0]) +
+                                                   ", " + fmt(a.theta_g_bounds[1]) + "]"});
+    if (a.theta_g_init && (*a.theta_g_init < a.theta_g_bounds[0] || *a.theta_g_init > a.theta_g_bounds[1]))
+      errors.push_back({p + "/theta_g_init", "must lie within theta_g_bounds, got " + fmt(*a.theta_g_init)});
+    if (std::abs(a.theta_f_init) > a.theta_f_bound)
+      errors.push_back({p + "/theta_f_init", "must satisfy |theta_f_init| <= theta_f_bound (" + fmt(a.theta_f_bound) +
+                                                 "), got " + fmt(a.theta_f_init)});
+  }
+  if (c.reference.type == sim::ReferenceType::waypoints) {
+    double prev = 0.0;
+    for (std::size_t i = 0; i < c.reference.waypoints.size(); ++i) {
+      const double t = c.reference.waypoints[i].t;
+      if (!(t > prev))
+        errors.push_back({"/reference/waypoints/" + std::to_string(i) + "/t",
+                          "must be after the previous waypoint (" + fmt(prev) + " s), got " + fmt(t)});
+      prev = std::max(prev, t);
+    }
+  }
+  return errors;
+}
+
+ParseResult parse_run_config(const json& doc) {
+  ParseResult result;
+  if (!doc.is_object()) {
+    result.errors.push_back({"", "the run config must be a JSON object, " + got(doc)});
+    return result;
+  }
+  std::string scenario = RunConfig{}.scenario;
+  if (auto it = doc.find("scenario"); it != doc.end()) {
+    if (!it->is_string()) {
+      result.errors.push_back({"/scenario", "must be a string, " + got(*it)});
+      return result;
+    }
+    scenario = it->get<std::string>();
+  }
+  std::optional<RunConfig> base = preset(scenario);
+  if (!base) {
+    std::string names;
+    for (const auto& p : preset_list()) names += std::string(names.empty() ? "" : ", ") + "\"" + p.name + "\"";
+    result.errors.push_back({"/scenario", "must be one of " + names + ", " + got(json(scenario))});
+    return result;
+  }
+  RunConfig config = *base;
+  JsonReader reader(doc, "", result.errors);
+  std::string ignored;
+  reader.string("scenario", ignored, 200, "");
+  describe_run(reader, config);
+  reader.finish();
+  if (!result.errors.empty()) return result;
+  result.errors = validate(config);
+  if (result.errors.empty()) result.config = std::move(config);
+  return result;
+}
+
+ParseResult parse_run_config_text(std::string_view text, int max_depth) {
+  ParseResult result;
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    result.errors.push_back({"", "invalid JSON at byte " + std::to_string(e.byte)});
+    return result;
+  }
+  if (depth_of(doc) > max_depth) {
+    result.errors.push_back({"", "JSON nesting deeper than " + std::to_string(max_depth)});
+    return result;
+  }
+  return parse_run_config(doc);
+}
+
+json to_json(const RunConfig& config) {
+  RunConfig c = config;  // the visitor takes mutable references; the writer only reads them
+  json out = json::object();
+  JsonWriter w(out);
+  w.string("scenario", c.scenario, 0, "");
+  describe_run(w, c);
+  return out;
+}
+
+std::optional<FieldError> apply_override(json& doc, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    return FieldError{"", "--set takes key.path=value, got \"" + std::string(assignment) + "\""};
+  const std::string_view path = assignment.substr(0, eq);
+  const std::string_view text = assignment.substr(eq + 1);
+  json value;
+  try {
+    value = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error&) {
+    value = std::string(text);
+  }
+  json* node = &doc;
+  std::string pointer;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (key.empty()) return FieldError{pointer, "--set path has an empty component: \"" + std::string(path) + "\""};
+    if (!node->is_object()) return FieldError{pointer, "--set path goes through a non-object"};
+    pointer += "/" + escape_pointer_token(key);
+    if (dot == std::string_view::npos) {
+      (*node)[key] = std::move(value);
+      return std::nullopt;
+    }
+    json& next = (*node)[key];
+    if (next.is_null()) next = json::object();
+    node = &next;
+    start = dot + 1;
+  }
+}
+
+}  // namespace octosim::config

@@ -1,0 +1,43 @@
+#pragma once
+/// The edge where JSON becomes a RunConfig: one parser shared by the command line, REST and
+/// WebSocket. Precedence: the preset named by `scenario`, then the fields given. Unknown fields
+/// are errors. Every error names its field as a JSON Pointer and says why.
+
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "config/run_config.hpp"
+
+namespace octosim::config {
+
+struct FieldError {
+  std::string pointer;  // RFC 6901, "" for the whole document
+  std::string detail;   // "must be > 0, got -1"
+  std::string message() const { return (pointer.empty() ? std::string("/") : pointer) + ": " + detail; }
+};
+
+struct ParseResult {
+  std::optional<RunConfig> config;
+  std::vector<FieldError> errors;
+  bool ok() const { return config.has_value(); }
+};
+
+/// Parses a JSON object (the whole run config).
+ParseResult parse_run_config(const nlohmann::json& doc);
+/// Parses JSON text; a syntax error is reported with pointer "" and the byte offset.
+ParseResult parse_run_config_text(std::string_view text, int max_depth = 32);
+
+/// The complete, normalised config: every field, with defaults filled in.
+nlohmann::json to_json(const RunConfig& config);
+
+/// Sets `path` (dot-separated, e.g. "plant.mass") in doc to `value` parsed as JSON, else as a
+/// string (the command line's --set). Returns an error for a path through a non-object.
+std::optional<FieldError> apply_override(nlohmann::json& doc, std::string_view assignment);
+
+/// Cross-field checks run after parsing (dt_control a multiple of dt_plant, ordered waypoints...).
+std::vector<FieldError> validate(const RunConfig& config);
+
+}  // namespace octosim::config

@@ -1,0 +1,72 @@
+#include "engine/run_report.hpp"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+namespace octosim::engine {
+
+using nlohmann::json;
+
+namespace {
+template <class A>
+json per_axis(const A& a) {
+  json o = json::object();
+  for (int i = 0; i < sim::kMetricAxes; ++i) o[sim::kMetricAxisNames[i]] = a[i];
+  return o;
+}
+template <class A>
+json per_axis_optional(const A& a) {
+  json o = json::object();
+  for (int i = 0; i < sim::kMetricAxes; ++i) o[sim::kMetricAxisNames[i]] = a[i] ? json(*a[i]) : json(nullptr);
+  return o;
+}
+}  // namespace
+
+json metrics_to_json(const sim::Metrics& m) {
+  json ghat = json::object();
+  static const char* kSubsystems[] = {"x", "y", "z", "phi", "theta", "psi"};
+  for (int i = 0; i < 6; ++i) ghat[kSubsystems[i]] = m.ghat[i] ? json(*m.ghat[i]) : json(nullptr);
+  return json{{"rmse", per_axis(m.rmse)},
+              {"iae", per_axis(m.iae)},
+              {"ise", per_axis(m.ise)},
+              {"itae", per_axis(m.itae)},
+              {"max_abs_error", per_axis(m.max_abs_error)},
+              {"settling_time", per_axis_optional(m.settling_time)},
+              {"overshoot", per_axis_optional(m.overshoot)},
+              {"max_tilt", m.max_tilt},
+              {"min_thrust", m.min_thrust},
+              {"max_thrust", m.max_thrust},
+              {"chattering", m.chattering},
+              {"saturation_fraction", m.saturation_fraction},
+              {"effort", m.effort},
+              {"energy", m.energy},
+              {"ghat", ghat},
+              {"steps", m.steps},
+              {"wall_time_s", m.wall_time_s},
+              {"realtime_factor", m.realtime_factor}};
+}
+
+const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::running:
+      return "running";
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::diverged:
+      return "diverged";
+  }
+  return "failed";
+}
+
+HeadlessResult run_headless(const config::RunConfig& config, TelemetrySink* sink) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation sim(config);
+  sim.advance(sim.total_steps(), sink);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  HeadlessResult r{sim.outcome(), sim.metrics(), sim.events()};
+  r.metrics.wall_time_s = wall;
+  r.metrics.realtime_factor = wall > 0 ? sim.time() / wall : 0.0;
+  return r;
+}
+
+}  // namespace octosim::engine

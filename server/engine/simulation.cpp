@@ -1,0 +1,240 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "control/controller_factory.hpp"
+
+namespace octosim::engine {
+
+namespace {
+
+constexpr double kBoundingBox = 1000.0;                            // [m] (§8)
+constexpr double kMaxTilt = 80.0 * std::numbers::pi / 180.0;       // [rad] (§8)
+constexpr double kCrashSpeed = 2.0;                                // [m/s] (§3 ground)
+
+std::array<std::optional<sim::StepInfo>, sim::kRefAxes> steps_of(const sim::Reference& r) {
+  std::array<std::optional<sim::StepInfo>, sim::kRefAxes> out;
+  for (int i = 0; i < sim::kRefAxes; ++i) out[i] = r.last_step(i);
+  return out;
+}
+
+std::array<double, sim::kRefAxes> start_of(const config::RunConfig& c) {
+  const auto& v = c.initial_state.v;
+  return {v[sim::kX], v[sim::kY], v[sim::kZ], v[sim::kPsi]};
+}
+
+template <class T>
+std::vector<T> sorted_by_time(std::vector<T> v) {
+  std::stable_sort(v.begin(), v.end(), [](const T& a, const T& b) { return a.t < b.t; });
+  return v;
+}
+
+std::string fmt(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
+
+Simulation::Simulation(const config::RunConfig& config)
+    : config_(config),
+      plant_(config.plant),
+      allocator_(plant_.effectiveness(), config.plant.thrust_max),
+      disturbances_(config.disturbances),
+      reference_(config.reference, start_of(config)),
+      sensors_(config.sensors, config.dt_control, config.seed),
+      controller_(control::make_controller(config.controller, config.dt_control)),
+      metrics_acc_(config.dt_control, steps_of(reference_)),
+      params_(config.plant),
+      dt_control_(config.dt_control),
+      dt_plant_(config.dt_control / config.plant_steps_per_control()),
+      substeps_(config.plant_steps_per_control()),
+      total_steps_(config.control_steps()) {
+  config_.variations = sorted_by_time(config_.variations);
+  config_.faults = sorted_by_time(config_.faults);
+  state_.setZero();
+  for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
+  events_.reserve(config_.variations.size() + config_.faults.size() + 256);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::apply_scheduled(double t) {
+  while (next_variation_ < config_.variations.size() && config_.variations[next_variation_].t <= t) {
+    const sim::Variation& v = config_.variations[next_variation_++];
+    params_.mass = config_.plant.mass * v.mass_scale;
+    params_.Ix = config_.plant.Ix * v.inertia_scale;
+    params_.Iy = config_.plant.Iy * v.inertia_scale;
+    params_.Iz = config_.plant.Iz * v.inertia_scale;
+    events_.push_back({t, "variation", "mass x" + fmt(v.mass_scale) + ", inertia x" + fmt(v.inertia_scale)});
+  }
+  while (next_fault_ < config_.faults.size() && config_.faults[next_fault_].t <= t) {
+    const sim::Fault& f = config_.faults[next_fault_++];
+    lambda_[f.rotor - 1] = f.effectiveness;
+    if (f.known_to_allocator) allocator_.set_known_effectiveness(f.rotor - 1, f.effectiveness);
+    events_.push_back({t, "fault", "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
+                                       (f.known_to_allocator ? " (allocator informed)" : " (allocator not informed)")});
+  }
+}
+
+const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) {
+  using control::Axis;
+  const long long end = std::min(total_steps_, step_ + max_steps);
+  control::Measurement meas;
+  control::Reference cref;
+  while (outcome_.status == RunStatus::running && step_ < end) {
+    const double t = static_cast<double>(step_) * dt_control_;
+    apply_scheduled(t);
+
+    const sim::RigidState truth = state_.head<sim::kRigidBodyStates>();
+    const sim::RigidState measured = sensors_.measure(truth);
+    for (int i = 0; i < sim::kRigidBodyStates; ++i) meas.v[i] = measured[i];
+    const sim::ReferenceSample ref = reference_.at(t);
+    cref.x = {ref.pos[sim::kRefX], ref.vel[sim::kRefX], ref.acc[sim::kRefX]};
+    cref.y = {ref.pos[sim::kRefY], ref.vel[sim::kRefY], ref.acc[sim::kRefY]};
+    cref.z = {ref.pos[sim::kRefZ], ref.vel[sim::kRefZ], ref.acc[sim::kRefZ]};
+    cref.psi = {ref.pos[sim::kRefPsi], ref.vel[sim::kRefPsi], ref.acc[sim::kRefPsi]};
+
+    const control::ControlOutput out = controller_->compute(t, meas, cref);
+    const sim::AllocationResult alloc = allocator_.allocate(sim::Vec4(out.u[2], out.u[3], out.u[4], out.u[5]));
+    control::AllocationFeedback fb;
+    for (int i = 0; i < 4; ++i) fb.achieved[i] = alloc.achieved[i];
+    fb.limited[control::idx(Axis::z)] = alloc.limited[0];
+    fb.limited[control::idx(Axis::x)] = alloc.limited[0];
+    fb.limited[control::idx(Axis::y)] = alloc.limited[0];
+    fb.limited[control::idx(Axis::phi)] = alloc.limited[1];
+    fb.limited[control::idx(Axis::theta)] = alloc.limited[2];
+    fb.limited[control::idx(Axis::psi)] = alloc.limited[3];
+    controller_->adapt(fb);
+    last_ghat_ = out.g_hat;
+
+    const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
+    if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
+
+    sim::StepSample sample{t,
+                           {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi], truth[sim::kPhi],
+                            truth[sim::kTheta]},
+                           {ref.pos[sim::kRefX], ref.pos[sim::kRefY], ref.pos[sim::kRefZ], ref.pos[sim::kRefPsi],
+                            out.phi_d, out.theta_d},
+                           std::acos(std::clamp(std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]), -1.0, 1.0)),
+                           &applied,
+                           alloc.saturated};
+    metrics_acc_.add(sample);
+
+    for (int i = 0; i < substeps_; ++i) {
+      const double ts = t + i * dt_plant_;
+      state_ = plant_.step(ts, dt_plant_, state_, alloc.thrust, lambda_, params_, disturbances_);
+      if (check_divergence(ts + dt_plant_)) break;
+    }
+    ++step_;
+  }
+  if (outcome_.status == RunStatus::running) {
+    outcome_.t = time();
+    if (step_ >= total_steps_) outcome_.status = RunStatus::completed;
+  }
+  return outcome_;
+}
+
+bool Simulation::check_divergence(double t) {
+  // Ground plane z = 0 (§3): contact holds the vehicle; a fast touchdown is a crash.
+  if (state_[sim::kZ] < 0.0) {
+    if (state_[sim::kDz] < -kCrashSpeed) {
+      outcome_ = {RunStatus::diverged, t, "crashed: touched the ground at " + fmt(-state_[sim::kDz]) + " m/s"};
+      return true;
+    }
+    state_[sim::kZ] = 0.0;
+    state_[sim::kDz] = std::max(state_[sim::kDz], 0.0);
+    state_[sim::kDx] = 0.0;  // friction while resting
+    state_[sim::kDy] = 0.0;
+  }
+  for (int i = 0; i < sim::kStates; ++i)
+    if (!std::isfinite(state_[i])) {
+      outcome_ = {RunStatus::diverged, t, std::string("non-finite state (") +
+                                              (i < sim::kRigidBodyStates ? sim::kStateNames[i] : "rotor") + ")"};
+      return true;
+    }
+  for (int i : {sim::kX, sim::kY, sim::kZ})
+    if (std::abs(state_[i]) > kBoundingBox) {
+      outcome_ = {RunStatus::diverged, t,
+                  std::string("left the bounding box: |") + sim::kStateNames[i] + "| > " + fmt(kBoundingBox) + " m"};
+      return true;
+    }
+  const double tilt = std::acos(std::clamp(std::cos(state_[sim::kPhi]) * std::cos(state_[sim::kTheta]), -1.0, 1.0));
+  if (tilt > kMaxTilt) {
+    outcome_ = {RunStatus::diverged, t, "tilt exceeded 80 deg"};
+    return true;
+  }
+  return false;
+}
+
+void Simulation::record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
+                        const sim::ReferenceSample& ref, TelemetrySink* sink) {
+  if (!sink) return;
+  auto& v = row_.v;
+  int k = 0;
+  v[k++] = t;
+  // x, y, z, dx, dy, dz, phi, theta, psi, dphi, dtheta, dpsi (PRODUCT.md order)
+  for (int i : {sim::kX, sim::kY, sim::kZ, sim::kDx, sim::kDy, sim::kDz, sim::kPhi, sim::kTheta, sim::kPsi,
+                sim::kDphi, sim::kDtheta, sim::kDpsi})
+    v[k++] = state_[i];
+  v[k++] = ref.pos[sim::kRefX];
+  v[k++] = ref.pos[sim::kRefY];
+  v[k++] = ref.pos[sim::kRefZ];
+  v[k++] = ref.pos[sim::kRefPsi];
+  v[k++] = out.phi_d;
+  v[k++] = out.theta_d;
+  for (double u : out.u) v[k++] = u;
+  for (int j = 0; j < sim::kRotors; ++j) v[k++] = applied[j];
+  const sim::DisturbanceSample d = disturbances_.at(t);
+  const double wind_scale = d.wind_is_force ? 1.0 / params_.mass : 1.0;
+  for (int i = 0; i < 3; ++i) v[k++] = d.wind[i] * wind_scale + d.gust[i];  // as the acceleration (47) adds
+  for (int i = 0; i < 3; ++i) v[k++] = d.torque[i];
+  v[k++] = params_.mass;
+  v[k++] = params_.Ix;
+  v[k++] = params_.Iy;
+  v[k++] = params_.Iz;
+  if (controller_->has_estimates())
+    for (std::size_t a = 0; a < control::kAxes; ++a) {
+      v[k++] = out.s[a];
+      v[k++] = out.f_hat[a];
+      v[k++] = out.g_hat[a];
+    }
+  row_.size = k;
+  sink->row(row_);
+}
+
+sim::Metrics Simulation::metrics() const {
+  sim::Metrics m = metrics_acc_.finish();
+  if (controller_->has_estimates())
+    for (std::size_t a = 0; a < control::kAxes; ++a) m.ghat[a] = last_ghat_[a];
+  return m;
+}
+
+void Simulation::command_setpoint(const std::array<double, 4>& target, double blend) {
+  reference_.move_to(time(), target, blend);
+  events_.push_back({time(), "setpoint",
+                     "x " + fmt(target[0]) + " m, y " + fmt(target[1]) + " m, z " + fmt(target[2]) + " m, psi " +
+                         fmt(target[3]) + " rad over " + fmt(blend) + " s"});
+}
+
+void Simulation::command_gust(const std::array<double, 3>& accel, double duration) {
+  disturbances_.add_gust({time(), duration, accel});
+  events_.push_back({time(), "gust", "[" + fmt(accel[0]) + ", " + fmt(accel[1]) + ", " + fmt(accel[2]) +
+                                         "] m/s^2 for " + fmt(duration) + " s"});
+}
+
+void Simulation::command_fault(int rotor, double effectiveness, bool known_to_allocator) {
+  lambda_[rotor - 1] = effectiveness;
+  if (known_to_allocator) allocator_.set_known_effectiveness(rotor - 1, effectiveness);
+  events_.push_back({time(), "fault", "rotor " + std::to_string(rotor) + " effectiveness " + fmt(effectiveness)});
+}
+
+void Simulation::command_mass(double scale) {
+  params_.mass = config_.plant.mass * scale;
+  events_.push_back({time(), "mass", "mass x" + fmt(scale)});
+}
+
+}  // namespace octosim::engine

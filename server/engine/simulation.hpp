@@ -1,0 +1,94 @@
+#pragma once
+/// One flight: the plant, the allocator, the sensors, the controller and the metrics, stepped
+/// at dt_control with the plant integrated at dt_plant under a zero-order hold (§8).
+///
+/// The step loop allocates nothing and takes no lock; live commands (setpoint, gust, fault,
+/// mass) are applied between steps by the caller, at the next control step.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/run_config.hpp"
+#include "control/controller.hpp"
+#include "engine/telemetry.hpp"
+#include "sim/disturbances.hpp"
+#include "sim/metrics.hpp"
+#include "sim/octorotor_plant.hpp"
+#include "sim/reference.hpp"
+#include "sim/sensors.hpp"
+#include "sim/thrust_allocator.hpp"
+
+namespace octosim::engine {
+
+enum class RunStatus { running, completed, diverged };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::running;
+  double t = 0.0;      // simulated time reached [s]
+  std::string reason;  // why a run diverged
+};
+
+/// Something that happened in flight, with its simulation time.
+struct FlightEvent {
+  double t;
+  std::string kind;    // "variation", "fault", "gust", "mass", "setpoint"
+  std::string detail;  // human-readable
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const config::RunConfig& config);
+  ~Simulation();
+
+  /// Advances up to `max_steps` control steps; rows recorded every `record_every` steps go to
+  /// `sink` (may be null). Returns the outcome so far.
+  const RunOutcome& advance(long long max_steps, TelemetrySink* sink);
+
+  bool finished() const { return outcome_.status != RunStatus::running; }
+  const RunOutcome& outcome() const { return outcome_; }
+  double time() const { return static_cast<double>(step_) * dt_control_; }
+  long long step_index() const { return step_; }
+  long long total_steps() const { return total_steps_; }
+  bool has_estimates() const { return controller_->has_estimates(); }
+
+  /// Metrics so far (the wall-time fields are the caller's to fill).
+  sim::Metrics metrics() const;
+  const std::vector<FlightEvent>& events() const { return events_; }
+
+  // Live commands, applied from the next control step.
+  void command_setpoint(const std::array<double, 4>& target, double blend);
+  void command_gust(const std::array<double, 3>& accel, double duration);
+  void command_fault(int rotor, double effectiveness, bool known_to_allocator);
+  void command_mass(double scale);
+
+ private:
+  void apply_scheduled(double t);
+  void record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
+              const sim::ReferenceSample& ref, TelemetrySink* sink);
+  bool check_divergence(double t);
+
+  config::RunConfig config_;
+  sim::OctorotorPlant plant_;
+  sim::ThrustAllocator allocator_;
+  sim::Disturbances disturbances_;
+  sim::Reference reference_;
+  sim::SensorModel sensors_;
+  std::unique_ptr<control::Controller> controller_;
+  sim::MetricsAccumulator metrics_acc_;
+
+  sim::PlantParams params_;  // in force now
+  sim::PlantState state_;
+  sim::Thrusts lambda_ = sim::Thrusts::Ones();
+  double dt_control_, dt_plant_;
+  int substeps_;
+  long long step_ = 0;
+  long long total_steps_;
+  std::size_t next_variation_ = 0, next_fault_ = 0;
+  RunOutcome outcome_;
+  std::vector<FlightEvent> events_;
+  std::array<double, control::kAxes> last_ghat_{};
+  TelemetryRow row_;
+};
+
+}  // namespace octosim::engine

@@ -1,0 +1,42 @@
+#include "sim/disturbances.hpp"
+
+#include <cmath>
+
+namespace octosim::sim {
+
+double paper_wind(double t) {
+  double tau;
+  if (t >= 15.0 && t < 45.0)
+    tau = t - 30.0;
+  else if (t >= 65.0 && t < 85.0)
+    tau = t - 65.0;
+  else
+    return 0.0;
+  return 0.5 * std::sin(tau / 31.0) + 0.3 * std::sin(tau / 7.0) + 0.08 * std::sin(tau / 2.0) +
+         0.056 * std::sin(tau / 11.0);  // (88)
+}
+
+Disturbances::Disturbances(const DisturbanceConfig& config) : config_(config) {}
+
+DisturbanceSample Disturbances::at(double t) const {
+  DisturbanceSample d;
+  d.wind_is_force = config_.wind_as == WindAs::force;
+  double w = 0.0;
+  switch (config_.wind) {
+    case WindModel::none:
+      break;
+    case WindModel::paper:
+      w = paper_wind(t);
+      d.wind.setConstant(w);
+      break;
+    case WindModel::constant:
+      if (t >= config_.wind_start) d.wind = Vec3(config_.wind_accel[0], config_.wind_accel[1], config_.wind_accel[2]);
+      break;
+  }
+  if (config_.torque == TorqueModel::paper) d.torque.setConstant(config_.torque_ratio * paper_wind(t));
+  for (const Gust& g : config_.gusts)
+    if (t >= g.t && t < g.t + g.duration) d.gust += Vec3(g.accel[0], g.accel[1], g.accel[2]);
+  return d;
+}
+
+}  // namespace octosim::sim

@@ -1,0 +1,101 @@
+#include "sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace octosim::sim {
+
+namespace {
+constexpr double kSettlingBand = 0.02;
+constexpr double kMaxErrorFrom = 5.0;      // max_abs_error over t >= 5 s
+constexpr double kThrustWindowFrom = 1.0;  // min/max thrust over t >= 1 s
+
+double wrap(double a) {
+  constexpr double kPi = std::numbers::pi;
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+}  // namespace
+
+MetricsAccumulator::MetricsAccumulator(double dt_control,
+                                       const std::array<std::optional<StepInfo>, kRefAxes>& steps)
+    : dt_(dt_control), steps_(steps) {
+  for (int i = 0; i < kRefAxes; ++i) last_outside_[i] = steps_[i] ? steps_[i]->t_start : 0.0;
+}
+
+void MetricsAccumulator::add(const StepSample& s) {
+  for (int i = 0; i < kMetricAxes; ++i) {
+    double e = s.measured[i] - s.desired[i];
+    if (i == kMpsi) e = wrap(e);
+    const double ae = std::abs(e);
+    sum_sq_[i] += e * e;
+    sum_abs_[i] += ae * dt_;
+    sum_t_abs_[i] += s.t * ae * dt_;
+    if (s.t >= kMaxErrorFrom) max_abs_[i] = std::max(max_abs_[i], ae);
+  }
+  for (int i = 0; i < kRefAxes; ++i) {
+    if (!steps_[i] || s.t < steps_[i]->t_start) continue;
+    const StepInfo& st = *steps_[i];
+    const double size = st.to - st.from;
+    double e = s.measured[i] - st.to;
+    if (i == kRefPsi) e = wrap(e);
+    reached_[i] = true;
+    inside_[i] = std::abs(e) <= kSettlingBand * std::abs(size);
+    if (!inside_[i]) last_outside_[i] = s.t;
+    peak_[i] = std::max(peak_[i], e * (size > 0 ? 1.0 : -1.0));
+  }
+  max_tilt_ = std::max(max_tilt_, s.tilt);
+  const Thrusts& f = *s.thrust;
+  if (s.t >= kThrustWindowFrom) {
+    if (!have_thrust_window_) {
+      min_thrust_ = f.minCoeff();
+      max_thrust_ = f.maxCoeff();
+      have_thrust_window_ = true;
+    } else {
+      min_thrust_ = std::min(min_thrust_, f.minCoeff());
+      max_thrust_ = std::max(max_thrust_, f.maxCoeff());
+    }
+  }
+  if (steps_n_ > 0) {
+    chatter_sum_ += (f - prev_).cwiseAbs().sum();
+    chatter_n_ += kRotors;
+  }
+  prev_ = f;
+  if (s.saturated) ++saturated_steps_;
+  effort_ += f.squaredNorm() * dt_;
+  energy_ += f.cwiseMax(0.0).array().pow(1.5).sum() * dt_;
+  ++steps_n_;
+}
+
+Metrics MetricsAccumulator::finish() const {
+  Metrics m;
+  const double n = std::max<long long>(steps_n_, 1);
+  for (int i = 0; i < kMetricAxes; ++i) {
+    m.rmse[i] = std::sqrt(sum_sq_[i] / n);
+    m.iae[i] = sum_abs_[i];
+    m.ise[i] = sum_sq_[i] * dt_;
+    m.itae[i] = sum_t_abs_[i];
+    m.max_abs_error[i] = max_abs_[i];
+  }
+  for (int i = 0; i < kRefAxes; ++i) {
+    if (!steps_[i] || !reached_[i]) continue;
+    const StepInfo& st = *steps_[i];
+    const int mi = i;  // x, y, z, ψ share indices with MetricAxis
+    // Still outside the band at the end: the run never settled, so there is no settling time.
+    if (inside_[i]) m.settling_time[mi] = last_outside_[i] - st.t_start;
+    m.overshoot[mi] = std::max(0.0, peak_[i]) / std::abs(st.to - st.from);
+  }
+  m.max_tilt = max_tilt_;
+  m.min_thrust = min_thrust_;
+  m.max_thrust = max_thrust_;
+  m.chattering = chatter_n_ > 0 ? chatter_sum_ / static_cast<double>(chatter_n_) : 0.0;
+  m.saturation_fraction = static_cast<double>(saturated_steps_) / n;
+  m.effort = effort_;
+  m.energy = energy_;
+  m.steps = steps_n_;
+  return m;
+}
+
+}  // namespace octosim::sim

@@ -1,0 +1,65 @@
+#pragma once
+/// Run metrics accumulated over every control step (PRODUCT.md "Metrics").
+
+#include <array>
+#include <optional>
+
+#include "sim/reference.hpp"
+#include "sim/state.hpp"
+
+namespace octosim::sim {
+
+/// Tracked channels of the metrics: x, y, z, ψ against the reference, φ, θ against φ_d, θ_d.
+enum MetricAxis : int { kMx = 0, kMy, kMz, kMpsi, kMphi, kMtheta, kMetricAxes };
+inline constexpr const char* kMetricAxisNames[kMetricAxes] = {"x", "y", "z", "psi", "phi", "theta"};
+
+struct Metrics {
+  std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
+  std::array<std::optional<double>, kMetricAxes> settling_time{}, overshoot{};
+  double max_tilt = 0.0;
+  double min_thrust = 0.0, max_thrust = 0.0;  // over t >= 1 s
+  double chattering = 0.0;                    // mean |F_j(k) − F_j(k−1)| [N]
+  double saturation_fraction = 0.0;           // fraction of steps with a rotor at a limit
+  double effort = 0.0;                        // ∫ΣF² dt [N² s]
+  double energy = 0.0;                        // ∫ΣF^{3/2} dt
+  std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
+  long long steps = 0;
+  double wall_time_s = 0.0;
+  double realtime_factor = 0.0;
+};
+
+/// Everything one control step contributes.
+struct StepSample {
+  double t;
+  std::array<double, kMetricAxes> measured;  // x, y, z, ψ, φ, θ
+  std::array<double, kMetricAxes> desired;   // x_d, y_d, z_d, ψ_d, φ_d, θ_d
+  double tilt;
+  const Thrusts* thrust;  // applied
+  bool saturated;
+};
+
+class MetricsAccumulator {
+ public:
+  /// `steps` per channel, for the settling time and overshoot (x, y, z, ψ).
+  MetricsAccumulator(double dt_control, const std::array<std::optional<StepInfo>, kRefAxes>& steps);
+  void add(const StepSample& s);
+  Metrics finish() const;
+
+ private:
+  double dt_;
+  std::array<std::optional<StepInfo>, kRefAxes> steps_;
+  std::array<double, kMetricAxes> sum_sq_{}, sum_abs_{}, sum_t_abs_{}, max_abs_{};
+  std::array<double, kRefAxes> last_outside_{};  // last time outside the 2 % band after the step
+  std::array<double, kRefAxes> peak_{};          // largest excursion past the final value
+  std::array<bool, kRefAxes> reached_{}, inside_{};
+  double max_tilt_ = 0.0, min_thrust_ = 0.0, max_thrust_ = 0.0;
+  bool have_thrust_window_ = false;
+  double chatter_sum_ = 0.0;
+  long long chatter_n_ = 0;
+  long long saturated_steps_ = 0;
+  double effort_ = 0.0, energy_ = 0.0;
+  Thrusts prev_ = Thrusts::Zero();
+  long long steps_n_ = 0;
+};
+
+}  // namespace octosim::sim

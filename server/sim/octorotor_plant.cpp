@@ -1,0 +1,71 @@
+#include "sim/octorotor_plant.hpp"
+
+#include <cmath>
+
+namespace octosim::sim {
+
+OctorotorPlant::OctorotorPlant(const PlantParams& nominal)
+    : a_(coaxial_x_effectiveness(nominal.arm, nominal.drag / nominal.lift)) {}
+
+Thrusts OctorotorPlant::applied_thrust(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
+                                       const PlantParams& p) const {
+  const Thrusts rotor = p.motor_tau > 0.0 ? Thrusts(s.tail<kRotors>()) : commanded;
+  return lambda.cwiseProduct(rotor);
+}
+
+PlantState OctorotorPlant::derivative(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
+                                      const PlantParams& p, const DisturbanceSample& dist) const {
+  const Thrusts f = applied_thrust(s, commanded, lambda, p);
+  const Vec4 u = a_ * f;  // (49): u3, u4, u5, u6
+  const double omega_bar = residual_rotor_speed(f, p.lift);
+
+  const double phi = s[kPhi], theta = s[kTheta], psi = s[kPsi];
+  const double dphi = s[kDphi], dtheta = s[kDtheta], dpsi = s[kDpsi];
+  const double cphi = std::cos(phi), sphi = std::sin(phi);
+  const double cth = std::cos(theta), sth = std::sin(theta);
+  const double cpsi = std::cos(psi), spsi = std::sin(psi);
+  const double u1 = cphi * sth * cpsi + sphi * spsi;
+  const double u2 = cphi * sth * spsi - sphi * cpsi;
+
+  const bool signed_drag = p.rotational_drag == RotationalDrag::signed_;
+  const auto drag_sq = [signed_drag](double w) { return signed_drag ? w * std::abs(w) : w * w; };
+  // Gyroscopic coefficients: the paper prints a6 = −J/Ix, a9 = +J/Iy; ω × H gives the opposite.
+  const double gyro = p.gyroscopic == Gyroscopic::paper ? 1.0 : -1.0;
+  const double a6 = -gyro * p.rotor_inertia / p.Ix;
+  const double a9 = gyro * p.rotor_inertia / p.Iy;
+  // (47) adds W as an acceleration; with `wind_as = force` it is a force, divided by the mass in force.
+  const double wind_scale = dist.wind_is_force ? 1.0 / p.mass : 1.0;
+
+  PlantState d = PlantState::Zero();
+  const double m = p.mass;
+  d[kX] = s[kDx];
+  d[kDx] = -p.K1 / m * s[kDx] + u[0] / m * u1 + wind_scale * dist.wind[0] + dist.gust[0];  // (47)
+  d[kY] = s[kDy];
+  d[kDy] = -p.K2 / m * s[kDy] + u[0] / m * u2 + wind_scale * dist.wind[1] + dist.gust[1];
+  d[kZ] = s[kDz];
+  d[kDz] = -p.K3 / m * s[kDz] + cphi * cth / m * u[0] - p.g + wind_scale * dist.wind[2] + dist.gust[2];
+  d[kPhi] = dphi;
+  d[kDphi] = (p.Iy - p.Iz) / p.Ix * dtheta * dpsi - p.K4 / p.Ix * drag_sq(dphi) + a6 * omega_bar * dtheta +
+             u[1] / p.Ix + dist.torque[0];
+  d[kTheta] = dtheta;
+  d[kDtheta] = (p.Iz - p.Ix) / p.Iy * dphi * dpsi - p.K5 / p.Iy * drag_sq(dtheta) + a9 * omega_bar * dphi +
+               u[2] / p.Iy + dist.torque[1];
+  d[kPsi] = dpsi;
+  d[kDpsi] = (p.Ix - p.Iy) / p.Iz * dphi * dtheta - p.K6 / p.Iz * drag_sq(dpsi) + u[3] / p.Iz + dist.torque[2];
+  if (p.motor_tau > 0.0) d.tail<kRotors>() = (commanded - s.tail<kRotors>()) / p.motor_tau;
+  return d;
+}
+
+PlantState OctorotorPlant::step(double t, double h, const PlantState& s, const Thrusts& commanded,
+                                const Thrusts& lambda, const PlantParams& p, const DisturbanceSource& dist) const {
+  const DisturbanceSample d0 = dist.at(t);
+  const DisturbanceSample dh = dist.at(t + 0.5 * h);
+  const DisturbanceSample d1 = dist.at(t + h);
+  const PlantState k1 = derivative(s, commanded, lambda, p, d0);
+  const PlantState k2 = derivative(s + 0.5 * h * k1, commanded, lambda, p, dh);
+  const PlantState k3 = derivative(s + 0.5 * h * k2, commanded, lambda, p, dh);
+  const PlantState k4 = derivative(s + h * k3, commanded, lambda, p, d1);
+  return s + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+}  // namespace octosim::sim

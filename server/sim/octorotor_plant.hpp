@@ -1,0 +1,61 @@
+#pragma once
+/// The coaxial octorotor's rigid-body dynamics, (47)-(49), integrated by fixed-step RK4.
+///
+///   ẍ = −K1/m ẋ + (u3/m) u1 + W1          u1 = cφ sθ cψ + sφ sψ
+///   ÿ = −K2/m ẏ + (u3/m) u2 + W2          u2 = cφ sθ sψ − sφ cψ
+///   z̈ = −K3/m ż + (cφ cθ/m) u3 − g + W3
+///   φ̈ = (Iy−Iz)/Ix θ̇ψ̇ − K4/Ix φ̇² + a6 Ω̄ θ̇ + u4/Ix + d1
+///   θ̈ = (Iz−Ix)/Iy φ̇ψ̇ − K5/Iy θ̇² + a9 Ω̄ φ̇ + u5/Iy + d2
+///   ψ̈ = (Ix−Iy)/Iz φ̇θ̇ − K6/Iz ψ̇² + u6/Iz + d3
+/// with (u3..u6) = A λF from the applied rotor thrusts, a6 = ∓J_H/Ix, a9 = ±J_H/Iy (`gyroscopic`),
+/// and φ̇² → φ̇|φ̇| under `rotational_drag = signed`. The plant is const: every changing quantity
+/// is passed in (state, inputs, parameters in force, disturbances), so it can be stepped from
+/// any recorded row.
+
+#include "sim/coaxial_x_effectiveness.hpp"
+#include "sim/plant_params.hpp"
+#include "sim/state.hpp"
+
+namespace octosim::sim {
+
+/// External disturbances at one instant: W1..W3 [m/s², or N with wind_is_force], gusts [m/s²]
+/// and d1..d3 [rad/s²]. The plant adds W + gust to (ẍ, ÿ, z̈) and d to the angular accelerations.
+struct DisturbanceSample {
+  Vec3 wind = Vec3::Zero();
+  Vec3 gust = Vec3::Zero();
+  Vec3 torque = Vec3::Zero();
+  bool wind_is_force = false;  ///< `disturbances.wind_as = force`: W in newtons
+};
+
+/// Something that gives the disturbance at any time (evaluated at each RK4 stage).
+class DisturbanceSource {
+ public:
+  virtual ~DisturbanceSource() = default;
+  virtual DisturbanceSample at(double t) const = 0;
+};
+
+class OctorotorPlant {
+ public:
+  explicit OctorotorPlant(const PlantParams& nominal);
+
+  /// State derivative at (t, s): `commanded` are the allocator's thrusts, `lambda` the rotors'
+  /// true effectiveness, `p` the parameters in force (mass and inertia may vary in flight).
+  PlantState derivative(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
+                        const PlantParams& p, const DisturbanceSample& dist) const;
+
+  /// One RK4 step of length h from t. The disturbance is evaluated at every stage time.
+  PlantState step(double t, double h, const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
+                  const PlantParams& p, const DisturbanceSource& dist) const;
+
+  /// The thrusts the rotors actually apply at state s (λ times the rotor thrust, which is the
+  /// command without a motor lag and the integrated rotor state with one).
+  Thrusts applied_thrust(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
+                         const PlantParams& p) const;
+
+  const Effectiveness& effectiveness() const { return a_; }
+
+ private:
+  Effectiveness a_;
+};
+
+}  // namespace octosim::sim
