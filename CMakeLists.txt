@@ -36,6 +36,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 # The git commit a build came from, recorded with every run.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -48,6 +49,10 @@ endif()
 function(octosim_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/${dir}/*.cpp
        ${CMAKE_SOURCE_DIR}/server/${dir}/*/*.cpp)
+  if(NOT srcs)  # a layer still being written
+    file(WRITE ${CMAKE_BINARY_DIR}/${name}_empty.cpp "")
+    set(srcs ${CMAKE_BINARY_DIR}/${name}_empty.cpp)
+  endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
 endfunction()
@@ -66,9 +71,14 @@ target_link_libraries(octosim_engine PUBLIC octosim_config)
 target_compile_definitions(octosim_engine PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 
+find_package(SQLite3 REQUIRED)
+octosim_layer(octosim_store store)
+target_link_libraries(octosim_store PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(octosim_store PRIVATE OCTOSIM_DB_DIR="${CMAKE_SOURCE_DIR}/db")
+
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/app/*.cpp)
 add_executable(octosim ${app_srcs})
-target_link_libraries(octosim PRIVATE octosim_engine CLI11::CLI11)
+target_link_libraries(octosim PRIVATE octosim_engine octosim_store CLI11::CLI11)
 target_compile_definitions(octosim PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 

@@ -17,6 +17,7 @@ octosim_unit_tests(sim octosim_sim)
 octosim_unit_tests(control octosim_control)
 octosim_unit_tests(config octosim_config)
 octosim_unit_tests(engine octosim_engine)
+octosim_unit_tests(store octosim_store)
 
 # Command-line behaviour (exit codes, determinism), driven through the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
