@@ -187,15 +187,17 @@ int cmd_compare(const CompareOptions& opts) {
   }
   for (std::size_t i = 0; i < results.size(); ++i)
     if (!results[i].second.outcome.reason.empty())
-      std::printf("%s: %s at t = %.3f s\n", opts.controllers[i].c_str(), results[i].second.outcome.reason.c_str(),
-                  results[i].second.outcome.t);
+      std::printf("%s: %s at t = %.3f s\n", opts.controllers[i].c_str(),
+                  results[i].second.outcome.reason.c_str(), results[i].second.outcome.t);
   return kExitOk;
 }
 
 int cmd_scenarios() {
   json out = json::array();
   for (const auto& p : config::preset_list())
-    out.push_back({{"name", p.name}, {"description", p.description}, {"config", config::to_json(*config::preset(p.name))}});
+    out.push_back({{"name", p.name},
+                   {"description", p.description},
+                   {"config", config::to_json(*config::preset(p.name))}});
   std::cout << out.dump(2) << "\n";
   return kExitOk;
 }

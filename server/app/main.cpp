@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   octosim::app::RunOptions run_opts;
   auto* run = app.add_subcommand("run", "fly one run headless and print its metrics (JSON)");
   run->add_option("config", run_opts.config_path, "run config JSON file (PRODUCT.md fields)");
-  run->add_option("--scenario", run_opts.scenario, "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure");
+  run->add_option("--scenario", run_opts.scenario,
+                  "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure");
   run->add_option("--controller", run_opts.controller, "it2_adaptive, t1_adaptive, smc or pid");
   run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
   run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   cmp->add_option("--set", cmp_opts.run.sets, "override a field: key.path=value");
   cmp->add_flag("--json", cmp_opts.json, "print JSON instead of a table");
 
-  auto* scenarios = app.add_subcommand("scenarios", "list the scenario presets with their full configs (JSON)");
+  auto* scenarios =
+      app.add_subcommand("scenarios", "list the scenario presets with their full configs (JSON)");
 
   try {
     app.parse(argc, argv);

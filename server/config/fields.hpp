@@ -21,8 +21,12 @@ struct Range {
   bool hi_open = false;
 
   static Range any() { return {}; }
-  static Range positive(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, true, false}; }
-  static Range non_negative(double hi = std::numeric_limits<double>::infinity()) { return {0.0, hi, false, false}; }
+  static Range positive(double hi = std::numeric_limits<double>::infinity()) {
+    return {0.0, hi, true, false};
+  }
+  static Range non_negative(double hi = std::numeric_limits<double>::infinity()) {
+    return {0.0, hi, false, false};
+  }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range symmetric(double m) { return {-m, m, false, false}; }
 };
@@ -30,8 +34,8 @@ struct Range {
 template <class E>
 using EnumNames = std::initializer_list<std::pair<const char*, E>>;
 
-inline constexpr double kMaxDuration = 3600.0;   // [s]
-inline constexpr double kMaxPosition = 1000.0;   // [m], the bounding box of §8
+inline constexpr double kMaxDuration = 3600.0;  // [s]
+inline constexpr double kMaxPosition = 1000.0;  // [m], the bounding box of §8
 inline constexpr std::size_t kMaxListItems = 64;
 
 template <class V>
@@ -42,7 +46,8 @@ void describe_adaptive_axis(V& v, control::AdaptiveAxisConfig& a) {
   v.numbers("gamma", a.gamma, Range::non_negative(1e9), "", "adaptation rates γ1..γ4 of (32)-(35)");
   v.numbers("range", a.range, Range::positive(1e6), "state, rate",
             "MF centres span [-r, r] for the state and for the rate (§5)");
-  v.numbers("theta_g_bounds", a.theta_g_bounds, Range::positive(1e9), "", "projection set [g_min, g_max] of θ_g");
+  v.numbers("theta_g_bounds", a.theta_g_bounds, Range::positive(1e9), "",
+            "projection set [g_min, g_max] of θ_g");
   v.number("theta_f_bound", a.theta_f_bound, Range::positive(1e9), "", "projection bound M_F on |θ_F|");
   v.number("theta_f_init", a.theta_f_init, Range::symmetric(1e9), "", "initial consequents of F̂");
   v.optional_number("theta_g_init", a.theta_g_init, Range::positive(1e9), "",
@@ -58,7 +63,8 @@ void describe_controller(V& v, control::ControllerConfig& c) {
                                           {"smc", ControllerType::smc},
                                           {"pid", ControllerType::pid}},
                 "which controller flies");
-  v.number("tilt_max", c.tilt_max, Range{0.0, 1.4, true, false}, "rad", "tilt limit before the inversion (§7)");
+  v.number("tilt_max", c.tilt_max, Range{0.0, 1.4, true, false}, "rad",
+           "tilt limit before the inversion (§7)");
   v.object("command_filter", "second-order filter of φ_d, θ_d (§7)", [&](V& w) {
     w.number("wn", c.command_filter.wn, Range::positive(1e4), "rad/s", "natural frequency");
     w.number("zeta", c.command_filter.zeta, Range::positive(10), "", "damping ratio");
@@ -126,9 +132,10 @@ void describe_plant(V& v, sim::PlantParams& p) {
   v.number("K6", p.K6, Range::non_negative(100), "N/(rad/s)", "rotational drag, yaw");
   v.number("rotor_inertia", p.rotor_inertia, Range::non_negative(1.0), "kg m^2", "rotor inertia J_H");
   using sim::RotationalDrag;
-  v.enumeration("rotational_drag", p.rotational_drag,
-                EnumNames<RotationalDrag>{{"paper", RotationalDrag::paper}, {"signed", RotationalDrag::signed_}},
-                "a5 φ̇² as printed, or φ̇|φ̇| opposing motion (§3)");
+  v.enumeration(
+      "rotational_drag", p.rotational_drag,
+      EnumNames<RotationalDrag>{{"paper", RotationalDrag::paper}, {"signed", RotationalDrag::signed_}},
+      "a5 φ̇² as printed, or φ̇|φ̇| opposing motion (§3)");
   using sim::Gyroscopic;
   v.enumeration("gyroscopic", p.gyroscopic,
                 EnumNames<Gyroscopic>{{"paper", Gyroscopic::paper}, {"physical", Gyroscopic::physical}},
@@ -155,14 +162,16 @@ void describe_reference(V& v, sim::ReferenceConfig& r) {
   const Range pos = Range::symmetric(kMaxPosition);
   switch (r.type) {
     case ReferenceType::steps:
-      v.list("steps", r.steps, "quintic blends of one channel to a new value", [&](V& w, sim::ReferenceStep& s) {
-        w.number("t", s.t, Range::closed(0, kMaxDuration), "s", "start of the blend");
-        w.enumeration("axis", s.axis,
-                      EnumNames<int>{{"x", sim::kRefX}, {"y", sim::kRefY}, {"z", sim::kRefZ}, {"psi", sim::kRefPsi}},
-                      "channel");
-        w.number("to", s.to, pos, "m or rad", "value reached");
-        w.number("duration", s.duration, Range::positive(kMaxDuration), "s", "length of the blend");
-      });
+      v.list(
+          "steps", r.steps, "quintic blends of one channel to a new value", [&](V& w, sim::ReferenceStep& s) {
+            w.number("t", s.t, Range::closed(0, kMaxDuration), "s", "start of the blend");
+            w.enumeration("axis", s.axis,
+                          EnumNames<int>{
+                              {"x", sim::kRefX}, {"y", sim::kRefY}, {"z", sim::kRefZ}, {"psi", sim::kRefPsi}},
+                          "channel");
+            w.number("to", s.to, pos, "m or rad", "value reached");
+            w.number("duration", s.duration, Range::positive(kMaxDuration), "s", "length of the blend");
+          });
       break;
     case ReferenceType::hover:
       v.numbers("target", r.target, pos, "m, m, m, rad", "x, y, z, ψ to hold");
@@ -171,7 +180,8 @@ void describe_reference(V& v, sim::ReferenceConfig& r) {
       break;
     case ReferenceType::helix:
     case ReferenceType::figure8:
-      v.number("radius", r.radius, Range::non_negative(kMaxPosition), "m", "helix radius / figure-8 x amplitude");
+      v.number("radius", r.radius, Range::non_negative(kMaxPosition), "m",
+               "helix radius / figure-8 x amplitude");
       if (r.type == ReferenceType::figure8)
         v.number("width", r.width, Range::non_negative(kMaxPosition), "m", "figure-8 y amplitude");
       v.number("omega", r.omega, Range::non_negative(100), "rad/s", "angular rate along the path");
@@ -195,10 +205,11 @@ void describe_reference(V& v, sim::ReferenceConfig& r) {
 template <class V>
 void describe_disturbances(V& v, sim::DisturbanceConfig& d) {
   using sim::WindModel;
-  v.enumeration("wind", d.wind,
-                EnumNames<WindModel>{{"none", WindModel::none}, {"paper", WindModel::paper},
-                                     {"constant", WindModel::constant}},
-                "wind W1..W3: none, the paper's (88), or constant");
+  v.enumeration(
+      "wind", d.wind,
+      EnumNames<WindModel>{
+          {"none", WindModel::none}, {"paper", WindModel::paper}, {"constant", WindModel::constant}},
+      "wind W1..W3: none, the paper's (88), or constant");
   using sim::TorqueModel;
   v.enumeration("torque", d.torque,
                 EnumNames<TorqueModel>{{"none", TorqueModel::none}, {"paper", TorqueModel::paper}},
@@ -222,25 +233,29 @@ void describe_run(V& v, RunConfig& c) {
   v.string("name", c.name, 200, "a label for people");
   v.number("duration", c.duration, Range::positive(kMaxDuration), "s", "simulated time");
   v.number("dt_plant", c.dt_plant, Range::closed(1e-5, 0.01), "s", "RK4 step");
-  v.number("dt_control", c.dt_control, Range::closed(1e-5, 0.1), "s", "control period, a multiple of dt_plant");
+  v.number("dt_control", c.dt_control, Range::closed(1e-5, 0.1), "s",
+           "control period, a multiple of dt_plant");
   v.integer("seed", c.seed, 0, 9007199254740991.0, "seed of every random element");
-  v.object("initial_state", "where the vehicle starts (on the ground at rest by default)",
-           [&](V& w) { describe_state_map(w, c.initial_state.v, Range::symmetric(kMaxPosition), "initial value"); });
+  v.object("initial_state", "where the vehicle starts (on the ground at rest by default)", [&](V& w) {
+    describe_state_map(w, c.initial_state.v, Range::symmetric(kMaxPosition), "initial value");
+  });
   v.object("controller", "the controller and its gains", [&](V& w) { describe_controller(w, c.controller); });
   v.object("plant", "the true plant (§3, Table 2)", [&](V& w) { describe_plant(w, c.plant); });
   v.object("sensors", "what the controller measures", [&](V& w) {
     w.object("noise_std", "Gaussian noise per state",
              [&](V& m) { describe_state_map(m, c.sensors.noise_std, Range::non_negative(100), "std"); });
-    w.object("bias", "bias per state", [&](V& m) { describe_state_map(m, c.sensors.bias, Range::symmetric(100), "bias"); });
+    w.object("bias", "bias per state",
+             [&](V& m) { describe_state_map(m, c.sensors.bias, Range::symmetric(100), "bias"); });
     w.number("delay", c.sensors.delay, Range::closed(0, 1.0), "s", "measurement delay");
   });
   v.object("reference", "the trajectory to track", [&](V& w) { describe_reference(w, c.reference); });
   v.object("disturbances", "wind, torque and gusts", [&](V& w) { describe_disturbances(w, c.disturbances); });
-  v.list("variations", c.variations, "plant changes the controller is not told of", [&](V& w, sim::Variation& x) {
-    w.number("t", x.t, Range::closed(0, kMaxDuration), "s", "from this time");
-    w.number("mass_scale", x.mass_scale, Range::positive(100), "", "mass × nominal");
-    w.number("inertia_scale", x.inertia_scale, Range::positive(100), "", "inertias × nominal");
-  });
+  v.list("variations", c.variations, "plant changes the controller is not told of",
+         [&](V& w, sim::Variation& x) {
+           w.number("t", x.t, Range::closed(0, kMaxDuration), "s", "from this time");
+           w.number("mass_scale", x.mass_scale, Range::positive(100), "", "mass × nominal");
+           w.number("inertia_scale", x.inertia_scale, Range::positive(100), "", "inertias × nominal");
+         });
   v.list("faults", c.faults, "rotor effectiveness losses", [&](V& w, sim::Fault& f) {
     w.number("t", f.t, Range::closed(0, kMaxDuration), "s", "from this time");
     w.integer("rotor", f.rotor, 1, 8, "rotor 1..8");

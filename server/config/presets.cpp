@@ -62,7 +62,8 @@ RunConfig rotor_failure() {
 
 const std::vector<PresetInfo>& preset_list() {
   static const std::vector<PresetInfo> list = {
-      {"hover", "take off to 1.5 m and hold it through a 0.3 m/s² side wind from 5 s and a 1 s gust at 10 s; 20 s"},
+      {"hover",
+       "take off to 1.5 m and hold it through a 0.3 m/s² side wind from 5 s and a 1 s gust at 10 s; 20 s"},
       {"paper_nominal", "the paper's test 1: steps in z, x, y, ψ, no disturbance, no variation; 120 s"},
       {"paper", "the paper's test 2: wind and torque of (88), +50 % mass and +75 % inertia at 60 s; 120 s"},
       {"helix", "a rising helix of radius 1 m; 60 s"},

@@ -25,9 +25,9 @@ struct InitialState {
 struct RunConfig {
   std::string name;
   std::string scenario = "paper_nominal";  // the struct defaults below are this preset
-  double duration = 120.0;    // [s]
-  double dt_plant = 0.001;    // [s]
-  double dt_control = 0.001;  // [s], an integer multiple of dt_plant
+  double duration = 120.0;                 // [s]
+  double dt_plant = 0.001;                 // [s]
+  double dt_control = 0.001;               // [s], an integer multiple of dt_plant
   std::uint64_t seed = 1;
   InitialState initial_state;
   control::ControllerConfig controller;
@@ -37,7 +37,7 @@ struct RunConfig {
   sim::DisturbanceConfig disturbances;
   std::vector<sim::Variation> variations;
   std::vector<sim::Fault> faults;
-  double pace = 0.0;     // 0: as fast as possible; p: p × real time
+  double pace = 0.0;      // 0: as fast as possible; p: p × real time
   int record_every = 10;  // keep one telemetry row every N control steps
   double stream_hz = 30.0;
 

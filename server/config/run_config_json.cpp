@@ -35,7 +35,8 @@ std::string escape_pointer_token(std::string_view key) {
 std::string describe_range(const Range& r) {
   const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
   if (lo && hi)
-    return std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + (r.hi_open ? ")" : "]");
+    return std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
+           (r.hi_open ? ")" : "]");
   if (lo) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + fmt(r.lo);
   if (hi) return std::string("must be ") + (r.hi_open ? "< " : "<= ") + fmt(r.hi);
   return "";
@@ -83,7 +84,8 @@ class JsonReader {
     x = v;
   }
 
-  void optional_number(const char* key, std::optional<double>& x, const Range& r, const char* unit, const char* doc) {
+  void optional_number(const char* key, std::optional<double>& x, const Range& r, const char* unit,
+                       const char* doc) {
     const json* j = find(key);
     if (!j) return;
     if (j->is_null()) {
@@ -104,7 +106,7 @@ class JsonReader {
     const double v = j->get<double>();
     if (!j->is_number_integer() && std::floor(v) != v) return error(key, "must be an integer, got " + fmt(v));
     if (v < lo || v > hi) return error(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
-    x = j->is_number_unsigned() ? static_cast<I>(j->get<std::uint64_t>())
+    x = j->is_number_unsigned()  ? static_cast<I>(j->get<std::uint64_t>())
         : j->is_number_integer() ? static_cast<I>(j->get<std::int64_t>())
                                  : static_cast<I>(v);
   }
@@ -153,12 +155,12 @@ class JsonReader {
     bool ok = true;
     for (std::size_t i = 0; i < N; ++i) {
       const json& e = (*j)[i];
-      const std::string k = std::string(key) + "/" + std::to_string(i);
+      const std::string p = child_path(key) + "/" + std::to_string(i);
       if (!e.is_number()) {
-        error(k, "must be a number, " + got(e));
+        errors_.push_back({p, "must be a number, " + got(e)});
         ok = false;
       } else if (!in_range(r, e.get<double>())) {
-        error(k, describe_range(r) + ", got " + fmt(e.get<double>()));
+        errors_.push_back({p, describe_range(r) + ", got " + fmt(e.get<double>())});
         ok = false;
       } else {
         v[i] = e.get<double>();
@@ -183,7 +185,8 @@ class JsonReader {
     if (!j) return;
     if (!j->is_array()) return error(key, "must be an array, " + got(*j));
     if (j->size() > kMaxListItems)
-      return error(key, "must have at most " + std::to_string(kMaxListItems) + " items, got " + std::to_string(j->size()));
+      return error(key, "must have at most " + std::to_string(kMaxListItems) + " items, got " +
+                            std::to_string(j->size()));
     std::vector<T> out;
     for (std::size_t i = 0; i < j->size(); ++i) {
       const json& e = (*j)[i];
@@ -208,7 +211,9 @@ class JsonReader {
     return it == obj_.end() ? nullptr : &*it;
   }
   std::string child_path(std::string_view key) const { return path_ + "/" + escape_pointer_token(key); }
-  void error(std::string_view key, std::string detail) { errors_.push_back({child_path(key), std::move(detail)}); }
+  void error(std::string_view key, std::string detail) {
+    errors_.push_back({child_path(key), std::move(detail)});
+  }
 
   const json& obj_;
   std::string path_;
@@ -278,21 +283,24 @@ std::vector<FieldError> validate(const RunConfig& c) {
     errors.push_back({"/dt_control", "must be a whole multiple of dt_plant (" + fmt(c.dt_plant) + "), got " +
                                          fmt(c.dt_control)});
   if (c.dt_control > c.duration)
-    errors.push_back({"/dt_control", "must be <= duration (" + fmt(c.duration) + "), got " + fmt(c.dt_control)});
+    errors.push_back(
+        {"/dt_control", "must be <= duration (" + fmt(c.duration) + "), got " + fmt(c.dt_control)});
   constexpr double kMaxPlantSteps = 1e8;
   if (c.duration / c.dt_plant > kMaxPlantSteps)
-    errors.push_back({"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " + fmt(c.duration / c.dt_plant)});
+    errors.push_back(
+        {"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " + fmt(c.duration / c.dt_plant)});
   for (std::size_t i = 0; i < control::kAxes; ++i) {
     const auto& a = c.controller.adaptive.axes[i];
     const std::string p = std::string("/controller/") + control::kAxisNames[i];
     if (!(a.theta_g_bounds[0] < a.theta_g_bounds[1]))
-      errors.push_back({p + "/theta_g_bounds", "lower bound must be < upper bound, got [" + fmt(a.theta_g_bounds[0]) +
-                                                   ", " + fmt(a.theta_g_bounds[1]) + "]"});
+      errors.push_back({p + "/theta_g_bounds", "lower bound must be < upper bound, got [" +
+                                                   fmt(a.theta_g_bounds[0]) + ", " +
+                                                   fmt(a.theta_g_bounds[1]) + "]"});
     if (a.theta_g_init && (*a.theta_g_init < a.theta_g_bounds[0] || *a.theta_g_init > a.theta_g_bounds[1]))
       errors.push_back({p + "/theta_g_init", "must lie within theta_g_bounds, got " + fmt(*a.theta_g_init)});
     if (std::abs(a.theta_f_init) > a.theta_f_bound)
-      errors.push_back({p + "/theta_f_init", "must satisfy |theta_f_init| <= theta_f_bound (" + fmt(a.theta_f_bound) +
-                                                 "), got " + fmt(a.theta_f_init)});
+      errors.push_back({p + "/theta_f_init", "must satisfy |theta_f_init| <= theta_f_bound (" +
+                                                 fmt(a.theta_f_bound) + "), got " + fmt(a.theta_f_init)});
   }
   if (c.reference.type == sim::ReferenceType::waypoints) {
     double prev = 0.0;
@@ -324,7 +332,8 @@ ParseResult parse_run_config(const json& doc) {
   std::optional<RunConfig> base = preset(scenario);
   if (!base) {
     std::string names;
-    for (const auto& p : preset_list()) names += std::string(names.empty() ? "" : ", ") + "\"" + p.name + "\"";
+    for (const auto& p : preset_list())
+      names += std::string(names.empty() ? "" : ", ") + "\"" + p.name + "\"";
     result.errors.push_back({"/scenario", "must be one of " + names + ", " + got(json(scenario))});
     return result;
   }
@@ -382,8 +391,10 @@ std::optional<FieldError> apply_override(json& doc, std::string_view assignment)
   std::size_t start = 0;
   while (true) {
     const std::size_t dot = path.find('.', start);
-    const std::string key(path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
-    if (key.empty()) return FieldError{pointer, "--set path has an empty component: \"" + std::string(path) + "\""};
+    const std::string key(
+        path.substr(start, dot == std::string_view::npos ? std::string_view::npos : dot - start));
+    if (key.empty())
+      return FieldError{pointer, "--set path has an empty component: \"" + std::string(path) + "\""};
     if (!node->is_object()) return FieldError{pointer, "--set path goes through a non-object"};
     pointer += "/" + escape_pointer_token(key);
     if (dot == std::string_view::npos) {

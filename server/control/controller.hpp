@@ -15,7 +15,9 @@ namespace octosim::control {
 enum class Axis : std::size_t { x = 0, y = 1, z = 2, phi = 3, theta = 4, psi = 5 };
 inline constexpr std::size_t kAxes = 6;
 inline constexpr std::array<const char*, kAxes> kAxisNames = {"x", "y", "z", "phi", "theta", "psi"};
-constexpr std::size_t idx(Axis a) { return static_cast<std::size_t>(a); }
+constexpr std::size_t idx(Axis a) {
+  return static_cast<std::size_t>(a);
+}
 
 /// The measured state, in the order of MODEL_AND_CONTROL.md §1:
 /// x, dx, y, dy, z, dz, phi, dphi, theta, dtheta, psi, dpsi. (SI units, rad.)

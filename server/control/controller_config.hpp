@@ -11,9 +11,9 @@
 namespace octosim::control {
 
 enum class ControllerType { it2_adaptive, t1_adaptive, smc, pid };
-enum class Fou { scaled, uncertain_sigma, uncertain_mean };          // §5 controller.fou
-enum class TypeReduction { fast, km };                                // §5 controller.type_reduction
-enum class Switching { sat, sign };                                   // §9 controller.switching
+enum class Fou { scaled, uncertain_sigma, uncertain_mean };  // §5 controller.fou
+enum class TypeReduction { fast, km };                       // §5 controller.type_reduction
+enum class Switching { sat, sign };                          // §9 controller.switching
 
 /// The controller's own nominal model (controller.prior), Table 2 by default.
 struct Prior {
@@ -21,26 +21,26 @@ struct Prior {
   double Ix = 4.2e-2;  // [kg m^2]
   double Iy = 4.2e-2;
   double Iz = 7.5e-2;
-  double g = 9.81;     // [m/s^2]
+  double g = 9.81;  // [m/s^2]
 };
 
 /// Gains of one adaptive subsystem, (31)-(35) and the tuned defaults of §7.
 struct AdaptiveAxisConfig {
-  double c = 8.0;                                 // sliding surface slope [1/s]
-  double eta = 1.5;                               // hitting gain
-  double beta = 0.5;                              // T1 hitting FLC width, (8)-(13)
+  double c = 8.0;                                      // sliding surface slope [1/s]
+  double eta = 1.5;                                    // hitting gain
+  double beta = 0.5;                                   // T1 hitting FLC width, (8)-(13)
   std::array<double, 4> gamma = {100, 100, 0.2, 0.2};  // gamma1..gamma4, (32)-(35)
-  std::array<double, 2> range = {3.0, 2.0};       // MF centres span [-r, r]: state, rate
+  std::array<double, 2> range = {3.0, 2.0};            // MF centres span [-r, r]: state, rate
   std::array<double, 2> theta_g_bounds = {2.0, 30.0};  // projection set of theta_g
-  double theta_f_bound = 10.0;                    // |theta_F| <= M_F
-  double theta_f_init = 0.0;                      // initial consequents of F_hat
+  double theta_f_bound = 10.0;                         // |theta_F| <= M_F
+  double theta_f_init = 0.0;                           // initial consequents of F_hat
   /// Initial consequents of g_hat; empty: derived from the prior (u3/m = g for x, y;
   /// 1/m for z; 1/Ix, 1/Iy, 1/Iz for the angles).
   std::optional<double> theta_g_init;
 };
 
 struct CommandFilterConfig {
-  double wn = 20.0;    // [rad/s]
+  double wn = 20.0;  // [rad/s]
   double zeta = 0.9;
 };
 
@@ -70,7 +70,7 @@ struct SmcAxisConfig {
 
 /// z's k = 8 m/s² covers the paper's 1.5× mass step (0.5 g) plus the wind (88) (≤ 0.94 m/s²).
 inline std::array<SmcAxisConfig, kAxes> default_smc_axes() {
-  return {SmcAxisConfig{4.0, 1.5, 0.3}, SmcAxisConfig{4.0, 1.5, 0.3}, SmcAxisConfig{4.0, 8.0, 0.3},
+  return {SmcAxisConfig{4.0, 1.5, 0.3},   SmcAxisConfig{4.0, 1.5, 0.3},   SmcAxisConfig{4.0, 8.0, 0.3},
           SmcAxisConfig{16.0, 30.0, 0.5}, SmcAxisConfig{16.0, 30.0, 0.5}, SmcAxisConfig{8.0, 10.0, 0.5}};
 }
 
@@ -89,7 +89,7 @@ struct PidAxisConfig {
 
 /// Tuned on `hover` and `paper` (x, y, z RMSE under 1 cm through the wind and the mass step).
 inline std::array<PidAxisConfig, kAxes> default_pid_axes() {
-  return {PidAxisConfig{16.0, 10.0, 8.0, 3.0},  PidAxisConfig{16.0, 10.0, 8.0, 3.0},
+  return {PidAxisConfig{16.0, 10.0, 8.0, 3.0},   PidAxisConfig{16.0, 10.0, 8.0, 3.0},
           PidAxisConfig{64.0, 100.0, 16.0, 8.0}, PidAxisConfig{400.0, 0.0, 40.0, 5.0},
           PidAxisConfig{400.0, 0.0, 40.0, 5.0},  PidAxisConfig{36.0, 2.0, 12.0, 2.0}};
 }

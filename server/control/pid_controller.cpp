@@ -41,11 +41,12 @@ ControlOutput PidController::compute(double /*t*/, const Measurement& m, const R
   phi_filter_.update(tilt.phi_d);
   theta_filter_.update(tilt.theta_d);
 
-  const double alpha_phi = channel(Axis::phi, phi - phi_filter_.value(), m.rate(Axis::phi) - phi_filter_.rate(),
-                                   phi_filter_.accel());
+  const double alpha_phi = channel(Axis::phi, phi - phi_filter_.value(),
+                                   m.rate(Axis::phi) - phi_filter_.rate(), phi_filter_.accel());
   const double alpha_theta = channel(Axis::theta, theta - theta_filter_.value(),
                                      m.rate(Axis::theta) - theta_filter_.rate(), theta_filter_.accel());
-  const double alpha_psi = channel(Axis::psi, wrap_pi(psi - r.psi.pos), m.rate(Axis::psi) - r.psi.vel, r.psi.acc);
+  const double alpha_psi =
+      channel(Axis::psi, wrap_pi(psi - r.psi.pos), m.rate(Axis::psi) - r.psi.vel, r.psi.acc);
 
   out.u = {tilt.u1, tilt.u2, u3, prior_.Ix * alpha_phi, prior_.Iy * alpha_theta, prior_.Iz * alpha_psi};
   out.phi_d = phi_filter_.value();

@@ -10,9 +10,9 @@ namespace octosim::engine {
 
 namespace {
 
-constexpr double kBoundingBox = 1000.0;                            // [m] (§8)
-constexpr double kMaxTilt = 80.0 * std::numbers::pi / 180.0;       // [rad] (§8)
-constexpr double kCrashSpeed = 2.0;                                // [m/s] (§3 ground)
+constexpr double kBoundingBox = 1000.0;                       // [m] (§8)
+constexpr double kMaxTilt = 80.0 * std::numbers::pi / 180.0;  // [rad] (§8)
+constexpr double kCrashSpeed = 2.0;                           // [m/s] (§3 ground)
 
 std::array<std::optional<sim::StepInfo>, sim::kRefAxes> steps_of(const sim::Reference& r) {
   std::array<std::optional<sim::StepInfo>, sim::kRefAxes> out;
@@ -75,8 +75,9 @@ void Simulation::apply_scheduled(double t) {
     const sim::Fault& f = config_.faults[next_fault_++];
     lambda_[f.rotor - 1] = f.effectiveness;
     if (f.known_to_allocator) allocator_.set_known_effectiveness(f.rotor - 1, f.effectiveness);
-    events_.push_back({t, "fault", "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
-                                       (f.known_to_allocator ? " (allocator informed)" : " (allocator not informed)")});
+    events_.push_back({t, "fault",
+                       "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
+                           (f.known_to_allocator ? " (allocator informed)" : " (allocator not informed)")});
   }
 }
 
@@ -99,7 +100,8 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     cref.psi = {ref.pos[sim::kRefPsi], ref.vel[sim::kRefPsi], ref.acc[sim::kRefPsi]};
 
     const control::ControlOutput out = controller_->compute(t, meas, cref);
-    const sim::AllocationResult alloc = allocator_.allocate(sim::Vec4(out.u[2], out.u[3], out.u[4], out.u[5]));
+    const sim::AllocationResult alloc =
+        allocator_.allocate(sim::Vec4(out.u[2], out.u[3], out.u[4], out.u[5]));
     control::AllocationFeedback fb;
     for (int i = 0; i < 4; ++i) fb.achieved[i] = alloc.achieved[i];
     fb.limited[control::idx(Axis::z)] = alloc.limited[0];
@@ -114,14 +116,15 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
     if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
 
-    sim::StepSample sample{t,
-                           {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi], truth[sim::kPhi],
-                            truth[sim::kTheta]},
-                           {ref.pos[sim::kRefX], ref.pos[sim::kRefY], ref.pos[sim::kRefZ], ref.pos[sim::kRefPsi],
-                            out.phi_d, out.theta_d},
-                           std::acos(std::clamp(std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]), -1.0, 1.0)),
-                           &applied,
-                           alloc.saturated};
+    sim::StepSample sample{
+        t,
+        {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi], truth[sim::kPhi],
+         truth[sim::kTheta]},
+        {ref.pos[sim::kRefX], ref.pos[sim::kRefY], ref.pos[sim::kRefZ], ref.pos[sim::kRefPsi], out.phi_d,
+         out.theta_d},
+        std::acos(std::clamp(std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]), -1.0, 1.0)),
+        &applied,
+        alloc.saturated};
     metrics_acc_.add(sample);
 
     for (int i = 0; i < substeps_; ++i) {
@@ -142,7 +145,8 @@ bool Simulation::check_divergence(double t) {
   // Ground plane z = 0 (§3): contact holds the vehicle; a fast touchdown is a crash.
   if (state_[sim::kZ] < 0.0) {
     if (state_[sim::kDz] < -kCrashSpeed) {
-      outcome_ = {RunStatus::diverged, t, "crashed: touched the ground at " + fmt(-state_[sim::kDz]) + " m/s"};
+      outcome_ = {RunStatus::diverged, t,
+                  "crashed: touched the ground at " + fmt(-state_[sim::kDz]) + " m/s"};
       return true;
     }
     state_[sim::kZ] = 0.0;
@@ -152,17 +156,20 @@ bool Simulation::check_divergence(double t) {
   }
   for (int i = 0; i < sim::kStates; ++i)
     if (!std::isfinite(state_[i])) {
-      outcome_ = {RunStatus::diverged, t, std::string("non-finite state (") +
-                                              (i < sim::kRigidBodyStates ? sim::kStateNames[i] : "rotor") + ")"};
+      outcome_ = {RunStatus::diverged, t,
+                  std::string("non-finite state (") +
+                      (i < sim::kRigidBodyStates ? sim::kStateNames[i] : "rotor") + ")"};
       return true;
     }
   for (int i : {sim::kX, sim::kY, sim::kZ})
     if (std::abs(state_[i]) > kBoundingBox) {
-      outcome_ = {RunStatus::diverged, t,
-                  std::string("left the bounding box: |") + sim::kStateNames[i] + "| > " + fmt(kBoundingBox) + " m"};
+      outcome_ = {
+          RunStatus::diverged, t,
+          std::string("left the bounding box: |") + sim::kStateNames[i] + "| > " + fmt(kBoundingBox) + " m"};
       return true;
     }
-  const double tilt = std::acos(std::clamp(std::cos(state_[sim::kPhi]) * std::cos(state_[sim::kTheta]), -1.0, 1.0));
+  const double tilt =
+      std::acos(std::clamp(std::cos(state_[sim::kPhi]) * std::cos(state_[sim::kTheta]), -1.0, 1.0));
   if (tilt > kMaxTilt) {
     outcome_ = {RunStatus::diverged, t, "tilt exceeded 80 deg"};
     return true;
@@ -216,20 +223,22 @@ sim::Metrics Simulation::metrics() const {
 void Simulation::command_setpoint(const std::array<double, 4>& target, double blend) {
   reference_.move_to(time(), target, blend);
   events_.push_back({time(), "setpoint",
-                     "x " + fmt(target[0]) + " m, y " + fmt(target[1]) + " m, z " + fmt(target[2]) + " m, psi " +
-                         fmt(target[3]) + " rad over " + fmt(blend) + " s"});
+                     "x " + fmt(target[0]) + " m, y " + fmt(target[1]) + " m, z " + fmt(target[2]) +
+                         " m, psi " + fmt(target[3]) + " rad over " + fmt(blend) + " s"});
 }
 
 void Simulation::command_gust(const std::array<double, 3>& accel, double duration) {
   disturbances_.add_gust({time(), duration, accel});
-  events_.push_back({time(), "gust", "[" + fmt(accel[0]) + ", " + fmt(accel[1]) + ", " + fmt(accel[2]) +
-                                         "] m/s^2 for " + fmt(duration) + " s"});
+  events_.push_back({time(), "gust",
+                     "[" + fmt(accel[0]) + ", " + fmt(accel[1]) + ", " + fmt(accel[2]) + "] m/s^2 for " +
+                         fmt(duration) + " s"});
 }
 
 void Simulation::command_fault(int rotor, double effectiveness, bool known_to_allocator) {
   lambda_[rotor - 1] = effectiveness;
   if (known_to_allocator) allocator_.set_known_effectiveness(rotor - 1, effectiveness);
-  events_.push_back({time(), "fault", "rotor " + std::to_string(rotor) + " effectiveness " + fmt(effectiveness)});
+  events_.push_back(
+      {time(), "fault", "rotor " + std::to_string(rotor) + " effectiveness " + fmt(effectiveness)});
 }
 
 void Simulation::command_mass(double scale) {

@@ -17,9 +17,9 @@ namespace octosim::sim {
 using Effectiveness = Eigen::Matrix<double, 4, kRotors>;
 
 struct RotorGeometry {
-  double x;     ///< body X of the rotor's arm tip [m]
-  double y;     ///< body Y [m]
-  int spin;     ///< +1 CCW seen from above (spin vector +Z), −1 CW
+  double x;  ///< body X of the rotor's arm tip [m]
+  double y;  ///< body Y [m]
+  int spin;  ///< +1 CCW seen from above (spin vector +Z), −1 CW
 };
 
 /// Positions and spins of the eight rotors for an arm length l.

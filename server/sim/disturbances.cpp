@@ -30,7 +30,8 @@ DisturbanceSample Disturbances::at(double t) const {
       d.wind.setConstant(w);
       break;
     case WindModel::constant:
-      if (t >= config_.wind_start) d.wind = Vec3(config_.wind_accel[0], config_.wind_accel[1], config_.wind_accel[2]);
+      if (t >= config_.wind_start)
+        d.wind = Vec3(config_.wind_accel[0], config_.wind_accel[1], config_.wind_accel[2]);
       break;
   }
   if (config_.torque == TorqueModel::paper) d.torque.setConstant(config_.torque_ratio * paper_wind(t));

@@ -17,11 +17,11 @@ struct Metrics {
   std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
   std::array<std::optional<double>, kMetricAxes> settling_time{}, overshoot{};
   double max_tilt = 0.0;
-  double min_thrust = 0.0, max_thrust = 0.0;  // over t >= 1 s
-  double chattering = 0.0;                    // mean |F_j(k) − F_j(k−1)| [N]
-  double saturation_fraction = 0.0;           // fraction of steps with a rotor at a limit
-  double effort = 0.0;                        // ∫ΣF² dt [N² s]
-  double energy = 0.0;                        // ∫ΣF^{3/2} dt
+  double min_thrust = 0.0, max_thrust = 0.0;    // over t >= 1 s
+  double chattering = 0.0;                      // mean |F_j(k) − F_j(k−1)| [N]
+  double saturation_fraction = 0.0;             // fraction of steps with a rotor at a limit
+  double effort = 0.0;                          // ∫ΣF² dt [N² s]
+  double energy = 0.0;                          // ∫ΣF^{3/2} dt
   std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
   long long steps = 0;
   double wall_time_s = 0.0;

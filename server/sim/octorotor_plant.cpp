@@ -51,16 +51,20 @@ PlantState OctorotorPlant::derivative(const PlantState& s, const Thrusts& comman
   d[kDtheta] = (p.Iz - p.Ix) / p.Iy * dphi * dpsi - p.K5 / p.Iy * drag_sq(dtheta) + a9 * omega_bar * dphi +
                u[2] / p.Iy + dist.torque[1];
   d[kPsi] = dpsi;
-  d[kDpsi] = (p.Ix - p.Iy) / p.Iz * dphi * dtheta - p.K6 / p.Iz * drag_sq(dpsi) + u[3] / p.Iz + dist.torque[2];
+  d[kDpsi] =
+      (p.Ix - p.Iy) / p.Iz * dphi * dtheta - p.K6 / p.Iz * drag_sq(dpsi) + u[3] / p.Iz + dist.torque[2];
   if (p.motor_tau > 0.0) d.tail<kRotors>() = (commanded - s.tail<kRotors>()) / p.motor_tau;
   return d;
 }
 
 PlantState OctorotorPlant::step(double t, double h, const PlantState& s, const Thrusts& commanded,
-                                const Thrusts& lambda, const PlantParams& p, const DisturbanceSource& dist) const {
+                                const Thrusts& lambda, const PlantParams& p,
+                                const DisturbanceSource& dist) const {
   const DisturbanceSample d0 = dist.at(t);
   const DisturbanceSample dh = dist.at(t + 0.5 * h);
-  const DisturbanceSample d1 = dist.at(t + h);
+  // The step covers [t, t + h): its last stage sees the left limit at t + h, so a half-open
+  // disturbance window starting exactly at t + h does not leak into this step.
+  const DisturbanceSample d1 = dist.at(std::nextafter(t + h, t));
   const PlantState k1 = derivative(s, commanded, lambda, p, d0);
   const PlantState k2 = derivative(s + 0.5 * h * k1, commanded, lambda, p, dh);
   const PlantState k3 = derivative(s + 0.5 * h * k2, commanded, lambda, p, dh);

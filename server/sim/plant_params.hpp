@@ -10,25 +10,25 @@ enum class Gyroscopic { paper, physical };
 enum class RotationalDrag { paper, signed_ };
 
 struct PlantParams {
-  double mass = 1.6;            // m [kg]
-  double Ix = 4.2e-2;           // [kg m^2]
-  double Iy = 4.2e-2;           // [kg m^2]
-  double Iz = 7.5e-2;           // [kg m^2]
-  double lift = 2.9842e-5;      // K_p = b [N s^2]
-  double drag = 3.2320e-7;      // K_d = d [N m s^2]
-  double g = 9.81;              // [m/s^2]
-  double arm = 0.23;            // l [m]
-  double K1 = 5.5670e-4;        // translational drag [N/(m/s)]
+  double mass = 1.6;        // m [kg]
+  double Ix = 4.2e-2;       // [kg m^2]
+  double Iy = 4.2e-2;       // [kg m^2]
+  double Iz = 7.5e-2;       // [kg m^2]
+  double lift = 2.9842e-5;  // K_p = b [N s^2]
+  double drag = 3.2320e-7;  // K_d = d [N m s^2]
+  double g = 9.81;          // [m/s^2]
+  double arm = 0.23;        // l [m]
+  double K1 = 5.5670e-4;    // translational drag [N/(m/s)]
   double K2 = 5.5670e-4;
   double K3 = 6.3540e-4;
-  double K4 = 5.5670e-4;        // rotational drag [N/(rad/s)]
+  double K4 = 5.5670e-4;  // rotational drag [N/(rad/s)]
   double K5 = 5.5670e-4;
   double K6 = 6.3540e-4;
   double rotor_inertia = 2.8385e-5;  // J_H [kg m^2], not in Table 2 (§3 [choice])
   RotationalDrag rotational_drag = RotationalDrag::paper;
   Gyroscopic gyroscopic = Gyroscopic::paper;
-  double thrust_max = 6.0;      // per rotor [N]
-  double motor_tau = 0.0;       // first-order motor lag [s]; 0 = ideal rotors
+  double thrust_max = 6.0;  // per rotor [N]
+  double motor_tau = 0.0;   // first-order motor lag [s]; 0 = ideal rotors
 };
 
 }  // namespace octosim::sim

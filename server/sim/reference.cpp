@@ -68,7 +68,8 @@ ReferenceSample Reference::base(double t) const {
         r.pos[kRefY] += p, r.vel[kRefY] = v, r.acc[kRefY] = a;
         faded(b, config_.altitude - start_[kRefZ] + config_.climb_rate * t, config_.climb_rate, 0.0, p, v, a);
       } else {
-        const double ax = config_.radius, ay = config_.width, s2 = std::sin(2 * w * t), c2 = std::cos(2 * w * t);
+        const double ax = config_.radius, ay = config_.width, s2 = std::sin(2 * w * t),
+                     c2 = std::cos(2 * w * t);
         faded(b, ax * sw, ax * w * cw, -ax * w * w * sw, p, v, a);
         r.pos[kRefX] += p, r.vel[kRefX] = v, r.acc[kRefX] = a;
         faded(b, ay * s2, 2 * ay * w * c2, -4 * ay * w * w * s2, p, v, a);

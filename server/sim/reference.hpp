@@ -29,8 +29,8 @@ struct Waypoint {
 struct ReferenceConfig {
   ReferenceType type = ReferenceType::steps;
   // steps: the paper's reference (§4 [choice])
-  std::vector<ReferenceStep> steps = {{0.0, kRefZ, 2.0, 8.0}, {10.0, kRefX, 2.0, 8.0}, {20.0, kRefY, 2.0, 8.0},
-                                      {30.0, kRefPsi, 0.3, 8.0}};
+  std::vector<ReferenceStep> steps = {
+      {0.0, kRefZ, 2.0, 8.0}, {10.0, kRefX, 2.0, 8.0}, {20.0, kRefY, 2.0, 8.0}, {30.0, kRefPsi, 0.3, 8.0}};
   // hover: blend from the initial position to `target` over `climb` seconds from `t_start`
   std::array<double, kRefAxes> target{0, 0, 1.5, 0};
   double t_start = 0.0;  // [s]
@@ -43,8 +43,8 @@ struct ReferenceConfig {
   double climb_rate = 0.05;  // helix vertical speed [m/s]
   double ramp = 4.0;         // [s]
   // waypoints: rest-to-rest quintic segments, arriving at each waypoint at its time
-  std::vector<Waypoint> waypoints = {{8.0, {0, 0, 1.5, 0}}, {16.0, {1.5, 0, 1.5, 0}}, {24.0, {1.5, 1.5, 2.0, 0.5}},
-                                     {32.0, {0, 0, 1.5, 0}}};
+  std::vector<Waypoint> waypoints = {
+      {8.0, {0, 0, 1.5, 0}}, {16.0, {1.5, 0, 1.5, 0}}, {24.0, {1.5, 1.5, 2.0, 0.5}}, {32.0, {0, 0, 1.5, 0}}};
 };
 
 struct ReferenceSample {

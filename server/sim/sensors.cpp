@@ -9,7 +9,8 @@ SensorModel::SensorModel(const SensorConfig& config, double dt_control, unsigned
   const auto delay_steps = static_cast<std::size_t>(std::llround(config.delay / dt_control));
   ring_.assign(delay_steps + 1, RigidState::Zero());
   ideal_ = delay_steps == 0;
-  for (int i = 0; i < kRigidBodyStates; ++i) ideal_ = ideal_ && config.noise_std[i] == 0.0 && config.bias[i] == 0.0;
+  for (int i = 0; i < kRigidBodyStates; ++i)
+    ideal_ = ideal_ && config.noise_std[i] == 0.0 && config.bias[i] == 0.0;
 }
 
 RigidState SensorModel::measure(const RigidState& truth) {

@@ -8,7 +8,19 @@ namespace octosim::sim {
 /// x, ẋ, y, ẏ, z, ż, φ, φ̇, θ, θ̇, ψ, ψ̇ (MODEL_AND_CONTROL.md §1), then the eight rotor
 /// thrusts, which are integrated only with a motor lag (plant.motor_tau > 0).
 enum StateIndex : int {
-  kX = 0, kDx, kY, kDy, kZ, kDz, kPhi, kDphi, kTheta, kDtheta, kPsi, kDpsi, kRigidBodyStates
+  kX = 0,
+  kDx,
+  kY,
+  kDy,
+  kZ,
+  kDz,
+  kPhi,
+  kDphi,
+  kTheta,
+  kDtheta,
+  kPsi,
+  kDpsi,
+  kRigidBodyStates
 };
 inline constexpr int kRotors = 8;
 inline constexpr int kStates = kRigidBodyStates + kRotors;
@@ -19,7 +31,7 @@ using Thrusts = Eigen::Matrix<double, kRotors, 1>;
 using Vec3 = Eigen::Vector3d;
 using Vec4 = Eigen::Vector4d;
 
-inline constexpr const char* kStateNames[kRigidBodyStates] = {"x",   "dx",     "y",      "dy",  "z",   "dz",
-                                                               "phi", "dphi", "theta", "dtheta", "psi", "dpsi"};
+inline constexpr const char* kStateNames[kRigidBodyStates] = {
+    "x", "dx", "y", "dy", "z", "dz", "phi", "dphi", "theta", "dtheta", "psi", "dpsi"};
 
 }  // namespace octosim::sim

@@ -33,7 +33,8 @@ void ThrustAllocator::refresh() {
   weight_.setOnes();
   for (int j = 0; j < kRotors; ++j) {
     const int partner = j ^ 1;  // rotors 1-2, 3-4, 5-6, 7-8 share an arm
-    if (lambda_[j] < 1.0) weight_[partner] = std::min(weight_[partner], kPartnerWeight + (1.0 - kPartnerWeight) * lambda_[j]);
+    if (lambda_[j] < 1.0)
+      weight_[partner] = std::min(weight_[partner], kPartnerWeight + (1.0 - kPartnerWeight) * lambda_[j]);
   }
   const Thrusts inv_w = weight_.cwiseInverse();
   const Eigen::Matrix4d aat = a_ * inv_w.asDiagonal() * a_.transpose();
@@ -49,7 +50,8 @@ AllocationResult ThrustAllocator::allocate(const Vec4& u) const {
 
   Thrusts f = pinv_ * u;
   bool inside = true;
-  for (int j = 0; j < kRotors; ++j) inside = inside && f[j] >= lo[j] - kFeasibilityTol && f[j] <= hi[j] + kFeasibilityTol;
+  for (int j = 0; j < kRotors; ++j)
+    inside = inside && f[j] >= lo[j] - kFeasibilityTol && f[j] <= hi[j] + kFeasibilityTol;
 
   if (!inside) {
     // Rows scaled to unit norm first, so that the weights alone set the priority.

@@ -8,7 +8,8 @@ namespace octosim::sim {
 namespace {
 
 double eq88(double tau) {
-  return 0.5 * std::sin(tau / 31) + 0.3 * std::sin(tau / 7) + 0.08 * std::sin(tau / 2) + 0.056 * std::sin(tau / 11);
+  return 0.5 * std::sin(tau / 31) + 0.3 * std::sin(tau / 7) + 0.08 * std::sin(tau / 2) +
+         0.056 * std::sin(tau / 11);
 }
 
 TEST(DisturbancesTest, PaperWindAtGivenTimes) {

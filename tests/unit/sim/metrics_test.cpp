@@ -62,7 +62,8 @@ TEST(MetricsAccumulatorTest, SettlingTimeAndOvershootOfAStep) {
   }
   const Metrics m = acc.finish();
   ASSERT_TRUE(m.settling_time[kMz].has_value());
-  EXPECT_NEAR(*m.settling_time[kMz], 4.0 - 1.0 - 0.2, 2e-3);  // last outside at 2.2 - 0.2(t-3) = 2.04 → t = 3.8
+  EXPECT_NEAR(*m.settling_time[kMz], 4.0 - 1.0 - 0.2,
+              2e-3);  // last outside at 2.2 - 0.2(t-3) = 2.04 → t = 3.8
   EXPECT_NEAR(*m.overshoot[kMz], 0.1, 1e-3);
 }
 

@@ -21,7 +21,8 @@ class OctorotorPlantTest : public ::testing::Test {
   Thrusts healthy = Thrusts::Ones();
   PlantState rest = PlantState::Zero();
 
-  PlantState accel(const PlantState& s, const Thrusts& f, const PlantParams& q, const DisturbanceSample& d = {}) const {
+  PlantState accel(const PlantState& s, const Thrusts& f, const PlantParams& q,
+                   const DisturbanceSample& d = {}) const {
     return plant.derivative(s, f, healthy, q, d);
   }
 };

@@ -22,7 +22,8 @@ void expect_c2(const Reference& r, double t_end) {
 }
 
 TEST(ReferenceTest, QuinticBlendEndpoints) {
-  const Blend a = quintic_blend(0.0, 0.0, 8.0), m = quintic_blend(4.0, 0.0, 8.0), e = quintic_blend(8.0, 0.0, 8.0);
+  const Blend a = quintic_blend(0.0, 0.0, 8.0), m = quintic_blend(4.0, 0.0, 8.0),
+              e = quintic_blend(8.0, 0.0, 8.0);
   EXPECT_EQ(a.s, 0.0);
   EXPECT_EQ(e.s, 1.0);
   EXPECT_NEAR(m.s, 0.5, 1e-15);
@@ -44,7 +45,8 @@ TEST(ReferenceTest, PaperStepsReachTheirTargets) {
 }
 
 TEST(ReferenceTest, EveryTypeIsTwiceDifferentiable) {
-  for (ReferenceType type : {ReferenceType::hover, ReferenceType::helix, ReferenceType::figure8, ReferenceType::waypoints}) {
+  for (ReferenceType type :
+       {ReferenceType::hover, ReferenceType::helix, ReferenceType::figure8, ReferenceType::waypoints}) {
     ReferenceConfig c;
     c.type = type;
     const Reference r(c, {0.2, -0.1, 0.0, 0.0});

@@ -94,7 +94,8 @@ TEST_F(ThrustAllocatorTest, SaturatedSolutionMatchesProjectedGradient) {
       return (w.asDiagonal() * (a * f - u)).squaredNorm() + 1e-6 * f.squaredNorm();
     };
     const Effectiveness wa = w.asDiagonal() * a;
-    const Eigen::Matrix<double, 8, 8> h = wa.transpose() * wa + 1e-6 * Eigen::Matrix<double, 8, 8>::Identity();
+    const Eigen::Matrix<double, 8, 8> h =
+        wa.transpose() * wa + 1e-6 * Eigen::Matrix<double, 8, 8>::Identity();
     const double step = 1.0 / h.eigenvalues().real().maxCoeff();
     Thrusts f = Thrusts::Constant(2.0);
     for (int it = 0; it < 200000; ++it) {
@@ -119,7 +120,8 @@ TEST_F(ThrustAllocatorTest, LostRotorsPartnerPicksUpItsShare) {
   int most = -1;
   double gain = -1e9;
   for (int j = 0; j < kRotors; ++j)
-    if (j != 2 && after.thrust[j] - before.thrust[j] > gain) gain = after.thrust[j] - before.thrust[j], most = j;
+    if (j != 2 && after.thrust[j] - before.thrust[j] > gain)
+      gain = after.thrust[j] - before.thrust[j], most = j;
   EXPECT_EQ(most, 3) << after.thrust.transpose() << " vs " << before.thrust.transpose();
 }
 

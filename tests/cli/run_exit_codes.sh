@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# octosim run: exit codes 0 / 2 / 3, one-line reasons on stderr, byte-identical CSV for one seed.
+set -u
+bin=$1
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # name expected-code actual-code
+  if [ "$2" != "$3" ]; then echo "FAIL $1: exit $3, expected $2"; fail=1; else echo "ok   $1"; fi
+}
+
+"$bin" run --scenario hover --controller pid --csv "$tmp/a.csv" --metrics "$tmp/m.json" >"$tmp/out.json" 2>"$tmp/err"
+check "hover completes" 0 $?
+jq -e '.status == "completed" and .metrics.steps == 20000 and (.metrics.max_abs_error.x < 0.08)' "$tmp/out.json" >/dev/null
+check "metrics json" 0 $?
+cmp -s "$tmp/out.json" "$tmp/m.json"; check "--metrics writes the same json" 0 $?
+[ "$(head -1 "$tmp/a.csv" | cut -d, -f1-4)" = "t,x,y,z" ]; check "csv header" 0 $?
+[ "$(wc -l < "$tmp/a.csv")" = 2001 ]; check "record_every 10 keeps 2000 rows" 0 $?
+
+"$bin" run --scenario hover --controller pid --csv "$tmp/b.csv" >/dev/null 2>&1
+cmp -s "$tmp/a.csv" "$tmp/b.csv"; check "same config, byte-identical csv" 0 $?
+
+"$bin" run --scenario hover --controller pid --set plant.mass=-1 >/dev/null 2>"$tmp/err"
+check "bad value exits 2" 2 $?
+[ "$(wc -l < "$tmp/err")" = 1 ] && grep -q '/plant/mass: must be' "$tmp/err"; check "one line naming the field" 0 $?
+
+"$bin" run --scenario nowhere >/dev/null 2>"$tmp/err"; check "unknown scenario exits 2" 2 $?
+grep -q '/scenario' "$tmp/err"; check "names /scenario" 0 $?
+"$bin" run --set plant.typo=1 >/dev/null 2>"$tmp/err"; check "unknown field exits 2" 2 $?
+grep -q '/plant/typo: unknown field' "$tmp/err"; check "names the unknown field" 0 $?
+echo '{"duration": ' >"$tmp/bad.json"
+"$bin" run "$tmp/bad.json" >/dev/null 2>"$tmp/err"; check "invalid JSON file exits 2" 2 $?
+"$bin" run "$tmp/missing.json" >/dev/null 2>&1; check "missing file exits 2" 2 $?
+"$bin" run --bogus-flag >/dev/null 2>&1; check "unknown flag exits 2" 2 $?
+
+"$bin" run --scenario hover --controller pid --set initial_state.z=5 --set initial_state.phi=1.45 >/dev/null 2>"$tmp/err"
+check "diverged exits 3" 3 $?
+grep -q 'tilt' "$tmp/err"; check "divergence reason on stderr" 0 $?
+
+echo '{"scenario": "hover", "duration": 2, "controller": {"type": "pid"}}' >"$tmp/c.json"
+"$bin" run "$tmp/c.json" --set duration=3 >"$tmp/out.json" 2>/dev/null
+check "config file with --set" 0 $?
+jq -e '.metrics.steps == 3000' "$tmp/out.json" >/dev/null; check "--set wins over the file" 0 $?
+
+"$bin" scenarios >"$tmp/s.json"; check "scenarios" 0 $?
+jq -e 'map(.name) == ["hover","paper_nominal","paper","helix","figure8","rotor_failure"]' "$tmp/s.json" >/dev/null
+check "scenario list" 0 $?
+
+exit $fail

@@ -1,0 +1,240 @@
+#include "engine/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "config/run_config_json.hpp"
+#include "engine/run_report.hpp"
+
+namespace octosim::engine {
+namespace {
+
+using nlohmann::json;
+
+config::RunConfig parse(const json& doc) {
+  const config::ParseResult r = config::parse_run_config(doc);
+  if (!r.ok()) throw std::runtime_error(r.errors[0].message());
+  return *r.config;
+}
+
+struct RowCollector final : TelemetrySink {
+  std::vector<TelemetryRow> rows;
+  void row(const TelemetryRow& r) override { rows.push_back(r); }
+};
+
+struct CsvCollector final : TelemetrySink {
+  std::string csv;
+  void row(const TelemetryRow& r) override { append_csv_row(csv, r); }
+};
+
+int column(const std::string& name) {
+  const auto cols = telemetry_columns(true);
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (cols[i] == name) return static_cast<int>(i);
+  throw std::runtime_error("no column " + name);
+}
+
+TEST(SimulationTest, SameConfigAndSeedGiveIdenticalTelemetry) {
+  const config::RunConfig c =
+      parse(json{{"scenario", "hover"},
+                 {"controller", {{"type", "pid"}}},
+                 {"record_every", 7},
+                 {"sensors", {{"noise_std", {{"x", 0.001}, {"dpsi", 0.01}}}, {"delay", 0.004}}}});
+  CsvCollector a, b;
+  run_headless(c, &a);
+  run_headless(c, &b);
+  EXPECT_GT(a.csv.size(), 1000u);
+  EXPECT_EQ(a.csv, b.csv);
+  config::RunConfig other = c;
+  other.seed = 2;
+  CsvCollector d;
+  run_headless(other, &d);
+  EXPECT_NE(a.csv, d.csv);  // the seed does reach the sensor noise
+}
+
+// (47)-(49) written again here from MODEL_AND_CONTROL.md, from a row's own columns, so the
+// recorded telemetry can be checked against the equations independently of the plant's code.
+struct RowModel {
+  double m, ix, iy, iz, F[8];
+  double W(double t) const {  // (88), windows [15, 45) and [65, 85)
+    double tau;
+    if (t >= 15 && t < 45)
+      tau = t - 30;
+    else if (t >= 65 && t < 85)
+      tau = t - 65;
+    else
+      return 0.0;
+    return 0.5 * std::sin(tau / 31) + 0.3 * std::sin(tau / 7) + 0.08 * std::sin(tau / 2) +
+           0.056 * std::sin(tau / 11);
+  }
+  std::array<double, 12> f(double t, const std::array<double, 12>& s) const {
+    const double k = std::sqrt(2.0) / 2 * 0.23, kap = 3.2320e-7 / 2.9842e-5, b = 2.9842e-5, jh = 2.8385e-5;
+    const double u3 = F[0] + F[1] + F[2] + F[3] + F[4] + F[5] + F[6] + F[7];
+    const double u4 = k * (F[4] + F[5] + F[6] + F[7] - F[0] - F[1] - F[2] - F[3]);
+    const double u5 = k * (F[2] + F[3] + F[4] + F[5] - F[0] - F[1] - F[6] - F[7]);
+    const double u6 = kap * (F[1] + F[2] + F[5] + F[6] - F[0] - F[3] - F[4] - F[7]);
+    double om = 0;
+    const int sign[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
+    for (int j = 0; j < 8; ++j) om += sign[j] * std::sqrt(std::max(F[j], 0.0) / b);
+    // s: x dx y dy z dz phi dphi theta dtheta psi dpsi
+    const double ph = s[6], th = s[8], ps = s[10];
+    const double v1 = std::cos(ph) * std::sin(th) * std::cos(ps) + std::sin(ph) * std::sin(ps);
+    const double v2 = std::cos(ph) * std::sin(th) * std::sin(ps) - std::sin(ph) * std::cos(ps);
+    const double w = W(t), d = 0.1 * w;
+    return {s[1],
+            -5.5670e-4 / m * s[1] + u3 / m * v1 + w,
+            s[3],
+            -5.5670e-4 / m * s[3] + u3 / m * v2 + w,
+            s[5],
+            -6.3540e-4 / m * s[5] + std::cos(ph) * std::cos(th) / m * u3 - 9.81 + w,
+            s[7],
+            (iy - iz) / ix * s[9] * s[11] - 5.5670e-4 / ix * s[7] * s[7] - jh / ix * om * s[9] + u4 / ix + d,
+            s[9],
+            (iz - ix) / iy * s[7] * s[11] - 5.5670e-4 / iy * s[9] * s[9] + jh / iy * om * s[7] + u5 / iy + d,
+            s[11],
+            (ix - iy) / iz * s[7] * s[9] - 6.3540e-4 / iz * s[11] * s[11] + u6 / iz + d};
+  }
+};
+
+TEST(SimulationTest, RecordedRowsSatisfyTheEquationsOfMotion) {
+  const config::RunConfig c = parse(json{
+      {"scenario", "paper"}, {"controller", {{"type", "pid"}}}, {"record_every", 1}, {"duration", 70.0}});
+  RowCollector rows;
+  const HeadlessResult r = run_headless(c, &rows);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed);
+  ASSERT_EQ(rows.rows.size(), 70000u);
+  const int cx = column("x"), cf = column("F1"), cm = column("m"), cw = column("W1");
+  // Row order: x y z dx dy dz phi theta psi dphi dtheta dpsi → model order x dx y dy ...
+  const int order[12] = {0, 3, 1, 4, 2, 5, 6, 9, 7, 10, 8, 11};
+  const double h = 0.001;
+  double worst = 0.0;
+  int checked = 0;
+  for (std::size_t k = 0; k + 1 < rows.rows.size(); ++k) {
+    const auto& row = rows.rows[k].v;
+    const auto& next = rows.rows[k + 1].v;
+    if (row[cx + 2] <= 0.0 && next[cx + 2] <= 0.0) continue;  // resting on the ground
+    RowModel model{row[cm], row[cm + 1], row[cm + 2], row[cm + 3], {}};
+    for (int j = 0; j < 8; ++j) model.F[j] = row[cf + j];
+    EXPECT_NEAR(row[cw], model.W(row[0]), 1e-15);
+    std::array<double, 12> s;
+    for (int i = 0; i < 12; ++i) s[i] = row[cx + order[i]];
+    const double t = row[0];
+    auto add = [](std::array<double, 12> a, const std::array<double, 12>& b, double f) {
+      for (int i = 0; i < 12; ++i) a[i] += f * b[i];
+      return a;
+    };
+    const auto k1 = model.f(t, s);
+    const auto k2 = model.f(t + h / 2, add(s, k1, h / 2));
+    const auto k3 = model.f(t + h / 2, add(s, k2, h / 2));
+    const auto k4 = model.f(std::nextafter(t + h, t), add(s, k3, h));
+    for (int i = 1; i < 12; i += 2) {  // velocities: residual in acceleration
+      const double predicted = s[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      worst = std::max(worst, std::abs(predicted - next[cx + order[i]]) / h);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 69000);
+  EXPECT_LT(worst, 1e-8);
+}
+
+TEST(SimulationTest, PidHoldsHoverThroughWindAndGust) {
+  const config::RunConfig c = parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}});
+  const HeadlessResult r = run_headless(c, nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed);
+  EXPECT_LT(r.metrics.max_abs_error[sim::kMx], 0.08);
+  EXPECT_LT(r.metrics.max_abs_error[sim::kMy], 0.08);
+  EXPECT_LT(r.metrics.max_abs_error[sim::kMz], 0.08);
+  EXPECT_GE(r.metrics.min_thrust, 0.0);
+  EXPECT_LE(r.metrics.max_thrust, 6.0);
+}
+
+TEST(SimulationTest, EveryPresetCompletesWithPid) {
+  for (const char* s : {"hover", "paper_nominal", "paper", "helix", "figure8", "rotor_failure"}) {
+    const HeadlessResult r =
+        run_headless(parse(json{{"scenario", s}, {"controller", {{"type", "pid"}}}}), nullptr);
+    EXPECT_EQ(r.outcome.status, RunStatus::completed) << s << ": " << r.outcome.reason;
+    EXPECT_LT(r.metrics.rmse[sim::kMz], 0.05) << s;
+  }
+}
+
+TEST(SimulationTest, PidMeetsTheBaselineTargetOnThePaperScenario) {
+  const HeadlessResult r =
+      run_headless(parse(json{{"scenario", "paper"}, {"controller", {{"type", "pid"}}}}), nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed);
+  for (int a : {sim::kMx, sim::kMy, sim::kMz}) EXPECT_LE(r.metrics.rmse[a], 0.01) << sim::kMetricAxisNames[a];
+}
+
+TEST(SimulationTest, RotorFailureIsFlownOnThePartner) {
+  const config::RunConfig c =
+      parse(json{{"scenario", "rotor_failure"}, {"controller", {{"type", "pid"}}}, {"record_every", 100}});
+  RowCollector rows;
+  const HeadlessResult r = run_headless(c, &rows);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed);
+  EXPECT_LT(r.metrics.max_abs_error[sim::kMx], 0.01);
+  ASSERT_EQ(r.events.size(), 1u);
+  EXPECT_EQ(r.events[0].kind, "fault");
+  EXPECT_DOUBLE_EQ(r.events[0].t, 30.0);
+  const auto& late = rows.rows.back().v;
+  EXPECT_EQ(late[column("F3")], 0.0);
+  EXPECT_GT(late[column("F4")], 3.0);  // the partner carries nearly two shares
+}
+
+TEST(SimulationTest, TiltBeyondEightyDegreesDiverges) {
+  const config::RunConfig c = parse(json{{"scenario", "hover"},
+                                         {"controller", {{"type", "pid"}}},
+                                         {"initial_state", {{"z", 5.0}, {"phi", 1.45}}}});
+  const HeadlessResult r = run_headless(c, nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::diverged);
+  EXPECT_NE(r.outcome.reason.find("tilt"), std::string::npos);
+}
+
+TEST(SimulationTest, FallingOntoTheGroundIsACrash) {
+  const config::RunConfig c = parse(json{{"scenario", "hover"},
+                                         {"controller", {{"type", "pid"}}},
+                                         {"initial_state", {{"z", 10.0}}},
+                                         {"plant", {{"thrust_max", 0.5}}}});
+  const HeadlessResult r = run_headless(c, nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::diverged);
+  EXPECT_NE(r.outcome.reason.find("crashed"), std::string::npos);
+  EXPECT_NEAR(r.outcome.t, std::sqrt(2 * 10.0 / 9.81) * 1.07,
+              0.2);  // in free fall (thrust 4 N of 15.7 N weight)
+}
+
+TEST(SimulationTest, RestingOnTheGroundHoldsUntilThrustLifts) {
+  const config::RunConfig c = parse(json{{"scenario", "hover"},
+                                         {"controller", {{"type", "pid"}}},
+                                         {"plant", {{"mass", 5.0}}},
+                                         {"duration", 3.0}});
+  RowCollector rows;
+  const HeadlessResult r = run_headless(c, &rows);
+  EXPECT_EQ(r.outcome.status, RunStatus::completed);  // 5 kg cannot lift off with 48 N: it rests
+  for (const auto& row : rows.rows) EXPECT_EQ(row.v[column("z")], 0.0);
+}
+
+TEST(SimulationTest, LiveCommandsTakeEffectAtTheNextStep) {
+  const config::RunConfig c =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"record_every", 1}});
+  Simulation sim(c);
+  RowCollector rows;
+  sim.advance(6000, &rows);  // 6 s
+  sim.command_fault(5, 0.0, true);
+  sim.command_gust({0.0, 0.0, 1.0}, 0.5);
+  sim.command_mass(1.2);
+  sim.command_setpoint({1.0, 0.0, 2.0, 0.0}, 2.0);
+  sim.advance(4000, &rows);
+  ASSERT_EQ(sim.events().size(), 4u);
+  EXPECT_DOUBLE_EQ(sim.events()[0].t, 6.0);
+  const auto& after = rows.rows[6000].v;
+  EXPECT_DOUBLE_EQ(after[0], 6.0);
+  EXPECT_EQ(after[column("F5")], 0.0);
+  EXPECT_DOUBLE_EQ(after[column("W3")], 1.0);
+  EXPECT_DOUBLE_EQ(after[column("m")], 1.6 * 1.2);
+  const auto& end = rows.rows.back().v;
+  EXPECT_NEAR(end[column("z_d")], 2.0, 1e-12);
+  EXPECT_NEAR(end[column("x")], 1.0, 0.05);
+}
+
+}  // namespace
+}  // namespace octosim::engine
