@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "control/adaptive_controller.hpp"
 #include "control/pid_controller.hpp"
+#include "control/smc_controller.hpp"
 
 namespace octosim::control {
 
@@ -12,10 +14,11 @@ std::unique_ptr<Controller> make_controller(const ControllerConfig& config, doub
       return std::make_unique<PidController>(config, dt_control);
     case ControllerType::it2_adaptive:
     case ControllerType::t1_adaptive:
+      return make_adaptive_controller(config, dt_control);
     case ControllerType::smc:
-      break;
+      return make_smc_controller(config, dt_control);
   }
-  throw std::invalid_argument("controller type not built yet");
+  throw std::invalid_argument("unknown controller type");
 }
 
 }  // namespace octosim::control

@@ -49,8 +49,11 @@ InputFactors input_factors(const Sets& sets, double x) {
   }
   InputFactors f;
   for (std::size_t i = 0; i < sets.size(); ++i) {
-    f.lower[i] = log_mu[i].lower_height * factor(log_mu[i].lower, largest);
     f.upper[i] = factor(log_mu[i].upper, largest);
+    // `scaled` and type-1 share the exponent: one exp() instead of two.
+    const double lower_shape =
+        log_mu[i].lower == log_mu[i].upper ? f.upper[i] : factor(log_mu[i].lower, largest);
+    f.lower[i] = log_mu[i].lower_height * lower_shape;
   }
   return f;
 }

@@ -58,7 +58,7 @@ double KarnikMendelReducer::reduce(Bound bound, const RuleVector& theta, const F
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t r = order_.at(left ? i : m - 1 - i);
     rule[i] = static_cast<std::uint8_t>(r);
-    th[i] = sign * theta[r];
+    th[i] = sign * order_.key_at(left ? i : m - 1 - i);
     lo[i] = f.lower[r];
     up[i] = f.upper[r];
     w[i] = 0.5 * (lo[i] + up[i]);  // step 1: the mid-point firings

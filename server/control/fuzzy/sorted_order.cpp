@@ -7,16 +7,19 @@ void SortedOrder::update(const RuleVector& key, std::size_t size) {
     for (std::size_t i = 0; i < size; ++i) perm_[i] = static_cast<std::uint8_t>(i);
     size_ = size;
   }
+  for (std::size_t i = 0; i < size_; ++i) sorted_[i] = key[perm_[i]];
   for (std::size_t i = 1; i < size_; ++i) {
     const std::uint8_t moving = perm_[i];
-    const double k = key[moving];
+    const double k = sorted_[i];
     std::size_t j = i;
     // Strict > keeps equal keys in place (stability); NaN compares false and stays put.
-    while (j > 0 && key[perm_[j - 1]] > k) {
+    while (j > 0 && sorted_[j - 1] > k) {
       perm_[j] = perm_[j - 1];
+      sorted_[j] = sorted_[j - 1];
       --j;
     }
     perm_[j] = moving;
+    sorted_[j] = k;
   }
 }
 

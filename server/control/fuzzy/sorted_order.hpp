@@ -19,11 +19,16 @@ class SortedOrder {
   /// of size restarts from the identity. NaN keys leave the order unspecified (but valid).
   void update(const RuleVector& key, std::size_t size);
 
+  /// The index of the i-th smallest key.
   std::size_t at(std::size_t i) const { return perm_[i]; }
+  /// The i-th smallest key itself, key[at(i)], as of the last update (kept contiguous so the
+  /// sort and its users scan memory in order).
+  double key_at(std::size_t i) const { return sorted_[i]; }
   std::size_t size() const { return size_; }
 
  private:
   std::array<std::uint8_t, kMaxRules> perm_{};
+  RuleVector sorted_{};
   std::size_t size_ = 0;
 };
 

@@ -1,0 +1,52 @@
+#include "control/adaptive_controller.hpp"
+
+#include <stdexcept>
+
+#include "control/adaptive_subsystem.hpp"
+#include "control/cascade_controller.hpp"
+
+namespace octosim::control {
+
+namespace {
+
+/// θ_g's initial value from the prior: the g of (47) at hover.
+double prior_gain(Axis a, const Prior& p) {
+  switch (a) {
+    case Axis::x:
+    case Axis::y:
+      return p.g;  // b1 = u3/m with u3 = m g
+    case Axis::z:
+      return 1.0 / p.mass;  // b3 at level attitude
+    case Axis::phi:
+      return 1.0 / p.Ix;
+    case Axis::theta:
+      return 1.0 / p.Iy;
+    case Axis::psi:
+      return 1.0 / p.Iz;
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> make_adaptive_controller(const ControllerConfig& config, double dt_control) {
+  if (config.type != ControllerType::it2_adaptive && config.type != ControllerType::t1_adaptive) {
+    throw std::invalid_argument("make_adaptive_controller: type must be it2_adaptive or t1_adaptive");
+  }
+  const AdaptiveConfig& ac = config.adaptive;
+  const Footprint footprint{ac.fou, ac.fou_delta, config.type == ControllerType::t1_adaptive};
+  CascadeController::Laws laws;
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    const AdaptiveAxisConfig& axis = ac.axes[i];
+    const double theta_f = ac.cold_start ? 0.0 : axis.theta_f_init;
+    const double theta_g = ac.cold_start
+                               ? axis.theta_g_bounds[0]
+                               : axis.theta_g_init.value_or(prior_gain(static_cast<Axis>(i), config.prior));
+    laws[i] =
+        std::make_unique<AdaptiveSubsystem>(axis, footprint, ac.type_reduction, theta_f, theta_g, dt_control);
+  }
+  return std::make_unique<CascadeController>(std::move(laws), config.tilt_max, config.command_filter,
+                                             dt_control);
+}
+
+}  // namespace octosim::control

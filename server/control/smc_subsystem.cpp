@@ -1,0 +1,31 @@
+#include "control/smc_subsystem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/nominal_model.hpp"
+
+namespace octosim::control {
+
+SmcSubsystem::SmcSubsystem(Axis axis, const SmcAxisConfig& config, Switching switching, const Prior& prior)
+    : axis_(axis), config_(config), switching_(switching), prior_(prior) {
+  if (!(config.c > 0.0) || !(config.k >= 0.0) || !(config.beta > 0.0) || !std::isfinite(config.c) ||
+      !std::isfinite(config.k) || !std::isfinite(config.beta)) {
+    throw std::invalid_argument("SmcSubsystem: need c > 0, k >= 0, beta > 0");
+  }
+}
+
+SubsystemOutput SmcSubsystem::compute(const SubsystemInput& in) {
+  const NominalTerms nominal = nominal_terms(axis_, *in.measurement, in.u3, prior_);
+  SubsystemOutput out;
+  out.s = in.e_dot + config_.c * in.e;
+  const double sw = switching_ == Switching::sat ? std::clamp(out.s / config_.beta, -1.0, 1.0)
+                                                 : (out.s > 0.0 ? 1.0 : (out.s < 0.0 ? -1.0 : 0.0));
+  out.f_hat = nominal.f;
+  out.g_hat = nominal.g;
+  out.u = (-config_.c * in.e_dot - nominal.f + in.yd_ddot - config_.k * sw) / nominal.g;
+  return out;
+}
+
+}  // namespace octosim::control
