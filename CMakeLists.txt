@@ -66,8 +66,9 @@ target_link_libraries(octosim_control PUBLIC Eigen3::Eigen)
 octosim_layer(octosim_config config)
 target_link_libraries(octosim_config PUBLIC octosim_sim octosim_control nlohmann_json::nlohmann_json)
 
+find_package(Boost 1.81 REQUIRED)
 octosim_layer(octosim_engine engine)
-target_link_libraries(octosim_engine PUBLIC octosim_config)
+target_link_libraries(octosim_engine PUBLIC octosim_config Boost::headers Threads::Threads)
 target_compile_definitions(octosim_engine PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 
@@ -76,9 +77,13 @@ octosim_layer(octosim_store store)
 target_link_libraries(octosim_store PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(octosim_store PRIVATE OCTOSIM_DB_DIR="${CMAKE_SOURCE_DIR}/db")
 
+octosim_layer(octosim_http http)
+target_link_libraries(octosim_http PUBLIC octosim_engine octosim_store Boost::headers Threads::Threads)
+target_compile_definitions(octosim_http PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW BOOST_ASIO_NO_DEPRECATED)
+
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/app/*.cpp)
 add_executable(octosim ${app_srcs})
-target_link_libraries(octosim PRIVATE octosim_engine octosim_store CLI11::CLI11)
+target_link_libraries(octosim PRIVATE octosim_http octosim_engine octosim_store CLI11::CLI11)
 target_compile_definitions(octosim PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 

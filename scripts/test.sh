@@ -9,6 +9,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 jobs=${OCTOSIM_JOBS:-$(nproc)}
 
+if [ -f "$root/package-lock.json" ]; then
+  echo "== npm packages (from package-lock.json)"
+  (cd "$root" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi
 echo "== release build"
 "$root/scripts/build.sh" "$root/build"
 echo "== release tests"

@@ -18,6 +18,7 @@ octosim_unit_tests(control octosim_control)
 octosim_unit_tests(config octosim_config)
 octosim_unit_tests(engine octosim_engine)
 octosim_unit_tests(store octosim_store)
+octosim_unit_tests(http octosim_http)
 
 # Command-line behaviour (exit codes, determinism), driven through the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
@@ -25,6 +26,24 @@ foreach(t ${cli_tests})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:octosim>)
   set_tests_properties(cli.${n} PROPERTIES LABELS cli)
+endforeach()
+
+# REST contract (curl + jq) and WebSocket (Node.js) suites: each starts its own server on a free
+# port. Arguments: the octosim binary and the source tree.
+file(GLOB api_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.sh)
+foreach(t ${api_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME api.${n} COMMAND bash ${t} $<TARGET_FILE:octosim> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(api.${n} PROPERTIES LABELS api TIMEOUT 300)
+endforeach()
+find_program(NODE_PROGRAM node)
+file(GLOB node_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stream/*_test.mjs ${CMAKE_CURRENT_SOURCE_DIR}/web/*_test.mjs)
+foreach(t ${node_tests})
+  get_filename_component(n ${t} NAME_WE)
+  get_filename_component(d ${t} DIRECTORY)
+  get_filename_component(kind ${d} NAME)
+  add_test(NAME ${kind}.${n} COMMAND ${NODE_PROGRAM} ${t} $<TARGET_FILE:octosim> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${kind}.${n} PROPERTIES LABELS ${kind} TIMEOUT 300)
 endforeach()
 
 if(OCTOSIM_BENCH)
