@@ -42,30 +42,6 @@ GaussianIt2Mf::GaussianIt2Mf(double centre, double sigma, const Footprint& footp
   k_lower_ = -0.5 / (sigma_lower * sigma_lower);
 }
 
-LogMembership GaussianIt2Mf::log_membership(double x) const {
-  const double d = x - centre_;
-  switch (shape_) {
-    case Shape::type1: {
-      const double u = k_upper_ * d * d;
-      return {u, u};
-    }
-    case Shape::scaled: {
-      const double u = k_upper_ * d * d;  // (21)
-      return {u, u, kScaledLowerHeight};
-    }
-    case Shape::uncertain_sigma:
-      return {k_lower_ * d * d, k_upper_ * d * d};
-    case Shape::uncertain_mean: {
-      // Distance to the nearer and the farther of the centres c ± δσ.
-      const double ad = std::fabs(d);
-      const double near = ad > half_spread_ ? ad - half_spread_ : 0.0;
-      const double far = ad + half_spread_;
-      return {k_lower_ * far * far, k_upper_ * near * near};
-    }
-  }
-  return {0.0, 0.0};  // unreachable: every shape is handled above
-}
-
 Membership GaussianIt2Mf::membership(double x) const {
   const LogMembership m = log_membership(x);
   return {m.lower_height * std::exp(m.lower), std::exp(m.upper)};

@@ -2,6 +2,8 @@
 /// Interval type-2 Gaussian membership function, (21), with the footprints of uncertainty of
 /// MODEL_AND_CONTROL.md §5 (controller.fou, controller.fou_delta).
 
+#include <cmath>
+
 #include "control/controller_config.hpp"
 
 namespace octosim::control {
@@ -60,5 +62,30 @@ class GaussianIt2Mf {
   double k_lower_;      // −½/σ_lower²
   double half_spread_;  // δσ, uncertain_mean
 };
+
+// Inline: the FLS calls it 14 times a firing, in the control loop.
+inline LogMembership GaussianIt2Mf::log_membership(double x) const {
+  const double d = x - centre_;
+  switch (shape_) {
+    case Shape::type1: {
+      const double u = k_upper_ * d * d;
+      return {u, u};
+    }
+    case Shape::scaled: {
+      const double u = k_upper_ * d * d;  // (21)
+      return {u, u, kScaledLowerHeight};
+    }
+    case Shape::uncertain_sigma:
+      return {k_lower_ * d * d, k_upper_ * d * d};
+    case Shape::uncertain_mean: {
+      // Distance to the nearer and the farther of the centres c ± δσ.
+      const double ad = std::fabs(d);
+      const double near = ad > half_spread_ ? ad - half_spread_ : 0.0;
+      const double far = ad + half_spread_;
+      return {k_lower_ * far * far, k_upper_ * near * near};
+    }
+  }
+  return {0.0, 0.0};  // unreachable: every shape is handled above
+}
 
 }  // namespace octosim::control

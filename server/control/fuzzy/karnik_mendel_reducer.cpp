@@ -53,11 +53,11 @@ double KarnikMendelReducer::reduce(Bound bound, const RuleVector& theta, const F
   order_.update(theta, m);
   const bool left = bound == Bound::left;
   const double sign = left ? 1.0 : -1.0;
-  std::array<std::uint8_t, kMaxRules> rule;
+  std::array<std::uint16_t, kMaxRules> rule;
   Column th, lo, up, w;
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t r = order_.at(left ? i : m - 1 - i);
-    rule[i] = static_cast<std::uint8_t>(r);
+    rule[i] = static_cast<std::uint16_t>(r);
     th[i] = sign * order_.key_at(left ? i : m - 1 - i);
     lo[i] = f.lower[r];
     up[i] = f.upper[r];

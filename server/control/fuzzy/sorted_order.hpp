@@ -27,7 +27,7 @@ class SortedOrder {
   std::size_t size() const { return size_; }
 
  private:
-  std::array<std::uint8_t, kMaxRules> perm_{};
+  std::array<std::uint16_t, kMaxRules> perm_{};  // not a char type: no aliasing with sorted_
   RuleVector sorted_{};
   std::size_t size_ = 0;
 };
