@@ -1,0 +1,31 @@
+#include "store/records.hpp"
+
+namespace octosim::store {
+
+const char* to_string(RunStatus s) {
+  switch (s) {
+    case RunStatus::queued:
+      return "queued";
+    case RunStatus::running:
+      return "running";
+    case RunStatus::completed:
+      return "completed";
+    case RunStatus::diverged:
+      return "diverged";
+    case RunStatus::cancelled:
+      return "cancelled";
+    case RunStatus::failed:
+      return "failed";
+    case RunStatus::interrupted:
+      return "interrupted";
+  }
+  return "failed";
+}
+
+std::optional<RunStatus> parse_status(std::string_view name) {
+  for (RunStatus s : kAllStatuses)
+    if (name == to_string(s)) return s;
+  return std::nullopt;
+}
+
+}  // namespace octosim::store

@@ -1,0 +1,113 @@
+#pragma once
+/// The plain records the store reads and writes: a run, its events, its telemetry. Nothing here
+/// knows the engine's types; the engine adapts its own to these.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace octosim::store {
+
+/// PRODUCT.md's run statuses. queued and running are "unfinished"; the rest are final.
+enum class RunStatus { queued, running, completed, diverged, cancelled, failed, interrupted };
+inline constexpr std::array<RunStatus, 7> kAllStatuses = {
+    RunStatus::queued,    RunStatus::running, RunStatus::completed,  RunStatus::diverged,
+    RunStatus::cancelled, RunStatus::failed,  RunStatus::interrupted};
+
+const char* to_string(RunStatus s);
+/// The status named `name` ("completed"...), or nullopt.
+std::optional<RunStatus> parse_status(std::string_view name);
+inline bool is_finished(RunStatus s) {
+  return s != RunStatus::queued && s != RunStatus::running;
+}
+
+/// One run, as stored. `id` is assigned by create_run when left empty.
+struct RunRecord {
+  std::string id;
+  std::string name;
+  std::string scenario;
+  std::string controller;
+  RunStatus status = RunStatus::queued;
+  nlohmann::json config = nlohmann::json::object();  // the normalised run config
+  double created_at = 0.0;                           // unix seconds; 0 = now, at create_run
+  std::optional<double> started_at;
+  std::optional<double> finished_at;
+  double progress = 0.0;             // 0..1
+  double sim_time = 0.0;             // simulated seconds reached
+  std::optional<std::string> error;  // reason of a diverged/failed/cancelled/interrupted run
+  std::string version;               // the build that ran it
+  std::string git_commit;
+  std::string config_hash;           // computed from `config` by create_run when left empty
+  std::vector<std::string> columns;  // the telemetry column names
+  // Read-only, maintained by the store:
+  std::optional<nlohmann::json> metrics;  // present once finished with metrics
+  std::int64_t telemetry_rows = 0;
+  std::int64_t telemetry_bytes = 0;
+};
+
+struct EventRecord {
+  double t = 0.0;    // simulation time [s]
+  std::string kind;  // "fault", "variation", "gust", "setpoint", ...
+  nlohmann::json detail = nlohmann::json::object();
+};
+
+/// Rows of n_cols doubles, row-major; column 0 is t. Stored bit-exact.
+struct TelemetryChunk {
+  std::vector<double> data;
+  int n_cols = 0;
+
+  std::size_t n_rows() const { return n_cols > 0 ? data.size() / static_cast<std::size_t>(n_cols) : 0; }
+  bool empty() const { return data.empty(); }
+  std::span<const double> row(std::size_t i) const {
+    return {data.data() + i * static_cast<std::size_t>(n_cols), static_cast<std::size_t>(n_cols)};
+  }
+  void append_row(std::span<const double> r) { data.insert(data.end(), r.begin(), r.end()); }
+};
+
+/// What ends a run: status, why, its metrics and the last rows, committed together.
+struct RunFinish {
+  RunStatus status = RunStatus::completed;
+  std::optional<std::string> reason;
+  std::optional<nlohmann::json> metrics;
+  TelemetryChunk final_chunk;      // may be empty
+  std::optional<double> sim_time;  // simulated time reached, if known
+};
+
+struct TelemetryQuery {
+  double t_from = -std::numeric_limits<double>::infinity();  // inclusive [s]
+  double t_to = std::numeric_limits<double>::infinity();     // inclusive [s]
+  std::size_t every = 1;  // keep rows 0, every, 2·every, ... of those in [t_from, t_to]
+};
+
+struct ListQuery {
+  std::optional<RunStatus> status;
+  int limit = 50;      // clamped to [1, 1000]
+  std::string cursor;  // next_cursor of the previous page, "" for the first
+};
+
+struct ListPage {
+  std::vector<RunRecord> runs;             // newest first
+  std::optional<std::string> next_cursor;  // absent on the last page
+};
+
+enum class DeleteResult { deleted, not_found, not_finished };
+
+struct RetentionPolicy {
+  std::int64_t max_runs = 0;   // 0 = no limit
+  std::int64_t max_bytes = 0;  // database size without free pages; 0 = no limit
+  bool enabled() const { return max_runs > 0 || max_bytes > 0; }
+};
+
+struct RetentionResult {
+  std::vector<std::string> deleted;  // oldest first
+  std::int64_t used_bytes = 0;       // afterwards
+};
+
+}  // namespace octosim::store
