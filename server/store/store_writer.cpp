@@ -64,17 +64,17 @@ bool StoreWriter::enqueue(Job job, bool block) {
 }
 
 bool StoreWriter::post(std::function<void(RunRepository&)> work) {
-  return enqueue({std::move(work), {}, false}, true);
+  return enqueue({std::move(work), {}, false, true}, true);
 }
 
 bool StoreWriter::try_post(std::function<void(RunRepository&)> work) {
-  return enqueue({std::move(work), {}, false}, false);
+  return enqueue({std::move(work), {}, false, true}, false);
 }
 
 void StoreWriter::flush() {
   auto promise = std::make_shared<std::promise<void>>();
   std::future<void> done = promise->get_future();
-  Job marker{[](RunRepository&) {}, [promise](std::exception_ptr) { promise->set_value(); }, false};
+  Job marker{[](RunRepository&) {}, [promise](std::exception_ptr) { promise->set_value(); }, false, false};
   if (!enqueue(std::move(marker), true)) {
     // Closed: close() has drained (or is draining) the queue; wait for the thread to end.
     if (thread_.joinable() && thread_.get_id() != std::this_thread::get_id()) close();
@@ -136,8 +136,10 @@ bool StoreWriter::finish_run(std::string run_id, RunFinish finish) {
       options_.log("finish_run: run " + id + " is missing or already finished");
   });
   if (posted && options_.retention.enabled()) {
-    Job retention{
-        [policy = options_.retention](RunRepository& repo) { repo.enforce_retention(policy); }, {}, true};
+    Job retention{[policy = options_.retention](RunRepository& repo) { repo.enforce_retention(policy); },
+                  {},
+                  true,
+                  true};
     enqueue(std::move(retention), true);
   }
   return posted;
@@ -216,9 +218,16 @@ void StoreWriter::run_batch(std::deque<Job>& batch) noexcept {
       }
     }
   }
-  std::uint64_t failed = 0;
+  std::uint64_t done = 0, failed = 0;
+  for (std::size_t i = 0; i < batch.size(); ++i)
+    if (batch[i].counted) ++(errors[i] ? failed : done);
+  {
+    std::lock_guard lock(mutex_);  // before the callbacks: flush() returns to up-to-date stats
+    stats_.jobs_done += done;
+    stats_.jobs_failed += failed;
+    stats_.commits += commits;
+  }
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    if (errors[i]) ++failed;
     if (batch[i].done) {
       try {
         batch[i].done(errors[i]);
@@ -227,10 +236,6 @@ void StoreWriter::run_batch(std::deque<Job>& batch) noexcept {
       }
     }
   }
-  std::lock_guard lock(mutex_);
-  stats_.jobs_done += batch.size() - failed;
-  stats_.jobs_failed += failed;
-  stats_.commits += commits;
 }
 
 // --- TelemetryWriter --------------------------------------------------------------------------

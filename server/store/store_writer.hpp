@@ -88,6 +88,7 @@ class StoreWriter {
     std::function<void(RunRepository&)> work;
     std::function<void(std::exception_ptr)> done;  // after commit (nullptr) or on failure
     bool standalone = false;                       // run outside any transaction (VACUUM, checkpoints)
+    bool counted = true;                           // false for flush() markers, left out of stats()
   };
   bool enqueue(Job job, bool block);
   void run_loop() noexcept;
