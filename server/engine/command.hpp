@@ -30,8 +30,8 @@ struct MassCommand {
   double scale = 1.0;  // relative to the nominal mass
 };
 
-using CommandBody =
-    std::variant<SetpointCommand, PauseCommand, ResumeCommand, PaceCommand, GustCommand, FaultCommand, MassCommand>;
+using CommandBody = std::variant<SetpointCommand, PauseCommand, ResumeCommand, PaceCommand, GustCommand,
+                                 FaultCommand, MassCommand>;
 
 struct Command {
   std::string id;  // the client's, echoed in the ack

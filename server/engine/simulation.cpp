@@ -247,3 +247,9 @@ void Simulation::command_mass(double scale) {
 }
 
 }  // namespace octosim::engine
+
+namespace octosim::engine {
+void Simulation::note_event(std::string kind, std::string detail) {
+  events_.push_back({time(), std::move(kind), std::move(detail)});
+}
+}  // namespace octosim::engine

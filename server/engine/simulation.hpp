@@ -61,6 +61,8 @@ class Simulation {
   void command_gust(const std::array<double, 3>& accel, double duration);
   void command_fault(int rotor, double effectiveness, bool known_to_allocator);
   void command_mass(double scale);
+  /// Records something the caller did (pause, resume, pace) at the current simulation time.
+  void note_event(std::string kind, std::string detail);
 
  private:
   void apply_scheduled(double t);

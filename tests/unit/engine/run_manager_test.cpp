@@ -1,0 +1,277 @@
+#include "engine/run_manager.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "config/run_config_json.hpp"
+#include "engine/command_json.hpp"
+#include "engine/run_report.hpp"
+
+namespace octosim::engine {
+namespace {
+
+using nlohmann::json;
+using namespace std::chrono_literals;
+
+config::RunConfig parse(const json& doc) {
+  const config::ParseResult r = config::parse_run_config(doc);
+  if (!r.ok()) throw std::runtime_error(r.errors[0].message());
+  return *r.config;
+}
+
+/// Records what the engine reports, per run.
+struct Recorder final : RunObserver {
+  struct Run {
+    bool started = false;
+    std::vector<double> rows;
+    int n_cols = 0;
+    std::vector<FlightEvent> events;
+    std::optional<LiveStatus> final_status;
+    std::string reason;
+    json metrics;
+  };
+  std::mutex mu;
+  std::condition_variable cv;
+  std::map<std::string, Run> runs;
+
+  void on_started(const std::string& id) override {
+    std::lock_guard l(mu);
+    runs[id].started = true;
+  }
+  void on_rows(const std::string& id, std::vector<double> rows, int n_cols) override {
+    std::lock_guard l(mu);
+    runs[id].rows.insert(runs[id].rows.end(), rows.begin(), rows.end());
+    runs[id].n_cols = n_cols;
+  }
+  void on_event(const std::string& id, const FlightEvent& e) override {
+    std::lock_guard l(mu);
+    runs[id].events.push_back(e);
+  }
+  void on_progress(const std::string&, double, double) override {}
+  void on_finished(const std::string& id, LiveStatus status, const std::string& reason, const json& metrics,
+                   std::vector<double> final_rows, int n_cols, double) override {
+    std::lock_guard l(mu);
+    Run& r = runs[id];
+    r.rows.insert(r.rows.end(), final_rows.begin(), final_rows.end());
+    if (n_cols) r.n_cols = n_cols;
+    r.final_status = status;
+    r.reason = reason;
+    r.metrics = metrics;
+    cv.notify_all();
+  }
+  bool wait_finished(const std::string& id, std::chrono::seconds timeout = 60s) {
+    std::unique_lock l(mu);
+    return cv.wait_for(l, timeout, [&] { return runs[id].final_status.has_value(); });
+  }
+};
+
+struct Viewer final : StreamSubscriber {
+  std::mutex mu;
+  std::vector<json> messages;
+  void deliver(std::shared_ptr<const std::string> m) override {
+    std::lock_guard l(mu);
+    messages.push_back(json::parse(*m));
+  }
+  std::vector<json> copy() {
+    std::lock_guard l(mu);
+    return messages;
+  }
+};
+
+struct CsvRows final : TelemetrySink {
+  std::vector<double> flat;
+  void row(const TelemetryRow& r) override { flat.insert(flat.end(), r.v.begin(), r.v.begin() + r.size); }
+};
+
+TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
+  Recorder rec;
+  RunManager mgr({2, 0, 64, 4000}, &rec);
+  std::vector<config::RunConfig> configs;
+  for (int i = 0; i < 8; ++i)
+    configs.push_back(parse(json{{"scenario", i % 2 ? "hover" : "paper_nominal"},
+                                 {"controller", {{"type", i % 4 < 2 ? "pid" : "smc"}}},
+                                 {"duration", 6.0 + i},
+                                 {"seed", i},
+                                 {"record_every", 3},
+                                 {"sensors", {{"noise_std", {{"z", 0.001}}}}}}));
+  for (int i = 0; i < 8; ++i)
+    ASSERT_EQ(mgr.submit("r" + std::to_string(i), configs[i]), SubmitResult::accepted);
+  for (int i = 0; i < 8; ++i) {
+    const std::string id = "r" + std::to_string(i);
+    ASSERT_TRUE(rec.wait_finished(id));
+    CsvRows alone;
+    const HeadlessResult ref = run_headless(configs[i], &alone);
+    std::lock_guard l(rec.mu);
+    const auto& got = rec.runs[id];
+    EXPECT_TRUE(got.started);
+    EXPECT_EQ(*got.final_status, LiveStatus::completed);
+    ASSERT_EQ(got.rows.size(), alone.flat.size()) << id;
+    EXPECT_TRUE(std::equal(got.rows.begin(), got.rows.end(), alone.flat.begin(), [](double a, double b) {
+      return std::memcmp(&a, &b, sizeof a) == 0;
+    })) << id;
+    json m = got.metrics, r = metrics_to_json(ref.metrics);
+    for (const char* wall : {"wall_time_s", "realtime_factor"}) m.erase(wall), r.erase(wall);
+    EXPECT_EQ(m, r) << id;
+  }
+}
+
+TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
+  Recorder rec;
+  RunManager mgr({2, 0, 64, 4000}, &rec);
+  config::RunConfig c = parse(json{{"scenario", "hover"},
+                                   {"controller", {{"type", "pid"}}},
+                                   {"duration", 3.0},
+                                   {"pace", 4.0},
+                                   {"faults", {{{"t", 0.5}, {"rotor", 2}}}}});
+  ASSERT_EQ(mgr.submit("v", c), SubmitResult::accepted);
+  auto viewer = std::make_shared<Viewer>();
+  ASSERT_TRUE(mgr.subscribe("v", viewer));
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(rec.wait_finished("v"));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GT(wall, 0.6);  // 3 s at 4× real time is 0.75 s: it was paced, not run flat out
+  std::this_thread::sleep_for(50ms);
+  const auto msgs = viewer->copy();
+  ASSERT_GE(msgs.size(), 3u);
+  EXPECT_EQ(msgs.front()["type"], "hello");
+  EXPECT_EQ(msgs.front()["columns"].size(), static_cast<std::size_t>(kBaseColumns));
+  EXPECT_EQ(msgs.back()["type"], "end");
+  EXPECT_EQ(msgs.back()["status"], "completed");
+  int frames = 0, events = 0;
+  double last_t = -1;
+  for (const auto& m : msgs) {
+    if (m["type"] == "frame") {
+      ++frames;
+      for (const auto& row : m["rows"]) {
+        EXPECT_GT(row[0].get<double>(), last_t);  // rows arrive in order, none twice
+        last_t = row[0];
+      }
+    }
+    if (m["type"] == "event") {
+      ++events;
+      EXPECT_EQ(m["kind"], "fault");
+    }
+  }
+  EXPECT_GT(frames, 5);
+  EXPECT_EQ(events, 1);
+  // A late viewer of a finished run still gets hello (with the history) and end.
+  auto late = std::make_shared<Viewer>();
+  ASSERT_TRUE(mgr.subscribe("v", late));
+  const auto late_msgs = late->copy();
+  ASSERT_EQ(late_msgs.size(), 2u);
+  EXPECT_GT(late_msgs[0]["history"].size(), 100u);
+  EXPECT_EQ(late_msgs[1]["type"], "end");
+}
+
+TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
+  Recorder rec;
+  RunManager mgr({2, 0, 64, 4000}, &rec);
+  ASSERT_EQ(mgr.submit("c", parse(json{{"scenario", "hover"},
+                                       {"controller", {{"type", "pid"}}},
+                                       {"pace", 2.0},
+                                       {"duration", 4.0}})),
+            SubmitResult::accepted);
+  std::this_thread::sleep_for(200ms);
+  std::mutex mu;
+  std::vector<json> replies;
+  auto send = [&](const json& msg) {
+    const CommandParse p = parse_command(msg, true);
+    ASSERT_TRUE(p.command.has_value()) << p.errors[0].message();
+    ASSERT_TRUE(mgr.command("c", *p.command, [&](const json& r) {
+      std::lock_guard l(mu);
+      replies.push_back(r);
+    }));
+  };
+  send({{"type", "command"}, {"id", "g1"}, {"command", "gust"}, {"accel", {0.5, 0, 0}}, {"duration", 0.5}});
+  send({{"type", "command"}, {"id", "p1"}, {"command", "pause"}});
+  std::this_thread::sleep_for(300ms);
+  const auto paused = mgr.snapshot("c");
+  ASSERT_TRUE(paused);
+  EXPECT_EQ(paused->status, LiveStatus::paused);
+  std::this_thread::sleep_for(200ms);
+  EXPECT_EQ(mgr.snapshot("c")->sim_time, paused->sim_time);  // time stands still while paused
+  send({{"type", "command"}, {"id", "f1"}, {"command", "fault"}, {"rotor", 3}, {"effectiveness", 0.0}});
+  send({{"type", "command"}, {"id", "r1"}, {"command", "resume"}});
+  send({{"type", "command"}, {"id", "x1"}, {"command", "pace"}, {"value", 0}});
+  ASSERT_TRUE(rec.wait_finished("c"));
+  std::lock_guard l(mu);
+  ASSERT_EQ(replies.size(), 5u);
+  for (const auto& r : replies) EXPECT_EQ(r["type"], "ack") << r.dump();
+  EXPECT_EQ(replies[0]["id"], "g1");
+  EXPECT_GT(replies[0]["t"].get<double>(), 0.1);
+  std::lock_guard rl(rec.mu);
+  const auto& ev = rec.runs["c"].events;
+  std::vector<std::string> kinds;
+  for (const auto& e : ev) kinds.push_back(e.kind);
+  EXPECT_EQ(kinds, (std::vector<std::string>{"gust", "pause", "fault", "resume", "pace"}));
+  EXPECT_EQ(*rec.runs["c"].final_status, LiveStatus::completed);
+}
+
+TEST(RunManagerTest, CancelStopsARunWithinMilliseconds) {
+  Recorder rec;
+  RunManager mgr({1, 0, 64, 4000}, &rec);
+  ASSERT_EQ(
+      mgr.submit("k",
+                 parse(json{{"scenario", "paper"}, {"controller", {{"type", "pid"}}}, {"duration", 3600}})),
+      SubmitResult::accepted);
+  std::this_thread::sleep_for(50ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(mgr.cancel("k"));
+  ASSERT_TRUE(rec.wait_finished("k", 5s));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
+  EXPECT_EQ(*rec.runs["k"].final_status, LiveStatus::cancelled);
+  EXPECT_FALSE(mgr.cancel("k"));
+}
+
+TEST(RunManagerTest, QueueBoundsAndShutdownInterrupts) {
+  Recorder rec;
+  RunManager mgr({1, 1, 2, 4000}, &rec);
+  const config::RunConfig slow =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
+  EXPECT_EQ(mgr.submit("a", slow), SubmitResult::accepted);
+  EXPECT_EQ(mgr.submit("a", slow), SubmitResult::duplicate);
+  EXPECT_EQ(mgr.submit("b", slow), SubmitResult::accepted);
+  EXPECT_EQ(mgr.submit("c", slow), SubmitResult::accepted);
+  EXPECT_FALSE(mgr.can_accept());
+  EXPECT_EQ(mgr.submit("d", slow), SubmitResult::queue_full);
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(mgr.snapshot("b")->status, LiveStatus::queued);
+  EXPECT_EQ(mgr.stats().queued, 2);
+  EXPECT_TRUE(mgr.cancel("b"));  // a queued run can be cancelled
+  ASSERT_TRUE(rec.wait_finished("b", 5s));
+  mgr.shutdown();
+  std::lock_guard l(rec.mu);
+  EXPECT_EQ(*rec.runs["a"].final_status, LiveStatus::interrupted);
+  EXPECT_EQ(*rec.runs["b"].final_status, LiveStatus::cancelled);
+  EXPECT_EQ(*rec.runs["c"].final_status, LiveStatus::interrupted);
+  EXPECT_FALSE(rec.runs["c"].started);
+}
+
+TEST(CommandJsonTest, ParsesEveryCommandAndNamesBadFields) {
+  EXPECT_TRUE(parse_command(json{{"command", "pause"}}, false).command.has_value());
+  EXPECT_FALSE(parse_command(json{{"command", "pause"}}, true).command.has_value());
+  const auto fault = parse_command(
+      json{{"type", "command"}, {"command", "fault"}, {"rotor", 9}, {"effectiveness", 0}}, true);
+  ASSERT_EQ(fault.errors.size(), 1u);
+  EXPECT_EQ(fault.errors[0].message(), "/rotor: must be in [1, 8], got 9");
+  const auto gust = parse_command(json{{"command", "gust"}, {"accel", {1, 2}}, {"duration", 1}}, false);
+  ASSERT_EQ(gust.errors.size(), 1u);
+  EXPECT_EQ(gust.errors[0].pointer, "/accel");
+  const auto extra = parse_command(json{{"command", "mass"}, {"scale", 1.2}, {"sclae", 1}}, false);
+  ASSERT_EQ(extra.errors.size(), 1u);
+  EXPECT_EQ(extra.errors[0].message(), "/sclae: unknown field");
+  const auto sp =
+      parse_command(json{{"command", "setpoint"}, {"x", 1}, {"y", 2}, {"z", 3}, {"id", "s"}}, false);
+  ASSERT_TRUE(sp.command.has_value());
+  EXPECT_EQ(sp.command->id, "s");
+  EXPECT_EQ(std::get<SetpointCommand>(sp.command->body).blend, 2.0);
+  EXPECT_EQ(parse_command(json{{"command", "jump"}}, false).errors[0].pointer, "/command");
+}
+
+}  // namespace
+}  // namespace octosim::engine
