@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -50,6 +51,29 @@ std::filesystem::path source_migrations_dir() {
 #else
   return "db";
 #endif
+}
+
+std::filesystem::path find_migrations_dir() {
+  if (const char* env = std::getenv("OCTOSIM_MIGRATIONS"); env && *env) return env;
+  auto has_init = [](const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) return false;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().filename().string().starts_with("001_") && e.path().extension() == ".sql") return true;
+    return false;
+  };
+  std::vector<std::filesystem::path> candidates = {"db"};
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto bin = exe.parent_path();
+    candidates.insert(candidates.end(),
+                      {bin / "db", bin / ".." / "db", bin / ".." / "share" / "octosim" / "db"});
+  }
+  candidates.push_back(source_migrations_dir());
+  for (const auto& c : candidates)
+    if (has_init(c)) return c.lexically_normal();
+  return source_migrations_dir();
 }
 
 std::vector<Migration> list_migrations(const std::filesystem::path& dir) {

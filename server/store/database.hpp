@@ -40,6 +40,10 @@ struct OpenOptions {
 
 /// The `db/` folder of the source tree this library was built from (tests, development runs).
 std::filesystem::path source_migrations_dir();
+/// Where the migrations are at run time: $OCTOSIM_MIGRATIONS if set, else the first folder
+/// holding a 001_*.sql of: ./db, <executable's folder>/db, <executable's folder>/../db,
+/// <executable's folder>/../share/octosim/db, source_migrations_dir(). Falls back to the last.
+std::filesystem::path find_migrations_dir();
 
 /// A migration file `N_name.sql` of the migrations folder.
 struct Migration {

@@ -3,6 +3,7 @@
 namespace octosim::store {
 
 Store::Store(const std::filesystem::path& path, StoreOptions options) : path_(path) {
+  if (options.migrations_dir.empty()) options.migrations_dir = find_migrations_dir();
   Database db = Database::open(path, options.migrations_dir, options.open);
   {
     RunRepository repo(db, options.writer.clock ? options.writer.clock : Clock(unix_now));

@@ -2,7 +2,7 @@
 /// The store as the server uses it: open (migrate, mark runs a previous process left unfinished
 /// as interrupted, apply retention), one StoreWriter for writes, a ReaderPool for reads.
 ///
-///   store::Store store("data/octosim.db", {.migrations_dir = "db"});
+///   store::Store store("data/octosim.db", {.migrations_dir = "db"});   // or {} to look for db/
 ///   store.writer().finish_run(id, {...});                     // from the engine
 ///   auto run = store.readers().with([&](auto& r) { return r.get_run(id); });  // from HTTP
 
@@ -18,8 +18,8 @@
 namespace octosim::store {
 
 struct StoreOptions {
-  std::filesystem::path migrations_dir = source_migrations_dir();
-  std::size_t readers = 4;  // read connections at most
+  std::filesystem::path migrations_dir;  // empty: find_migrations_dir()
+  std::size_t readers = 4;               // read connections at most
   OpenOptions open;
   WriterOptions writer;  // writer.retention is also applied once at open
 };

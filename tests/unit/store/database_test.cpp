@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "store/run_repository.hpp"
@@ -165,6 +166,14 @@ TEST_F(DatabaseTest, SavepointRollsBackAloneInsideTransaction) {
   EXPECT_EQ(count(db, "SELECT COUNT(*) FROM n"), 1);
   EXPECT_EQ(count(db, "SELECT v FROM n"), 1);
   EXPECT_TRUE(db.in_autocommit());
+}
+
+TEST_F(DatabaseTest, FindMigrationsDirHonoursTheEnvironment) {
+  ::setenv("OCTOSIM_MIGRATIONS", "/somewhere/db", 1);
+  EXPECT_EQ(find_migrations_dir(), "/somewhere/db");
+  ::unsetenv("OCTOSIM_MIGRATIONS");
+  // Without it, some folder with 001_init.sql (here: the source tree's db/).
+  EXPECT_FALSE(list_migrations(find_migrations_dir()).empty());
 }
 
 }  // namespace
