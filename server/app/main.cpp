@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/serve.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"octosim: a coaxial octorotor flown by an interval type-2 fuzzy adaptive controller"};
@@ -37,6 +38,10 @@ int main(int argc, char** argv) {
   auto* scenarios =
       app.add_subcommand("scenarios", "list the scenario presets with their full configs (JSON)");
 
+  octosim::app::ServeOptions serve_opts;
+  auto* serve = octosim::app::add_serve_command(app, serve_opts);
+  auto* openapi = octosim::app::add_openapi_command(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,6 +52,8 @@ int main(int argc, char** argv) {
     if (*run) return octosim::app::cmd_run(run_opts);
     if (*cmp) return octosim::app::cmd_compare(cmp_opts);
     if (*scenarios) return octosim::app::cmd_scenarios();
+    if (*serve) return octosim::app::cmd_serve(serve_opts, argc > 0 ? argv[0] : nullptr);
+    if (*openapi) return octosim::app::cmd_openapi();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "octosim: %s\n", e.what());
     return 1;

@@ -1,0 +1,3275 @@
+{
+  "components": {
+    "parameters": {
+      "RunId": {
+        "in": "path",
+        "name": "id",
+        "required": true,
+        "schema": {
+          "$ref": "#/components/schemas/RunId"
+        }
+      }
+    },
+    "responses": {
+      "Problem": {
+        "content": {
+          "application/problem+json": {
+            "schema": {
+              "$ref": "#/components/schemas/Problem"
+            }
+          }
+        },
+        "description": "an error"
+      },
+      "RetryLater": {
+        "content": {
+          "application/problem+json": {
+            "schema": {
+              "$ref": "#/components/schemas/Problem"
+            }
+          }
+        },
+        "description": "retry after the given number of seconds",
+        "headers": {
+          "Retry-After": {
+            "schema": {
+              "minimum": 1,
+              "type": "integer"
+            }
+          }
+        }
+      }
+    },
+    "schemas": {
+      "Ack": {
+        "properties": {
+          "id": {
+            "type": "string"
+          },
+          "t": {
+            "type": "number"
+          },
+          "type": {
+            "const": "ack"
+          }
+        },
+        "required": [
+          "type",
+          "t"
+        ],
+        "type": "object"
+      },
+      "ClientMessage": {
+        "$ref": "#/components/schemas/Command"
+      },
+      "Command": {
+        "additionalProperties": false,
+        "description": "A live command (WebSocket, or the body of POST /api/runs/{id}/commands, where type may be left out).",
+        "properties": {
+          "accel": {
+            "items": {
+              "type": "number"
+            },
+            "maxItems": 3,
+            "minItems": 3,
+            "type": "array"
+          },
+          "blend": {
+            "exclusiveMinimum": 0,
+            "type": "number"
+          },
+          "command": {
+            "enum": [
+              "setpoint",
+              "pause",
+              "resume",
+              "pace",
+              "gust",
+              "fault",
+              "mass"
+            ],
+            "type": "string"
+          },
+          "duration": {
+            "exclusiveMinimum": 0,
+            "type": "number"
+          },
+          "effectiveness": {
+            "maximum": 1,
+            "minimum": 0,
+            "type": "number"
+          },
+          "id": {
+            "maxLength": 200,
+            "type": "string"
+          },
+          "known_to_allocator": {
+            "type": "boolean"
+          },
+          "psi": {
+            "type": "number"
+          },
+          "rotor": {
+            "maximum": 8,
+            "minimum": 1,
+            "type": "integer"
+          },
+          "scale": {
+            "exclusiveMinimum": 0,
+            "type": "number"
+          },
+          "type": {
+            "const": "command"
+          },
+          "value": {
+            "minimum": 0,
+            "type": "number"
+          },
+          "x": {
+            "type": "number"
+          },
+          "y": {
+            "type": "number"
+          },
+          "z": {
+            "type": "number"
+          }
+        },
+        "required": [
+          "command"
+        ],
+        "type": "object"
+      },
+      "CommandError": {
+        "properties": {
+          "detail": {
+            "type": "string"
+          },
+          "id": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "type": {
+            "const": "error"
+          }
+        },
+        "required": [
+          "type",
+          "detail"
+        ],
+        "type": "object"
+      },
+      "Compare": {
+        "properties": {
+          "ids": {
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "metrics": {
+            "additionalProperties": {
+              "type": "array"
+            },
+            "description": "each metric (path like rmse/x) with one value per run, in the order of ids",
+            "type": "object"
+          },
+          "runs": {
+            "items": {
+              "type": "object"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "ids",
+          "runs",
+          "metrics"
+        ],
+        "type": "object"
+      },
+      "Controllers": {
+        "properties": {
+          "controllers": {
+            "items": {
+              "properties": {
+                "config": {
+                  "$ref": "#/components/schemas/RunConfig/properties/controller"
+                },
+                "type": {
+                  "enum": [
+                    "it2_adaptive",
+                    "t1_adaptive",
+                    "smc",
+                    "pid"
+                  ],
+                  "type": "string"
+                }
+              },
+              "required": [
+                "type",
+                "config"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "controllers"
+        ],
+        "type": "object"
+      },
+      "Event": {
+        "properties": {
+          "detail": {
+            "type": "string"
+          },
+          "kind": {
+            "type": "string"
+          },
+          "t": {
+            "description": "simulation time [s]",
+            "type": "number"
+          }
+        },
+        "required": [
+          "t",
+          "kind"
+        ],
+        "type": "object"
+      },
+      "FieldError": {
+        "additionalProperties": false,
+        "properties": {
+          "detail": {
+            "type": "string"
+          },
+          "parameter": {
+            "type": "string"
+          },
+          "pointer": {
+            "description": "RFC 6901 JSON Pointer; empty for the whole document",
+            "type": "string"
+          }
+        },
+        "required": [
+          "pointer",
+          "detail"
+        ],
+        "type": "object"
+      },
+      "Health": {
+        "properties": {
+          "accepting": {
+            "type": "boolean"
+          },
+          "active_runs": {
+            "type": "integer"
+          },
+          "busy_workers": {
+            "type": "integer"
+          },
+          "git_commit": {
+            "type": "string"
+          },
+          "queue_depth": {
+            "type": "integer"
+          },
+          "status": {
+            "const": "ok"
+          },
+          "version": {
+            "type": "string"
+          },
+          "workers": {
+            "type": "integer"
+          }
+        },
+        "required": [
+          "status",
+          "version",
+          "workers",
+          "queue_depth"
+        ],
+        "type": "object"
+      },
+      "Links": {
+        "additionalProperties": false,
+        "properties": {
+          "cancel": {
+            "type": "string"
+          },
+          "commands": {
+            "type": "string"
+          },
+          "self": {
+            "type": "string"
+          },
+          "stream": {
+            "type": "string"
+          },
+          "telemetry": {
+            "type": "string"
+          }
+        },
+        "type": "object"
+      },
+      "Metrics": {
+        "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, realtime_factor",
+        "type": "object"
+      },
+      "Problem": {
+        "properties": {
+          "detail": {
+            "type": "string"
+          },
+          "errors": {
+            "items": {
+              "$ref": "#/components/schemas/FieldError"
+            },
+            "type": "array"
+          },
+          "id": {
+            "description": "the command id, for a refused command",
+            "type": "string"
+          },
+          "status": {
+            "maximum": 599,
+            "minimum": 400,
+            "type": "integer"
+          },
+          "title": {
+            "type": "string"
+          },
+          "type": {
+            "type": "string"
+          }
+        },
+        "required": [
+          "type",
+          "title",
+          "status",
+          "detail"
+        ],
+        "type": "object"
+      },
+      "Run": {
+        "properties": {
+          "columns": {
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "config": {
+            "$ref": "#/components/schemas/RunConfig"
+          },
+          "config_hash": {
+            "type": "string"
+          },
+          "controller": {
+            "type": "string"
+          },
+          "error": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "events": {
+            "items": {
+              "$ref": "#/components/schemas/Event"
+            },
+            "type": "array"
+          },
+          "git_commit": {
+            "type": "string"
+          },
+          "id": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "links": {
+            "$ref": "#/components/schemas/Links"
+          },
+          "metrics": {
+            "oneOf": [
+              {
+                "$ref": "#/components/schemas/Metrics"
+              },
+              {
+                "type": "null"
+              }
+            ]
+          },
+          "name": {
+            "type": "string"
+          },
+          "pace": {
+            "type": "number"
+          },
+          "paused": {
+            "type": "boolean"
+          },
+          "progress": {
+            "maximum": 1,
+            "minimum": 0,
+            "type": "number"
+          },
+          "scenario": {
+            "type": "string"
+          },
+          "sim_time": {
+            "type": "number"
+          },
+          "status": {
+            "$ref": "#/components/schemas/Status"
+          },
+          "telemetry_rows": {
+            "type": "integer"
+          },
+          "timings": {
+            "properties": {
+              "created_at": {
+                "type": "number"
+              },
+              "finished_at": {
+                "type": [
+                  "number",
+                  "null"
+                ]
+              },
+              "started_at": {
+                "type": [
+                  "number",
+                  "null"
+                ]
+              },
+              "wall_s": {
+                "type": [
+                  "number",
+                  "null"
+                ]
+              }
+            },
+            "type": "object"
+          },
+          "version": {
+            "type": "string"
+          }
+        },
+        "required": [
+          "id",
+          "status",
+          "config",
+          "progress",
+          "timings",
+          "metrics",
+          "error",
+          "events"
+        ],
+        "type": "object"
+      },
+      "RunConfig": {
+        "additionalProperties": false,
+        "description": "Every field is optional: the preset named by `scenario` fills the rest (the defaults shown are those of paper_nominal). Unknown fields are errors.",
+        "properties": {
+          "controller": {
+            "additionalProperties": false,
+            "description": "the controller and its gains",
+            "properties": {
+              "cold_start": {
+                "default": false,
+                "description": "θ_F = 0 and θ_g at its lower bound (§7)",
+                "type": "boolean"
+              },
+              "command_filter": {
+                "additionalProperties": false,
+                "description": "second-order filter of φ_d, θ_d (§7)",
+                "properties": {
+                  "wn": {
+                    "default": 20.0,
+                    "description": "natural frequency [rad/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "zeta": {
+                    "default": 0.9,
+                    "description": "damping ratio",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "fou": {
+                "default": "scaled",
+                "description": "footprint of uncertainty of the IT2 MFs (§5)",
+                "enum": [
+                  "scaled",
+                  "uncertain_sigma",
+                  "uncertain_mean"
+                ],
+                "type": "string"
+              },
+              "fou_delta": {
+                "default": 0.2,
+                "description": "δ of the uncertain_* FOUs",
+                "exclusiveMaximum": 1.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "phi": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 16.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 24.0,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      800.0,
+                      800.0,
+                      5.0,
+                      5.0
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      0.6,
+                      3.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 50.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": 0.0,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      5.0,
+                      100.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "pid": {
+                "additionalProperties": false,
+                "description": "cascaded PID baseline gains (§9)",
+                "properties": {
+                  "phi": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 5.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 40.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 0.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 400.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "psi": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 2.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 12.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 2.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 36.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "theta": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 5.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 40.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 0.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 400.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "x": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 3.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 8.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 10.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 16.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "y": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 3.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 8.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 10.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 16.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "z": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "i_limit": {
+                        "default": 8.0,
+                        "description": "bound on the integral term (anti-windup) [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kd": {
+                        "default": 16.0,
+                        "description": "derivative gain [1/s]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "ki": {
+                        "default": 100.0,
+                        "description": "integral gain [1/s^3]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      },
+                      "kp": {
+                        "default": 64.0,
+                        "description": "proportional gain [1/s^2]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  }
+                },
+                "type": "object"
+              },
+              "prior": {
+                "additionalProperties": false,
+                "description": "the controller's own nominal model (never the plant's true values)",
+                "properties": {
+                  "Ix": {
+                    "default": 0.042,
+                    "description": "nominal roll inertia [kg m^2]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  },
+                  "Iy": {
+                    "default": 0.042,
+                    "description": "nominal pitch inertia [kg m^2]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  },
+                  "Iz": {
+                    "default": 0.075,
+                    "description": "nominal yaw inertia [kg m^2]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  },
+                  "mass": {
+                    "default": 1.6,
+                    "description": "nominal mass [kg]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "psi": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 8.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 8.0,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      500.0,
+                      500.0,
+                      2.0,
+                      2.0
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      3.2,
+                      3.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 50.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": 0.0,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      3.0,
+                      60.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "smc": {
+                "additionalProperties": false,
+                "description": "sliding-mode baseline gains (§9)",
+                "properties": {
+                  "phi": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.5,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 16.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 30.0,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "psi": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.5,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 8.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 10.0,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "theta": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.5,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 16.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 30.0,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "x": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.15,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 5.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 2.5,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "y": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.15,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 5.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 2.5,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  },
+                  "z": {
+                    "additionalProperties": false,
+                    "properties": {
+                      "beta": {
+                        "default": 0.1,
+                        "description": "boundary layer of sat(s/β) [axis rate]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 1000000.0,
+                        "type": "number"
+                      },
+                      "c": {
+                        "default": 6.0,
+                        "description": "surface slope [1/s]",
+                        "exclusiveMinimum": 0.0,
+                        "maximum": 10000.0,
+                        "type": "number"
+                      },
+                      "k": {
+                        "default": 8.0,
+                        "description": "switching gain [axis accel]",
+                        "maximum": 1000000.0,
+                        "minimum": 0.0,
+                        "type": "number"
+                      }
+                    },
+                    "type": "object"
+                  }
+                },
+                "type": "object"
+              },
+              "switching": {
+                "default": "sat",
+                "description": "smc switching function: sat(s/β) or sign(s) (chatters)",
+                "enum": [
+                  "sat",
+                  "sign"
+                ],
+                "type": "string"
+              },
+              "theta": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 16.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 24.0,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      800.0,
+                      800.0,
+                      5.0,
+                      5.0
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      0.6,
+                      3.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 50.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": 0.0,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      5.0,
+                      100.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "tilt_max": {
+                "default": 0.5,
+                "description": "tilt limit before the inversion (§7) [rad]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1.4,
+                "type": "number"
+              },
+              "type": {
+                "default": "it2_adaptive",
+                "description": "which controller flies",
+                "enum": [
+                  "it2_adaptive",
+                  "t1_adaptive",
+                  "smc",
+                  "pid"
+                ],
+                "type": "string"
+              },
+              "type_reduction": {
+                "default": "fast",
+                "description": "type reduction: the paper's Karnik-Mendel iteration or the faster exact method",
+                "enum": [
+                  "fast",
+                  "km"
+                ],
+                "type": "string"
+              },
+              "x": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 8.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 1.5,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      100.0,
+                      100.0,
+                      0.2,
+                      0.2
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      3.0,
+                      2.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 10.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": 0.0,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      2.0,
+                      30.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "y": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 8.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 1.5,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      100.0,
+                      100.0,
+                      0.2,
+                      0.2
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      3.0,
+                      2.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 10.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": 0.0,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      2.0,
+                      30.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "z": {
+                "additionalProperties": false,
+                "description": "adaptive subsystem gains (§7)",
+                "properties": {
+                  "beta": {
+                    "default": 0.5,
+                    "description": "width β of the T1 hitting FLC (8)-(13) [axis rate]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000.0,
+                    "type": "number"
+                  },
+                  "c": {
+                    "default": 8.0,
+                    "description": "sliding surface slope, s = ė + c e (31) [1/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "eta": {
+                    "default": 16.0,
+                    "description": "hitting gain η of (31) [axis accel]",
+                    "maximum": 1000000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gamma": {
+                    "default": [
+                      5000.0,
+                      5000.0,
+                      0.01,
+                      0.01
+                    ],
+                    "description": "adaptation rates γ1..γ4 of (32)-(35)",
+                    "items": {
+                      "maximum": 1000000000.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "range": {
+                    "default": [
+                      3.0,
+                      2.0
+                    ],
+                    "description": "MF centres span [-r, r] for the state and for the rate (§5) [state, rate]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_f_bound": {
+                    "default": 30.0,
+                    "description": "projection bound M_F on |θ_F|",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_f_init": {
+                    "default": -9.81,
+                    "description": "initial consequents of F̂",
+                    "maximum": 1000000000.0,
+                    "minimum": -1000000000.0,
+                    "type": "number"
+                  },
+                  "theta_g_bounds": {
+                    "default": [
+                      0.2,
+                      2.0
+                    ],
+                    "description": "projection set [g_min, g_max] of θ_g",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 2,
+                    "minItems": 2,
+                    "type": "array"
+                  },
+                  "theta_g_init": {
+                    "default": null,
+                    "description": "initial consequents of ĝ; null: from the prior (g for x, y; 1/m; 1/I)",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000000000.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              }
+            },
+            "type": "object"
+          },
+          "disturbances": {
+            "additionalProperties": false,
+            "description": "wind, torque and gusts",
+            "properties": {
+              "gusts": {
+                "description": "windows of extra acceleration",
+                "items": {
+                  "additionalProperties": false,
+                  "properties": {
+                    "accel": {
+                      "default": [
+                        0.0,
+                        0.0,
+                        0.0
+                      ],
+                      "description": "acceleration added to ẍ, ÿ, z̈ [m/s^2]",
+                      "items": {
+                        "maximum": 100.0,
+                        "minimum": -100.0,
+                        "type": "number"
+                      },
+                      "maxItems": 3,
+                      "minItems": 3,
+                      "type": "array"
+                    },
+                    "duration": {
+                      "default": 1.0,
+                      "description": "length [s]",
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 3600.0,
+                      "type": "number"
+                    },
+                    "t": {
+                      "default": 0.0,
+                      "description": "start [s]",
+                      "maximum": 3600.0,
+                      "minimum": 0.0,
+                      "type": "number"
+                    }
+                  },
+                  "type": "object"
+                },
+                "maxItems": 64,
+                "type": "array"
+              },
+              "torque": {
+                "default": "none",
+                "description": "torque disturbances d1..d3: none or torque_ratio × (88)",
+                "enum": [
+                  "none",
+                  "paper"
+                ],
+                "type": "string"
+              },
+              "torque_ratio": {
+                "default": 0.1,
+                "description": "d_i = ratio × W_i",
+                "maximum": 100.0,
+                "minimum": -100.0,
+                "type": "number"
+              },
+              "wind": {
+                "default": "none",
+                "description": "wind W1..W3: none, the paper's (88), or constant",
+                "enum": [
+                  "none",
+                  "paper",
+                  "constant"
+                ],
+                "type": "string"
+              },
+              "wind_accel": {
+                "default": [
+                  0.0,
+                  0.0,
+                  0.0
+                ],
+                "description": "constant wind vector [m/s^2]",
+                "items": {
+                  "maximum": 100.0,
+                  "minimum": -100.0,
+                  "type": "number"
+                },
+                "maxItems": 3,
+                "minItems": 3,
+                "type": "array"
+              },
+              "wind_as": {
+                "default": "acceleration",
+                "description": "W enters as an acceleration (47) or as a force (W/m)",
+                "enum": [
+                  "acceleration",
+                  "force"
+                ],
+                "type": "string"
+              },
+              "wind_start": {
+                "default": 0.0,
+                "description": "constant wind starts [s]",
+                "maximum": 3600.0,
+                "minimum": 0.0,
+                "type": "number"
+              }
+            },
+            "type": "object"
+          },
+          "dt_control": {
+            "default": 0.001,
+            "description": "control period, a multiple of dt_plant [s]",
+            "maximum": 0.1,
+            "minimum": 1e-05,
+            "type": "number"
+          },
+          "dt_plant": {
+            "default": 0.001,
+            "description": "RK4 step [s]",
+            "maximum": 0.01,
+            "minimum": 1e-05,
+            "type": "number"
+          },
+          "duration": {
+            "default": 120.0,
+            "description": "simulated time [s]",
+            "exclusiveMinimum": 0.0,
+            "maximum": 3600.0,
+            "type": "number"
+          },
+          "faults": {
+            "description": "rotor effectiveness losses",
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "effectiveness": {
+                  "default": 0.0,
+                  "description": "λ: 0 lost, 1 healthy",
+                  "maximum": 1.0,
+                  "minimum": 0.0,
+                  "type": "number"
+                },
+                "known_to_allocator": {
+                  "default": true,
+                  "description": "the allocator excludes the rotor",
+                  "type": "boolean"
+                },
+                "rotor": {
+                  "default": 3,
+                  "description": "rotor 1..8",
+                  "maximum": 8.0,
+                  "minimum": 1.0,
+                  "type": "integer"
+                },
+                "t": {
+                  "default": 30.0,
+                  "description": "from this time [s]",
+                  "maximum": 3600.0,
+                  "minimum": 0.0,
+                  "type": "number"
+                }
+              },
+              "type": "object"
+            },
+            "maxItems": 64,
+            "type": "array"
+          },
+          "initial_state": {
+            "additionalProperties": false,
+            "description": "where the vehicle starts (on the ground at rest by default)",
+            "properties": {
+              "dphi": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "dpsi": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "dtheta": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "dx": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "dy": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "dz": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "phi": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "psi": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "theta": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "x": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "y": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              },
+              "z": {
+                "default": 0.0,
+                "description": "initial value [SI]",
+                "maximum": 1000.0,
+                "minimum": -1000.0,
+                "type": "number"
+              }
+            },
+            "type": "object"
+          },
+          "name": {
+            "default": "",
+            "description": "a label for people",
+            "maxLength": 200,
+            "type": "string"
+          },
+          "pace": {
+            "default": 0.0,
+            "description": "0: as fast as possible [× real time]",
+            "maximum": 1000.0,
+            "minimum": 0.0,
+            "type": "number"
+          },
+          "plant": {
+            "additionalProperties": false,
+            "description": "the true plant (§3, Table 2)",
+            "properties": {
+              "Ix": {
+                "default": 0.042,
+                "description": "roll inertia [kg m^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1000.0,
+                "type": "number"
+              },
+              "Iy": {
+                "default": 0.042,
+                "description": "pitch inertia [kg m^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1000.0,
+                "type": "number"
+              },
+              "Iz": {
+                "default": 0.075,
+                "description": "yaw inertia [kg m^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1000.0,
+                "type": "number"
+              },
+              "K1": {
+                "default": 0.0005567,
+                "description": "translational drag, x [N/(m/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "K2": {
+                "default": 0.0005567,
+                "description": "translational drag, y [N/(m/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "K3": {
+                "default": 0.0006354,
+                "description": "translational drag, z [N/(m/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "K4": {
+                "default": 0.0005567,
+                "description": "rotational drag, roll [N/(rad/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "K5": {
+                "default": 0.0005567,
+                "description": "rotational drag, pitch [N/(rad/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "K6": {
+                "default": 0.0006354,
+                "description": "rotational drag, yaw [N/(rad/s)]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "arm": {
+                "default": 0.23,
+                "description": "arm length l [m]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 10.0,
+                "type": "number"
+              },
+              "drag": {
+                "default": 3.232e-07,
+                "description": "drag-torque coefficient K_d (d) [N m s^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1.0,
+                "type": "number"
+              },
+              "g": {
+                "default": 9.81,
+                "description": "gravity [m/s^2]",
+                "maximum": 100.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "gyroscopic": {
+                "default": "paper",
+                "description": "signs of a6, a9 as printed, or derived from ω × H (§3)",
+                "enum": [
+                  "paper",
+                  "physical"
+                ],
+                "type": "string"
+              },
+              "lift": {
+                "default": 2.9842e-05,
+                "description": "lift coefficient K_p (b) [N s^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1.0,
+                "type": "number"
+              },
+              "mass": {
+                "default": 1.6,
+                "description": "vehicle mass m [kg]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1000.0,
+                "type": "number"
+              },
+              "motor_tau": {
+                "default": 0.0,
+                "description": "first-order motor lag (0: ideal) [s]",
+                "maximum": 1.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "rotational_drag": {
+                "default": "paper",
+                "description": "a5 φ̇² as printed, or φ̇|φ̇| opposing motion (§3)",
+                "enum": [
+                  "paper",
+                  "signed"
+                ],
+                "type": "string"
+              },
+              "rotor_inertia": {
+                "default": 2.8385e-05,
+                "description": "rotor inertia J_H [kg m^2]",
+                "maximum": 1.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "thrust_max": {
+                "default": 6.0,
+                "description": "per-rotor thrust limit [N]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1000.0,
+                "type": "number"
+              }
+            },
+            "type": "object"
+          },
+          "record_every": {
+            "default": 10,
+            "description": "keep one telemetry row every N control steps",
+            "maximum": 1000000.0,
+            "minimum": 1.0,
+            "type": "integer"
+          },
+          "reference": {
+            "anyOf": [
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "steps": {
+                    "description": "quintic blends of one channel to a new value",
+                    "items": {
+                      "additionalProperties": false,
+                      "properties": {
+                        "axis": {
+                          "default": "z",
+                          "description": "channel",
+                          "enum": [
+                            "x",
+                            "y",
+                            "z",
+                            "psi"
+                          ],
+                          "type": "string"
+                        },
+                        "duration": {
+                          "default": 8.0,
+                          "description": "length of the blend [s]",
+                          "exclusiveMinimum": 0.0,
+                          "maximum": 3600.0,
+                          "type": "number"
+                        },
+                        "t": {
+                          "default": 0.0,
+                          "description": "start of the blend [s]",
+                          "maximum": 3600.0,
+                          "minimum": 0.0,
+                          "type": "number"
+                        },
+                        "to": {
+                          "default": 0.0,
+                          "description": "value reached [m or rad]",
+                          "maximum": 1000.0,
+                          "minimum": -1000.0,
+                          "type": "number"
+                        }
+                      },
+                      "type": "object"
+                    },
+                    "maxItems": 64,
+                    "type": "array"
+                  },
+                  "type": {
+                    "description": "shape of the reference trajectory",
+                    "enum": [
+                      "steps"
+                    ],
+                    "type": "string"
+                  }
+                },
+                "type": "object"
+              },
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "climb": {
+                    "default": 4.0,
+                    "description": "length of the climb blend [s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 3600.0,
+                    "type": "number"
+                  },
+                  "t_start": {
+                    "default": 0.0,
+                    "description": "when the climb starts [s]",
+                    "maximum": 3600.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "target": {
+                    "default": [
+                      0.0,
+                      0.0,
+                      1.5,
+                      0.0
+                    ],
+                    "description": "x, y, z, ψ to hold [m, m, m, rad]",
+                    "items": {
+                      "maximum": 1000.0,
+                      "minimum": -1000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 4,
+                    "minItems": 4,
+                    "type": "array"
+                  },
+                  "type": {
+                    "description": "shape of the reference trajectory",
+                    "enum": [
+                      "hover"
+                    ],
+                    "type": "string"
+                  }
+                },
+                "type": "object"
+              },
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "altitude": {
+                    "default": 1.5,
+                    "description": "height of the path [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "climb_rate": {
+                    "default": 0.05,
+                    "description": "vertical speed [m/s]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "omega": {
+                    "default": 0.5,
+                    "description": "angular rate along the path [rad/s]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "radius": {
+                    "default": 1.0,
+                    "description": "helix radius / figure-8 x amplitude [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "ramp": {
+                    "default": 4.0,
+                    "description": "fade-in of the path [s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 3600.0,
+                    "type": "number"
+                  },
+                  "type": {
+                    "description": "shape of the reference trajectory",
+                    "enum": [
+                      "helix"
+                    ],
+                    "type": "string"
+                  }
+                },
+                "type": "object"
+              },
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "altitude": {
+                    "default": 1.5,
+                    "description": "height of the path [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "omega": {
+                    "default": 0.5,
+                    "description": "angular rate along the path [rad/s]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "radius": {
+                    "default": 1.0,
+                    "description": "helix radius / figure-8 x amplitude [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "ramp": {
+                    "default": 4.0,
+                    "description": "fade-in of the path [s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 3600.0,
+                    "type": "number"
+                  },
+                  "type": {
+                    "description": "shape of the reference trajectory",
+                    "enum": [
+                      "figure8"
+                    ],
+                    "type": "string"
+                  },
+                  "width": {
+                    "default": 0.5,
+                    "description": "figure-8 y amplitude [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "type": {
+                    "description": "shape of the reference trajectory",
+                    "enum": [
+                      "waypoints"
+                    ],
+                    "type": "string"
+                  },
+                  "waypoints": {
+                    "description": "rest-to-rest quintic segments",
+                    "items": {
+                      "additionalProperties": false,
+                      "properties": {
+                        "psi": {
+                          "default": 0.0,
+                          "description": "[rad]",
+                          "maximum": 1000.0,
+                          "minimum": -1000.0,
+                          "type": "number"
+                        },
+                        "t": {
+                          "default": 0.0,
+                          "description": "arrival time [s]",
+                          "exclusiveMinimum": 0.0,
+                          "maximum": 3600.0,
+                          "type": "number"
+                        },
+                        "x": {
+                          "default": 0.0,
+                          "description": "[m]",
+                          "maximum": 1000.0,
+                          "minimum": -1000.0,
+                          "type": "number"
+                        },
+                        "y": {
+                          "default": 0.0,
+                          "description": "[m]",
+                          "maximum": 1000.0,
+                          "minimum": -1000.0,
+                          "type": "number"
+                        },
+                        "z": {
+                          "default": 0.0,
+                          "description": "[m]",
+                          "maximum": 1000.0,
+                          "minimum": -1000.0,
+                          "type": "number"
+                        }
+                      },
+                      "type": "object"
+                    },
+                    "maxItems": 64,
+                    "type": "array"
+                  }
+                },
+                "type": "object"
+              }
+            ],
+            "description": "the trajectory to track"
+          },
+          "scenario": {
+            "default": "paper_nominal",
+            "description": "the preset that fills every field not given",
+            "enum": [
+              "hover",
+              "paper_nominal",
+              "paper",
+              "helix",
+              "figure8",
+              "rotor_failure"
+            ],
+            "type": "string"
+          },
+          "seed": {
+            "default": 1,
+            "description": "seed of every random element",
+            "maximum": 9.007199254740991e+15,
+            "minimum": 0.0,
+            "type": "integer"
+          },
+          "sensors": {
+            "additionalProperties": false,
+            "description": "what the controller measures",
+            "properties": {
+              "bias": {
+                "additionalProperties": false,
+                "description": "bias per state",
+                "properties": {
+                  "dphi": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "dpsi": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "dtheta": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "dx": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "dy": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "dz": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "phi": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "psi": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "theta": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "x": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "y": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  },
+                  "z": {
+                    "default": 0.0,
+                    "description": "bias [SI]",
+                    "maximum": 100.0,
+                    "minimum": -100.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "delay": {
+                "default": 0.0,
+                "description": "measurement delay [s]",
+                "maximum": 1.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "noise_std": {
+                "additionalProperties": false,
+                "description": "Gaussian noise per state",
+                "properties": {
+                  "dphi": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "dpsi": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "dtheta": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "dx": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "dy": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "dz": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "phi": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "psi": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "theta": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "x": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "y": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "z": {
+                    "default": 0.0,
+                    "description": "std [SI]",
+                    "maximum": 100.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              }
+            },
+            "type": "object"
+          },
+          "stream_hz": {
+            "default": 30.0,
+            "description": "WebSocket frame rate [Hz]",
+            "exclusiveMinimum": 0.0,
+            "maximum": 240.0,
+            "type": "number"
+          },
+          "variations": {
+            "description": "plant changes the controller is not told of",
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "inertia_scale": {
+                  "default": 1.0,
+                  "description": "inertias × nominal",
+                  "exclusiveMinimum": 0.0,
+                  "maximum": 100.0,
+                  "type": "number"
+                },
+                "mass_scale": {
+                  "default": 1.0,
+                  "description": "mass × nominal",
+                  "exclusiveMinimum": 0.0,
+                  "maximum": 100.0,
+                  "type": "number"
+                },
+                "t": {
+                  "default": 60.0,
+                  "description": "from this time [s]",
+                  "maximum": 3600.0,
+                  "minimum": 0.0,
+                  "type": "number"
+                }
+              },
+              "type": "object"
+            },
+            "maxItems": 64,
+            "type": "array"
+          }
+        },
+        "title": "octosim run config",
+        "type": "object"
+      },
+      "RunCreated": {
+        "properties": {
+          "config": {
+            "$ref": "#/components/schemas/RunConfig"
+          },
+          "id": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "links": {
+            "$ref": "#/components/schemas/Links"
+          },
+          "status": {
+            "const": "queued"
+          }
+        },
+        "required": [
+          "id",
+          "status",
+          "config",
+          "links"
+        ],
+        "type": "object"
+      },
+      "RunId": {
+        "description": "16 characters of lowercase Crockford base32, time-sortable",
+        "pattern": "^[0-9a-hjkmnp-tv-z]{16}$",
+        "type": "string"
+      },
+      "RunList": {
+        "properties": {
+          "next_cursor": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "runs": {
+            "items": {
+              "$ref": "#/components/schemas/RunSummary"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "runs",
+          "next_cursor"
+        ],
+        "type": "object"
+      },
+      "RunSummary": {
+        "properties": {
+          "controller": {
+            "type": "string"
+          },
+          "created_at": {
+            "type": "number"
+          },
+          "error": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "finished_at": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "id": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "metrics": {
+            "description": "headline metrics",
+            "type": [
+              "object",
+              "null"
+            ]
+          },
+          "name": {
+            "type": "string"
+          },
+          "paused": {
+            "type": "boolean"
+          },
+          "progress": {
+            "maximum": 1,
+            "minimum": 0,
+            "type": "number"
+          },
+          "scenario": {
+            "type": "string"
+          },
+          "sim_time": {
+            "type": "number"
+          },
+          "started_at": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "status": {
+            "$ref": "#/components/schemas/Status"
+          }
+        },
+        "required": [
+          "id",
+          "status",
+          "progress"
+        ],
+        "type": "object"
+      },
+      "Scenarios": {
+        "properties": {
+          "scenarios": {
+            "items": {
+              "properties": {
+                "config": {
+                  "$ref": "#/components/schemas/RunConfig"
+                },
+                "description": {
+                  "type": "string"
+                },
+                "name": {
+                  "type": "string"
+                }
+              },
+              "required": [
+                "name",
+                "description",
+                "config"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "scenarios"
+        ],
+        "type": "object"
+      },
+      "ServerMessage": {
+        "description": "WebSocket messages from the server, one JSON text message each.",
+        "oneOf": [
+          {
+            "properties": {
+              "columns": {
+                "items": {
+                  "type": "string"
+                },
+                "type": "array"
+              },
+              "history": {
+                "items": {
+                  "type": "array"
+                },
+                "maxItems": 4000,
+                "type": "array"
+              },
+              "run": {
+                "description": "the run config with id and status",
+                "type": "object"
+              },
+              "type": {
+                "const": "hello"
+              }
+            },
+            "required": [
+              "type",
+              "run",
+              "columns",
+              "history"
+            ],
+            "type": "object"
+          },
+          {
+            "properties": {
+              "rows": {
+                "items": {
+                  "type": "array"
+                },
+                "type": "array"
+              },
+              "type": {
+                "const": "frame"
+              }
+            },
+            "required": [
+              "type",
+              "rows"
+            ],
+            "type": "object"
+          },
+          {
+            "properties": {
+              "kind": {
+                "type": "string"
+              },
+              "t": {
+                "type": "number"
+              },
+              "type": {
+                "const": "event"
+              }
+            },
+            "required": [
+              "type",
+              "t",
+              "kind"
+            ],
+            "type": "object"
+          },
+          {
+            "$ref": "#/components/schemas/Ack"
+          },
+          {
+            "$ref": "#/components/schemas/CommandError"
+          },
+          {
+            "properties": {
+              "metrics": {
+                "oneOf": [
+                  {
+                    "$ref": "#/components/schemas/Metrics"
+                  },
+                  {
+                    "type": "null"
+                  }
+                ]
+              },
+              "reason": {
+                "type": "string"
+              },
+              "status": {
+                "$ref": "#/components/schemas/Status"
+              },
+              "type": {
+                "const": "end"
+              }
+            },
+            "required": [
+              "type",
+              "status"
+            ],
+            "type": "object"
+          }
+        ]
+      },
+      "Status": {
+        "enum": [
+          "queued",
+          "running",
+          "completed",
+          "diverged",
+          "cancelled",
+          "failed",
+          "interrupted"
+        ],
+        "type": "string"
+      },
+      "Telemetry": {
+        "additionalProperties": false,
+        "properties": {
+          "columns": {
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "rows": {
+            "items": {
+              "items": {
+                "type": [
+                  "number",
+                  "null"
+                ]
+              },
+              "type": "array"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "columns",
+          "rows"
+        ],
+        "type": "object"
+      }
+    },
+    "securitySchemes": {
+      "bearer": {
+        "scheme": "bearer",
+        "type": "http"
+      }
+    }
+  },
+  "info": {
+    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field as a JSON Pointer. With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
+    "summary": "A coaxial octorotor flown by an interval type-2 fuzzy adaptive controller, simulated on a server.",
+    "title": "octosim",
+    "version": "0.1.0"
+  },
+  "jsonSchemaDialect": "https://json-schema.org/draft/2020-12/schema",
+  "openapi": "3.1.0",
+  "paths": {
+    "/api/compare": {
+      "get": {
+        "parameters": [
+          {
+            "description": "comma-separated run ids (at most 20)",
+            "in": "query",
+            "name": "ids",
+            "required": true,
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Compare"
+                }
+              }
+            },
+            "description": "metrics side by side"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "summary": "metrics of several runs side by side"
+      }
+    },
+    "/api/controllers": {
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Controllers"
+                }
+              }
+            },
+            "description": "controllers"
+          }
+        },
+        "summary": "controller types with their full default configs"
+      }
+    },
+    "/api/health": {
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Health"
+                }
+              }
+            },
+            "description": "alive"
+          }
+        },
+        "summary": "liveness, version, workers, queue depth"
+      }
+    },
+    "/api/openapi.json": {
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {}
+            },
+            "description": "OpenAPI 3.1"
+          }
+        },
+        "summary": "this document"
+      }
+    },
+    "/api/runs": {
+      "get": {
+        "parameters": [
+          {
+            "in": "query",
+            "name": "status",
+            "schema": {
+              "$ref": "#/components/schemas/Status"
+            }
+          },
+          {
+            "in": "query",
+            "name": "limit",
+            "schema": {
+              "default": 50,
+              "maximum": 1000,
+              "minimum": 1,
+              "type": "integer"
+            }
+          },
+          {
+            "description": "next_cursor of the previous page",
+            "in": "query",
+            "name": "cursor",
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/RunList"
+                }
+              }
+            },
+            "description": "a page of runs"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "summary": "runs, newest first, with their headline metrics"
+      },
+      "post": {
+        "requestBody": {
+          "content": {
+            "application/json": {
+              "schema": {
+                "$ref": "#/components/schemas/RunConfig"
+              }
+            }
+          },
+          "required": false
+        },
+        "responses": {
+          "201": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/RunCreated"
+                }
+              }
+            },
+            "description": "queued",
+            "headers": {
+              "Location": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "415": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "429": {
+            "$ref": "#/components/responses/RetryLater"
+          },
+          "503": {
+            "$ref": "#/components/responses/RetryLater"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "validate a config and queue a run"
+      }
+    },
+    "/api/runs/{id}": {
+      "delete": {
+        "responses": {
+          "204": {
+            "description": "deleted"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "remove a finished run and its data"
+      },
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Run"
+                }
+              }
+            },
+            "description": "the run"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "summary": "config, status, progress, timings, metrics, error and events of a run"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ]
+    },
+    "/api/runs/{id}/cancel": {
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ],
+      "post": {
+        "responses": {
+          "202": {
+            "description": "cancelling"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "stop a queued or running run"
+      }
+    },
+    "/api/runs/{id}/commands": {
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ],
+      "post": {
+        "requestBody": {
+          "content": {
+            "application/json": {
+              "schema": {
+                "$ref": "#/components/schemas/Command"
+              }
+            }
+          },
+          "required": true
+        },
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Ack"
+                }
+              }
+            },
+            "description": "applied"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "422": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "504": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "a live command to a queued or running run (the WebSocket's command message)"
+      }
+    },
+    "/api/runs/{id}/stream": {
+      "get": {
+        "responses": {
+          "101": {
+            "description": "switching to WebSocket"
+          },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "426": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "503": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ]
+    },
+    "/api/runs/{id}/telemetry": {
+      "get": {
+        "parameters": [
+          {
+            "in": "query",
+            "name": "format",
+            "schema": {
+              "default": "json",
+              "enum": [
+                "json",
+                "csv"
+              ],
+              "type": "string"
+            }
+          },
+          {
+            "description": "simulated seconds, inclusive",
+            "in": "query",
+            "name": "from",
+            "schema": {
+              "type": "number"
+            }
+          },
+          {
+            "description": "simulated seconds, inclusive",
+            "in": "query",
+            "name": "to",
+            "schema": {
+              "type": "number"
+            }
+          },
+          {
+            "description": "keep every N-th row",
+            "in": "query",
+            "name": "every",
+            "schema": {
+              "default": 1,
+              "maximum": 1000000,
+              "minimum": 1,
+              "type": "integer"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Telemetry"
+                }
+              },
+              "text/csv": {
+                "schema": {
+                  "description": "a header line of column names, then one line per row, numbers shortest round-trip",
+                  "type": "string"
+                }
+              }
+            },
+            "description": "rows"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "summary": "recorded rows"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ]
+    },
+    "/api/scenarios": {
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Scenarios"
+                }
+              }
+            },
+            "description": "presets"
+          }
+        },
+        "summary": "the presets with their full configs"
+      }
+    },
+    "/metrics": {
+      "get": {
+        "responses": {
+          "200": {
+            "content": {
+              "text/plain": {}
+            },
+            "description": "metrics"
+          }
+        },
+        "summary": "Prometheus text: runs by status, queue depth, busy workers, steps/s, WebSocket clients, dropped frames, HTTP requests by code"
+      }
+    }
+  },
+  "servers": [
+    {
+      "url": "/"
+    }
+  ]
+}

@@ -1,0 +1,245 @@
+#include "http/openapi.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "config/json_schema.hpp"
+
+namespace octosim::http {
+
+namespace {
+
+// Everything but the run config's schema (components.schemas.RunConfig, generated).
+constexpr const char* kSkeleton = R"json({
+  "openapi": "3.1.0",
+  "jsonSchemaDialect": "https://json-schema.org/draft/2020-12/schema",
+  "info": {
+    "title": "octosim",
+    "summary": "A coaxial octorotor flown by an interval type-2 fuzzy adaptive controller, simulated on a server.",
+    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field as a JSON Pointer. With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
+    "version": "0"
+  },
+  "servers": [{"url": "/"}],
+  "components": {
+    "securitySchemes": {"bearer": {"type": "http", "scheme": "bearer"}},
+    "parameters": {
+      "RunId": {"name": "id", "in": "path", "required": true, "schema": {"$ref": "#/components/schemas/RunId"}}
+    },
+    "responses": {
+      "Problem": {"description": "an error", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}},
+      "RetryLater": {
+        "description": "retry after the given number of seconds",
+        "headers": {"Retry-After": {"schema": {"type": "integer", "minimum": 1}}},
+        "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}
+      }
+    },
+    "schemas": {
+      "RunId": {"type": "string", "pattern": "^[0-9a-hjkmnp-tv-z]{16}$", "description": "16 characters of lowercase Crockford base32, time-sortable"},
+      "Status": {"type": "string", "enum": ["queued", "running", "completed", "diverged", "cancelled", "failed", "interrupted"]},
+      "FieldError": {
+        "type": "object", "additionalProperties": false, "required": ["pointer", "detail"],
+        "properties": {"pointer": {"type": "string", "description": "RFC 6901 JSON Pointer; empty for the whole document"}, "detail": {"type": "string"}, "parameter": {"type": "string"}}
+      },
+      "Problem": {
+        "type": "object", "required": ["type", "title", "status", "detail"],
+        "properties": {
+          "type": {"type": "string"}, "title": {"type": "string"}, "status": {"type": "integer", "minimum": 400, "maximum": 599},
+          "detail": {"type": "string"}, "errors": {"type": "array", "items": {"$ref": "#/components/schemas/FieldError"}},
+          "id": {"type": "string", "description": "the command id, for a refused command"}
+        }
+      },
+      "Metrics": {"type": "object", "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, realtime_factor"},
+      "Links": {
+        "type": "object", "additionalProperties": false,
+        "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}
+      },
+      "Event": {
+        "type": "object", "required": ["t", "kind"],
+        "properties": {"t": {"type": "number", "description": "simulation time [s]"}, "kind": {"type": "string"}, "detail": {"type": "string"}}
+      },
+      "Health": {
+        "type": "object", "required": ["status", "version", "workers", "queue_depth"],
+        "properties": {
+          "status": {"const": "ok"}, "version": {"type": "string"}, "git_commit": {"type": "string"},
+          "workers": {"type": "integer"}, "busy_workers": {"type": "integer"}, "queue_depth": {"type": "integer"},
+          "active_runs": {"type": "integer"}, "accepting": {"type": "boolean"}
+        }
+      },
+      "Scenarios": {
+        "type": "object", "required": ["scenarios"],
+        "properties": {"scenarios": {"type": "array", "items": {
+          "type": "object", "required": ["name", "description", "config"],
+          "properties": {"name": {"type": "string"}, "description": {"type": "string"}, "config": {"$ref": "#/components/schemas/RunConfig"}}}}}
+      },
+      "Controllers": {
+        "type": "object", "required": ["controllers"],
+        "properties": {"controllers": {"type": "array", "items": {
+          "type": "object", "required": ["type", "config"],
+          "properties": {"type": {"type": "string", "enum": ["it2_adaptive", "t1_adaptive", "smc", "pid"]}, "config": {"$ref": "#/components/schemas/RunConfig/properties/controller"}}}}}
+      },
+      "RunCreated": {
+        "type": "object", "required": ["id", "status", "config", "links"],
+        "properties": {"id": {"$ref": "#/components/schemas/RunId"}, "status": {"const": "queued"}, "config": {"$ref": "#/components/schemas/RunConfig"}, "links": {"$ref": "#/components/schemas/Links"}}
+      },
+      "RunSummary": {
+        "type": "object", "required": ["id", "status", "progress"],
+        "properties": {
+          "id": {"$ref": "#/components/schemas/RunId"}, "name": {"type": "string"}, "scenario": {"type": "string"}, "controller": {"type": "string"},
+          "status": {"$ref": "#/components/schemas/Status"}, "paused": {"type": "boolean"}, "progress": {"type": "number", "minimum": 0, "maximum": 1},
+          "sim_time": {"type": "number"}, "created_at": {"type": "number"}, "started_at": {"type": ["number", "null"]}, "finished_at": {"type": ["number", "null"]},
+          "error": {"type": ["string", "null"]}, "metrics": {"type": ["object", "null"], "description": "headline metrics"}
+        }
+      },
+      "RunList": {
+        "type": "object", "required": ["runs", "next_cursor"],
+        "properties": {"runs": {"type": "array", "items": {"$ref": "#/components/schemas/RunSummary"}}, "next_cursor": {"type": ["string", "null"]}}
+      },
+      "Run": {
+        "type": "object", "required": ["id", "status", "config", "progress", "timings", "metrics", "error", "events"],
+        "properties": {
+          "id": {"$ref": "#/components/schemas/RunId"}, "name": {"type": "string"}, "scenario": {"type": "string"}, "controller": {"type": "string"},
+          "status": {"$ref": "#/components/schemas/Status"}, "paused": {"type": "boolean"}, "pace": {"type": "number"},
+          "progress": {"type": "number", "minimum": 0, "maximum": 1}, "sim_time": {"type": "number"},
+          "config": {"$ref": "#/components/schemas/RunConfig"},
+          "timings": {"type": "object", "properties": {"created_at": {"type": "number"}, "started_at": {"type": ["number", "null"]}, "finished_at": {"type": ["number", "null"]}, "wall_s": {"type": ["number", "null"]}}},
+          "metrics": {"oneOf": [{"$ref": "#/components/schemas/Metrics"}, {"type": "null"}]},
+          "error": {"type": ["string", "null"]},
+          "events": {"type": "array", "items": {"$ref": "#/components/schemas/Event"}},
+          "version": {"type": "string"}, "git_commit": {"type": "string"}, "config_hash": {"type": "string"},
+          "columns": {"type": "array", "items": {"type": "string"}}, "telemetry_rows": {"type": "integer"},
+          "links": {"$ref": "#/components/schemas/Links"}
+        }
+      },
+      "Telemetry": {
+        "type": "object", "additionalProperties": false, "required": ["columns", "rows"],
+        "properties": {"columns": {"type": "array", "items": {"type": "string"}}, "rows": {"type": "array", "items": {"type": "array", "items": {"type": ["number", "null"]}}}}
+      },
+      "Compare": {
+        "type": "object", "required": ["ids", "runs", "metrics"],
+        "properties": {
+          "ids": {"type": "array", "items": {"type": "string"}},
+          "runs": {"type": "array", "items": {"type": "object"}},
+          "metrics": {"type": "object", "description": "each metric (path like rmse/x) with one value per run, in the order of ids", "additionalProperties": {"type": "array"}}
+        }
+      },
+      "Command": {
+        "description": "A live command (WebSocket, or the body of POST /api/runs/{id}/commands, where type may be left out).",
+        "type": "object", "required": ["command"],
+        "properties": {
+          "type": {"const": "command"}, "id": {"type": "string", "maxLength": 200}, "command": {"type": "string", "enum": ["setpoint", "pause", "resume", "pace", "gust", "fault", "mass"]},
+          "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}, "psi": {"type": "number"}, "blend": {"type": "number", "exclusiveMinimum": 0},
+          "value": {"type": "number", "minimum": 0},
+          "accel": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3}, "duration": {"type": "number", "exclusiveMinimum": 0},
+          "rotor": {"type": "integer", "minimum": 1, "maximum": 8}, "effectiveness": {"type": "number", "minimum": 0, "maximum": 1}, "known_to_allocator": {"type": "boolean"},
+          "scale": {"type": "number", "exclusiveMinimum": 0}
+        },
+        "additionalProperties": false
+      },
+      "Ack": {"type": "object", "required": ["type", "t"], "properties": {"type": {"const": "ack"}, "id": {"type": "string"}, "t": {"type": "number"}}},
+      "CommandError": {"type": "object", "required": ["type", "detail"], "properties": {"type": {"const": "error"}, "id": {"type": ["string", "null"]}, "detail": {"type": "string"}}},
+      "ClientMessage": {"$ref": "#/components/schemas/Command"},
+      "ServerMessage": {
+        "description": "WebSocket messages from the server, one JSON text message each.",
+        "oneOf": [
+          {"type": "object", "required": ["type", "run", "columns", "history"], "properties": {
+            "type": {"const": "hello"}, "run": {"type": "object", "description": "the run config with id and status"},
+            "columns": {"type": "array", "items": {"type": "string"}}, "history": {"type": "array", "maxItems": 4000, "items": {"type": "array"}}}},
+          {"type": "object", "required": ["type", "rows"], "properties": {"type": {"const": "frame"}, "rows": {"type": "array", "items": {"type": "array"}}}},
+          {"type": "object", "required": ["type", "t", "kind"], "properties": {"type": {"const": "event"}, "t": {"type": "number"}, "kind": {"type": "string"}}},
+          {"$ref": "#/components/schemas/Ack"},
+          {"$ref": "#/components/schemas/CommandError"},
+          {"type": "object", "required": ["type", "status"], "properties": {"type": {"const": "end"}, "status": {"$ref": "#/components/schemas/Status"}, "metrics": {"oneOf": [{"$ref": "#/components/schemas/Metrics"}, {"type": "null"}]}, "reason": {"type": "string"}}}
+        ]
+      }
+    }
+  },
+  "paths": {
+    "/api/health": {"get": {"summary": "liveness, version, workers, queue depth", "responses": {"200": {"description": "alive", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Health"}}}}}}},
+    "/api/scenarios": {"get": {"summary": "the presets with their full configs", "responses": {"200": {"description": "presets", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Scenarios"}}}}}}},
+    "/api/controllers": {"get": {"summary": "controller types with their full default configs", "responses": {"200": {"description": "controllers", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Controllers"}}}}}}},
+    "/api/runs": {
+      "get": {
+        "summary": "runs, newest first, with their headline metrics",
+        "parameters": [
+          {"name": "status", "in": "query", "schema": {"$ref": "#/components/schemas/Status"}},
+          {"name": "limit", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 50}},
+          {"name": "cursor", "in": "query", "schema": {"type": "string"}, "description": "next_cursor of the previous page"}
+        ],
+        "responses": {"200": {"description": "a page of runs", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunList"}}}}, "400": {"$ref": "#/components/responses/Problem"}}
+      },
+      "post": {
+        "summary": "validate a config and queue a run",
+        "security": [{}, {"bearer": []}],
+        "requestBody": {"required": false, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunConfig"}}}},
+        "responses": {
+          "201": {"description": "queued", "headers": {"Location": {"schema": {"type": "string"}}}, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunCreated"}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"},
+          "413": {"$ref": "#/components/responses/Problem"}, "415": {"$ref": "#/components/responses/Problem"},
+          "429": {"$ref": "#/components/responses/RetryLater"}, "503": {"$ref": "#/components/responses/RetryLater"}
+        }
+      }
+    },
+    "/api/runs/{id}": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "get": {"summary": "config, status, progress, timings, metrics, error and events of a run", "responses": {"200": {"description": "the run", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Run"}}}}, "404": {"$ref": "#/components/responses/Problem"}}},
+      "delete": {"summary": "remove a finished run and its data", "security": [{}, {"bearer": []}], "responses": {"204": {"description": "deleted"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "409": {"$ref": "#/components/responses/Problem"}}}
+    },
+    "/api/runs/{id}/telemetry": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "get": {
+        "summary": "recorded rows",
+        "parameters": [
+          {"name": "format", "in": "query", "schema": {"type": "string", "enum": ["json", "csv"], "default": "json"}},
+          {"name": "from", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
+          {"name": "to", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
+          {"name": "every", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 1}, "description": "keep every N-th row"}
+        ],
+        "responses": {
+          "200": {"description": "rows", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Telemetry"}}, "text/csv": {"schema": {"type": "string", "description": "a header line of column names, then one line per row, numbers shortest round-trip"}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}
+        }
+      }
+    },
+    "/api/runs/{id}/commands": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "post": {
+        "summary": "a live command to a queued or running run (the WebSocket's command message)",
+        "security": [{}, {"bearer": []}],
+        "requestBody": {"required": true, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Command"}}}},
+        "responses": {
+          "200": {"description": "applied", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Ack"}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"}, "422": {"$ref": "#/components/responses/Problem"}, "504": {"$ref": "#/components/responses/Problem"}
+        }
+      }
+    },
+    "/api/runs/{id}/cancel": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "post": {"summary": "stop a queued or running run", "security": [{}, {"bearer": []}], "responses": {"202": {"description": "cancelling"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "409": {"$ref": "#/components/responses/Problem"}}}
+    },
+    "/api/runs/{id}/stream": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "get": {"summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage", "responses": {"101": {"description": "switching to WebSocket"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "426": {"$ref": "#/components/responses/Problem"}, "503": {"$ref": "#/components/responses/Problem"}}}
+    },
+    "/api/compare": {
+      "get": {
+        "summary": "metrics of several runs side by side",
+        "parameters": [{"name": "ids", "in": "query", "required": true, "schema": {"type": "string"}, "description": "comma-separated run ids (at most 20)"}],
+        "responses": {"200": {"description": "metrics side by side", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Compare"}}}}, "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}}
+      }
+    },
+    "/api/openapi.json": {"get": {"summary": "this document", "responses": {"200": {"description": "OpenAPI 3.1", "content": {"application/json": {}}}}}},
+    "/metrics": {"get": {"summary": "Prometheus text: runs by status, queue depth, busy workers, steps/s, WebSocket clients, dropped frames, HTTP requests by code", "responses": {"200": {"description": "metrics", "content": {"text/plain": {}}}}}}
+  }
+})json";
+
+}  // namespace
+
+nlohmann::json openapi_document(const std::string& version) {
+  nlohmann::json doc = nlohmann::json::parse(kSkeleton);
+  doc["info"]["version"] = version;
+  doc["components"]["schemas"]["RunConfig"] = config::run_config_schema();
+  doc["components"]["schemas"]["RunConfig"].erase("$schema");
+  return doc;
+}
+
+}  // namespace octosim::http

@@ -1,0 +1,79 @@
+#include "http/problem.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace octosim::http {
+
+const char* status_title(int status) {
+  switch (status) {
+    case 200:
+      return "OK";
+    case 201:
+      return "Created";
+    case 202:
+      return "Accepted";
+    case 204:
+      return "No Content";
+    case 304:
+      return "Not Modified";
+    case 400:
+      return "Bad Request";
+    case 401:
+      return "Unauthorized";
+    case 403:
+      return "Forbidden";
+    case 404:
+      return "Not Found";
+    case 405:
+      return "Method Not Allowed";
+    case 408:
+      return "Request Timeout";
+    case 409:
+      return "Conflict";
+    case 411:
+      return "Length Required";
+    case 413:
+      return "Content Too Large";
+    case 414:
+      return "URI Too Long";
+    case 415:
+      return "Unsupported Media Type";
+    case 422:
+      return "Unprocessable Content";
+    case 429:
+      return "Too Many Requests";
+    case 431:
+      return "Request Header Fields Too Large";
+    case 500:
+      return "Internal Server Error";
+    case 501:
+      return "Not Implemented";
+    case 503:
+      return "Service Unavailable";
+    case 504:
+      return "Gateway Timeout";
+    default:
+      return "Error";
+  }
+}
+
+Response problem(int status, std::string detail, std::string slug,
+                 const std::vector<config::FieldError>& errors) {
+  nlohmann::json p = {{"type", slug.empty() ? std::string("about:blank") : "urn:octosim:problem:" + slug},
+                      {"title", status_title(status)},
+                      {"status", status},
+                      {"detail", std::move(detail)}};
+  if (!errors.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& e : errors) list.push_back({{"pointer", e.pointer}, {"detail", e.detail}});
+    p["errors"] = std::move(list);
+  }
+  Response r;
+  r.status = status;
+  r.content_type = kProblemJson;
+  // Invalid UTF-8 from a client (echoed in a detail) is replaced, never a throw.
+  r.body = p.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return r;
+}
+
+}  // namespace octosim::http
