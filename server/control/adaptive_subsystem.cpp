@@ -28,7 +28,9 @@ const AdaptiveAxisConfig& validated(const AdaptiveAxisConfig& c) {
 /// component is the Euclidean projection).
 void step_and_project(RuleVector& theta, const RuleVector& xi, double rate, double low, double high,
                       std::size_t m) {
-  for (std::size_t l = 0; l < m; ++l) theta[l] = std::clamp(theta[l] + rate * xi[l], low, high);
+  // min/max rather than std::clamp: the same result for these finite bounds, and a form the
+  // compiler turns into packed minpd/maxpd.
+  for (std::size_t l = 0; l < m; ++l) theta[l] = std::min(std::max(theta[l] + rate * xi[l], low), high);
 }
 
 }  // namespace

@@ -68,9 +68,11 @@ struct SmcAxisConfig {
   double beta = 0.5;  // boundary layer of sat(s/beta)
 };
 
-/// z's k = 8 m/s² covers the paper's 1.5× mass step (0.5 g) plus the wind (88) (≤ 0.94 m/s²).
+/// z's k = 8 m/s² covers the paper's 1.5× mass step (0.5 g) plus the wind (88) (≤ 0.94 m/s²); the
+/// boundary layers β are narrow enough that the steady error inside them, β d / (k c), stays
+/// under 1 cm on `paper` (tuned there: x, y, z RMSE 4.0, 4.0, 6.9 mm).
 inline std::array<SmcAxisConfig, kAxes> default_smc_axes() {
-  return {SmcAxisConfig{4.0, 1.5, 0.3},   SmcAxisConfig{4.0, 1.5, 0.3},   SmcAxisConfig{4.0, 8.0, 0.3},
+  return {SmcAxisConfig{5.0, 2.5, 0.15},  SmcAxisConfig{5.0, 2.5, 0.15},  SmcAxisConfig{6.0, 8.0, 0.1},
           SmcAxisConfig{16.0, 30.0, 0.5}, SmcAxisConfig{16.0, 30.0, 0.5}, SmcAxisConfig{8.0, 10.0, 0.5}};
 }
 

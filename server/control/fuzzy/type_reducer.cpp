@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/karnik_mendel_reducer.hpp"
 #include "control/fuzzy/scan_reducer.hpp"
 
@@ -10,7 +11,7 @@ namespace octosim::control {
 std::unique_ptr<TypeReducer> make_type_reducer(TypeReduction method) {
   switch (method) {
     case TypeReduction::fast:
-      return std::make_unique<ScanReducer>();
+      return std::make_unique<FixedPointReducer>();
     case TypeReduction::km:
       return std::make_unique<KarnikMendelReducer>();
   }

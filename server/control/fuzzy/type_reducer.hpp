@@ -29,8 +29,8 @@ class TypeReducer {
   virtual double reduce(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi) = 0;
 };
 
-/// The reducer controller.type_reduction names: `fast` (ScanReducer) or `km`
-/// (KarnikMendelReducer).
+/// The reducer controller.type_reduction names: `fast` (FixedPointReducer, which falls back on
+/// the exact ScanReducer at ties) or `km` (KarnikMendelReducer, the paper's iteration).
 std::unique_ptr<TypeReducer> make_type_reducer(TypeReduction method);
 
 }  // namespace octosim::control

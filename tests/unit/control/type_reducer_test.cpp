@@ -1,4 +1,5 @@
 #include "control/fuzzy/type_reducer.hpp"
+#include "control/fuzzy/fixed_point_reducer.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +10,7 @@ namespace octosim::control {
 namespace {
 
 TEST(TypeReducerTest, FactoryBuildsTheNamedMethod) {
-  EXPECT_NE(dynamic_cast<ScanReducer*>(make_type_reducer(TypeReduction::fast).get()), nullptr);
+  EXPECT_NE(dynamic_cast<FixedPointReducer*>(make_type_reducer(TypeReduction::fast).get()), nullptr);
   EXPECT_NE(dynamic_cast<KarnikMendelReducer*>(make_type_reducer(TypeReduction::km).get()), nullptr);
 }
 
