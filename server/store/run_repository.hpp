@@ -43,9 +43,9 @@ class RunRepository {
   /// Progress (clamped to 0..1) and simulated time of a running run. False when not running.
   bool update_progress(const std::string& run_id, double progress, double sim_time);
   /// Appends a chunk (its rows after those stored) to a queued or running run; returns the
-  /// chunk's seq. False-like nullopt when the run is missing or finished. Throws
+  /// chunk's seq, or nullopt when the run is missing or finished. Throws
   /// std::invalid_argument when n_cols disagrees with the run's columns or earlier chunks,
-  /// or data is not whole rows.
+  /// data is not whole rows, or t (column 0) is not finite and non-decreasing across rows.
   std::optional<std::int64_t> append_telemetry(const std::string& run_id, const TelemetryChunk& chunk);
   /// Records an event of a run. False when the run does not exist.
   bool add_event(const std::string& run_id, const EventRecord& event);

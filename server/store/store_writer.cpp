@@ -1,5 +1,7 @@
 #include "store/store_writer.hpp"
 
+#include <sqlite3.h>
+
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
@@ -184,7 +186,16 @@ void StoreWriter::run_batch(std::deque<Job>& batch) noexcept {
     std::size_t first_open = 0;  // first job of the transaction in progress
     auto begin = [&](std::size_t i) {
       first_open = i;
-      db_.exec("BEGIN IMMEDIATE");
+      // busy_timeout already waits; a lock held longer (another process) gets a few more tries.
+      for (int attempt = 0;; ++attempt) {
+        try {
+          db_.exec("BEGIN IMMEDIATE");
+          return;
+        } catch (const StoreError& e) {
+          if ((e.code() & 0xff) != SQLITE_BUSY || attempt >= 2) throw;
+          report("store busy, retrying", std::current_exception());
+        }
+      }
     };
     try {
       begin(0);

@@ -257,5 +257,33 @@ TEST_F(StoreWriterTest, StoreMarksLeftoversInterruptedAtOpen) {
   });
 }
 
+TEST_F(StoreWriterTest, LockHeldByAnotherProcessIsWaitedOutOrReported) {
+  StoreWriter writer(Database::open(path(), source_migrations_dir(), {.busy_timeout_ms = 60}), quiet());
+  Database other = Database::open(path(), source_migrations_dir());  // e.g. a sqlite3 shell
+  const RunRecord a = run_record(), b = run_record(), c = run_record();
+
+  // Held a little longer than one busy_timeout: the writer tries again and gets through.
+  other.exec("BEGIN IMMEDIATE");
+  writer.create_run(a);
+  std::this_thread::sleep_for(std::chrono::milliseconds(90));
+  other.exec("COMMIT");
+  writer.flush();
+  EXPECT_EQ(writer.stats().jobs_failed, 0u);
+
+  // Held far longer: the job fails, is reported, and the writer goes on with the next ones.
+  other.exec("BEGIN IMMEDIATE");
+  writer.create_run(b);
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  other.exec("COMMIT");
+  writer.create_run(c);
+  writer.flush();
+  EXPECT_EQ(writer.stats().jobs_failed, 1u);
+  EXPECT_NE(writer.stats().last_error.find("locked"), std::string::npos) << writer.stats().last_error;
+  RunRepository repo(other);
+  EXPECT_TRUE(repo.get_run(a.id));
+  EXPECT_FALSE(repo.get_run(b.id));
+  EXPECT_TRUE(repo.get_run(c.id));
+}
+
 }  // namespace
 }  // namespace octosim::store
