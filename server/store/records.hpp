@@ -84,6 +84,9 @@ struct TelemetryQuery {
   double t_from = -std::numeric_limits<double>::infinity();  // inclusive [s]
   double t_to = std::numeric_limits<double>::infinity();     // inclusive [s]
   std::size_t every = 1;  // keep rows 0, every, 2·every, ... of those in [t_from, t_to]
+  /// When > 0, thin further (rows 0, k, 2k, ... with k = ceil(n / max_rows)) to at most
+  /// max_rows rows: the WebSocket hello's history of at most 4000.
+  std::size_t max_rows = 0;
 };
 
 struct ListQuery {

@@ -355,6 +355,16 @@ TelemetryChunk RunRepository::read_telemetry(const std::string& run_id, const Te
                       rows.begin() + static_cast<std::ptrdiff_t>(i + static_cast<std::size_t>(n_cols)));
     }
   }
+  const std::size_t n = out.n_rows();
+  if (query.max_rows > 0 && n > query.max_rows) {
+    const std::size_t k = (n + query.max_rows - 1) / query.max_rows;
+    const auto cols = static_cast<std::size_t>(out.n_cols);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; i += k, ++kept)  // in place: row i moves to row kept <= i
+      std::copy_n(out.data.begin() + static_cast<std::ptrdiff_t>(i * cols), cols,
+                  out.data.begin() + static_cast<std::ptrdiff_t>(kept * cols));
+    out.data.resize(kept * cols);
+  }
   return out;
 }
 

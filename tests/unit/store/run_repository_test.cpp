@@ -206,7 +206,11 @@ TEST_F(RunRepositoryTest, ReadTelemetryRangeAndThinning) {
   EXPECT_EQ(ts({.t_from = 8, .t_to = 12}), (std::vector<double>{8, 9, 10, 11, 12}));  // across chunks
   EXPECT_EQ(ts({.t_from = 5, .t_to = 25, .every = 7}), (std::vector<double>{5, 12, 19}));
   EXPECT_EQ(ts({.every = 10}), (std::vector<double>{0, 10, 20}));
-  EXPECT_EQ(ts({.every = 0}).size(), 30u);  // 0 means 1
+  EXPECT_EQ(ts({.every = 0}).size(), 30u);                              // 0 means 1
+  EXPECT_EQ(ts({.max_rows = 4}), (std::vector<double>{0, 8, 16, 24}));  // k = ceil(30 / 4) = 8
+  EXPECT_EQ(ts({.every = 2, .max_rows = 5}), (std::vector<double>{0, 6, 12, 18, 24}));  // 15 rows, k = 3
+  EXPECT_EQ(ts({.max_rows = 30}).size(), 30u);
+  EXPECT_EQ(ts({.t_from = 3, .t_to = 4, .max_rows = 1}), std::vector<double>{3});
   EXPECT_TRUE(ts({.t_from = 40}).empty());
   EXPECT_TRUE(ts({.t_from = 12.5, .t_to = 12.7}).empty());
   // Whole rows, in order.
