@@ -13,6 +13,7 @@
 #include "control/fuzzy/brute_force_reducer.hpp"
 #include "control/fuzzy/it2_tsk_fls.hpp"
 #include "control/fuzzy/karnik_mendel_reducer.hpp"
+#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/scan_reducer.hpp"
 
 namespace {
@@ -75,6 +76,7 @@ void BM_TypeReduction(benchmark::State& state) {
     n = (n + 1) % kFrames;
   }
 }
+BENCHMARK_TEMPLATE(BM_TypeReduction, FixedPointReducer);
 BENCHMARK_TEMPLATE(BM_TypeReduction, ScanReducer);
 BENCHMARK_TEMPLATE(BM_TypeReduction, KarnikMendelReducer);
 BENCHMARK_TEMPLATE(BM_TypeReduction, BruteForceReducer);
