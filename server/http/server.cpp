@@ -103,6 +103,9 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
 
   void run(bhttp::request<bhttp::string_body> req) {
     beast::get_lowest_layer(ws_).expires_never();
+    beast::error_code ec;
+    beast::get_lowest_layer(ws_).socket().set_option(
+        net::socket_base::send_buffer_size(static_cast<int>(shared_->options.ws_send_buffer)), ec);
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     websocket::permessage_deflate pmd;
     pmd.server_enable = false;

@@ -24,6 +24,7 @@ struct ServerOptions {
   std::chrono::seconds idle_timeout{60};     // keep-alive connections idle this long are closed
   std::chrono::seconds command_timeout{10};  // POST .../commands waits this long for the engine
   std::size_t ws_message_limit = 16 * 1024;  // client → server message
+  std::size_t ws_send_buffer = 256 * 1024;   // SO_SNDBUF of a WebSocket: bounds kernel memory per viewer
   std::size_t ws_queue = 64;                 // messages queued per viewer; the oldest frames go first
   int max_ws_clients = 256;
   int max_connections = 1024;
