@@ -141,6 +141,9 @@ std::optional<Response> parse_body(const Request& req, json& doc) {
   } catch (const json::parse_error& e) {
     const std::string d = "invalid JSON at byte " + std::to_string(e.byte);
     return problem(400, d, "invalid-json", {config::FieldError{"", d}});
+  } catch (const json::exception&) {
+    const std::string d = "invalid JSON: a number is out of range";
+    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
   }
   return std::nullopt;
 }

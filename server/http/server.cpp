@@ -269,6 +269,8 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
       doc = json::parse(text);
     } catch (const json::parse_error& e) {
       return send_error(json(nullptr), "invalid JSON at byte " + std::to_string(e.byte));
+    } catch (const json::exception&) {
+      return send_error(json(nullptr), "invalid JSON: a number is out of range");
     }
     json id = nullptr;
     if (doc.is_object())

@@ -21,7 +21,9 @@ trap cleanup EXIT
 # start_server [serve flags...]: sets PID, PORT, BASE.
 start_server() {
   : >"$TMP/server.log"
-  "$OCTOSIM" serve --host 127.0.0.1 --port 0 --db "$TMP/octosim.db" --workers 2 "$@" 2>"$TMP/server.log" &
+  local workers=(--workers 2)
+  case " $* " in *" --workers "*) workers=() ;; esac
+  "$OCTOSIM" serve --host 127.0.0.1 --port 0 --db "$TMP/octosim.db" "${workers[@]}" "$@" 2>"$TMP/server.log" &
   PID=$!
   PORT=""
   for _ in $(seq 1 100); do

@@ -1,0 +1,138 @@
+#!/usr/bin/env bash
+# A corpus of bad input: each request gets a 4xx application/problem+json answer (never HTML,
+# never a crash) and the server stays up.
+source "$(dirname "$0")/lib.sh"
+
+web="$TMP/web"
+mkdir -p "$web/js" "$TMP/outside"
+echo '<!doctype html><title>dash</title>' >"$web/index.html"
+echo 'export const x = 1;' >"$web/js/main.js"
+echo 'top secret' >"$TMP/outside/secret.txt"
+echo 'top secret' >"$TMP/secret.txt"
+ln -s "$TMP/outside" "$web/escape"
+ln -s "$TMP/outside/secret.txt" "$web/link.txt"
+start_server --web "$web" --run-rate 0
+
+# bad_config DESCRIPTION BODY POINTER: a 400 naming POINTER ("-" for none in particular).
+bad_config() {
+  post_json /api/runs "$2"
+  expect_problem 400 "$1"
+  if [ "$3" != "-" ]; then
+    check "$1: names $3" jq -e --arg p "$3" '.errors | any(.pointer == $p)' "$TMP/body"
+  fi
+  check "$1: does not echo the input as HTML" bash -c "! grep -qi '<script' '$TMP/headers' && ! grep -qi 'text/html' '$TMP/headers'"
+}
+
+# malformed JSON
+bad_config "truncated object" '{' ""
+bad_config "missing value" '{"duration":}' ""
+bad_config "truncated array" '[1,2' ""
+bad_config "bare word" 'nul' ""
+bad_config "trailing garbage" '{"duration":5} x' ""
+bad_config "single quotes" "{'duration':5}" ""
+bad_config "invalid UTF-8" "$(printf '{"name":"\xff\xfe"}')" "-"
+bad_config "HTML in a field" '{"name":"<script>alert(1)</script>","duration":-1}' "/duration"
+# not an object
+bad_config "an array" '[]' ""
+bad_config "a number" '42' ""
+bad_config "a string" '"run"' ""
+bad_config "null" 'null' ""
+# wrong types
+bad_config "duration as a string" '{"duration":"long"}' "/duration"
+bad_config "mass as a string" '{"plant":{"mass":"heavy"}}' "/plant/mass"
+bad_config "controller as a number" '{"controller":5}' "/controller"
+bad_config "faults as an object" '{"faults":{}}' "/faults"
+bad_config "fault rotor as a float" '{"faults":[{"t":1,"rotor":2.5}]}' "/faults/0/rotor"
+bad_config "bool as a string" '{"controller":{"cold_start":"yes"}}' "/controller/cold_start"
+bad_config "array of the wrong length" '{"controller":{"x":{"gamma":[1,2]}}}' "/controller/x/gamma"
+bad_config "seed negative" '{"seed":-1}' "/seed"
+# out of range
+bad_config "negative duration" '{"duration":-1}' "/duration"
+bad_config "negative mass" '{"plant":{"mass":-1}}' "/plant/mass"
+check "the detail says why" jq -e '.errors[0].detail | test("must be in \\(0, 1000\\], got -1")' "$TMP/body"
+bad_config "dt_plant too large" '{"dt_plant":1}' "/dt_plant"
+bad_config "record_every 0" '{"record_every":0}' "/record_every"
+bad_config "stream_hz too high" '{"stream_hz":1000}' "/stream_hz"
+bad_config "rotor 9" '{"faults":[{"t":1,"rotor":9}]}' "/faults/0/rotor"
+bad_config "too many gusts" "{\"disturbances\":{\"gusts\":[$(printf '{"t":1},%.0s' $(seq 1 70))\
+{\"t\":1}]}}" "/disturbances/gusts"
+bad_config "dt_control not a multiple" '{"dt_plant":0.001,"dt_control":0.0015}' "/dt_control"
+bad_config "huge number" '{"duration":1e400}' "-"
+# unknown fields, bad names
+bad_config "unknown top-level field" '{"durration":10}' "/durration"
+bad_config "unknown nested field" '{"plant":{"colour":"red"}}' "/plant/colour"
+bad_config "unknown scenario" '{"scenario":"moon"}' "/scenario"
+bad_config "unknown controller" '{"controller":{"type":"magic"}}' "/controller/type"
+bad_config "name too long" "{\"name\":\"$(printf 'a%.0s' $(seq 1 201))\"}" "/name"
+# nesting
+deep=$(printf '[%.0s' $(seq 1 40))$(printf ']%.0s' $(seq 1 40))
+bad_config "40 levels of nesting" "{\"name\":$deep}" ""
+check "nesting named" jq -e '.detail | test("nesting")' "$TMP/body"
+deeper=$(printf '[%.0s' $(seq 1 60000))
+bad_config "60000 open brackets" "$deeper" ""
+server_alive "deep nesting"
+# media type, size
+req POST /api/runs -H 'Content-Type: text/plain' --data-binary '{"duration":1}'
+expect_problem 415 "text/plain body"
+req POST /api/runs -H 'Content-Type: application/x-www-form-urlencoded' --data-binary 'duration=1'
+expect_problem 415 "form body"
+head -c 100000 /dev/zero | tr '\0' ' ' >"$TMP/big.json"
+req POST /api/runs -H 'Content-Type: application/json' --data-binary "@$TMP/big.json"
+expect_problem 413 "100 kB body"
+server_alive "a large body"
+head -c 3000000 /dev/zero | tr '\0' ' ' >"$TMP/huge.json"
+req POST /api/runs -H 'Content-Type: application/json' --data-binary "@$TMP/huge.json"
+expect_problem 413 "3 MB body"
+req POST /api/runs -H 'Content-Type: application/json' -H 'Expect:' --data-binary "@$TMP/huge.json"
+check "3 MB body without 100-continue: 413 or a closed connection" bash -c "[ '$STATUS' = 413 ] || [ '$STATUS' = 000 ]"
+server_alive "a huge body"
+req GET /api/health -H "X-Big: $(head -c 20000 /dev/zero | tr '\0' a)"
+expect_problem 431 "20 kB header"
+server_alive "large headers"
+# malformed HTTP
+resp=$(exec 3<>"/dev/tcp/127.0.0.1/$PORT"; printf 'GARBAGE\r\n\r\n' >&3; timeout 5 cat <&3 || true)
+check "garbage request line: 400" bash -c "grep -q '^HTTP/1.1 400' <<<'$resp'"
+resp=$(exec 3<>"/dev/tcp/127.0.0.1/$PORT"; printf 'GET / HTTP/1.1\r\nHost: x\r\nContent-Length: abc\r\n\r\n' >&3; timeout 5 cat <&3 || true)
+check "bad Content-Length: 400" bash -c "grep -q '^HTTP/1.1 400' <<<'$resp'"
+server_alive "malformed HTTP"
+# queries
+req GET "/api/runs?status=%zz"
+expect_problem 400 "malformed escape in a query"
+req GET "/api/runs?limit=99999999999999999999"
+expect_problem 400 "limit overflow"
+req GET "/api/runs?cursor=$(printf 'z%.0s' $(seq 1 100))"
+expect_problem 400 "cursor too long"
+req GET "/api/compare?ids=$(printf 'a,%.0s' $(seq 1 30))"
+expect_problem 400 "too many compare ids"
+
+# commands to a live run
+post_json /api/runs '{"scenario":"hover","duration":20,"pace":1}'
+expect 201 "a live run"
+live=$(jqb .id)
+wait_status "$live" running
+for body in '{' '[]' '{"command":5}' '{"command":"setpoint","x":"far"}' '{"command":"gust","accel":[1,2]}' \
+  '{"command":"mass","scale":-1}' '{"command":"pace","value":-2}' '{"command":"fault","rotor":0}' \
+  '{"command":"pause","extra":1}' "{\"command\":\"pause\",\"id\":$deep}"; do
+  post_json "/api/runs/$live/commands" "$body"
+  expect_problem 400 "command $body"
+done
+req POST "/api/runs/$live/cancel"
+expect 202 "cancel the live run"
+
+# static files: traversal and escapes
+for p in '/../secret.txt' '/js/../../secret.txt' '/%2e%2e/secret.txt' '/%2e%2e%2fsecret.txt' '/js/%2e%2e/%2e%2e/secret.txt' \
+  '/..%2fsecret.txt' '/%2E%2E/%2E%2E/etc/passwd' '/escape/secret.txt' '/link.txt' '/index.html%00.js' \
+  '/js%5c..%5c..%5csecret.txt' '/%zz' '/....//secret.txt' '//etc/passwd' '/js/main.js/..%2f..%2f..%2fsecret.txt'; do
+  req GET "$p" --path-as-is
+  CHECKS=$((CHECKS + 1))
+  case "$STATUS" in
+    400 | 404) ;;
+    *) fail "static $p: expected 400 or 404, got $STATUS" ;;
+  esac
+  check "static $p: problem+json, no secret" bash -c "grep -qi '^content-type: application/problem+json' '$TMP/headers' && ! grep -q 'top secret' '$TMP/body'"
+done
+req GET /js/main.js
+expect 200 "a good file still serves"
+server_alive "the whole corpus"
+stop_server
+finish

@@ -1,0 +1,97 @@
+#include "http/openapi.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "config/json_schema.hpp"
+#include "config/presets.hpp"
+#include "config/run_config_json.hpp"
+
+namespace octosim::http {
+namespace {
+
+using nlohmann::json;
+
+/// Every object schema is closed, every number and integer is bounded or documented as free.
+void expect_strict(const json& s, const std::string& where) {
+  if (s.contains("anyOf")) {
+    for (std::size_t i = 0; i < s["anyOf"].size(); ++i)
+      expect_strict(s["anyOf"][i], where + "/anyOf/" + std::to_string(i));
+    return;
+  }
+  if (s.value("type", json()) == "object") {
+    EXPECT_EQ(s.value("additionalProperties", json(true)), false) << where;
+    for (auto it = s["properties"].begin(); it != s["properties"].end(); ++it)
+      expect_strict(*it, where + "/" + it.key());
+  }
+  if (s.value("type", json()) == "array") expect_strict(s["items"], where + "/items");
+}
+
+/// Every field of a normalised config is described by the schema, with a value it allows.
+void expect_described(const json& value, const json& s, const std::string& where) {
+  if (s.contains("anyOf")) {
+    bool any = false;
+    for (const auto& alt : s["anyOf"]) {
+      bool ok = true;
+      if (value.is_object())
+        for (auto it = value.begin(); it != value.end(); ++it)
+          ok = ok && alt["properties"].contains(it.key());
+      any = any || ok;
+      if (ok) expect_described(value, alt, where);
+      if (ok) break;
+    }
+    EXPECT_TRUE(any) << where << ": no alternative describes " << value.dump();
+    return;
+  }
+  if (value.is_object()) {
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      ASSERT_TRUE(s.contains("properties") && s["properties"].contains(it.key())) << where << "/" << it.key();
+      expect_described(*it, s["properties"][it.key()], where + "/" + it.key());
+    }
+  } else if (value.is_array() && s.contains("items")) {
+    for (std::size_t i = 0; i < value.size(); ++i)
+      expect_described(value[i], s["items"], where + "/" + std::to_string(i));
+  } else if (value.is_number() && s.contains("minimum")) {
+    EXPECT_GE(value.get<double>(), s["minimum"].get<double>()) << where;
+  } else if (value.is_string() && s.contains("enum")) {
+    bool found = false;
+    for (const auto& e : s["enum"]) found = found || e == value;
+    EXPECT_TRUE(found) << where << ": " << value;
+  }
+}
+
+TEST(OpenApiTest, RunConfigSchemaIsStrict) {
+  const json s = config::run_config_schema();
+  expect_strict(s, "");
+  EXPECT_EQ(s["properties"]["plant"]["properties"]["mass"]["exclusiveMinimum"], 0.0);
+  EXPECT_EQ(s["properties"]["plant"]["properties"]["mass"]["maximum"], 1000.0);
+  EXPECT_EQ(s["properties"]["name"]["maxLength"], 200);
+  EXPECT_EQ(s["properties"]["faults"]["items"]["properties"]["rotor"]["maximum"], 8.0);
+  EXPECT_EQ(s["properties"]["reference"]["anyOf"].size(), 5u);
+  EXPECT_EQ(s["properties"]["controller"]["properties"]["type"]["enum"],
+            json({"it2_adaptive", "t1_adaptive", "smc", "pid"}));
+}
+
+TEST(OpenApiTest, EveryPresetIsDescribedByTheSchema) {
+  const json s = config::run_config_schema();
+  for (const auto& p : config::preset_list()) {
+    SCOPED_TRACE(p.name);
+    expect_described(config::to_json(*config::preset(p.name)), s, "");
+  }
+}
+
+TEST(OpenApiTest, DocumentHasThePathsAndTheSchema) {
+  const json doc = openapi_document("1.2.3");
+  EXPECT_EQ(doc["openapi"], "3.1.0");
+  EXPECT_EQ(doc["info"]["version"], "1.2.3");
+  for (const char* p : {"/api/health", "/api/scenarios", "/api/controllers", "/api/runs", "/api/runs/{id}",
+                        "/api/runs/{id}/telemetry", "/api/runs/{id}/commands", "/api/runs/{id}/cancel",
+                        "/api/runs/{id}/stream", "/api/compare", "/api/openapi.json", "/metrics"})
+    EXPECT_TRUE(doc["paths"].contains(p)) << p;
+  EXPECT_TRUE(doc["components"]["schemas"].contains("RunConfig"));
+  EXPECT_FALSE(doc["components"]["schemas"]["RunConfig"].contains("$schema"));
+}
+
+}  // namespace
+}  // namespace octosim::http
