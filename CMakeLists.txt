@@ -29,7 +29,8 @@ if(OCTOSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(OCTOSIM_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  # GCC warns that TSan cannot see the fences inside Asio; it still sees the atomics around them.
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -Wno-tsan)
   add_link_options(-fsanitize=thread)
 endif()
 

@@ -7,4 +7,9 @@ dir=${1:-$root/build}
 shift || true
 jobs=${OCTOSIM_JOBS:-$(nproc)}
 cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=${OCTOSIM_BUILD_TYPE:-Release} "$@" >/dev/null
-cmake --build "$dir" -j "$jobs"
+if [ -n "${OCTOSIM_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake --build "$dir" -j "$jobs" --target $OCTOSIM_TARGETS
+else
+  cmake --build "$dir" -j "$jobs"
+fi

@@ -359,7 +359,7 @@ struct RunManager::Impl {
       std::lock_guard lock(mu);
       --active;
       prune_locked();
-      if (!stopping && !queue.empty()) {
+      if (!stopping && !queue.empty() && active < options.max_active) {
         next = queue.front();
         queue.pop_front();
         ++active;
