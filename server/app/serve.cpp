@@ -68,22 +68,11 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
 
 namespace {
 
-/// The migrations folder: --migrations, else db/ beside the binary or one or two levels up
-/// (an install or a build tree), else the source tree's db/ (compiled in).
-fs::path find_migrations(const ServeOptions& o, const char* argv0) {
+/// The migrations folder: --migrations (or OCTOSIM_MIGRATIONS), else the store's search (./db,
+/// db/ beside the binary or above it, share/octosim/db, the source tree's db/).
+fs::path find_migrations(const ServeOptions& o) {
   if (!o.migrations.empty()) return o.migrations;
-  std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (ec && argv0) exe = fs::absolute(argv0, ec);
-  if (!exe.empty()) {
-    fs::path dir = exe.parent_path();
-    for (int up = 0; up < 3 && !dir.empty(); ++up, dir = dir.parent_path()) {
-      if (fs::is_regular_file(dir / "db" / "001_init.sql", ec)) return dir / "db";
-      if (fs::is_regular_file(dir / "share" / "octosim" / "db" / "001_init.sql", ec))
-        return dir / "share" / "octosim" / "db";
-    }
-  }
-  return store::source_migrations_dir();
+  return store::find_migrations_dir();
 }
 
 }  // namespace
@@ -94,7 +83,8 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
     return kExitBadConfig;
   }
   store::StoreOptions so;
-  so.migrations_dir = find_migrations(o, argv0);
+  so.migrations_dir = find_migrations(o);
+  (void)argv0;
   so.writer.retention.max_runs = o.max_runs;
   so.writer.retention.max_bytes = static_cast<std::int64_t>(o.max_db_mb * 1024.0 * 1024.0);
   std::unique_ptr<store::Store> store;

@@ -411,15 +411,16 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     version_ = msg.version();
     const std::uint64_t seq = ++seq_;
     answered_ = false;
-    std::weak_ptr<HttpSession> weak = weak_from_this();
     auto self = shared_from_this();
-    timer_.expires_after(shared_->options.command_timeout);
-    timer_.async_wait([self, seq](beast::error_code e) {
-      if (!e) self->respond(seq, problem(504, "the run did not answer in time", "timeout"));
-    });
     shared_->api.handle(req, [self, seq](Response r) {
       net::post(self->stream_.get_executor(),
                 [self, seq, r = std::move(r)]() mutable { self->respond(seq, std::move(r)); });
+    });
+    // Armed after handle() returns: an answer given during handle() is already queued ahead of
+    // it; only a deferred one (a live command) can time out.
+    timer_.expires_after(shared_->options.command_timeout);
+    timer_.async_wait([self, seq](beast::error_code e) {
+      if (!e) self->respond(seq, problem(504, "the run did not answer in time", "timeout"));
     });
   }
 
