@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# Installs what octosim needs, builds it, and runs the main job.
+# Installs what octosim needs, builds it, and starts the server: the dashboard, the REST API and
+# the WebSocket streams at http://localhost:8080, runs kept in data/octosim.db (SQLite).
+# Extra arguments go to `octosim serve` (e.g. --port 9000 --host 0.0.0.0 --token SECRET).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" build
-"$root/scripts/build.sh" "$root/build" -DOCTOSIM_TESTS=OFF
-exec "$root/build/octosim" run --scenario paper "$@"
+OCTOSIM_TARGETS=octosim "$root/scripts/build.sh" "$root/build"
+cd "$root"
+exec "$root/build/octosim" serve "$@"

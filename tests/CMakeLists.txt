@@ -1,4 +1,9 @@
-find_package(GTest REQUIRED)
+find_package(GTest)
+if(NOT GTest_FOUND)
+  # The run profile (scripts/run.sh) installs no test packages: build the server alone.
+  message(STATUS "GoogleTest not found: tests are not built (scripts/install-deps.sh test)")
+  return()
+endif()
 include(GoogleTest)
 
 # One test program per layer: tests/unit/<layer>/*_test.cpp.
@@ -46,8 +51,8 @@ foreach(t ${node_tests})
   set_tests_properties(${kind}.${n} PROPERTIES LABELS ${kind} TIMEOUT 300)
 endforeach()
 
-if(OCTOSIM_BENCH)
-  find_package(benchmark REQUIRED)
+find_package(benchmark QUIET)
+if(OCTOSIM_BENCH AND benchmark_FOUND)
   file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp)
   foreach(b ${bench_srcs})
     get_filename_component(n ${b} NAME_WE)
