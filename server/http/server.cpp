@@ -211,6 +211,17 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
       }
       if (dropped) count_drop();
     }
+    // Whatever the messages are, the queue stays bounded: past 4 × ws_queue (only non-frames,
+    // e.g. a flood of acks) the oldest message that is neither hello nor end goes.
+    if (queue_.size() >= 4 * shared_->options.ws_queue) {
+      for (std::size_t i = writing_ ? 1 : 0; i < queue_.size(); ++i) {
+        if (!has_type(*queue_[i], "hello") && !has_type(*queue_[i], "end")) {
+          queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
+          count_drop();
+          break;
+        }
+      }
+    }
     queue_.push_back(std::move(msg));
     if (!writing_) do_write();
   }
