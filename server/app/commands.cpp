@@ -54,11 +54,8 @@ json load_document(const RunOptions& o) {
     if (!in) throw BadConfig{o.config_path + ": cannot read the file"};
     std::stringstream ss;
     ss << in.rdbuf();
-    try {
-      doc = json::parse(ss.str());
-    } catch (const json::parse_error& e) {
-      throw BadConfig{o.config_path + ": invalid JSON at byte " + std::to_string(e.byte)};
-    }
+    if (auto err = config::parse_json_text(ss.str(), 32, doc))
+      throw BadConfig{o.config_path + ": " + err->detail};
     if (!doc.is_object()) throw BadConfig{o.config_path + ": the run config must be a JSON object"};
   }
   if (!o.scenario.empty()) doc["scenario"] = o.scenario;

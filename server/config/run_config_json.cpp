@@ -267,13 +267,6 @@ class JsonWriter {
   json& out_;
 };
 
-int depth_of(const json& j) {
-  if (!j.is_structured()) return 0;
-  int d = 0;
-  for (const auto& e : j) d = std::max(d, depth_of(e));
-  return d + 1;
-}
-
 }  // namespace
 
 std::vector<FieldError> validate(const RunConfig& c) {
@@ -349,17 +342,30 @@ ParseResult parse_run_config(const json& doc) {
   return result;
 }
 
+std::optional<FieldError> parse_json_text(std::string_view text, int max_depth, json& out) {
+  struct TooDeep {};
+  try {
+    // The callback sees every value's depth while parsing, so a deep document is refused
+    // before it is built (nothing recursive ever walks it).
+    out = json::parse(text.begin(), text.end(), [max_depth](int depth, json::parse_event_t, json&) {
+      if (depth > max_depth) throw TooDeep{};
+      return true;
+    });
+  } catch (const TooDeep&) {
+    return FieldError{"", "JSON nesting deeper than " + std::to_string(max_depth)};
+  } catch (const json::parse_error& e) {
+    return FieldError{"", "invalid JSON at byte " + std::to_string(e.byte)};
+  } catch (const json::exception&) {  // e.g. out_of_range for 1e400
+    return FieldError{"", "invalid JSON: a number is out of range"};
+  }
+  return std::nullopt;
+}
+
 ParseResult parse_run_config_text(std::string_view text, int max_depth) {
   ParseResult result;
   json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    result.errors.push_back({"", "invalid JSON at byte " + std::to_string(e.byte)});
-    return result;
-  }
-  if (depth_of(doc) > max_depth) {
-    result.errors.push_back({"", "JSON nesting deeper than " + std::to_string(max_depth)});
+  if (auto err = parse_json_text(text, max_depth, doc)) {
+    result.errors.push_back(*err);
     return result;
   }
   return parse_run_config(doc);
@@ -381,11 +387,7 @@ std::optional<FieldError> apply_override(json& doc, std::string_view assignment)
   const std::string_view path = assignment.substr(0, eq);
   const std::string_view text = assignment.substr(eq + 1);
   json value;
-  try {
-    value = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error&) {
-    value = std::string(text);
-  }
+  if (parse_json_text(text, 32, value)) value = std::string(text);
   json* node = &doc;
   std::string pointer;
   std::size_t start = 0;

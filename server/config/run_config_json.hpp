@@ -27,6 +27,9 @@ struct ParseResult {
 
 /// Parses a JSON object (the whole run config).
 ParseResult parse_run_config(const nlohmann::json& doc);
+/// Parses JSON text, refusing nesting deeper than max_depth; an error has pointer "".
+std::optional<FieldError> parse_json_text(std::string_view text, int max_depth, nlohmann::json& out);
+
 /// Parses JSON text; a syntax error is reported with pointer "" and the byte offset.
 ParseResult parse_run_config_text(std::string_view text, int max_depth = 32);
 

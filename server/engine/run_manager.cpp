@@ -60,8 +60,8 @@ json event_json(const FlightEvent& e) {
   return json{{"type", "event"}, {"t", e.t}, {"kind", e.kind}, {"detail", e.detail}};
 }
 
-std::shared_ptr<const std::string> share(const json& j) {
-  return std::make_shared<const std::string>(j.dump());
+StreamMessage share(MessageKind kind, const json& j) {
+  return {kind, std::make_shared<const std::string>(j.dump())};
 }
 
 /// Collects the rows a chunk records, flat, without allocating once warmed up.
@@ -119,7 +119,7 @@ struct LiveRun {
   std::vector<double> history;  // thinned, flat
   int n_cols;
   long long history_stride = 1, history_seen = 0;
-  std::shared_ptr<const std::string> end_message;  // once finished
+  std::optional<StreamMessage> end_message;  // once finished
   SteadyClock::time_point finished_at{};
   json run_json;  // config + id (status filled per hello)
 };
@@ -278,7 +278,7 @@ struct RunManager::Impl {
     }
     for (const FlightEvent& e : fresh) {
       if (observer) observer->on_event(run->id, e);
-      broadcast(run, share(event_json(e)));
+      broadcast(run, share(MessageKind::event, event_json(e)));
     }
     if (observer && !run->store_rows.empty() && seconds_since(run->last_store, now) >= kStoreFlushSeconds) {
       observer->on_rows(run->id, std::move(run->store_rows), run->n_cols);
@@ -303,10 +303,11 @@ struct RunManager::Impl {
     run->frame_rows.clear();
     broadcast(
         run,
-        share(json{{"type", "frame"}, {"t", run->sim_time}, {"progress", run->progress}, {"rows", rows}}));
+        share(MessageKind::frame,
+              json{{"type", "frame"}, {"t", run->sim_time}, {"progress", run->progress}, {"rows", rows}}));
   }
 
-  void broadcast(const std::shared_ptr<LiveRun>& run, const std::shared_ptr<const std::string>& msg) {
+  void broadcast(const std::shared_ptr<LiveRun>& run, const StreamMessage& msg) {
     std::vector<std::shared_ptr<StreamSubscriber>> targets;
     {
       std::lock_guard lock(run->mu);
@@ -342,14 +343,14 @@ struct RunManager::Impl {
       run->status = status;
       run->sim_time = sim_time;
       if (status == LiveStatus::completed) run->progress = 1.0;
-      run->end_message = share(end);
+      run->end_message = share(MessageKind::end, end);
       run->finished_at = SteadyClock::now();
     }
     if (observer)
       observer->on_finished(run->id, status, reason, metrics, std::move(run->store_rows), run->n_cols,
                             sim_time);
     run->store_rows = {};
-    broadcast(run, run->end_message);
+    broadcast(run, *run->end_message);
     {
       std::lock_guard lock(run->mu);
       run->viewers.clear();
@@ -542,16 +543,15 @@ bool RunManager::command(const std::string& id, Command cmd, std::function<void(
 bool RunManager::subscribe(const std::string& id, std::shared_ptr<StreamSubscriber> viewer) {
   auto run = impl_->find(id);
   if (!run) return false;
-  std::shared_ptr<const std::string> hello, end;
   {
     std::lock_guard lock(run->mu);
-    hello = share(impl_->hello(run));
-    end = run->end_message;
+    const StreamMessage hello = share(MessageKind::hello, impl_->hello(run));
+    const std::optional<StreamMessage> end = run->end_message;
     // Delivered under the lock (deliver() only queues): no frame can overtake the hello, since
     // broadcast() reads the viewer list under the same lock.
     viewer->deliver(hello);
     if (end)
-      viewer->deliver(end);
+      viewer->deliver(*end);
     else
       run->viewers.push_back(viewer);
   }

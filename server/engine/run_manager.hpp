@@ -49,13 +49,23 @@ class RunObserver {
                            double sim_time) = 0;
 };
 
-/// A viewer of one run (a WebSocket session). deliver() is called from worker threads with
-/// JSON text messages (hello, frame, event, ack, error, end) shared by all viewers; it must
-/// return at once (queue and drop the oldest if full).
+/// What a stream message is, so that a viewer's queue can tell what it may drop.
+enum class MessageKind { hello, frame, event, ack, error, end };
+
+/// One JSON text message of the stream, serialized once and shared by all viewers.
+struct StreamMessage {
+  MessageKind kind;
+  std::shared_ptr<const std::string> text;
+  /// Only frames may be dropped by a slow viewer; hello, events, acks and end may not.
+  bool droppable() const { return kind == MessageKind::frame; }
+};
+
+/// A viewer of one run (a WebSocket session). deliver() is called from worker threads; it must
+/// return at once (queue, and drop the oldest droppable message if full).
 class StreamSubscriber {
  public:
   virtual ~StreamSubscriber() = default;
-  virtual void deliver(std::shared_ptr<const std::string> message) = 0;
+  virtual void deliver(StreamMessage message) = 0;
 };
 
 struct RunSnapshot {
@@ -93,7 +103,8 @@ class RunManager {
   /// Cancels a queued or running run; false when it is not live.
   bool cancel(const std::string& id);
   /// Applies a command at the run's next control step; `reply` gets the ack
-  /// {"type":"ack","id":..,"t":..} or {"type":"error","id":..,"detail":..}, from a worker
+  /// {"type":"ack","id":..,"t":..} or {"type":"error","id":..,"detail":..} (MessageKind ack or
+  /// error), from a worker
   /// thread. False (and no reply) when the run is not live.
   bool command(const std::string& id, Command cmd, std::function<void(const nlohmann::json&)> reply);
   /// Adds a viewer to a live run: it gets hello (with the history so far), then frames,

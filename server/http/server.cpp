@@ -46,15 +46,6 @@ void fail(beast::error_code ec, const char* what) {
   std::fprintf(stderr, "octosim serve: %s: %s\n", what, ec.message().c_str());
 }
 
-/// Whether a serialized message (compact JSON; keys in any order) has "type":"<type>".
-bool has_type(const std::string& msg, std::string_view type) {
-  const std::string needle = "\"type\":\"" + std::string(type) + "\"";
-  constexpr std::size_t kWindow = 48;
-  if (msg.size() <= 2 * kWindow) return msg.find(needle) != std::string::npos;
-  return std::string_view(msg).substr(0, kWindow).find(needle) != std::string_view::npos ||
-         std::string_view(msg).substr(msg.size() - kWindow).find(needle) != std::string_view::npos;
-}
-
 std::string client_key(const tcp::socket& s) {
   beast::error_code ec;
   const auto ep = s.remote_endpoint(ec);
@@ -119,7 +110,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   }
 
   /// From any thread: queue a message (the engine's, or ours).
-  void post_message(std::shared_ptr<const std::string> msg) {
+  void post_message(engine::StreamMessage msg) {
     net::post(ws_.get_executor(),
               [self = shared_from_this(), msg = std::move(msg)]() mutable { self->enqueue(std::move(msg)); });
   }
@@ -135,7 +126,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   class Viewer final : public engine::StreamSubscriber {
    public:
     explicit Viewer(std::weak_ptr<StreamSession> s) : session_(std::move(s)) {}
-    void deliver(std::shared_ptr<const std::string> message) override {
+    void deliver(engine::StreamMessage message) override {
       if (auto s = session_.lock()) s->post_message(std::move(message));
     }
 
@@ -186,20 +177,20 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
       });
       return;
     }
-    enqueue(std::make_shared<const std::string>(std::move(s->hello)));
+    enqueue({engine::MessageKind::hello, std::make_shared<const std::string>(std::move(s->hello))});
     if (s->end.empty())
       s->end = json{{"type", "end"}, {"status", store::to_string(s->status)}, {"metrics", nullptr}}.dump();
-    enqueue(std::make_shared<const std::string>(std::move(s->end)));
+    enqueue({engine::MessageKind::end, std::make_shared<const std::string>(std::move(s->end))});
   }
 
-  void enqueue(std::shared_ptr<const std::string> msg) {
+  void enqueue(engine::StreamMessage msg) {
     if (closing_ || !opened_) return;
-    const bool frame = has_type(*msg, "frame");
+    const bool frame = msg.droppable();
     if (queue_.size() >= shared_->options.ws_queue) {
       // Drop the oldest frame that is not being written (index 0 is, while writing_).
       bool dropped = false;
       for (std::size_t i = writing_ ? 1 : 0; i < queue_.size(); ++i) {
-        if (has_type(*queue_[i], "frame")) {
+        if (queue_[i].droppable()) {
           queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
           dropped = true;
           break;
@@ -215,7 +206,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     // e.g. a flood of acks) the oldest message that is neither hello nor end goes.
     if (queue_.size() >= 4 * shared_->options.ws_queue) {
       for (std::size_t i = writing_ ? 1 : 0; i < queue_.size(); ++i) {
-        if (!has_type(*queue_[i], "hello") && !has_type(*queue_[i], "end")) {
+        if (queue_[i].kind != engine::MessageKind::hello && queue_[i].kind != engine::MessageKind::end) {
           queue_.erase(queue_.begin() + static_cast<std::ptrdiff_t>(i));
           count_drop();
           break;
@@ -234,7 +225,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   void do_write() {
     writing_ = true;
     ws_.text(true);
-    ws_.async_write(net::buffer(*queue_.front()),
+    ws_.async_write(net::buffer(*queue_.front().text),
                     beast::bind_front_handler(&StreamSession::on_write, shared_from_this()));
   }
 
@@ -246,7 +237,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
       return fail(ec, "websocket write");
     }
     shared_->api.metrics().message_sent();
-    const bool was_end = has_type(*queue_.front(), "end");
+    const bool was_end = queue_.front().kind == engine::MessageKind::end;
     queue_.pop_front();
     if (was_end) close_after_write_ = true;
     if (!queue_.empty() && !closing_) return do_write();
@@ -304,15 +295,18 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
     const bool live =
         shared_->api.runs().command(run_id_, std::move(*parsed.command), [weak](const json& reply) {
           if (auto s = weak.lock())
-            s->post_message(std::make_shared<const std::string>(
-                reply.dump(-1, ' ', false, json::error_handler_t::replace)));
+            s->post_message(
+                {reply.value("type", "") == "ack" ? engine::MessageKind::ack : engine::MessageKind::error,
+                 std::make_shared<const std::string>(
+                     reply.dump(-1, ' ', false, json::error_handler_t::replace))});
         });
     if (!live) send_error(id, "the run is not live");
   }
 
   void send_error(const json& id, const std::string& detail) {
     json e = {{"type", "error"}, {"id", id}, {"detail", detail}};
-    enqueue(std::make_shared<const std::string>(e.dump(-1, ' ', false, json::error_handler_t::replace)));
+    enqueue({engine::MessageKind::error,
+             std::make_shared<const std::string>(e.dump(-1, ' ', false, json::error_handler_t::replace))});
   }
 
   void unsubscribe() {
@@ -347,7 +341,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   beast::flat_buffer rbuf_;
   net::steady_timer retry_timer_;
   std::shared_ptr<Viewer> viewer_;
-  std::deque<std::shared_ptr<const std::string>> queue_;
+  std::deque<engine::StreamMessage> queue_;
   std::optional<websocket::close_code> pending_close_;
   std::uint64_t dropped_ = 0;
   int retries_ = 0;

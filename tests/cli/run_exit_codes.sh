@@ -31,6 +31,11 @@ grep -q '/plant/typo: unknown field' "$tmp/err"; check "names the unknown field"
 echo '{"duration": ' >"$tmp/bad.json"
 "$bin" run "$tmp/bad.json" >/dev/null 2>"$tmp/err"; check "invalid JSON file exits 2" 2 $?
 "$bin" run "$tmp/missing.json" >/dev/null 2>&1; check "missing file exits 2" 2 $?
+echo '{"duration": 1e400}' >"$tmp/huge.json"
+"$bin" run "$tmp/huge.json" >/dev/null 2>&1; check "out-of-range number exits 2" 2 $?
+printf '{"name":%s%s}' "$(printf '[%.0s' $(seq 1 5000))" "$(printf ']%.0s' $(seq 1 5000))" >"$tmp/deep.json"
+"$bin" run "$tmp/deep.json" >/dev/null 2>"$tmp/err"; check "deep nesting exits 2" 2 $?
+grep -q 'nesting' "$tmp/err"; check "says why" 0 $?
 "$bin" run --bogus-flag >/dev/null 2>&1; check "unknown flag exits 2" 2 $?
 
 "$bin" run --scenario hover --controller pid --set initial_state.z=5 --set initial_state.phi=1.45 >/dev/null 2>"$tmp/err"

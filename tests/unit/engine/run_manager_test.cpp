@@ -73,9 +73,10 @@ struct Recorder final : RunObserver {
 struct Viewer final : StreamSubscriber {
   std::mutex mu;
   std::vector<json> messages;
-  void deliver(std::shared_ptr<const std::string> m) override {
+  void deliver(StreamMessage m) override {
     std::lock_guard l(mu);
-    messages.push_back(json::parse(*m));
+    messages.push_back(json::parse(*m.text));
+    EXPECT_EQ(m.droppable(), messages.back()["type"] == "frame");
   }
   std::vector<json> copy() {
     std::lock_guard l(mu);
