@@ -48,8 +48,7 @@ for round in 1 2 3; do
   req GET "/api/runs/$live/telemetry?format=json"
   expect 200 "round $round: the killed run's telemetry is readable"
   check "round $round: what it kept is whole rows in time order" \
-    jq -e '(.rows | length) as $n | [range(1; $n)] | all(. as $k | $rows[$k][0] > $rows[$k - 1][0])' \
-    --argjson rows "$(jq -c .rows "$TMP/body")" "$TMP/body"
+    jq -e '.rows as $r | [range(1; $r | length)] | all(. as $k | $r[$k][0] > $r[$k - 1][0])' "$TMP/body"
 done
 stop_server
 finish
