@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages octosim needs. Idempotent and quiet when all is present.
 # Usage: scripts/install-deps.sh [build|runtime|test|all]...   (default: all)
+# OCTOSIM_APT_CLEAN=1 empties apt's package cache and lists afterwards (a smaller image layer).
 #   build    compiler, cmake, ccache and the -dev libraries
 #   runtime  the shared libraries the octosim binary links (for a slim image)
 #   test     build + test tools (GoogleTest, Benchmark, curl, jq, wrk, chromium, node, ...)
@@ -51,4 +52,10 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   mapfile -t uniq < <(printf '%s\n' "${missing[@]}" | sort -u)
   $SUDO apt-get install -y -q --no-install-recommends "${uniq[@]}"
+fi
+if [ "${OCTOSIM_APT_CLEAN:-0}" = 1 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get clean
+  $SUDO rm -rf /var/lib/apt/lists/*
 fi

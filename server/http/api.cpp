@@ -435,6 +435,11 @@ Response Api::list_runs(const Request& req) {
 }
 
 Response Api::get_run(const std::string& id) {
+  if (auto body = finished_.get(id)) {
+    Response r;
+    r.body = std::move(*body);
+    return r;
+  }
   struct Loaded {
     store::RunRecord run;
     std::vector<store::EventRecord> events;
@@ -475,7 +480,9 @@ Response Api::get_run(const std::string& id) {
     for (const auto& e : loaded->events) events.push_back(event_json(e));
   }
   out["events"] = events;
-  return json_response(200, out);
+  Response resp = json_response(200, out);
+  if (store::is_finished(r.status)) finished_.put(id, resp.body);
+  return resp;
 }
 
 Response Api::telemetry(const std::string& id, const Request& req) {
@@ -607,6 +614,7 @@ Response Api::delete_run(const std::string& id) {
       store_.writer().submit([id](store::RunRepository& repo) { return repo.delete_run(id); }).get();
   switch (d) {
     case store::DeleteResult::deleted: {
+      finished_.erase(id);
       Response r;
       r.status = 204;
       r.content_type.clear();

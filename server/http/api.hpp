@@ -1,4 +1,7 @@
 #pragma once
+#include <deque>
+#include <mutex>
+#include <unordered_map>
 /// The REST routes of PRODUCT.md ("REST API"), /metrics, /api/openapi.json and the static
 /// dashboard, over plain Request/Response values (no Beast here). Errors are problem+json.
 ///
@@ -32,6 +35,36 @@ struct ServiceOptions {
   int history_rows = 4000;                        // rows of a stored run's hello
   std::size_t max_telemetry_values = 16'000'000;  // per telemetry response (rows × columns)
   int retry_after_s = 2;                          // Retry-After of a 503 (queue full)
+};
+
+/// A bounded cache of response bodies, oldest out first; safe from any thread.
+class FinishedRunCache {
+ public:
+  explicit FinishedRunCache(std::size_t capacity = 512) : capacity_(capacity) {}
+  std::optional<std::string> get(const std::string& id) const {
+    std::lock_guard lock(mu_);
+    auto it = bodies_.find(id);
+    if (it == bodies_.end()) return std::nullopt;
+    return it->second;
+  }
+  void put(const std::string& id, std::string body) {
+    std::lock_guard lock(mu_);
+    if (bodies_.emplace(id, std::move(body)).second) order_.push_back(id);
+    while (order_.size() > capacity_) {
+      bodies_.erase(order_.front());
+      order_.pop_front();
+    }
+  }
+  void erase(const std::string& id) {
+    std::lock_guard lock(mu_);
+    bodies_.erase(id);  // its order_ entry goes when it comes round, harmlessly
+  }
+
+ private:
+  std::size_t capacity_;
+  mutable std::mutex mu_;
+  std::unordered_map<std::string, std::string> bodies_;
+  std::deque<std::string> order_;
 };
 
 class Api {
@@ -80,6 +113,8 @@ class Api {
   RateLimiter limiter_;
   StaticFiles files_;
   std::string openapi_text_;  // built once
+  /// GET /api/runs/{id} of finished runs, which no longer change: served without the store.
+  FinishedRunCache finished_;
 };
 
 }  // namespace octosim::http
