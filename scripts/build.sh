@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Configures and builds octosim. Usage: scripts/build.sh [BUILD_DIR] [extra cmake args...]
-# BUILD_DIR defaults to build/. Uses ccache when present.
+# BUILD_DIR defaults to build/. Uses ccache when present; paths are hashed relative to the source
+# tree (CCACHE_BASEDIR, CCACHE_NOHASHDIR), so another clone of the project hits the same cache.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build}
 shift || true
 jobs=${OCTOSIM_JOBS:-$(nproc)}
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
+export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=${OCTOSIM_BUILD_TYPE:-Release} "$@" >/dev/null
 if [ -n "${OCTOSIM_TARGETS:-}" ]; then
   # shellcheck disable=SC2086

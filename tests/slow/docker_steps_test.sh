@@ -390,7 +390,16 @@ in_image() {  # in_image CMD...: runs a command in the image as its user, in its
 }
 log "docker run: ${prog[*]} (as $user, in $workdir)"
 in_image "${prog[@]}" >"$work/server.log" 2>&1 &
-server_pid=$!
+launcher=$!   # ip netns exec forks: the server is its child, found by its root folder
+for _ in $(seq 1 50); do
+  for p in /proc/[0-9]*; do
+    [ "$(readlink "$p/root" 2>/dev/null)" = "$root" ] || continue
+    [ "$(readlink "$p/exe" 2>/dev/null)" = "$root${prog[0]}" ] && server_pid=${p#/proc/} && break
+  done
+  [ -n "$server_pid" ] && break
+  sleep 0.1
+done
+[ -n "$server_pid" ] || { cat "$work/server.log"; die "the server did not start"; }
 healthy=0
 for _ in $(seq 1 60); do
   if in_image /bin/sh -c "$healthcheck" >/dev/null 2>&1; then
@@ -431,7 +440,7 @@ for _ in $(seq 1 100); do kill -0 "$server_pid" 2>/dev/null || break; sleep 0.1;
 if kill -0 "$server_pid" 2>/dev/null; then
   bad "still running 10 s after SIGTERM"
 else
-  wait "$server_pid" || rc=$?
+  wait "$launcher" || rc=$?   # ip netns exec exits with its child's code
   server_pid=""
   [ "$rc" = 0 ] && ok "SIGTERM: stopped, exit code 0" || bad "SIGTERM: exit code $rc"
 fi
