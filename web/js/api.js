@@ -1,0 +1,63 @@
+// REST client for octosim's API (api/openapi.yaml). Errors are problem+json (RFC 9457):
+// an ApiError carries the status, the problem's detail and its errors [{pointer, detail}].
+
+export class ApiError extends Error {
+  constructor(status, problem, message) {
+    super(message ?? problem?.detail ?? `HTTP ${status}`);
+    this.status = status;          // 0: the server could not be reached
+    this.problem = problem ?? null;
+    this.errors = Array.isArray(problem?.errors) ? problem.errors : [];
+  }
+}
+
+async function request(method, path, body) {
+  const init = { method, headers: { Accept: 'application/json' } };
+  if (body !== undefined) {
+    init.headers['Content-Type'] = 'application/json';
+    init.body = JSON.stringify(body);
+  }
+  let res;
+  try {
+    res = await fetch(path, init);
+  } catch (e) {
+    throw new ApiError(0, null, 'the server cannot be reached');
+  }
+  const text = await res.text();
+  let json = null;
+  if (text) {
+    try { json = JSON.parse(text); } catch { json = null; }
+  }
+  if (!res.ok) throw new ApiError(res.status, json, json?.detail ?? `${res.status} ${res.statusText}`);
+  return json;
+}
+
+const enc = encodeURIComponent;
+
+export const api = {
+  health: () => request('GET', '/api/health'),
+  scenarios: () => request('GET', '/api/scenarios'),
+  controllers: () => request('GET', '/api/controllers'),
+  listRuns: (limit = 50) => request('GET', `/api/runs?limit=${limit}`),
+  run: (id) => request('GET', `/api/runs/${enc(id)}`),
+  createRun: (config) => request('POST', '/api/runs', config),
+  deleteRun: (id) => request('DELETE', `/api/runs/${enc(id)}`),
+  cancelRun: (id) => request('POST', `/api/runs/${enc(id)}/cancel`),
+  command: (id, cmd) => request('POST', `/api/runs/${enc(id)}/commands`, cmd),
+  compare: (ids) => request('GET', `/api/compare?ids=${ids.map(enc).join(',')}`),
+  /** {columns, rows}; every: keep one row in N; from/to in simulated seconds. */
+  telemetry: (id, { every, from, to } = {}) => {
+    const q = new URLSearchParams({ format: 'json' });
+    if (every > 1) q.set('every', String(every));
+    if (from !== undefined) q.set('from', String(from));
+    if (to !== undefined) q.set('to', String(to));
+    return request('GET', `/api/runs/${enc(id)}/telemetry?${q}`);
+  },
+  csvUrl: (id) => `/api/runs/${enc(id)}/telemetry?format=csv`,
+  streamUrl: (id) => {
+    const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
+    return `${proto}//${location.host}/api/runs/${enc(id)}/stream`;
+  },
+};
+
+/** The statuses after which a run never changes again. */
+export const kFinished = new Set(['completed', 'diverged', 'cancelled', 'failed', 'interrupted']);
