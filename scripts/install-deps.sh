@@ -14,7 +14,7 @@ build_pkgs=(g++ make cmake ccache git pkg-config libboost1.81-dev nlohmann-json3
   libsqlite3-dev libcli11-dev)
 runtime_pkgs=(libsqlite3-0 libstdc++6 ca-certificates curl)
 test_pkgs=(libgtest-dev libgmock-dev googletest libbenchmark-dev curl jq wrk sqlite3 chromium
-  mmdebstrap valgrind gnuplot-nox clang-format python3)
+  mmdebstrap iproute2 valgrind gnuplot-nox clang-format python3)
 
 want=()
 for p in "${profiles[@]}"; do
