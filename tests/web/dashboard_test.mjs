@@ -124,6 +124,9 @@ await step('a rotor fault from the button shows on the thrust bars', async () =>
   check(s.F.filter((f, j) => j !== 2).every((f) => f > 0), 'the other seven rotors still carry the craft');
   const row = await storedRow(runId, s.t);
   check(row.F3 === 0 && s.t >= ev.t, 'the stored telemetry agrees: F3 = 0 after the event');
+  const W = Math.hypot(row.W1, row.W2, row.W3);
+  check(near(s.wind, W), `the wind shown is |W| of the row (${s.wind.toFixed(3)} m/s², arrow ${W > 0 ? 'on' : 'off'})`);
+  await screenshot(page, 'dashboard-flying.png');
 });
 
 await step('mass, setpoint, pause and resume from the buttons', async () => {
@@ -152,8 +155,6 @@ await step('mass, setpoint, pause and resume from the buttons', async () => {
   await sleep(700);
   await screenshot(page, 'dashboard-follow.png', page.getByTestId('view3d'));
   await page.click('[data-testid="cam-orbit"]');
-  await sleep(300);
-  await screenshot(page, 'dashboard-flying.png');
   check(consoleErrors.length === 0, `still no console errors (${consoleErrors.join(' | ')})`);
 });
 

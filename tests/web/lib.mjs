@@ -199,7 +199,7 @@ export async function shown(page) {
     const v = document.querySelector('[data-testid="view3d"]').dataset;
     const num = (s) => (s === undefined || s === '' ? NaN : Number(s));
     return {
-      run: v.run, t: num(v.t), x: num(v.x), y: num(v.y), z: num(v.z), psi: num(v.psi), webgl: v.webgl,
+      run: v.run, t: num(v.t), x: num(v.x), y: num(v.y), z: num(v.z), psi: num(v.psi), wind: num(v.wind), webgl: v.webgl,
       rows: num(document.querySelector('[data-testid="plots"]').dataset.rows),
       F: Array.from({ length: 8 }, (_, j) => num(document.querySelector(`[data-testid="thrust-${j + 1}"]`).dataset.value)),
       status: document.querySelector('[data-testid="status"]').textContent,

@@ -134,7 +134,8 @@ export class View3D {
     if (!this.webgl) return;
     this.controls.enabled = this.cameraMode === 'orbit';
     if (this.cameraMode === 'orbit') {
-      this.controls.target.set(this.pos.x, this.pos.y, Math.max(this.pos.z, 0.5));
+      this.controls.target.copy(this.pos);
+      this.camera.position.copy(this.pos).add(new THREE.Vector3(-1.6, -2.6, 1.3));
       this.controls.update();
     }
   }
@@ -153,6 +154,10 @@ export class View3D {
       this.camera.position.lerp(want, Math.min(1, dt * 4));
       this.camera.lookAt(this.pos);
     } else {
+      // The orbit camera keeps its angle and distance (the user's) and tracks the craft.
+      const d = this.pos.clone().sub(this.controls.target).multiplyScalar(Math.min(1, dt * 2));
+      this.controls.target.add(d);
+      this.camera.position.add(d);
       this.controls.update();
     }
     this.renderer.render(this.scene, this.camera);
@@ -181,9 +186,9 @@ export class View3D {
     scene.background = new THREE.Color(0x0f1720);
     const camera = this.camera = new THREE.PerspectiveCamera(50, 1, 0.05, 200);
     camera.up.set(0, 0, 1);
-    camera.position.set(-2.2, -3.4, 2.4);
+    camera.position.set(-1.6, -2.6, 1.6);
     this.controls = new OrbitControls(camera, this.renderer.domElement);
-    this.controls.target.set(0.7, 0.7, 1);
+    this.controls.target.set(0, 0, 0.3);
     this.controls.enableDamping = true;
     this.controls.update();
 
