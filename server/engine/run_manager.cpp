@@ -106,7 +106,8 @@ struct LiveRun {
   std::vector<double> frame_rows;
   double next_frame_row_t = -1.0;
   std::size_t events_seen = 0;
-  double compute_seconds = 0.0;
+  double compute_seconds = 0.0;  // wall time inside chunks
+  double cpu_seconds = 0.0;      // this run's share of its workers' CPU time
   long long steps_per_chunk = 500;
 
   // Shared with other threads under mu.
@@ -190,6 +191,7 @@ struct RunManager::Impl {
     if (run->paused) return;
     Simulation& sim = *run->sim;
     const auto start = SteadyClock::now();
+    const double cpu0 = thread_cpu_seconds();
     long long steps = run->steps_per_chunk;
     if (run->pace > 0.0) {
       const double target = run->anchor_sim + run->pace * seconds_since(run->anchor_wall, start);
@@ -212,6 +214,7 @@ struct RunManager::Impl {
     busy.fetch_sub(1);
     const double spent = seconds_since(start, end);
     run->compute_seconds += spent;
+    run->cpu_seconds += thread_cpu_seconds() - cpu0;
     if (steps > 0 && spent > 0) {  // aim each chunk at kChunkBudget of work
       const double per_step = spent / static_cast<double>(steps);
       run->steps_per_chunk = std::clamp<long long>(
@@ -331,6 +334,7 @@ struct RunManager::Impl {
     if (run->sim) {
       sim::Metrics m = run->sim->metrics();
       m.wall_time_s = run->compute_seconds;
+      m.cpu_time_s = run->cpu_seconds;
       m.realtime_factor = run->compute_seconds > 0 ? run->sim->time() / run->compute_seconds : 0.0;
       metrics = metrics_to_json(m);
       sim_time = run->sim->time();

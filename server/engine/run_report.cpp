@@ -1,6 +1,7 @@
 #include "engine/run_report.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <nlohmann/json.hpp>
 
 namespace octosim::engine {
@@ -43,6 +44,7 @@ json metrics_to_json(const sim::Metrics& m) {
               {"ghat", ghat},
               {"steps", m.steps},
               {"wall_time_s", m.wall_time_s},
+              {"cpu_time_s", m.cpu_time_s},
               {"realtime_factor", m.realtime_factor}};
 }
 
@@ -58,13 +60,21 @@ const char* status_name(RunStatus s) {
   return "failed";
 }
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 HeadlessResult run_headless(const config::RunConfig& config, TelemetrySink* sink) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu0 = thread_cpu_seconds();
   Simulation sim(config);
   sim.advance(sim.total_steps(), sink);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   HeadlessResult r{sim.outcome(), sim.metrics(), sim.events()};
   r.metrics.wall_time_s = wall;
+  r.metrics.cpu_time_s = thread_cpu_seconds() - cpu0;
   r.metrics.realtime_factor = wall > 0 ? sim.time() / wall : 0.0;
   return r;
 }

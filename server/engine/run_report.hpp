@@ -21,4 +21,7 @@ struct HeadlessResult {
 };
 HeadlessResult run_headless(const config::RunConfig& config, TelemetrySink* sink);
 
+/// CPU time consumed by the calling thread so far [s].
+double thread_cpu_seconds();
+
 }  // namespace octosim::engine

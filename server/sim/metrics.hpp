@@ -25,6 +25,7 @@ struct Metrics {
   std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
   long long steps = 0;
   double wall_time_s = 0.0;
+  double cpu_time_s = 0.0;  // CPU time of the thread(s) that flew the run
   double realtime_factor = 0.0;
 };
 

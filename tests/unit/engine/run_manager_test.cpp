@@ -116,7 +116,7 @@ TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
       return std::memcmp(&a, &b, sizeof a) == 0;
     })) << id;
     json m = got.metrics, r = metrics_to_json(ref.metrics);
-    for (const char* wall : {"wall_time_s", "realtime_factor"}) m.erase(wall), r.erase(wall);
+    for (const char* wall : {"wall_time_s", "cpu_time_s", "realtime_factor"}) m.erase(wall), r.erase(wall);
     EXPECT_EQ(m, r) << id;
   }
 }
