@@ -133,6 +133,11 @@ wait_status() {
     sleep 0.1
   done
   fail "run $id never reached $* (last: $(jqb .status 2>/dev/null))"
+  echo "--- the run: $(head -c 2000 "$TMP/body")" >&2
+  echo "--- /metrics:" >&2
+  curl -s --max-time 5 "$BASE/metrics" | grep -E '^octosim_(store|runs|queue|active|busy)' >&2 || true
+  echo "--- server log" >&2
+  tail -50 "$TMP/server.log" >&2 || true
   return 1
 }
 
