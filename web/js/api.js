@@ -10,8 +10,35 @@ export class ApiError extends Error {
   }
 }
 
+// A server started with --token only lets a bearer of it create, change or delete. The teacher
+// opens the page once as /?token=SECRET: the token is kept in this browser (localStorage) and
+// taken out of the address bar, so a projected screen never shows it.
+const kTokenKey = 'octosim.token';
+let sessionToken = null;
+(() => {
+  const url = new URL(location.href);
+  if (!url.searchParams.has('token')) return;
+  const t = url.searchParams.get('token');
+  try {
+    if (t) localStorage.setItem(kTokenKey, t);
+    else localStorage.removeItem(kTokenKey);
+  } catch { /* storage disabled: the token lasts for this page only */ }
+  url.searchParams.delete('token');
+  history.replaceState(null, '', url);
+  sessionToken = t || null;
+})();
+export function token() {
+  try {
+    return localStorage.getItem(kTokenKey) ?? sessionToken ?? null;
+  } catch {
+    return sessionToken ?? null;
+  }
+}
+
 async function request(method, path, body) {
   const init = { method, headers: { Accept: 'application/json' } };
+  const t = method === 'GET' ? null : token();
+  if (t) init.headers.Authorization = `Bearer ${t}`;
   if (body !== undefined) {
     init.headers['Content-Type'] = 'application/json';
     init.body = JSON.stringify(body);
@@ -55,7 +82,8 @@ export const api = {
   csvUrl: (id) => `/api/runs/${enc(id)}/telemetry?format=csv`,
   streamUrl: (id) => {
     const proto = location.protocol === 'https:' ? 'wss:' : 'ws:';
-    return `${proto}//${location.host}/api/runs/${enc(id)}/stream`;
+    const t = token();
+    return `${proto}//${location.host}/api/runs/${enc(id)}/stream${t ? `?token=${enc(t)}` : ''}`;
   },
 };
 
