@@ -292,6 +292,9 @@ struct RunManager::Impl {
       observer->on_progress(run->id, run->progress, run->sim_time);
       run->last_progress = now;
     }
+    // The chunk's rows are consumed: a publish without a new chunk (a command, a wake-up before
+    // the next step is due) must not hand them out again.
+    run->chunk.flat.clear();
     if (seconds_since(run->last_frame, now) >= 1.0 / run->config.stream_hz) send_frame(run, now);
   }
 

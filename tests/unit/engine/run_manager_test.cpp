@@ -175,7 +175,8 @@ TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
   ASSERT_EQ(mgr.submit("c", parse(json{{"scenario", "hover"},
                                        {"controller", {{"type", "pid"}}},
                                        {"pace", 2.0},
-                                       {"duration", 4.0}})),
+                                       {"duration", 4.0},
+                                       {"record_every", 1}})),
             SubmitResult::accepted);
   std::this_thread::sleep_for(200ms);
   std::mutex mu;
@@ -211,6 +212,13 @@ TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
   for (const auto& e : ev) kinds.push_back(e.kind);
   EXPECT_EQ(kinds, (std::vector<std::string>{"gust", "pause", "fault", "resume", "pace"}));
   EXPECT_EQ(*rec.runs["c"].final_status, LiveStatus::completed);
+  // Every recorded row reaches the observer exactly once, in time order, commands or not.
+  const auto& rows = rec.runs["c"].rows;
+  const int nc = rec.runs["c"].n_cols;
+  ASSERT_GT(nc, 0);
+  EXPECT_EQ(rows.size() / nc, 4000u);
+  for (std::size_t r = 1; r < rows.size() / nc; ++r)
+    ASSERT_GT(rows[r * nc], rows[(r - 1) * nc]) << "row " << r;
 }
 
 TEST(RunManagerTest, CancelStopsARunWithinMilliseconds) {
