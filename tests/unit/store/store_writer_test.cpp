@@ -287,3 +287,35 @@ TEST_F(StoreWriterTest, LockHeldByAnotherProcessIsWaitedOutOrReported) {
 
 }  // namespace
 }  // namespace octosim::store
+
+namespace octosim::store {
+namespace {
+
+TEST_F(StoreWriterTest, FinishWithRefusedRowsStillEndsTheRun) {
+  StoreWriter writer(open(), quiet());
+  ReaderPool readers(path(), 1);
+  const RunRecord r = run_record();
+  ASSERT_TRUE(writer.create_run(r));
+  ASSERT_TRUE(writer.mark_running(r.id));
+  ASSERT_TRUE(writer.append_telemetry(r.id, make_chunk(10, kCols, 100.0, 1.0, 1)));
+  RunFinish f;
+  f.status = RunStatus::completed;
+  f.metrics = json{{"steps", 7}};
+  f.final_chunk = make_chunk(5, kCols, 0.0, 1.0, 2);  // t runs backwards: the store refuses it
+  ASSERT_TRUE(writer.finish_run(r.id, std::move(f)));
+  writer.flush();
+  readers.with([&](RunRepository& repo) {
+    const auto run = repo.get_run(r.id);
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->status, RunStatus::completed);  // not left running
+    ASSERT_TRUE(run->metrics);
+    EXPECT_EQ((*run->metrics)["steps"], 7);
+    ASSERT_TRUE(run->error);
+    EXPECT_NE(run->error->find("refused"), std::string::npos);
+    EXPECT_EQ(repo.read_telemetry(r.id).n_rows(), 10u);
+  });
+  EXPECT_FALSE(log().empty());
+}
+
+}  // namespace
+}  // namespace octosim::store
