@@ -11,13 +11,13 @@ namespace octosim::config {
 
 using nlohmann::json;
 
-namespace {
-
-std::string fmt(double x) {
+std::string shortest(double x) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, x);
   return std::string(buf, r.ptr);
 }
+
+namespace {
 
 std::string escape_pointer_token(std::string_view key) {
   std::string out;
@@ -35,10 +35,10 @@ std::string escape_pointer_token(std::string_view key) {
 std::string describe_range(const Range& r) {
   const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
   if (lo && hi)
-    return std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
+    return std::string("must be in ") + (r.lo_open ? "(" : "[") + shortest(r.lo) + ", " + shortest(r.hi) +
            (r.hi_open ? ")" : "]");
-  if (lo) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + fmt(r.lo);
-  if (hi) return std::string("must be ") + (r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  if (lo) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + shortest(r.lo);
+  if (hi) return std::string("must be ") + (r.hi_open ? "< " : "<= ") + shortest(r.hi);
   return "";
 }
 
@@ -54,7 +54,7 @@ std::string got(const json& j) {
     if (s.size() > 40) s = s.substr(0, 40) + "...";
     return "got \"" + s + "\"";
   }
-  if (j.is_number()) return "got " + fmt(j.get<double>());
+  if (j.is_number()) return "got " + shortest(j.get<double>());
   return std::string("got ") + j.type_name();
 }
 
@@ -80,7 +80,7 @@ class JsonReader {
     if (!j) return;
     if (!j->is_number()) return error(key, "must be a number, " + got(*j));
     const double v = j->get<double>();
-    if (!in_range(r, v)) return error(key, describe_range(r) + ", got " + fmt(v));
+    if (!in_range(r, v)) return error(key, describe_range(r) + ", got " + shortest(v));
     x = v;
   }
 
@@ -104,8 +104,10 @@ class JsonReader {
     if (!j) return;
     if (!j->is_number()) return error(key, "must be an integer, " + got(*j));
     const double v = j->get<double>();
-    if (!j->is_number_integer() && std::floor(v) != v) return error(key, "must be an integer, got " + fmt(v));
-    if (v < lo || v > hi) return error(key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+    if (!j->is_number_integer() && std::floor(v) != v)
+      return error(key, "must be an integer, got " + shortest(v));
+    if (v < lo || v > hi)
+      return error(key, "must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + shortest(v));
     x = j->is_number_unsigned()  ? static_cast<I>(j->get<std::uint64_t>())
         : j->is_number_integer() ? static_cast<I>(j->get<std::int64_t>())
                                  : static_cast<I>(v);
@@ -160,7 +162,7 @@ class JsonReader {
         errors_.push_back({p, "must be a number, " + got(e)});
         ok = false;
       } else if (!in_range(r, e.get<double>())) {
-        errors_.push_back({p, describe_range(r) + ", got " + fmt(e.get<double>())});
+        errors_.push_back({p, describe_range(r) + ", got " + shortest(e.get<double>())});
         ok = false;
       } else {
         v[i] = e.get<double>();
@@ -273,35 +275,38 @@ std::vector<FieldError> validate(const RunConfig& c) {
   std::vector<FieldError> errors;
   const double ratio = c.dt_control / c.dt_plant;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
-    errors.push_back({"/dt_control", "must be a whole multiple of dt_plant (" + fmt(c.dt_plant) + "), got " +
-                                         fmt(c.dt_control)});
+    errors.push_back({"/dt_control", "must be a whole multiple of dt_plant (" + shortest(c.dt_plant) +
+                                         "), got " + shortest(c.dt_control)});
   if (c.dt_control > c.duration)
     errors.push_back(
-        {"/dt_control", "must be <= duration (" + fmt(c.duration) + "), got " + fmt(c.dt_control)});
+        {"/dt_control", "must be <= duration (" + shortest(c.duration) + "), got " + shortest(c.dt_control)});
   constexpr double kMaxPlantSteps = 1e8;
   if (c.duration / c.dt_plant > kMaxPlantSteps)
-    errors.push_back(
-        {"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " + fmt(c.duration / c.dt_plant)});
+    errors.push_back({"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " +
+                                       shortest(c.duration / c.dt_plant)});
   for (std::size_t i = 0; i < control::kAxes; ++i) {
     const auto& a = c.controller.adaptive.axes[i];
     const std::string p = std::string("/controller/") + control::kAxisNames[i];
     if (!(a.theta_g_bounds[0] < a.theta_g_bounds[1]))
       errors.push_back({p + "/theta_g_bounds", "lower bound must be < upper bound, got [" +
-                                                   fmt(a.theta_g_bounds[0]) + ", " +
-                                                   fmt(a.theta_g_bounds[1]) + "]"});
+                                                   shortest(a.theta_g_bounds[0]) + ", " +
+                                                   shortest(a.theta_g_bounds[1]) + "]"});
     if (a.theta_g_init && (*a.theta_g_init < a.theta_g_bounds[0] || *a.theta_g_init > a.theta_g_bounds[1]))
-      errors.push_back({p + "/theta_g_init", "must lie within theta_g_bounds, got " + fmt(*a.theta_g_init)});
+      errors.push_back(
+          {p + "/theta_g_init", "must lie within theta_g_bounds, got " + shortest(*a.theta_g_init)});
     if (std::abs(a.theta_f_init) > a.theta_f_bound)
       errors.push_back({p + "/theta_f_init", "must satisfy |theta_f_init| <= theta_f_bound (" +
-                                                 fmt(a.theta_f_bound) + "), got " + fmt(a.theta_f_init)});
+                                                 shortest(a.theta_f_bound) + "), got " +
+                                                 shortest(a.theta_f_init)});
   }
   if (c.reference.type == sim::ReferenceType::waypoints) {
     double prev = 0.0;
     for (std::size_t i = 0; i < c.reference.waypoints.size(); ++i) {
       const double t = c.reference.waypoints[i].t;
       if (!(t > prev))
-        errors.push_back({"/reference/waypoints/" + std::to_string(i) + "/t",
-                          "must be after the previous waypoint (" + fmt(prev) + " s), got " + fmt(t)});
+        errors.push_back(
+            {"/reference/waypoints/" + std::to_string(i) + "/t",
+             "must be after the previous waypoint (" + shortest(prev) + " s), got " + shortest(t)});
       prev = std::max(prev, t);
     }
   }

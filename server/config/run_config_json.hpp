@@ -25,6 +25,9 @@ struct ParseResult {
   bool ok() const { return config.has_value(); }
 };
 
+/// The shortest text that reads back as exactly x (std::to_chars), as error messages quote numbers.
+std::string shortest(double x);
+
 /// Parses a JSON object (the whole run config).
 ParseResult parse_run_config(const nlohmann::json& doc);
 /// Parses JSON text, refusing nesting deeper than max_depth; an error has pointer "".

@@ -1,6 +1,5 @@
 #include "engine/command_json.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -10,11 +9,7 @@ using nlohmann::json;
 
 namespace {
 
-std::string fmt(double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
-}
+using config::shortest;
 
 /// Reads the fields of one command object; each field read is remembered so that unknown
 /// fields can be reported.
@@ -35,8 +30,8 @@ class Fields {
     }
     const double v = it->get<double>();
     if (!(v >= lo && v <= hi)) {
-      errors_.push_back(
-          {std::string("/") + key, "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v)});
+      errors_.push_back({std::string("/") + key,
+                         "must be in [" + shortest(lo) + ", " + shortest(hi) + "], got " + shortest(v)});
       return;
     }
     out = v;
@@ -48,7 +43,7 @@ class Fields {
     number(key, v, lo, hi, true);
     if (errors_.size() != before) return;
     if (std::floor(v) != v) {
-      errors_.push_back({std::string("/") + key, "must be an integer, got " + fmt(v)});
+      errors_.push_back({std::string("/") + key, "must be an integer, got " + shortest(v)});
       return;
     }
     out = static_cast<int>(v);
@@ -83,8 +78,8 @@ class Fields {
       if (!e.is_number()) {
         errors_.push_back({p, "must be a number"});
       } else if (std::abs(e.get<double>()) > bound) {
-        errors_.push_back(
-            {p, "must be in [" + fmt(-bound) + ", " + fmt(bound) + "], got " + fmt(e.get<double>())});
+        errors_.push_back({p, "must be in [" + shortest(-bound) + ", " + shortest(bound) + "], got " +
+                                  shortest(e.get<double>())});
       } else {
         out[i] = e.get<double>();
       }

@@ -3,13 +3,13 @@
 // run-config schema (wrong type, out of range, unknown sibling) schema and server both reject,
 // naming the same JSON Pointer.
 //   node tests/api/openapi_contract_test.mjs <octosim> <repo root>
-import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 import { resolve } from 'node:path';
+import { startOctosim } from '../node/octosim_server.mjs';
 const [bin, rootArg] = process.argv.slice(2);
 const root = resolve(rootArg);
 const require = createRequire(join(root, 'package.json'));
@@ -26,18 +26,7 @@ const check = (ok, what) => {
 };
 
 const dir = mkdtempSync(join(tmpdir(), 'octosim-contract-'));
-const server = spawn(bin, ['serve', '--port', '0', '--db', join(dir, 'c.db'), '--run-rate', '0', '--workers', '2'],
-  { stdio: ['ignore', 'ignore', 'pipe'] });
-const port = await new Promise((resolve, reject) => {
-  let err = '';
-  server.stderr.on('data', (d) => {
-    err += d;
-    const m = /serving http:\/\/127\.0\.0\.1:(\d+)\//.exec(err);
-    if (m) resolve(Number(m[1]));
-  });
-  server.on('exit', () => reject(new Error(`server exited: ${err}`)));
-});
-const base = `http://127.0.0.1:${port}`;
+const { proc: server, port, base } = await startOctosim(bin, ['--db', join(dir, 'c.db'), '--run-rate', '0', '--workers', '2']);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 try {

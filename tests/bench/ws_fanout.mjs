@@ -3,27 +3,16 @@
 // 1. steps per CPU-second of a pace-0 `paper` run alone, then while 100 viewers watch a paced run
 //    at 30 Hz; 2. the server's CPU time per delivered frame; 3. its resident memory with 8 runs
 //    and 100 viewers. The load generator (this process) shares the machine's cores.
-import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
+import { startOctosim } from '../node/octosim_server.mjs';
 
 const bin = process.argv[2] ?? 'build/octosim';
 const viewers = Number(process.argv[3] ?? 100);
 const dir = mkdtempSync(join(tmpdir(), 'octosim-load-'));
-const server = spawn(bin, ['serve', '--port', '0', '--db', join(dir, 'load.db'), '--workers', '2', '--run-rate', '0',
-  '--max-ws-clients', '1000'], { stdio: ['ignore', 'ignore', 'pipe'] });
-const port = await new Promise((resolve, reject) => {
-  let err = '';
-  server.stderr.on('data', (d) => {
-    err += d;
-    const m = /serving http:\/\/127\.0\.0\.1:(\d+)\//.exec(err);
-    if (m) resolve(Number(m[1]));
-  });
-  server.on('exit', () => reject(new Error(`server exited: ${err}`)));
-});
-const base = `http://127.0.0.1:${port}`;
+const { proc: server, port, base } = await startOctosim(bin, ['--db', join(dir, 'load.db'), '--workers', '2', '--run-rate', '0', '--max-ws-clients', '1000']);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 async function post(config) {
