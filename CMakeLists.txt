@@ -20,6 +20,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Werror)
+# No fused multiply-adds the source did not write: a run gives the same numbers on every CPU and
+# on both widths of the vectorised fuzzy passes (control/fuzzy/rule_passes.hpp).
+add_compile_options(-ffp-contract=off)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports -Wrestrict falsely on std::string concatenation (GCC bug 105329).
   add_compile_options(-Wno-restrict)

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/fuzzy/rule_passes.hpp"
+
 namespace octosim::control {
 
 namespace {
@@ -24,14 +26,7 @@ const AdaptiveAxisConfig& validated(const AdaptiveAxisConfig& c) {
   return c;
 }
 
-/// Euler step of one adaptive law, then the projection onto [low, high] (a box, so clamping each
-/// component is the Euclidean projection).
-void step_and_project(RuleVector& theta, const RuleVector& xi, double rate, double low, double high,
-                      std::size_t m) {
-  // min/max rather than std::clamp: the same result for these finite bounds, and a form the
-  // compiler turns into packed minpd/maxpd.
-  for (std::size_t l = 0; l < m; ++l) theta[l] = std::min(std::max(theta[l] + rate * xi[l], low), high);
-}
+constexpr std::array<Bound, 4> kBounds{Bound::left, Bound::right, Bound::left, Bound::right};
 
 }  // namespace
 
@@ -42,8 +37,10 @@ AdaptiveSubsystem::AdaptiveSubsystem(const AdaptiveAxisConfig& config, const Foo
       dt_(dt),
       fls_(config.range, footprint),
       hitting_(config.beta),
-      reducers_{make_type_reducer(method), make_type_reducer(method), make_type_reducer(method),
-                make_type_reducer(method)} {
+      method_(method) {
+  if (method != TypeReduction::fast) {
+    for (auto& r : reducers_) r = make_type_reducer(method);
+  }
   require(dt > 0.0 && std::isfinite(dt), "dt must be positive");
   require(std::fabs(theta_f_init) <= config.theta_f_bound,
           "theta_f init outside [-theta_f_bound, theta_f_bound]");
@@ -57,14 +54,21 @@ AdaptiveSubsystem::AdaptiveSubsystem(const AdaptiveAxisConfig& config, const Foo
 
 SubsystemOutput AdaptiveSubsystem::compute(const SubsystemInput& in) {
   fls_.fire(in.y, in.y_dot, firing_);  // (21)-(23), shared by F̂ and ĝ
-  const double y_fl = reducers_[kFl]->reduce(Bound::left, state_.theta_fl, firing_, xi_[kFl]);
-  const double y_fr = reducers_[kFr]->reduce(Bound::right, state_.theta_fr, firing_, xi_[kFr]);
-  const double y_gl = reducers_[kGl]->reduce(Bound::left, state_.theta_gl, firing_, xi_[kGl]);
-  const double y_gr = reducers_[kGr]->reduce(Bound::right, state_.theta_gr, firing_, xi_[kGr]);
+  const std::array<const RuleVector*, 4> theta{&state_.theta_fl, &state_.theta_fr, &state_.theta_gl,
+                                               &state_.theta_gr};
+  std::array<double, 4> y;
+  if (method_ == TypeReduction::fast) {
+    FixedPointReducer::reduce_four(fixed_point_, kBounds, theta, firing_, y, xi_scale_, xi_);
+  } else {
+    for (std::size_t k = 0; k < 4; ++k) {
+      y[k] = reducers_[k]->reduce(kBounds[k], *theta[k], firing_, xi_[k]);
+      xi_scale_[k] = 1.0;
+    }
+  }
 
   SubsystemOutput out;
-  out.f_hat = 0.5 * (y_fl + y_fr);      // (29), (28)
-  out.g_hat = 0.5 * (y_gl + y_gr);      // (30)
+  out.f_hat = 0.5 * (y[kFl] + y[kFr]);  // (29), (28)
+  out.g_hat = 0.5 * (y[kGl] + y[kGr]);  // (30)
   out.s = in.e_dot + config_.c * in.e;  // sliding surface, (31)
   out.u = (-config_.c * in.e_dot - out.f_hat + in.yd_ddot - config_.eta * hitting_.output(out.s)) /
           out.g_hat;  // (31), (59)
@@ -81,14 +85,18 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
   const std::size_t m = firing_.size;
   const std::array<double, 4>& gamma = config_.gamma;
   const double mf = config_.theta_f_bound;
-  step_and_project(state_.theta_fl, xi_[kFl], dt_ * gamma[0] * s_, -mf, mf, m);  // (32)
-  step_and_project(state_.theta_fr, xi_[kFr], dt_ * gamma[1] * s_, -mf, mf, m);  // (33)
+  // ξ_k = xi_scale_[k] · xi_[k]: the scale joins the rate.
+  const auto law = [&](RuleVector& theta, Expansion k, double rate, double low, double high) {
+    rule_passes::step_and_project(theta.data(), xi_[k].data(), rate * xi_scale_[k], low, high, m);
+  };
+  law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf);  // (32)
+  law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf);  // (33)
   // The g-laws need the control that acted; while a clamp or a saturation decided it, adapting
   // on it would wind θ_g to its bound (§7), so they hold still.
   if (limited) return;
   const double g_min = config_.theta_g_bounds[0], g_max = config_.theta_g_bounds[1];
-  step_and_project(state_.theta_gl, xi_[kGl], dt_ * gamma[2] * s_ * u_applied, g_min, g_max, m);  // (34)
-  step_and_project(state_.theta_gr, xi_[kGr], dt_ * gamma[3] * s_ * u_applied, g_min, g_max, m);  // (35)
+  law(state_.theta_gl, kGl, dt_ * gamma[2] * s_ * u_applied, g_min, g_max);  // (34)
+  law(state_.theta_gr, kGr, dt_ * gamma[3] * s_ * u_applied, g_min, g_max);  // (35)
 }
 
 }  // namespace octosim::control

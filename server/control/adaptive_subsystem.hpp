@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "control/controller_config.hpp"
+#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/fuzzy_types.hpp"
 #include "control/fuzzy/it2_tsk_fls.hpp"
 #include "control/fuzzy/t1_hitting_flc.hpp"
@@ -54,11 +55,14 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   double dt_;
   It2TskFls fls_;
   T1HittingFlc hitting_;
-  std::array<std::unique_ptr<TypeReducer>, 4> reducers_;
+  TypeReduction method_;
+  std::array<FixedPointReducer, 4> fixed_point_;          // method `fast`: the four in one pass
+  std::array<std::unique_ptr<TypeReducer>, 4> reducers_;  // any other method: one at a time
   AdaptiveState state_;
-  // From the last compute(), for adapt():
+  // From the last compute(), for adapt(): ξ_k = xi_scale_[k] · xi_[k].
   FiringIntervals firing_;
   std::array<RuleVector, 4> xi_{};
+  std::array<double, 4> xi_scale_{};
   double s_ = 0.0;
   bool pending_ = false;
 };

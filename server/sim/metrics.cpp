@@ -65,7 +65,8 @@ void MetricsAccumulator::add(const StepSample& s) {
   prev_ = f;
   if (s.saturated) ++saturated_steps_;
   effort_ += f.squaredNorm() * dt_;
-  energy_ += f.cwiseMax(0.0).array().pow(1.5).sum() * dt_;
+  const auto positive = f.cwiseMax(0.0).array();
+  energy_ += (positive * positive.sqrt()).sum() * dt_;  // Σ F^1.5: sqrt is a tenth of pow's cost
   ++steps_n_;
 }
 

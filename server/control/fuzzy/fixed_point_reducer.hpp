@@ -2,6 +2,8 @@
 /// Exact type reduction, (24)-(27), as the Karnik–Mendel fixed point found without sorting and
 /// warm-started from the previous step (controller.type_reduction = "fast").
 
+#include <array>
+
 #include "control/fuzzy/scan_reducer.hpp"
 #include "control/fuzzy/type_reducer.hpp"
 
@@ -13,16 +15,32 @@ namespace octosim::control {
 /// the optimal switch point of (25) read as a partition of the rules by θ instead of an index
 /// into their sorted order. (A rule with θ^l = y does not change y either way.) y_R is the same
 /// with the roles of f̄ and f̲ swapped, (27). Each iteration is one branch-free pass over the
-/// 49 rules (compare, select, two multiply-adds), with no sort; the iteration stops when the
-/// new y induces the partition the old one did, which makes it the fixed point. The consequents
-/// change little between control steps, so starting from the previous step's y converges in
-/// one or two passes. Where a partition's denominator is zero (no firing on the chosen side),
-/// or rounding makes the iteration cycle, the exact scan (ScanReducer) answers instead.
+/// rules (rule_passes::partition) that also finds the nearest θ on either side of y among rules
+/// whose side matters: when the new y falls between them it induces the same partition, so it
+/// is the fixed point, and no second pass is needed to check. The consequents change little
+/// between control steps, so starting from the previous step's y usually settles in that one
+/// pass. Where a partition's denominator is zero (no firing on the chosen side), or rounding
+/// leaves a rule's side undecidable, the exact scan (ScanReducer) answers instead.
 class FixedPointReducer final : public TypeReducer {
  public:
   double reduce(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi) override;
 
+  /// The four reductions of one subsystem, which share their firing (F̂: θ_FL left, θ_FR right;
+  /// ĝ: θ_gL left, θ_gR right, (29)-(30)), each with its own reducer: one pass over the rules
+  /// serves all four when each settles from its warm start, the usual case in flight; the others
+  /// run reduce(). Returns ξ_k = scale[k] · weights[k], left unnormalised because the adaptive
+  /// laws can fold the scale into their rate instead of making a pass to apply it.
+  static void reduce_four(std::array<FixedPointReducer, 4>& reducers, const std::array<Bound, 4>& bounds,
+                          const std::array<const RuleVector*, 4>& theta, const FiringIntervals& f,
+                          std::array<double, 4>& y, std::array<double, 4>& scale,
+                          std::array<RuleVector, 4>& weights);
+
  private:
+  double remember(double y);
+  /// The iteration from y; the exact scan if it cannot settle.
+  double settle_from(double y, Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi);
+  double exact(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi);
+
   double previous_ = 0.0;
   bool warm_ = false;
   ScanReducer fallback_;

@@ -42,6 +42,20 @@ GaussianIt2Mf::GaussianIt2Mf(double centre, double sigma, const Footprint& footp
   k_lower_ = -0.5 / (sigma_lower * sigma_lower);
 }
 
+std::optional<GaussianExponents> GaussianIt2Mf::gaussian_exponents() const {
+  switch (shape_) {
+    case Shape::type1:
+      return GaussianExponents{k_upper_, k_upper_, 1.0, true};
+    case Shape::scaled:
+      return GaussianExponents{k_upper_, k_upper_, kScaledLowerHeight, true};
+    case Shape::uncertain_sigma:
+      return GaussianExponents{k_upper_, k_lower_, 1.0, false};
+    case Shape::uncertain_mean:
+      break;
+  }
+  return std::nullopt;
+}
+
 Membership GaussianIt2Mf::membership(double x) const {
   const LogMembership m = log_membership(x);
   return {m.lower_height * std::exp(m.lower), std::exp(m.upper)};

@@ -3,6 +3,7 @@
 /// MODEL_AND_CONTROL.md §5 (controller.fou, controller.fou_delta).
 
 #include <cmath>
+#include <optional>
 
 #include "control/controller_config.hpp"
 
@@ -32,6 +33,15 @@ struct Membership {
   double upper;
 };
 
+/// The exponents of a footprint whose memberships are both Gaussians around the centre:
+/// log μ̄ = k_upper (x − c)², log μ̲ = log(lower_height) + k_lower (x − c)².
+struct GaussianExponents {
+  double k_upper;
+  double k_lower;
+  double lower_height;
+  bool shared;  ///< k_lower == k_upper (type-1 and `scaled`): μ̲ = lower_height · μ̄
+};
+
 /// Upper MF μ̄(x) and lower MF μ̲(x) ≤ μ̄(x) around centre c with width σ:
 /// - scaled (the paper, (21)): μ̄ = exp(−½((x−c)/σ)²), μ̲ = 0.8 μ̄;
 /// - uncertain_sigma: μ̄ the Gaussian of width σ(1+δ), μ̲ that of width σ(1−δ);
@@ -49,6 +59,9 @@ class GaussianIt2Mf {
 
   LogMembership log_membership(double x) const;
   Membership membership(double x) const;
+
+  /// The exponents, unless the footprint is uncertain_mean (flat-topped, not a Gaussian).
+  std::optional<GaussianExponents> gaussian_exponents() const;
 
   double centre() const { return centre_; }
   double sigma() const { return sigma_; }

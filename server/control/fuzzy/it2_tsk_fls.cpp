@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -58,25 +59,113 @@ InputFactors input_factors(const Sets& sets, double x) {
   return f;
 }
 
+using Row = It2TskFls::GaussianRow;
+constexpr std::size_t kSets = It2TskFls::kSetsPerInput;
+
+// Bounds that keep every number of the recurrence a normal double: a ratio A·B^(2j−1) is at
+// least e^−(300 + 11·20) = e^−520, and a factor it multiplies is ≥ e^−345 or about to be cut.
+constexpr double kMaxRowExponent = 20.0;     // |k| spacing², per footprint
+constexpr double kMaxInputExponent = 300.0;  // |2 k spacing d|, per input
+
+Row make_row(const Sets& sets) {
+  Row r;
+  const std::optional<GaussianExponents> e = sets[0].gaussian_exponents();
+  if (!e) return r;
+  r.exponents = *e;
+  r.spacing = sets[1].centre() - sets[0].centre();
+  for (std::size_t i = 0; i < kSets; ++i) {
+    r.centre[i] = sets[i].centre();
+    const std::optional<GaussianExponents> ei = sets[i].gaussian_exponents();
+    if (!ei || ei->k_upper != e->k_upper || ei->k_lower != e->k_lower) return r;
+    // The recurrence steps by one spacing: the grid must be even to rounding.
+    if (i > 0 && std::fabs((r.centre[i] - r.centre[i - 1]) - r.spacing) > 1e-12 * r.spacing) return r;
+  }
+  r.b_upper = e->k_upper * r.spacing * r.spacing;
+  r.b_lower = e->k_lower * r.spacing * r.spacing;
+  if (!(std::fabs(r.b_upper) <= kMaxRowExponent && std::fabs(r.b_lower) <= kMaxRowExponent)) return r;
+  for (std::size_t n = 0; n + 1 < kSets; ++n) {
+    r.odd_upper[n] = std::exp(static_cast<double>(2 * n + 1) * r.b_upper);
+    r.odd_lower[n] = std::exp(static_cast<double>(2 * n + 1) * r.b_lower);
+  }
+  r.usable = true;
+  return r;
+}
+
+/// factor_i = exp(log μ_i − log μ̄_p) with p the nearest centre (the largest μ̄) and j = i − p:
+///   log μ_i − log μ̄_p = e_p + j² b + j a,   a = −2 k spacing (x − c_p),  b = k spacing²,
+/// so consecutive factors away from p differ by the ratio A B^(2j−1) (up) or B^(2j−1) / A (down),
+/// A = e^a: one exp() and one division per exponent, the powers of B being constants. Writes one
+/// side (upper, or lower for a footprint whose lower MF has its own width) into out.
+void gaussian_side(const Row& r, std::size_t p, double d, double k, double b, double e_p,
+                   const std::array<double, kSets - 1>& odd, double height, std::array<double, kSets>& out) {
+  const double a = -2.0 * k * r.spacing * d;
+  const double A = std::exp(a), inv_A = 1.0 / A;
+  const double at_p = e_p < kLogFactorFloor ? 0.0 : (e_p == 0.0 ? 1.0 : std::exp(e_p));
+  out[p] = height * at_p;
+  double v = at_p;
+  for (std::size_t j = 1; p + j < kSets; ++j) {
+    v *= A * odd[j - 1];
+    const double jd = static_cast<double>(j);
+    out[p + j] = e_p + jd * jd * b + jd * a < kLogFactorFloor ? 0.0 : height * v;
+  }
+  v = at_p;
+  for (std::size_t j = 1; j <= p; ++j) {
+    v *= inv_A * odd[j - 1];
+    const double jd = static_cast<double>(j);
+    out[p - j] = e_p + jd * jd * b - jd * a < kLogFactorFloor ? 0.0 : height * v;
+  }
+}
+
+bool recurrence_factors(const Row& r, double x, InputFactors& f) {
+  const double position = (x - r.centre[0]) / r.spacing;
+  if (!(std::fabs(position) < 1e6)) return false;
+  const auto p =
+      static_cast<std::size_t>(std::clamp(std::lround(position), 0L, static_cast<long>(kSets - 1)));
+  const double d = x - r.centre[p];
+  const GaussianExponents& e = r.exponents;
+  if (!(std::fabs(2.0 * e.k_upper * r.spacing * d) <= kMaxInputExponent &&
+        std::fabs(2.0 * e.k_lower * r.spacing * d) <= kMaxInputExponent)) {
+    return false;
+  }
+  gaussian_side(r, p, d, e.k_upper, r.b_upper, 0.0, r.odd_upper, 1.0, f.upper);
+  if (e.shared) {
+    for (std::size_t i = 0; i < kSets; ++i) f.lower[i] = e.lower_height * f.upper[i];
+  } else {
+    gaussian_side(r, p, d, e.k_lower, r.b_lower, (e.k_lower - e.k_upper) * d * d, r.odd_lower, e.lower_height,
+                  f.lower);
+  }
+  return true;
+}
+
+// The product t-norm turns a rule's firing into a sum of exponents, log μ_i(x1) + log μ_j(x2),
+// and the largest sum over the grid is the sum of the two inputs' largest exponents. So
+// subtracting each input's own maximum before exponentiating is the same as subtracting the
+// rule maximum: the grid is the outer product of the inputs' factors, (23).
+void outer_product(const InputFactors& a, const InputFactors& b, FiringIntervals& out) {
+  for (std::size_t i = 0; i < kSets; ++i) {
+    for (std::size_t j = 0; j < kSets; ++j) {
+      out.upper[i * kSets + j] = a.upper[i] * b.upper[j];  // (23)
+      out.lower[i * kSets + j] = a.lower[i] * b.lower[j];
+    }
+  }
+  out.size = It2TskFls::kRules;
+}
+
 }  // namespace
 
 It2TskFls::It2TskFls(const std::array<double, kInputs>& range, const Footprint& footprint)
-    : sets_{make_sets(range[0], footprint), make_sets(range[1], footprint)} {}
+    : sets_{make_sets(range[0], footprint), make_sets(range[1], footprint)},
+      rows_{make_row(sets_[0]), make_row(sets_[1])} {}
 
 void It2TskFls::fire(double x1, double x2, FiringIntervals& out) const {
-  // The product t-norm turns a rule's firing into a sum of exponents, log μ_i(x1) + log μ_j(x2),
-  // and the largest sum over the grid is the sum of the two inputs' largest exponents. So
-  // subtracting each input's own maximum before exponentiating is the same as subtracting the
-  // rule maximum, at 2 × 7 exponentials instead of 49.
-  const InputFactors a = input_factors(sets_[0], x1);
-  const InputFactors b = input_factors(sets_[1], x2);
-  for (std::size_t i = 0; i < kSetsPerInput; ++i) {
-    for (std::size_t j = 0; j < kSetsPerInput; ++j) {
-      out.upper[i * kSetsPerInput + j] = a.upper[i] * b.upper[j];  // (23)
-      out.lower[i * kSetsPerInput + j] = a.lower[i] * b.lower[j];
-    }
-  }
-  out.size = kRules;
+  InputFactors a, b;
+  if (!rows_[0].usable || !recurrence_factors(rows_[0], x1, a)) a = input_factors(sets_[0], x1);
+  if (!rows_[1].usable || !recurrence_factors(rows_[1], x2, b)) b = input_factors(sets_[1], x2);
+  outer_product(a, b, out);
+}
+
+void It2TskFls::fire_direct(double x1, double x2, FiringIntervals& out) const {
+  outer_product(input_factors(sets_[0], x1), input_factors(sets_[1], x2), out);
 }
 
 }  // namespace octosim::control

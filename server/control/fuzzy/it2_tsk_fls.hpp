@@ -30,12 +30,31 @@ class It2TskFls {
   /// divided by the largest f̄ so the strongest rule fires at exactly 1 and no input, however far
   /// from every centre, makes all rules underflow (§5 "Numerics"). Each factor weaker than 1e-150
   /// of its input's strongest is cut to 0, so every firing is 0 or a normal double ≥ 1e-300.
+  ///
+  /// Gaussian footprints (all but uncertain_mean) are evaluated by a recurrence from the nearest
+  /// centre, with two exp() per input (four for uncertain_sigma) instead of one per set; inputs
+  /// far outside the grid, and uncertain_mean, take one exp() per set (fire_direct).
   void fire(double x1, double x2, FiringIntervals& out) const;
+
+  /// The same firing with every membership from its own exp(): the reference the recurrence is
+  /// tested against (agreement to ~1e-15 relative).
+  void fire_direct(double x1, double x2, FiringIntervals& out) const;
 
   const GaussianIt2Mf& set(std::size_t input, std::size_t i) const { return sets_[input][i]; }
 
+  /// One input's seven Gaussians as the recurrence needs them (fire).
+  struct GaussianRow {
+    bool usable = false;
+    std::array<double, kSetsPerInput> centre{};
+    double spacing = 0.0;
+    GaussianExponents exponents{};
+    double b_upper = 0.0, b_lower = 0.0;                             // k · spacing²
+    std::array<double, kSetsPerInput - 1> odd_upper{}, odd_lower{};  // exp((2n + 1) b)
+  };
+
  private:
   std::array<std::array<GaussianIt2Mf, kSetsPerInput>, kInputs> sets_;
+  std::array<GaussianRow, kInputs> rows_;
 };
 
 }  // namespace octosim::control

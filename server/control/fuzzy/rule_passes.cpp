@@ -1,0 +1,236 @@
+#include "control/fuzzy/rule_passes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+// The vector types below never cross a call that is not inlined, so the ABI GCC warns about
+// (how a 256-bit vector is passed without AVX) is never used.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace octosim::control::rule_passes {
+
+namespace {
+
+using D2 = double __attribute__((vector_size(16)));
+using D4 = double __attribute__((vector_size(32)));
+
+template <class V>
+constexpr int kLanes = sizeof(V) / sizeof(double);
+constexpr int kGroup = 4;  // rules per step: one D4 or two D2
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class V>
+[[gnu::always_inline]] inline V load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class V>
+[[gnu::always_inline]] inline void store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+template <class V>
+[[gnu::always_inline]] inline V splat(double x) {
+  return V{} + x;
+}
+
+/// Lane j of vector h holds rule 4n + h·lanes + j on either width: lane order is the same.
+template <class V, int H>
+[[gnu::always_inline]] inline void lanes(const V (&v)[H], double (&out)[kGroup]) {
+  for (int h = 0; h < H; ++h) std::memcpy(out + h * kLanes<V>, &v[h], sizeof(V));
+}
+
+/// (Σ w θ, Σ w) from lanes combined in one fixed order, then the rules past the last group.
+template <class V, int H>
+[[gnu::always_inline]] inline double total(const V (&v)[H]) {
+  double x[kGroup];
+  lanes(v, x);
+  return (x[0] + x[1]) + (x[2] + x[3]);
+}
+
+// One slot at a time: four slots' accumulators at once would not fit in the 16 vector registers.
+template <class V>
+[[gnu::always_inline]] inline PartitionSums partition_kernel(const PartitionSlot& s, std::size_t m) {
+  constexpr int H = kGroup / kLanes<V>;
+  // Locals, so that storing the weights does not make the compiler reload the slot's pointers.
+  const double* __restrict theta = s.theta;
+  const double* __restrict below = s.below;
+  const double* __restrict above = s.above;
+  double* __restrict weights = s.weights;
+  const V y = splat<V>(s.y), minus_inf = splat<V>(-kInf), plus_inf = splat<V>(kInf);
+  V num[H], den[H], below_max[H], above_min[H];
+  for (int h = 0; h < H; ++h) {
+    num[h] = den[h] = V{};
+    below_max[h] = minus_inf;
+    above_min[h] = plus_inf;
+  }
+  std::size_t l = 0;
+  for (; l + kGroup <= m; l += kGroup) {
+    for (int h = 0; h < H; ++h) {
+      const std::size_t i = l + static_cast<std::size_t>(h * kLanes<V>);
+      const V t = load<V>(theta + i), b = load<V>(below + i), a = load<V>(above + i);
+      const auto lt = t < y;
+      const V w = lt ? b : a;
+      store(weights + i, w);
+      num[h] += w * t;
+      den[h] += w;
+      const auto matters = b != a;
+      const V lo_candidate = (lt & matters) ? t : minus_inf;
+      const V hi_candidate = (~lt & matters) ? t : plus_inf;
+      below_max[h] = below_max[h] < lo_candidate ? lo_candidate : below_max[h];
+      above_min[h] = hi_candidate < above_min[h] ? hi_candidate : above_min[h];
+    }
+  }
+  double lo[kGroup], hi[kGroup];
+  lanes(below_max, lo);
+  lanes(above_min, hi);
+  PartitionSums r{total(num), total(den), std::max(std::max(lo[0], lo[1]), std::max(lo[2], lo[3])),
+                  std::min(std::min(hi[0], hi[1]), std::min(hi[2], hi[3]))};
+  for (; l < m; ++l) {
+    const double t = theta[l], b = below[l], a = above[l];
+    const bool lt = t < s.y;
+    const double w = lt ? b : a;
+    weights[l] = w;
+    r.num += w * t;
+    r.den += w;
+    if (b != a) {
+      if (lt)
+        r.below_max = std::max(r.below_max, t);
+      else
+        r.above_min = std::min(r.above_min, t);
+    }
+  }
+  return r;
+}
+
+template <class V>
+[[gnu::always_inline]] inline void partition_any(const PartitionSlot* s, int count, std::size_t m,
+                                                 PartitionSums* out) {
+  for (int k = 0; k < count; ++k) out[k] = partition_kernel<V>(s[k], m);
+}
+
+template <class V>
+[[gnu::always_inline]] inline FlippedSums flipped_kernel(const PartitionSlot& s, double at, double tie,
+                                                         std::size_t m) {
+  constexpr int H = kGroup / kLanes<V>;
+  const V y = splat<V>(s.y), vat = splat<V>(at), vtie = splat<V>(tie);
+  V num[H], den[H];
+  for (int h = 0; h < H; ++h) num[h] = den[h] = V{};
+  std::size_t l = 0;
+  for (; l + kGroup <= m; l += kGroup) {
+    for (int h = 0; h < H; ++h) {
+      const std::size_t i = l + static_cast<std::size_t>(h * kLanes<V>);
+      const V t = load<V>(s.theta + i), d = t - vat;
+      const auto flip = (d <= vtie) & (-vtie <= d);  // |θ − at| <= tie
+      const auto take_below = (t < y) ^ flip;
+      const V w = take_below ? load<V>(s.below + i) : load<V>(s.above + i);
+      num[h] += w * t;
+      den[h] += w;
+    }
+  }
+  FlippedSums r{total(num), total(den)};
+  for (; l < m; ++l) {
+    const bool flip = std::abs(s.theta[l] - at) <= tie;
+    const double w = ((s.theta[l] < s.y) != flip) ? s.below[l] : s.above[l];
+    r.num += w * s.theta[l];
+    r.den += w;
+  }
+  return r;
+}
+
+template <class V>
+[[gnu::always_inline]] inline void step_kernel(double* theta, const double* w, double rate, double low,
+                                               double high, std::size_t m) {
+  const V r = splat<V>(rate), lo = splat<V>(low), hi = splat<V>(high);
+  std::size_t l = 0;
+  for (; l + kLanes<V> <= m; l += kLanes<V>) {
+    V t = load<V>(theta + l) + r * load<V>(w + l);
+    t = t < lo ? lo : t;  // std::max(t, low)
+    t = hi < t ? hi : t;  // std::min(t, high)
+    store(theta + l, t);
+  }
+  for (; l < m; ++l) theta[l] = std::min(std::max(theta[l] + rate * w[l], low), high);
+}
+
+void partition_portable(const PartitionSlot* s, int count, std::size_t m, PartitionSums* out) {
+  partition_any<D2>(s, count, m, out);
+}
+
+FlippedSums flipped_portable(const PartitionSlot& s, double at, double tie, std::size_t m) {
+  return flipped_kernel<D2>(s, at, tie, m);
+}
+
+void step_portable(double* theta, const double* w, double rate, double low, double high, std::size_t m) {
+  step_kernel<D2>(theta, w, rate, low, high, m);
+}
+
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void partition_avx2(const PartitionSlot* s, int count, std::size_t m,
+                                            PartitionSums* out) {
+  partition_any<D4>(s, count, m, out);
+}
+
+[[gnu::target("avx2")]] FlippedSums flipped_avx2(const PartitionSlot& s, double at, double tie,
+                                                 std::size_t m) {
+  return flipped_kernel<D4>(s, at, tie, m);
+}
+
+[[gnu::target("avx2")]] void step_avx2(double* theta, const double* w, double rate, double low, double high,
+                                       std::size_t m) {
+  step_kernel<D4>(theta, w, rate, low, high, m);
+}
+
+bool has_avx2() {
+  static const bool yes = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return yes;
+}
+#endif
+
+}  // namespace
+
+void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
+#if defined(__x86_64__)
+  if (width == Width::best && has_avx2()) return partition_avx2(slots, count, m, out);
+#endif
+  (void)width;
+  partition_portable(slots, count, m, out);
+}
+
+FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m) {
+#if defined(__x86_64__)
+  if (width == Width::best && has_avx2()) return flipped_avx2(slot, at, tie, m);
+#endif
+  (void)width;
+  return flipped_portable(slot, at, tie, m);
+}
+
+FlippedSums flipped_partition(const PartitionSlot& slot, double at, double tie, std::size_t m) {
+  return flipped_partition(Width::best, slot, at, tie, m);
+}
+
+void step_and_project(Width width, double* theta, const double* weights, double rate, double low, double high,
+                      std::size_t m) {
+#if defined(__x86_64__)
+  if (width == Width::best && has_avx2()) return step_avx2(theta, weights, rate, low, high, m);
+#endif
+  (void)width;
+  step_portable(theta, weights, rate, low, high, m);
+}
+
+void partition(const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
+  partition(Width::best, slots, count, m, out);
+}
+
+void step_and_project(double* theta, const double* weights, double rate, double low, double high,
+                      std::size_t m) {
+  step_and_project(Width::best, theta, weights, rate, low, high, m);
+}
+
+}  // namespace octosim::control::rule_passes

@@ -1,0 +1,58 @@
+#pragma once
+/// The branch-free passes over a subsystem's rules that the fast type reduction and the adaptive
+/// laws are made of (MODEL_AND_CONTROL.md §5, §7). Each pass reads the rules once, four at a time:
+/// as one 256-bit vector on a CPU with AVX2, as two 128-bit halves elsewhere. Lane i of every
+/// accumulator holds the same rules on both widths, and the lanes are combined in one fixed
+/// order, so both give bit-identical results (tested): a run's numbers do not depend on the
+/// machine it ran on.
+
+#include <cstddef>
+
+namespace octosim::control::rule_passes {
+
+/// One consequent vector read under one partition of the rules: a rule with θ^l < y takes its
+/// `below` firing, the others their `above` firing (left end: below = f̄, above = f̲; right end:
+/// the reverse, (24)-(27)).
+struct PartitionSlot {
+  const double* theta;
+  const double* below;
+  const double* above;
+  double y;
+  double* weights;  ///< out: the chosen firing w^l of every rule
+};
+
+/// What one pass learns about a slot's partition.
+struct PartitionSums {
+  double num;        ///< Σ w^l θ^l
+  double den;        ///< Σ w^l
+  double below_max;  ///< largest θ^l < y of a rule whose side matters (below ≠ above); −∞ if none
+  double above_min;  ///< smallest θ^l ≥ y of such a rule; +∞ if none
+};
+
+/// One pass over rules [0, m) for `count` slots (1 to 4) at once: the slots of a subsystem share
+/// their firing, so reading it once serves all four of its reductions. Sums add only
+/// non-negative weights (a rule can outweigh another by 1e200; a difference would cancel it).
+void partition(const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
+
+/// Σ w θ and Σ w of a slot's partition with every rule within `tie` of `at` (|θ − at| ≤ tie) put
+/// on its other side: how much the rules whose side rounding cannot decide could move y. Does
+/// not write the weights.
+struct FlippedSums {
+  double num;
+  double den;
+};
+FlippedSums flipped_partition(const PartitionSlot& slot, double at, double tie, std::size_t m);
+
+/// θ^l ← min(max(θ^l + rate · w^l, low), high) for l in [0, m): an Euler step of an adaptive
+/// law, (32)-(35), and its projection onto the box [low, high].
+void step_and_project(double* theta, const double* weights, double rate, double low, double high,
+                      std::size_t m);
+
+/// Which implementation the passes use. `best` is AVX2 where the CPU has it; tests run both.
+enum class Width { best, portable };
+void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
+FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m);
+void step_and_project(Width width, double* theta, const double* weights, double rate, double low, double high,
+                      std::size_t m);
+
+}  // namespace octosim::control::rule_passes
