@@ -9,7 +9,7 @@ namespace octosim::control {
 TiltCommand invert_tilt(double u1, double u2, double psi, double tilt_max) {
   TiltCommand out;
   const double limit = std::sin(tilt_max);
-  const double norm = std::hypot(u1, u2);
+  const double norm = std::sqrt(u1 * u1 + u2 * u2);  // accelerations: no overflow to guard against
   if (norm > limit) {
     const double scale = limit / norm;
     u1 *= scale;

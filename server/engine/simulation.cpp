@@ -116,15 +116,14 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
     if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
 
-    sim::StepSample sample{
-        t,
-        {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi], truth[sim::kPhi],
-         truth[sim::kTheta]},
-        {ref.pos[sim::kRefX], ref.pos[sim::kRefY], ref.pos[sim::kRefZ], ref.pos[sim::kRefPsi], out.phi_d,
-         out.theta_d},
-        std::acos(std::clamp(std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]), -1.0, 1.0)),
-        &applied,
-        alloc.saturated};
+    sim::StepSample sample{t,
+                           {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi],
+                            truth[sim::kPhi], truth[sim::kTheta]},
+                           {ref.pos[sim::kRefX], ref.pos[sim::kRefY], ref.pos[sim::kRefZ],
+                            ref.pos[sim::kRefPsi], out.phi_d, out.theta_d},
+                           std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]),
+                           &applied,
+                           alloc.saturated};
     metrics_acc_.add(sample);
 
     for (int i = 0; i < substeps_; ++i) {
@@ -168,9 +167,8 @@ bool Simulation::check_divergence(double t) {
           std::string("left the bounding box: |") + sim::kStateNames[i] + "| > " + fmt(kBoundingBox) + " m"};
       return true;
     }
-  const double tilt =
-      std::acos(std::clamp(std::cos(state_[sim::kPhi]) * std::cos(state_[sim::kTheta]), -1.0, 1.0));
-  if (tilt > kMaxTilt) {
+  // tilt = arccos(cos φ cos θ) > kMaxTilt, without the arccosine
+  if (std::cos(state_[sim::kPhi]) * std::cos(state_[sim::kTheta]) < std::cos(kMaxTilt)) {
     outcome_ = {RunStatus::diverged, t, "tilt exceeded 80 deg"};
     return true;
   }

@@ -46,7 +46,7 @@ void MetricsAccumulator::add(const StepSample& s) {
     if (!inside_[i]) last_outside_[i] = s.t;
     peak_[i] = std::max(peak_[i], e * (size > 0 ? 1.0 : -1.0));
   }
-  max_tilt_ = std::max(max_tilt_, s.tilt);
+  min_cos_tilt_ = std::min(min_cos_tilt_, s.cos_tilt);  // arccos falls: the largest tilt
   const Thrusts& f = *s.thrust;
   if (s.t >= kThrustWindowFrom) {
     if (!have_thrust_window_) {
@@ -88,7 +88,7 @@ Metrics MetricsAccumulator::finish() const {
     if (inside_[i]) m.settling_time[mi] = last_outside_[i] - st.t_start;
     m.overshoot[mi] = std::max(0.0, peak_[i]) / std::abs(st.to - st.from);
   }
-  m.max_tilt = max_tilt_;
+  m.max_tilt = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0));
   m.min_thrust = min_thrust_;
   m.max_thrust = max_thrust_;
   m.chattering = chatter_n_ > 0 ? chatter_sum_ / static_cast<double>(chatter_n_) : 0.0;

@@ -34,7 +34,7 @@ struct StepSample {
   double t;
   std::array<double, kMetricAxes> measured;  // x, y, z, ψ, φ, θ
   std::array<double, kMetricAxes> desired;   // x_d, y_d, z_d, ψ_d, φ_d, θ_d
-  double tilt;
+  double cos_tilt;        // cos φ cos θ: the tilt is its arccosine (taken once, for the largest)
   const Thrusts* thrust;  // applied
   bool saturated;
 };
@@ -53,7 +53,7 @@ class MetricsAccumulator {
   std::array<double, kRefAxes> last_outside_{};  // last time outside the 2 % band after the step
   std::array<double, kRefAxes> peak_{};          // largest excursion past the final value
   std::array<bool, kRefAxes> reached_{}, inside_{};
-  double max_tilt_ = 0.0, min_thrust_ = 0.0, max_thrust_ = 0.0;
+  double min_cos_tilt_ = 1.0, min_thrust_ = 0.0, max_thrust_ = 0.0;
   bool have_thrust_window_ = false;
   double chatter_sum_ = 0.0;
   long long chatter_n_ = 0;

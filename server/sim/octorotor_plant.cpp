@@ -13,11 +13,20 @@ Thrusts OctorotorPlant::applied_thrust(const PlantState& s, const Thrusts& comma
   return lambda.cwiseProduct(rotor);
 }
 
+OctorotorPlant::RotorOutput OctorotorPlant::rotor_output(const Thrusts& applied, const PlantParams& p) const {
+  return {a_ * applied, residual_rotor_speed(applied, p.lift)};  // (49): u3, u4, u5, u6
+}
+
 PlantState OctorotorPlant::derivative(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
                                       const PlantParams& p, const DisturbanceSample& dist) const {
-  const Thrusts f = applied_thrust(s, commanded, lambda, p);
-  const Vec4 u = a_ * f;  // (49): u3, u4, u5, u6
-  const double omega_bar = residual_rotor_speed(f, p.lift);
+  return derivative(s, commanded, rotor_output(applied_thrust(s, commanded, lambda, p), p), p, dist);
+}
+
+PlantState OctorotorPlant::derivative(const PlantState& s, const Thrusts& commanded,
+                                      const RotorOutput& rotors, const PlantParams& p,
+                                      const DisturbanceSample& dist) const {
+  const Vec4& u = rotors.u;
+  const double omega_bar = rotors.omega_bar;
 
   const double phi = s[kPhi], theta = s[kTheta], psi = s[kPsi];
   const double dphi = s[kDphi], dtheta = s[kDtheta], dpsi = s[kDpsi];
@@ -65,10 +74,17 @@ PlantState OctorotorPlant::step(double t, double h, const PlantState& s, const T
   // The step covers [t, t + h): its last stage sees the left limit at t + h, so a half-open
   // disturbance window starting exactly at t + h does not leak into this step.
   const DisturbanceSample d1 = dist.at(std::nextafter(t + h, t));
-  const PlantState k1 = derivative(s, commanded, lambda, p, d0);
-  const PlantState k2 = derivative(s + 0.5 * h * k1, commanded, lambda, p, dh);
-  const PlantState k3 = derivative(s + 0.5 * h * k2, commanded, lambda, p, dh);
-  const PlantState k4 = derivative(s + h * k3, commanded, lambda, p, d1);
+  // Without a motor lag the thrusts are held over the step (ZOH), and so is what the rotors
+  // produce; with one, the rotor thrusts are states that change from stage to stage.
+  const bool lag = p.motor_tau > 0.0;
+  const RotorOutput held = lag ? RotorOutput{} : rotor_output(applied_thrust(s, commanded, lambda, p), p);
+  const auto stage = [&](const PlantState& x, const DisturbanceSample& d) {
+    return lag ? derivative(x, commanded, lambda, p, d) : derivative(x, commanded, held, p, d);
+  };
+  const PlantState k1 = stage(s, d0);
+  const PlantState k2 = stage(s + 0.5 * h * k1, dh);
+  const PlantState k3 = stage(s + 0.5 * h * k2, dh);
+  const PlantState k4 = stage(s + h * k3, d1);
   return s + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 

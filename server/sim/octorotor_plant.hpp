@@ -55,6 +55,15 @@ class OctorotorPlant {
   const Effectiveness& effectiveness() const { return a_; }
 
  private:
+  /// What the rotors produce at one stage: the applied thrusts, u3..u6 of (49) and Ω̄.
+  struct RotorOutput {
+    Vec4 u;
+    double omega_bar;
+  };
+  RotorOutput rotor_output(const Thrusts& applied, const PlantParams& p) const;
+  PlantState derivative(const PlantState& s, const Thrusts& commanded, const RotorOutput& rotors,
+                        const PlantParams& p, const DisturbanceSample& dist) const;
+
   Effectiveness a_;
 };
 

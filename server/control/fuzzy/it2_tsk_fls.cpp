@@ -119,8 +119,8 @@ void gaussian_side(const Row& r, std::size_t p, double d, double k, double b, do
 bool recurrence_factors(const Row& r, double x, InputFactors& f) {
   const double position = (x - r.centre[0]) / r.spacing;
   if (!(std::fabs(position) < 1e6)) return false;
-  const auto p =
-      static_cast<std::size_t>(std::clamp(std::lround(position), 0L, static_cast<long>(kSets - 1)));
+  const auto p = static_cast<std::size_t>(  // the nearest centre
+      std::clamp(std::floor(position + 0.5), 0.0, static_cast<double>(kSets - 1)));
   const double d = x - r.centre[p];
   const GaussianExponents& e = r.exponents;
   if (!(std::fabs(2.0 * e.k_upper * r.spacing * d) <= kMaxInputExponent &&

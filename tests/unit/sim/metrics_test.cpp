@@ -14,7 +14,7 @@ TEST(MetricsAccumulatorTest, ConstantErrorGivesClosedForms) {
   const int n = 1000;  // 10 s
   for (int k = 0; k < n; ++k) {
     const double t = k * dt;
-    acc.add({t, {0.1, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, 0.05, &f, false});
+    acc.add({t, {0.1, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, std::cos(k == 500 ? 0.05 : 0.01), &f, false});
   }
   const Metrics m = acc.finish();
   EXPECT_NEAR(m.rmse[kMx], 0.1, 1e-12);
@@ -23,7 +23,7 @@ TEST(MetricsAccumulatorTest, ConstantErrorGivesClosedForms) {
   EXPECT_NEAR(m.itae[kMx], 0.1 * dt * dt * (n - 1) * n / 2.0, 1e-9);
   EXPECT_NEAR(m.max_abs_error[kMx], 0.1, 1e-15);
   EXPECT_EQ(m.rmse[kMy], 0.0);
-  EXPECT_DOUBLE_EQ(m.max_tilt, 0.05);
+  EXPECT_NEAR(m.max_tilt, 0.05, 1e-9);  // the largest tilt, at one step
   EXPECT_DOUBLE_EQ(m.min_thrust, 2.0);
   EXPECT_DOUBLE_EQ(m.chattering, 0.0);
   EXPECT_NEAR(m.effort, 8 * 4.0 * 10.0, 1e-9);
