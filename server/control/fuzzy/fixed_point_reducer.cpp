@@ -26,11 +26,12 @@ Sides sides(Bound bound, const FiringIntervals& f) {
 enum class Verdict { settled, moved, unsure };
 
 /// What the pass at y says about next = num / den.
-Verdict judge(const PartitionSums& p, const PartitionSlot& slot, std::size_t m, double& next) {
+Verdict judge(const PartitionSums& p, const PartitionSlot& slot, std::size_t m, bool crisp, double& next) {
   if (!(p.den > 0.0)) return Verdict::unsure;
   next = p.num / p.den;
-  // Settled when no θ (of a rule whose side matters) lies between y and next: both induce the
-  // same partition, so next = F(next). The pass found the nearest such θ on either side of y, so
+  if (crisp) return Verdict::settled;  // every partition gives this y
+  // Settled when no θ lies between y and next: both induce the same partition, so
+  // next = F(next). The pass found the nearest θ on either side of y, so
   // that is below_max < next <= above_min. A step within rounding of y is settled too (near-
   // equal θ would otherwise cycle on rounding); the tie check then decides if that is safe.
   const double tie = kTieTolerance * (1.0 + std::abs(next));
@@ -86,7 +87,7 @@ double FixedPointReducer::settle_from(double y, Bound bound, const RuleVector& t
     PartitionSums p;
     rule_passes::partition(&slot, 1, m, &p);
     double next = 0.0;
-    const Verdict v = judge(p, slot, m, next);
+    const Verdict v = judge(p, slot, m, f.crisp, next);
     if (v == Verdict::moved) {
       y = next;
       continue;
@@ -119,7 +120,7 @@ void FixedPointReducer::reduce_four(std::array<FixedPointReducer, 4>& reducers,
   rule_passes::partition(slots.data(), 4, m, p.data());
   for (std::size_t k = 0; k < 4; ++k) {
     double next = 0.0;
-    switch (judge(p[k], slots[k], m, next)) {
+    switch (judge(p[k], slots[k], m, f.crisp, next)) {
       case Verdict::settled:
         y[k] = reducers[k].remember(next);
         scale[k] = 1.0 / p[k].den;

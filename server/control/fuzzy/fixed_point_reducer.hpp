@@ -15,12 +15,13 @@ namespace octosim::control {
 /// the optimal switch point of (25) read as a partition of the rules by θ instead of an index
 /// into their sorted order. (A rule with θ^l = y does not change y either way.) y_R is the same
 /// with the roles of f̄ and f̲ swapped, (27). Each iteration is one branch-free pass over the
-/// rules (rule_passes::partition) that also finds the nearest θ on either side of y among rules
-/// whose side matters: when the new y falls between them it induces the same partition, so it
+/// rules (rule_passes::partition) that also finds the nearest θ on either side of y: when the
+/// new y falls between them it induces the same partition, so it
 /// is the fixed point, and no second pass is needed to check. The consequents change little
 /// between control steps, so starting from the previous step's y usually settles in that one
 /// pass. Where a partition's denominator is zero (no firing on the chosen side), or rounding
-/// leaves a rule's side undecidable, the exact scan (ScanReducer) answers instead.
+/// leaves a rule's side undecidable, the exact scan (ScanReducer) answers instead. A crisp
+/// firing (type-1) needs no switch point: the first pass's weighted mean is the answer.
 class FixedPointReducer final : public TypeReducer {
  public:
   double reduce(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi) override;
@@ -38,7 +39,8 @@ class FixedPointReducer final : public TypeReducer {
  private:
   double remember(double y);
   /// The iteration from y; the exact scan if it cannot settle.
-  double settle_from(double y, Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi);
+  double settle_from(double y, Bound bound, const RuleVector& theta, const FiringIntervals& f,
+                     RuleVector& xi);
   double exact(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi);
 
   double previous_ = 0.0;

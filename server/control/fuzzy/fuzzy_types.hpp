@@ -19,6 +19,9 @@ struct FiringIntervals {
   RuleVector lower{};
   RuleVector upper{};
   std::size_t size = 0;
+  /// Known to have lower[l] == upper[l] for every rule (a type-1 system): every partition of
+  /// the rules then gives the same y, so a reducer may skip finding the switch point.
+  bool crisp = false;
 };
 
 /// Which end of the type-reduced interval [y_L, y_R] of (24)-(27) is wanted.

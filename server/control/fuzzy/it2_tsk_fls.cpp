@@ -155,17 +155,20 @@ void outer_product(const InputFactors& a, const InputFactors& b, FiringIntervals
 
 It2TskFls::It2TskFls(const std::array<double, kInputs>& range, const Footprint& footprint)
     : sets_{make_sets(range[0], footprint), make_sets(range[1], footprint)},
-      rows_{make_row(sets_[0]), make_row(sets_[1])} {}
+      rows_{make_row(sets_[0]), make_row(sets_[1])},
+      crisp_(footprint.type1) {}
 
 void It2TskFls::fire(double x1, double x2, FiringIntervals& out) const {
   InputFactors a, b;
   if (!rows_[0].usable || !recurrence_factors(rows_[0], x1, a)) a = input_factors(sets_[0], x1);
   if (!rows_[1].usable || !recurrence_factors(rows_[1], x2, b)) b = input_factors(sets_[1], x2);
   outer_product(a, b, out);
+  out.crisp = crisp_;
 }
 
 void It2TskFls::fire_direct(double x1, double x2, FiringIntervals& out) const {
   outer_product(input_factors(sets_[0], x1), input_factors(sets_[1], x2), out);
+  out.crisp = crisp_;
 }
 
 }  // namespace octosim::control

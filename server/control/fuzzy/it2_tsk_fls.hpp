@@ -55,6 +55,7 @@ class It2TskFls {
  private:
   std::array<std::array<GaussianIt2Mf, kSetsPerInput>, kInputs> sets_;
   std::array<GaussianRow, kInputs> rows_;
+  bool crisp_;  // a type-1 footprint: lower = upper
 };
 
 }  // namespace octosim::control

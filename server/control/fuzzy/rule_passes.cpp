@@ -78,9 +78,8 @@ template <class V>
       store(weights + i, w);
       num[h] += w * t;
       den[h] += w;
-      const auto matters = b != a;
-      const V lo_candidate = (lt & matters) ? t : minus_inf;
-      const V hi_candidate = (~lt & matters) ? t : plus_inf;
+      const V lo_candidate = lt ? t : minus_inf;
+      const V hi_candidate = lt ? plus_inf : t;
       below_max[h] = below_max[h] < lo_candidate ? lo_candidate : below_max[h];
       above_min[h] = hi_candidate < above_min[h] ? hi_candidate : above_min[h];
     }
@@ -97,12 +96,9 @@ template <class V>
     weights[l] = w;
     r.num += w * t;
     r.den += w;
-    if (b != a) {
-      if (lt)
-        r.below_max = std::max(r.below_max, t);
-      else
-        r.above_min = std::min(r.above_min, t);
-    }
+    // Branch-free: which side a rule falls on is data, and a mispredicted branch costs more.
+    r.below_max = std::max(r.below_max, lt ? t : -kInf);
+    r.above_min = std::min(r.above_min, lt ? kInf : t);
   }
   return r;
 }

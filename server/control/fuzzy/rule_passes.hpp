@@ -23,10 +23,13 @@ struct PartitionSlot {
 
 /// What one pass learns about a slot's partition.
 struct PartitionSums {
-  double num;        ///< Σ w^l θ^l
-  double den;        ///< Σ w^l
-  double below_max;  ///< largest θ^l < y of a rule whose side matters (below ≠ above); −∞ if none
-  double above_min;  ///< smallest θ^l ≥ y of such a rule; +∞ if none
+  double num;  ///< Σ w^l θ^l
+  double den;  ///< Σ w^l
+  /// Largest θ^l < y (−∞ if none) and smallest θ^l ≥ y (+∞ if none). Rules whose side does not
+  /// matter (below = above) count too: a bracket they narrow is only more cautious, and testing
+  /// for them would cost the pass a quarter of its time.
+  double below_max;
+  double above_min;
 };
 
 /// One pass over rules [0, m) for `count` slots (1 to 4) at once: the slots of a subsystem share

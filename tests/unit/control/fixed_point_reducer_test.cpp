@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "control/fuzzy/brute_force_reducer.hpp"
 #include "unit/control/reducer_agreement.hpp"
 
 namespace octosim::control {
@@ -13,6 +16,32 @@ TEST(FixedPointReducerTest, AgreesWithBruteForceOnEveryCaseKind) {
 
 TEST(FixedPointReducerTest, AgreesWithBruteForceAlongSlowlyDriftingConsequents) {
   testing::expect_agrees_along_a_slow_drift<FixedPointReducer>(7);
+}
+
+TEST(FixedPointReducerTest, CrispFiringIsTheWeightedMean) {
+  // A type-1 firing (lower = upper, flagged crisp) skips the switch point; brute force, which
+  // ignores the flag, still tries every one.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  BruteForceReducer reference;
+  FixedPointReducer left, right;
+  RuleVector theta{}, xi{}, xi_ref{};
+  for (int n = 0; n < 2000; ++n) {
+    FiringIntervals f;
+    f.size = 1 + rng() % kMaxRules;
+    f.crisp = true;
+    for (std::size_t l = 0; l < f.size; ++l) {
+      f.upper[l] = f.lower[l] = u(rng) < 0.2 ? 0.0 : u(rng);
+      theta[l] = 10.0 * (u(rng) - 0.5);
+    }
+    f.upper[0] = f.lower[0] = 0.5;  // something fires
+    for (Bound b : {Bound::left, Bound::right}) {
+      const double expected = reference.reduce(b, theta, f, xi_ref);
+      FixedPointReducer& r = b == Bound::left ? left : right;
+      ASSERT_NEAR(r.reduce(b, theta, f, xi), expected, 1e-12 * 5.0);
+      for (std::size_t l = 0; l < f.size; ++l) ASSERT_NEAR(xi[l], xi_ref[l], 1e-14);
+    }
+  }
 }
 
 TEST(FixedPointReducerTest, NoFiringGivesZero) {

@@ -74,8 +74,8 @@ TEST(RulePassesTest, PartitionMatchesTheDefinitionAndBothWidthsGiveTheSameBits) 
         ASSERT_EQ(bits(w_best[k][l]), bits(w)) << "rule " << l;
         num += w * s.theta[l];
         den += w;
-        if (s.below[l] != s.above[l] && lt) below_max = std::max(below_max, s.theta[l]);
-        if (s.below[l] != s.above[l] && !lt) above_min = std::min(above_min, s.theta[l]);
+        if (lt) below_max = std::max(below_max, s.theta[l]);
+        if (!lt) above_min = std::min(above_min, s.theta[l]);
       }
       ASSERT_EQ(best[k].below_max, below_max);
       ASSERT_EQ(best[k].above_min, above_min);
