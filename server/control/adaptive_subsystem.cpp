@@ -82,21 +82,22 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
   pending_ = false;
   // A non-finite s or u would poison θ for good; the run is ending as diverged anyway.
   if (!std::isfinite(s_) || !std::isfinite(u_applied)) return;
-  const std::size_t m = firing_.size;
   const std::array<double, 4>& gamma = config_.gamma;
   const double mf = config_.theta_f_bound;
+  const double g_min = config_.theta_g_bounds[0], g_max = config_.theta_g_bounds[1];
   // ξ_k = xi_scale_[k] · xi_[k]: the scale joins the rate.
   const auto law = [&](RuleVector& theta, Expansion k, double rate, double low, double high) {
-    rule_passes::step_and_project(theta.data(), xi_[k].data(), rate * xi_scale_[k], low, high, m);
+    return rule_passes::LawSlot{theta.data(), xi_[k].data(), rate * xi_scale_[k], low, high};
   };
-  law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf);  // (32)
-  law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf);  // (33)
+  const std::array<rule_passes::LawSlot, 4> laws{
+      law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf),                   // (32)
+      law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf),                   // (33)
+      law(state_.theta_gl, kGl, dt_ * gamma[2] * s_ * u_applied, g_min, g_max),  // (34)
+      law(state_.theta_gr, kGr, dt_ * gamma[3] * s_ * u_applied, g_min, g_max),  // (35)
+  };
   // The g-laws need the control that acted; while a clamp or a saturation decided it, adapting
   // on it would wind θ_g to its bound (§7), so they hold still.
-  if (limited) return;
-  const double g_min = config_.theta_g_bounds[0], g_max = config_.theta_g_bounds[1];
-  law(state_.theta_gl, kGl, dt_ * gamma[2] * s_ * u_applied, g_min, g_max);  // (34)
-  law(state_.theta_gr, kGr, dt_ * gamma[3] * s_ * u_applied, g_min, g_max);  // (35)
+  rule_passes::step_and_project(laws.data(), limited ? 2 : 4, firing_.size);
 }
 
 }  // namespace octosim::control

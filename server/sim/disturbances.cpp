@@ -21,20 +21,21 @@ Disturbances::Disturbances(const DisturbanceConfig& config) : config_(config) {}
 DisturbanceSample Disturbances::at(double t) const {
   DisturbanceSample d;
   d.wind_is_force = config_.wind_as == WindAs::force;
-  double w = 0.0;
+  // (88) once: the paper's torque is the same signal scaled.
+  const bool need_paper = config_.wind == WindModel::paper || config_.torque == TorqueModel::paper;
+  const double paper = need_paper ? paper_wind(t) : 0.0;
   switch (config_.wind) {
     case WindModel::none:
       break;
     case WindModel::paper:
-      w = paper_wind(t);
-      d.wind.setConstant(w);
+      d.wind.setConstant(paper);
       break;
     case WindModel::constant:
       if (t >= config_.wind_start)
         d.wind = Vec3(config_.wind_accel[0], config_.wind_accel[1], config_.wind_accel[2]);
       break;
   }
-  if (config_.torque == TorqueModel::paper) d.torque.setConstant(config_.torque_ratio * paper_wind(t));
+  if (config_.torque == TorqueModel::paper) d.torque.setConstant(config_.torque_ratio * paper);
   for (const Gust& g : config_.gusts)
     if (t >= g.t && t < g.t + g.duration) d.gust += Vec3(g.accel[0], g.accel[1], g.accel[2]);
   return d;

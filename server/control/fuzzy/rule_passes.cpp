@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
+
+#include "control/fuzzy/simd.hpp"
 
 // The vector types below never cross a call that is not inlined, so the ABI GCC warns about
 // (how a 256-bit vector is passed without AVX) is never used.
@@ -13,30 +14,14 @@ namespace octosim::control::rule_passes {
 
 namespace {
 
-using D2 = double __attribute__((vector_size(16)));
-using D4 = double __attribute__((vector_size(32)));
-
-template <class V>
-constexpr int kLanes = sizeof(V) / sizeof(double);
-constexpr int kGroup = 4;  // rules per step: one D4 or two D2
+using simd::D2;
+using simd::D4;
+using simd::kGroup;
+using simd::kLanes;
+using simd::load;
+using simd::splat;
+using simd::store;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-template <class V>
-[[gnu::always_inline]] inline V load(const double* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-template <class V>
-[[gnu::always_inline]] inline void store(double* p, const V& v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-template <class V>
-[[gnu::always_inline]] inline V splat(double x) {
-  return V{} + x;
-}
 
 /// Lane j of vector h holds rule 4n + h·lanes + j on either width: lane order is the same.
 template <class V, int H>
@@ -160,8 +145,9 @@ FlippedSums flipped_portable(const PartitionSlot& s, double at, double tie, std:
   return flipped_kernel<D2>(s, at, tie, m);
 }
 
-void step_portable(double* theta, const double* w, double rate, double low, double high, std::size_t m) {
-  step_kernel<D2>(theta, w, rate, low, high, m);
+void step_portable(const LawSlot* laws, int count, std::size_t m) {
+  for (int k = 0; k < count; ++k)
+    step_kernel<D2>(laws[k].theta, laws[k].weights, laws[k].rate, laws[k].low, laws[k].high, m);
 }
 
 #if defined(__x86_64__)
@@ -175,25 +161,18 @@ void step_portable(double* theta, const double* w, double rate, double low, doub
   return flipped_kernel<D4>(s, at, tie, m);
 }
 
-[[gnu::target("avx2")]] void step_avx2(double* theta, const double* w, double rate, double low, double high,
-                                       std::size_t m) {
-  step_kernel<D4>(theta, w, rate, low, high, m);
+[[gnu::target("avx2")]] void step_avx2(const LawSlot* laws, int count, std::size_t m) {
+  for (int k = 0; k < count; ++k)
+    step_kernel<D4>(laws[k].theta, laws[k].weights, laws[k].rate, laws[k].low, laws[k].high, m);
 }
 
-bool has_avx2() {
-  static const bool yes = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx2") != 0;
-  }();
-  return yes;
-}
 #endif
 
 }  // namespace
 
 void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
 #if defined(__x86_64__)
-  if (width == Width::best && has_avx2()) return partition_avx2(slots, count, m, out);
+  if (width == Width::best && simd::has_avx2()) return partition_avx2(slots, count, m, out);
 #endif
   (void)width;
   partition_portable(slots, count, m, out);
@@ -201,7 +180,7 @@ void partition(Width width, const PartitionSlot* slots, int count, std::size_t m
 
 FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m) {
 #if defined(__x86_64__)
-  if (width == Width::best && has_avx2()) return flipped_avx2(slot, at, tie, m);
+  if (width == Width::best && simd::has_avx2()) return flipped_avx2(slot, at, tie, m);
 #endif
   (void)width;
   return flipped_portable(slot, at, tie, m);
@@ -211,22 +190,20 @@ FlippedSums flipped_partition(const PartitionSlot& slot, double at, double tie, 
   return flipped_partition(Width::best, slot, at, tie, m);
 }
 
-void step_and_project(Width width, double* theta, const double* weights, double rate, double low, double high,
-                      std::size_t m) {
+void step_and_project(Width width, const LawSlot* laws, int count, std::size_t m) {
 #if defined(__x86_64__)
-  if (width == Width::best && has_avx2()) return step_avx2(theta, weights, rate, low, high, m);
+  if (width == Width::best && simd::has_avx2()) return step_avx2(laws, count, m);
 #endif
   (void)width;
-  step_portable(theta, weights, rate, low, high, m);
+  step_portable(laws, count, m);
 }
 
 void partition(const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
   partition(Width::best, slots, count, m, out);
 }
 
-void step_and_project(double* theta, const double* weights, double rate, double low, double high,
-                      std::size_t m) {
-  step_and_project(Width::best, theta, weights, rate, low, high, m);
+void step_and_project(const LawSlot* laws, int count, std::size_t m) {
+  step_and_project(Width::best, laws, count, m);
 }
 
 }  // namespace octosim::control::rule_passes

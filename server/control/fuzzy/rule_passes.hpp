@@ -1,12 +1,12 @@
 #pragma once
 /// The branch-free passes over a subsystem's rules that the fast type reduction and the adaptive
-/// laws are made of (MODEL_AND_CONTROL.md §5, §7). Each pass reads the rules once, four at a time:
-/// as one 256-bit vector on a CPU with AVX2, as two 128-bit halves elsewhere. Lane i of every
-/// accumulator holds the same rules on both widths, and the lanes are combined in one fixed
-/// order, so both give bit-identical results (tested): a run's numbers do not depend on the
-/// machine it ran on.
+/// laws are made of (MODEL_AND_CONTROL.md §5, §7). Each pass reads the rules once, four at a time
+/// (simd.hpp), and gives the same bits on either width (tested): a run's numbers do not depend
+/// on the machine it ran on.
 
 #include <cstddef>
+
+#include "control/fuzzy/simd.hpp"
 
 namespace octosim::control::rule_passes {
 
@@ -32,9 +32,9 @@ struct PartitionSums {
   double above_min;
 };
 
-/// One pass over rules [0, m) for `count` slots (1 to 4) at once: the slots of a subsystem share
-/// their firing, so reading it once serves all four of its reductions. Sums add only
-/// non-negative weights (a rule can outweigh another by 1e200; a difference would cancel it).
+/// A pass over rules [0, m) for each of `count` slots (a subsystem's four reductions in one
+/// call). Sums add only non-negative weights (a rule can outweigh another by 1e200; a
+/// difference would cancel it).
 void partition(const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
 
 /// Σ w θ and Σ w of a slot's partition with every rule within `tie` of `at` (|θ − at| ≤ tie) put
@@ -46,16 +46,23 @@ struct FlippedSums {
 };
 FlippedSums flipped_partition(const PartitionSlot& slot, double at, double tie, std::size_t m);
 
-/// θ^l ← min(max(θ^l + rate · w^l, low), high) for l in [0, m): an Euler step of an adaptive
-/// law, (32)-(35), and its projection onto the box [low, high].
-void step_and_project(double* theta, const double* weights, double rate, double low, double high,
-                      std::size_t m);
+/// One adaptive law's Euler step, (32)-(35), and its projection onto the box [low, high]:
+/// θ^l ← min(max(θ^l + rate · w^l, low), high).
+struct LawSlot {
+  double* theta;
+  const double* weights;
+  double rate;
+  double low;
+  double high;
+};
 
-/// Which implementation the passes use. `best` is AVX2 where the CPU has it; tests run both.
-enum class Width { best, portable };
+/// The steps of `count` laws over rules [0, m).
+void step_and_project(const LawSlot* laws, int count, std::size_t m);
+
+/// The same with a chosen implementation (`best`: AVX2 where the CPU has it; tests run both).
+using Width = simd::Width;
 void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
 FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m);
-void step_and_project(Width width, double* theta, const double* weights, double rate, double low, double high,
-                      std::size_t m);
+void step_and_project(Width width, const LawSlot* laws, int count, std::size_t m);
 
 }  // namespace octosim::control::rule_passes

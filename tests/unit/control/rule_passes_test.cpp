@@ -130,8 +130,10 @@ TEST(RulePassesTest, StepAndProjectIsTheEulerStepClampedToTheBox) {
     for (std::size_t l = 0; l < kRules; ++l) theta[l] = 2.0 * u(rng), w[l] = std::fabs(u(rng));
     const double rate = 3.0 * u(rng), low = -1.0, high = 1.5;
     std::array<double, kRules> best = theta, portable = theta;
-    step_and_project(Width::best, best.data(), w.data(), rate, low, high, m);
-    step_and_project(Width::portable, portable.data(), w.data(), rate, low, high, m);
+    const LawSlot best_law{best.data(), w.data(), rate, low, high};
+    const LawSlot portable_law{portable.data(), w.data(), rate, low, high};
+    step_and_project(Width::best, &best_law, 1, m);
+    step_and_project(Width::portable, &portable_law, 1, m);
     for (std::size_t l = 0; l < kRules; ++l) {
       const double expected = l < m ? std::min(std::max(theta[l] + rate * w[l], low), high) : theta[l];
       ASSERT_EQ(bits(best[l]), bits(expected)) << l;

@@ -1,8 +1,8 @@
 #include "control/fuzzy/type_reducer.hpp"
-#include "control/fuzzy/fixed_point_reducer.hpp"
 
 #include <gtest/gtest.h>
 
+#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/karnik_mendel_reducer.hpp"
 #include "control/fuzzy/scan_reducer.hpp"
 

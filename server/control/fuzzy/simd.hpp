@@ -1,0 +1,64 @@
+#pragma once
+/// Four doubles at a time for the fuzzy kernels (rule_passes), written once with GCC
+/// vector extensions and compiled twice: with 256-bit vectors inside functions built for AVX2,
+/// with 128-bit pairs elsewhere. A kernel keeps lane i on the same data at either width and
+/// combines lanes in one fixed order, so both widths give the same bits.
+
+#include <cstring>
+
+#pragma GCC diagnostic push
+// These vectors never cross a call that is not inlined, so the ABI GCC warns about (how a
+// 256-bit vector is passed without AVX) is never used.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+namespace octosim::control::simd {
+
+/// Which implementation a kernel uses: `best` is AVX2 where the CPU has it; tests run both.
+enum class Width { best, portable };
+
+/// The CPU has AVX2 (x86-64 only; false elsewhere).
+bool has_avx2();
+
+using D2 = double __attribute__((vector_size(16)));
+using D4 = double __attribute__((vector_size(32)));
+using I2 = long long __attribute__((vector_size(16)));
+using I4 = long long __attribute__((vector_size(32)));
+
+template <class V>
+struct IntOf;
+template <>
+struct IntOf<D2> {
+  using type = I2;
+};
+template <>
+struct IntOf<D4> {
+  using type = I4;
+};
+/// The integer vector of V's size: lane masks and bit patterns.
+template <class V>
+using Int = typename IntOf<V>::type;
+
+template <class V>
+inline constexpr int kLanes = sizeof(V) / sizeof(double);
+inline constexpr int kGroup = 4;  // doubles per step of a kernel: one D4 or two D2
+
+template <class V>
+[[gnu::always_inline]] inline V load(const double* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class V>
+[[gnu::always_inline]] inline void store(double* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+template <class V>
+[[gnu::always_inline]] inline V splat(double x) {
+  return V{} + x;
+}
+
+}  // namespace octosim::control::simd
+
+#pragma GCC diagnostic pop
