@@ -16,6 +16,7 @@ namespace {
 
 using simd::D2;
 using simd::D4;
+using simd::Int;
 using simd::kGroup;
 using simd::kLanes;
 using simd::load;
@@ -63,8 +64,10 @@ template <class V>
       store(weights + i, w);
       num[h] += w * t;
       den[h] += w;
-      const V lo_candidate = lt ? t : minus_inf;
-      const V hi_candidate = lt ? plus_inf : t;
+      // A NaN (all bits set) for rules on the other side: max and min below keep their
+      // accumulator over a NaN, so the bracket needs no blend.
+      const V lo_candidate = (V)((Int<V>)t | (t >= y));
+      const V hi_candidate = (V)((Int<V>)t | lt);
       below_max[h] = below_max[h] < lo_candidate ? lo_candidate : below_max[h];
       above_min[h] = hi_candidate < above_min[h] ? hi_candidate : above_min[h];
     }

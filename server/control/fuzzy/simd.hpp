@@ -21,22 +21,9 @@ bool has_avx2();
 
 using D2 = double __attribute__((vector_size(16)));
 using D4 = double __attribute__((vector_size(32)));
-using I2 = long long __attribute__((vector_size(16)));
-using I4 = long long __attribute__((vector_size(32)));
-
+/// The integer vector of V's size, as V's comparisons give it: lane masks and bit patterns.
 template <class V>
-struct IntOf;
-template <>
-struct IntOf<D2> {
-  using type = I2;
-};
-template <>
-struct IntOf<D4> {
-  using type = I4;
-};
-/// The integer vector of V's size: lane masks and bit patterns.
-template <class V>
-using Int = typename IntOf<V>::type;
+using Int = decltype(V{} < V{});
 
 template <class V>
 inline constexpr int kLanes = sizeof(V) / sizeof(double);
