@@ -52,14 +52,27 @@ AdaptiveSubsystem::AdaptiveSubsystem(const AdaptiveAxisConfig& config, const Foo
   state_.theta_gr.fill(theta_g_init);
 }
 
+AdaptiveState AdaptiveSubsystem::state() const {
+  if (!step_pending_) return state_;
+  AdaptiveState now = state_;
+  std::array<rule_passes::LawSlot, 4> step = step_;
+  RuleVector* theta[4] = {&now.theta_fl, &now.theta_fr, &now.theta_gl, &now.theta_gr};
+  for (std::size_t k = 0; k < 4; ++k) step[k].theta = theta[k]->data();
+  rule_passes::step_and_project(step.data(), 4, firing_.size);
+  return now;
+}
+
 SubsystemOutput AdaptiveSubsystem::compute(const SubsystemInput& in) {
   fls_.fire(in.y, in.y_dot, firing_);  // (21)-(23), shared by F̂ and ĝ
   const std::array<const RuleVector*, 4> theta{&state_.theta_fl, &state_.theta_fr, &state_.theta_gl,
                                                &state_.theta_gr};
   std::array<double, 4> y;
+  const rule_passes::LawSlot* step = step_pending_ ? step_.data() : nullptr;
+  step_pending_ = false;
   if (method_ == TypeReduction::fast) {
-    FixedPointReducer::reduce_four(fixed_point_, kBounds, theta, firing_, y, xi_scale_, xi_);
+    FixedPointReducer::reduce_four(fixed_point_, kBounds, theta, firing_, y, xi_scale_, xi_, step);
   } else {
+    if (step) rule_passes::step_and_project(step, 4, firing_.size);
     for (std::size_t k = 0; k < 4; ++k) {
       y[k] = reducers_[k]->reduce(kBounds[k], *theta[k], firing_, xi_[k]);
       xi_scale_[k] = 1.0;
@@ -89,15 +102,15 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
   const auto law = [&](RuleVector& theta, Expansion k, double rate, double low, double high) {
     return rule_passes::LawSlot{theta.data(), xi_[k].data(), rate * xi_scale_[k], low, high};
   };
-  const std::array<rule_passes::LawSlot, 4> laws{
-      law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf),                   // (32)
-      law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf),                   // (33)
-      law(state_.theta_gl, kGl, dt_ * gamma[2] * s_ * u_applied, g_min, g_max),  // (34)
-      law(state_.theta_gr, kGr, dt_ * gamma[3] * s_ * u_applied, g_min, g_max),  // (35)
-  };
   // The g-laws need the control that acted; while a clamp or a saturation decided it, adapting
-  // on it would wind θ_g to its bound (§7), so they hold still.
-  rule_passes::step_and_project(laws.data(), limited ? 2 : 4, firing_.size);
+  // on it would wind θ_g to its bound (§7), so they hold still (a zero rate).
+  step_ = {
+      law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf),                                   // (32)
+      law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf),                                   // (33)
+      law(state_.theta_gl, kGl, limited ? 0.0 : dt_ * gamma[2] * s_ * u_applied, g_min, g_max),  // (34)
+      law(state_.theta_gr, kGr, limited ? 0.0 : dt_ * gamma[3] * s_ * u_applied, g_min, g_max),  // (35)
+  };
+  step_pending_ = true;
 }
 
 }  // namespace octosim::control

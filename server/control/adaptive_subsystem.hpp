@@ -16,6 +16,7 @@
 #include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/fuzzy_types.hpp"
 #include "control/fuzzy/it2_tsk_fls.hpp"
+#include "control/fuzzy/rule_passes.hpp"
 #include "control/fuzzy/t1_hitting_flc.hpp"
 #include "control/fuzzy/type_reducer.hpp"
 #include "control/subsystem_law.hpp"
@@ -43,10 +44,14 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   void adapt(double u_applied, bool limited) override;
   bool has_estimates() const override { return true; }
 
-  const AdaptiveState& state() const { return state_; }
+  /// The consequents, with the last adapt()'s step (which the next compute() applies) included.
+  AdaptiveState state() const;
   /// Restores consequents (a snapshot, or a test's starting point). Not projected: the caller
   /// supplies values inside the sets.
-  void set_state(const AdaptiveState& state) { state_ = state; }
+  void set_state(const AdaptiveState& state) {
+    state_ = state;
+    step_pending_ = false;
+  }
 
  private:
   enum Expansion { kFl = 0, kFr = 1, kGl = 2, kGr = 3 };
@@ -63,6 +68,10 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   FiringIntervals firing_;
   std::array<RuleVector, 4> xi_{};
   std::array<double, 4> xi_scale_{};
+  // adapt() only records the laws' steps, (32)-(35); the next compute() takes them in the same
+  // passes over the rules as its type reductions (rule_passes::step_then_partition).
+  std::array<rule_passes::LawSlot, 4> step_{};
+  bool step_pending_ = false;
   double s_ = 0.0;
   bool pending_ = false;
 };

@@ -104,10 +104,11 @@ void FixedPointReducer::reduce_four(std::array<FixedPointReducer, 4>& reducers,
                                     const std::array<Bound, 4>& bounds,
                                     const std::array<const RuleVector*, 4>& theta, const FiringIntervals& f,
                                     std::array<double, 4>& y, std::array<double, 4>& scale,
-                                    std::array<RuleVector, 4>& weights) {
+                                    std::array<RuleVector, 4>& weights, const rule_passes::LawSlot* pending) {
   const std::size_t m = f.size;
   scale.fill(1.0);
   if (!(reducers[0].warm_ && reducers[1].warm_ && reducers[2].warm_ && reducers[3].warm_)) {
+    if (pending) rule_passes::step_and_project(pending, 4, m);
     for (std::size_t k = 0; k < 4; ++k) y[k] = reducers[k].reduce(bounds[k], *theta[k], f, weights[k]);
     return;
   }
@@ -117,7 +118,10 @@ void FixedPointReducer::reduce_four(std::array<FixedPointReducer, 4>& reducers,
     slots[k] = {theta[k]->data(), s.below.data(), s.above.data(), reducers[k].previous_, weights[k].data()};
   }
   std::array<PartitionSums, 4> p;
-  rule_passes::partition(slots.data(), 4, m, p.data());
+  if (pending)
+    rule_passes::step_then_partition(pending, slots.data(), 4, m, p.data());
+  else
+    rule_passes::partition(slots.data(), 4, m, p.data());
   for (std::size_t k = 0; k < 4; ++k) {
     double next = 0.0;
     switch (judge(p[k], slots[k], m, f.crisp, next)) {

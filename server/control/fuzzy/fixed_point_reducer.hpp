@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "control/fuzzy/rule_passes.hpp"
 #include "control/fuzzy/scan_reducer.hpp"
 #include "control/fuzzy/type_reducer.hpp"
 
@@ -27,14 +28,16 @@ class FixedPointReducer final : public TypeReducer {
   double reduce(Bound bound, const RuleVector& theta, const FiringIntervals& f, RuleVector& xi) override;
 
   /// The four reductions of one subsystem, which share their firing (F̂: θ_FL left, θ_FR right;
-  /// ĝ: θ_gL left, θ_gR right, (29)-(30)), each with its own reducer: one pass over the rules
-  /// serves all four when each settles from its warm start, the usual case in flight; the others
-  /// run reduce(). Returns ξ_k = scale[k] · weights[k], left unnormalised because the adaptive
-  /// laws can fold the scale into their rate instead of making a pass to apply it.
+  /// ĝ: θ_gL left, θ_gR right, (29)-(30)), each with its own reducer: one call makes the four
+  /// passes, and when each settles from its warm start, the usual case in flight, that is all;
+  /// the others go on in reduce(). Returns ξ_k = scale[k] · weights[k], left unnormalised because
+  /// the adaptive laws can fold the scale into their rate instead of making a pass to apply it.
+  /// `pending`, if given, are the four laws' steps from the last control step (on these θ and
+  /// weights), applied in the same passes.
   static void reduce_four(std::array<FixedPointReducer, 4>& reducers, const std::array<Bound, 4>& bounds,
                           const std::array<const RuleVector*, 4>& theta, const FiringIntervals& f,
                           std::array<double, 4>& y, std::array<double, 4>& scale,
-                          std::array<RuleVector, 4>& weights);
+                          std::array<RuleVector, 4>& weights, const rule_passes::LawSlot* pending = nullptr);
 
  private:
   double remember(double y);

@@ -38,16 +38,36 @@ template <class V, int H>
   return (x[0] + x[1]) + (x[2] + x[3]);
 }
 
-// One slot at a time: four slots' accumulators at once would not fit in the 16 vector registers.
+/// θ + rate · w projected onto [low, high], (32)-(35): the same operations, in the same order, on
+/// a vector and on one rule.
 template <class V>
-[[gnu::always_inline]] inline PartitionSums partition_kernel(const PartitionSlot& s, std::size_t m) {
+[[gnu::always_inline]] inline V stepped(const V& theta, const V& w, const V& rate, const V& low,
+                                        const V& high) {
+  V t = theta + rate * w;
+  t = t < low ? low : t;    // std::max(t, low)
+  t = high < t ? high : t;  // std::min(t, high)
+  return t;
+}
+[[gnu::always_inline]] inline double stepped(double theta, double w, const LawSlot& law) {
+  return std::min(std::max(theta + law.rate * w, law.low), law.high);
+}
+
+// One slot at a time: four slots' accumulators at once would not fit in the 16 vector registers.
+// With kStep, the law's pending step is applied first (law->theta is s.theta, and its weights the
+// previous weights in s.weights, read just before they are overwritten).
+template <class V, bool kStep>
+[[gnu::always_inline]] inline PartitionSums partition_kernel(const PartitionSlot& s, const LawSlot* law,
+                                                             std::size_t m) {
   constexpr int H = kGroup / kLanes<V>;
   // Locals, so that storing the weights does not make the compiler reload the slot's pointers.
-  const double* __restrict theta = s.theta;
+  double* __restrict stepped_theta = kStep ? law->theta : nullptr;
+  const double* __restrict theta = kStep ? stepped_theta : s.theta;
   const double* __restrict below = s.below;
   const double* __restrict above = s.above;
   double* __restrict weights = s.weights;
   const V y = splat<V>(s.y), minus_inf = splat<V>(-kInf), plus_inf = splat<V>(kInf);
+  const V rate = splat<V>(kStep ? law->rate : 0.0), low = splat<V>(kStep ? law->low : 0.0),
+          high = splat<V>(kStep ? law->high : 0.0);
   V num[H], den[H], below_max[H], above_min[H];
   for (int h = 0; h < H; ++h) {
     num[h] = den[h] = V{};
@@ -58,7 +78,12 @@ template <class V>
   for (; l + kGroup <= m; l += kGroup) {
     for (int h = 0; h < H; ++h) {
       const std::size_t i = l + static_cast<std::size_t>(h * kLanes<V>);
-      const V t = load<V>(theta + i), b = load<V>(below + i), a = load<V>(above + i);
+      V t = load<V>(theta + i);
+      if constexpr (kStep) {
+        t = stepped(t, load<V>(weights + i), rate, low, high);
+        store(stepped_theta + i, t);
+      }
+      const V b = load<V>(below + i), a = load<V>(above + i);
       const auto lt = t < y;
       const V w = lt ? b : a;
       store(weights + i, w);
@@ -78,7 +103,9 @@ template <class V>
   PartitionSums r{total(num), total(den), std::max(std::max(lo[0], lo[1]), std::max(lo[2], lo[3])),
                   std::min(std::min(hi[0], hi[1]), std::min(hi[2], hi[3]))};
   for (; l < m; ++l) {
-    const double t = theta[l], b = below[l], a = above[l];
+    double t = theta[l];
+    if constexpr (kStep) t = stepped_theta[l] = stepped(t, weights[l], *law);
+    const double b = below[l], a = above[l];
     const bool lt = t < s.y;
     const double w = lt ? b : a;
     weights[l] = w;
@@ -92,9 +119,11 @@ template <class V>
 }
 
 template <class V>
-[[gnu::always_inline]] inline void partition_any(const PartitionSlot* s, int count, std::size_t m,
-                                                 PartitionSums* out) {
-  for (int k = 0; k < count; ++k) out[k] = partition_kernel<V>(s[k], m);
+[[gnu::always_inline]] inline void partition_any(const PartitionSlot* s, const LawSlot* laws, int count,
+                                                 std::size_t m, PartitionSums* out) {
+  for (int k = 0; k < count; ++k)
+    out[k] =
+        laws ? partition_kernel<V, true>(s[k], laws + k, m) : partition_kernel<V, false>(s[k], nullptr, m);
 }
 
 template <class V>
@@ -127,21 +156,17 @@ template <class V>
 }
 
 template <class V>
-[[gnu::always_inline]] inline void step_kernel(double* theta, const double* w, double rate, double low,
-                                               double high, std::size_t m) {
-  const V r = splat<V>(rate), lo = splat<V>(low), hi = splat<V>(high);
+[[gnu::always_inline]] inline void step_kernel(const LawSlot& law, std::size_t m) {
+  const V rate = splat<V>(law.rate), low = splat<V>(law.low), high = splat<V>(law.high);
   std::size_t l = 0;
-  for (; l + kLanes<V> <= m; l += kLanes<V>) {
-    V t = load<V>(theta + l) + r * load<V>(w + l);
-    t = t < lo ? lo : t;  // std::max(t, low)
-    t = hi < t ? hi : t;  // std::min(t, high)
-    store(theta + l, t);
-  }
-  for (; l < m; ++l) theta[l] = std::min(std::max(theta[l] + rate * w[l], low), high);
+  for (; l + kLanes<V> <= m; l += kLanes<V>)
+    store(law.theta + l, stepped(load<V>(law.theta + l), load<V>(law.weights + l), rate, low, high));
+  for (; l < m; ++l) law.theta[l] = stepped(law.theta[l], law.weights[l], law);
 }
 
-void partition_portable(const PartitionSlot* s, int count, std::size_t m, PartitionSums* out) {
-  partition_any<D2>(s, count, m, out);
+void partition_portable(const PartitionSlot* s, const LawSlot* laws, int count, std::size_t m,
+                        PartitionSums* out) {
+  partition_any<D2>(s, laws, count, m, out);
 }
 
 FlippedSums flipped_portable(const PartitionSlot& s, double at, double tie, std::size_t m) {
@@ -149,14 +174,13 @@ FlippedSums flipped_portable(const PartitionSlot& s, double at, double tie, std:
 }
 
 void step_portable(const LawSlot* laws, int count, std::size_t m) {
-  for (int k = 0; k < count; ++k)
-    step_kernel<D2>(laws[k].theta, laws[k].weights, laws[k].rate, laws[k].low, laws[k].high, m);
+  for (int k = 0; k < count; ++k) step_kernel<D2>(laws[k], m);
 }
 
 #if defined(__x86_64__)
-[[gnu::target("avx2")]] void partition_avx2(const PartitionSlot* s, int count, std::size_t m,
-                                            PartitionSums* out) {
-  partition_any<D4>(s, count, m, out);
+[[gnu::target("avx2")]] void partition_avx2(const PartitionSlot* s, const LawSlot* laws, int count,
+                                            std::size_t m, PartitionSums* out) {
+  partition_any<D4>(s, laws, count, m, out);
 }
 
 [[gnu::target("avx2")]] FlippedSums flipped_avx2(const PartitionSlot& s, double at, double tie,
@@ -165,20 +189,29 @@ void step_portable(const LawSlot* laws, int count, std::size_t m) {
 }
 
 [[gnu::target("avx2")]] void step_avx2(const LawSlot* laws, int count, std::size_t m) {
-  for (int k = 0; k < count; ++k)
-    step_kernel<D4>(laws[k].theta, laws[k].weights, laws[k].rate, laws[k].low, laws[k].high, m);
+  for (int k = 0; k < count; ++k) step_kernel<D4>(laws[k], m);
 }
 
 #endif
 
 }  // namespace
 
-void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
+void step_then_partition(Width width, const LawSlot* laws, const PartitionSlot* slots, int count,
+                         std::size_t m, PartitionSums* out) {
 #if defined(__x86_64__)
-  if (width == Width::best && simd::has_avx2()) return partition_avx2(slots, count, m, out);
+  if (width == Width::best && simd::has_avx2()) return partition_avx2(slots, laws, count, m, out);
 #endif
   (void)width;
-  partition_portable(slots, count, m, out);
+  partition_portable(slots, laws, count, m, out);
+}
+
+void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
+  step_then_partition(width, nullptr, slots, count, m, out);
+}
+
+void step_then_partition(const LawSlot* laws, const PartitionSlot* slots, int count, std::size_t m,
+                         PartitionSums* out) {
+  step_then_partition(Width::best, laws, slots, count, m, out);
 }
 
 FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m) {

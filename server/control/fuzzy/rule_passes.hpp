@@ -59,10 +59,19 @@ struct LawSlot {
 /// The steps of `count` laws over rules [0, m).
 void step_and_project(const LawSlot* laws, int count, std::size_t m);
 
+/// Each law's step, then the partition of the stepped θ, in one pass: the adaptive laws of one
+/// control step and the type reductions of the next read the rules once. laws[k].theta must be
+/// slots[k].theta and laws[k].weights slots[k].weights (the previous weights, which the pass
+/// then overwrites with the new ones).
+void step_then_partition(const LawSlot* laws, const PartitionSlot* slots, int count, std::size_t m,
+                         PartitionSums* out);
+
 /// The same with a chosen implementation (`best`: AVX2 where the CPU has it; tests run both).
 using Width = simd::Width;
 void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
 FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m);
 void step_and_project(Width width, const LawSlot* laws, int count, std::size_t m);
+void step_then_partition(Width width, const LawSlot* laws, const PartitionSlot* slots, int count,
+                         std::size_t m, PartitionSums* out);
 
 }  // namespace octosim::control::rule_passes

@@ -121,6 +121,42 @@ TEST(RulePassesTest, FlippedPartitionMovesExactlyTheTiedRules) {
   }
 }
 
+TEST(RulePassesTest, StepThenPartitionIsTheStepFollowedByThePartition) {
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < 2000; ++n) {
+    Case fused = make_case(rng);
+    Case apart = fused;
+    std::array<std::array<double, kRules>, 4> w_fused{}, w_apart{};
+    for (std::size_t k = 0; k < 4; ++k)
+      for (std::size_t l = 0; l < kRules; ++l) w_fused[k][l] = w_apart[k][l] = std::fabs(u(rng));
+    std::array<LawSlot, 4> law_fused, law_apart;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double rate = n % 5 == 0 ? 0.0 : u(rng);
+      law_fused[k] = {fused.theta[k].data(), w_fused[k].data(), rate, -0.8, 0.9};
+      law_apart[k] = {apart.theta[k].data(), w_apart[k].data(), rate, -0.8, 0.9};
+    }
+    const auto s_fused = slots(fused, w_fused), s_apart = slots(apart, w_apart);
+    // Both widths in turn; each step and pass carries both sides on identically.
+    for (Width width : {Width::best, Width::portable}) {
+      std::array<PartitionSums, 4> p_fused{}, p_apart{};
+      step_then_partition(width, law_fused.data(), s_fused.data(), 4, fused.m, p_fused.data());
+      step_and_project(width, law_apart.data(), 4, apart.m);
+      partition(width, s_apart.data(), 4, apart.m, p_apart.data());
+      for (std::size_t k = 0; k < 4; ++k) {
+        ASSERT_EQ(bits(p_fused[k].num), bits(p_apart[k].num));
+        ASSERT_EQ(bits(p_fused[k].den), bits(p_apart[k].den));
+        ASSERT_EQ(bits(p_fused[k].below_max), bits(p_apart[k].below_max));
+        ASSERT_EQ(bits(p_fused[k].above_min), bits(p_apart[k].above_min));
+        for (std::size_t l = 0; l < fused.m; ++l) {
+          ASSERT_EQ(bits(fused.theta[k][l]), bits(apart.theta[k][l]));
+          ASSERT_EQ(bits(w_fused[k][l]), bits(w_apart[k][l]));
+        }
+      }
+    }
+  }
+}
+
 TEST(RulePassesTest, StepAndProjectIsTheEulerStepClampedToTheBox) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
