@@ -21,8 +21,9 @@ endif()
 
 add_compile_options(-Wall -Wextra -Werror)
 # No fused multiply-adds the source did not write: a run gives the same numbers on every CPU and
-# on both widths of the vectorised fuzzy passes (control/fuzzy/rule_passes.hpp).
-add_compile_options(-ffp-contract=off)
+# on both widths of the vectorised fuzzy passes (control/fuzzy/simd.hpp). No errno from the math
+# functions: nothing reads it, and sqrt then compiles to one instruction.
+add_compile_options(-ffp-contract=off -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12 reports -Wrestrict falsely on std::string concatenation (GCC bug 105329).
   add_compile_options(-Wno-restrict)

@@ -102,17 +102,20 @@ void gaussian_side(const Row& r, std::size_t p, double d, double k, double b, do
   const double A = std::exp(a), inv_A = 1.0 / A;
   const double at_p = e_p < kLogFactorFloor ? 0.0 : (e_p == 0.0 ? 1.0 : std::exp(e_p));
   out[p] = height * at_p;
+  // Inside the grid no exponent comes near the cut (b < 0, |j| <= 6): the usual case, unchecked.
+  constexpr double kFar = static_cast<double>(kSets - 1);
+  const bool checked = e_p + kFar * kFar * b - kFar * std::fabs(a) < kLogFactorFloor;
   double v = at_p;
   for (std::size_t j = 1; p + j < kSets; ++j) {
     v *= A * odd[j - 1];
     const double jd = static_cast<double>(j);
-    out[p + j] = e_p + jd * jd * b + jd * a < kLogFactorFloor ? 0.0 : height * v;
+    out[p + j] = checked && e_p + jd * jd * b + jd * a < kLogFactorFloor ? 0.0 : height * v;
   }
   v = at_p;
   for (std::size_t j = 1; j <= p; ++j) {
     v *= inv_A * odd[j - 1];
     const double jd = static_cast<double>(j);
-    out[p - j] = e_p + jd * jd * b - jd * a < kLogFactorFloor ? 0.0 : height * v;
+    out[p - j] = checked && e_p + jd * jd * b - jd * a < kLogFactorFloor ? 0.0 : height * v;
   }
 }
 
