@@ -25,6 +25,13 @@ octosim_unit_tests(engine octosim_engine)
 octosim_unit_tests(store octosim_store)
 octosim_unit_tests(http octosim_http)
 
+# The committed .clang-format holds for every C++ file. clang-format comes with the test packages
+# (scripts/install-deps.sh test); without it the test fails, saying so.
+find_program(CLANG_FORMAT clang-format)
+add_test(NAME lint.format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_test.sh ${CLANG_FORMAT}
+                                  ${CMAKE_SOURCE_DIR})
+set_tests_properties(lint.format PROPERTIES LABELS lint)
+
 # Command-line behaviour (exit codes, determinism), driven through the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t ${cli_tests})

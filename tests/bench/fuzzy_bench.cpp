@@ -11,9 +11,9 @@
 #include "control/adaptive_controller.hpp"
 #include "control/adaptive_subsystem.hpp"
 #include "control/fuzzy/brute_force_reducer.hpp"
+#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/it2_tsk_fls.hpp"
 #include "control/fuzzy/karnik_mendel_reducer.hpp"
-#include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/scan_reducer.hpp"
 
 namespace {

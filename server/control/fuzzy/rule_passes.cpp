@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "control/fuzzy/simd.hpp"
 
-// The vector types below never cross a call that is not inlined, so the ABI GCC warns about
-// (how a 256-bit vector is passed without AVX) is never used.
-#pragma GCC diagnostic ignored "-Wpsabi"
+#pragma GCC diagnostic ignored "-Wpsabi"  // the vectors never cross a call: see simd.hpp
 
 namespace octosim::control::rule_passes {
 
