@@ -16,7 +16,8 @@ namespace octosim::control::simd {
 /// Which implementation a kernel uses: `best` is AVX2 where the CPU has it; tests run both.
 enum class Width { best, portable };
 
-/// The CPU has AVX2 (x86-64 only; false elsewhere).
+/// The CPU has AVX2 (x86-64 only; false elsewhere), and the environment does not ask for the
+/// portable path (OCTOSIM_SIMD=portable).
 bool has_avx2();
 
 using D2 = double __attribute__((vector_size(16)));
