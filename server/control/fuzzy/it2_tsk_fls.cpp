@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "control/fuzzy/rule_passes.hpp"
+
 namespace octosim::control {
 
 namespace {
@@ -145,12 +147,9 @@ bool recurrence_factors(const Row& r, double x, InputFactors& f) {
 // subtracting each input's own maximum before exponentiating is the same as subtracting the
 // rule maximum: the grid is the outer product of the inputs' factors, (23).
 void outer_product(const InputFactors& a, const InputFactors& b, FiringIntervals& out) {
-  for (std::size_t i = 0; i < kSets; ++i) {
-    for (std::size_t j = 0; j < kSets; ++j) {
-      out.upper[i * kSets + j] = a.upper[i] * b.upper[j];  // (23)
-      out.lower[i * kSets + j] = a.lower[i] * b.lower[j];
-    }
-  }
+  static_assert(kSets == 7);  // rule_passes::grid_product's grid
+  rule_passes::grid_product(a.upper.data(), b.upper.data(), out.upper.data());  // (23)
+  rule_passes::grid_product(a.lower.data(), b.lower.data(), out.lower.data());
   out.size = It2TskFls::kRules;
 }
 

@@ -163,6 +163,25 @@ template <class V>
   for (; l < m; ++l) law.theta[l] = stepped(law.theta[l], law.weights[l], law);
 }
 
+/// Each row of seven as vectors that overlap on one element (a product written twice, the same
+/// value both times): no padding, nothing past the row's end.
+template <class V>
+[[gnu::always_inline]] inline void grid_kernel(const double* a, const double* b, double* out) {
+  constexpr int kSide = 7;
+  constexpr int kLast = kSide - kLanes<V>;  // where the overlapping last vector starts
+  V row[(kSide + kLanes<V> - 1) / kLanes<V>];
+  constexpr int n = sizeof row / sizeof row[0];
+  for (int v = 0; v < n; ++v) row[v] = load<V>(b + std::min(v * kLanes<V>, kLast));
+  for (int i = 0; i < kSide; ++i) {
+    const V ai = splat<V>(a[i]);
+    for (int v = 0; v < n; ++v) store(out + kSide * i + std::min(v * kLanes<V>, kLast), ai * row[v]);
+  }
+}
+
+void grid_portable(const double* a, const double* b, double* out) {
+  grid_kernel<D2>(a, b, out);
+}
+
 void partition_portable(const PartitionSlot* s, const LawSlot* laws, int count, std::size_t m,
                         PartitionSums* out) {
   partition_any<D2>(s, laws, count, m, out);
@@ -185,6 +204,10 @@ void step_portable(const LawSlot* laws, int count, std::size_t m) {
 [[gnu::target("avx2")]] FlippedSums flipped_avx2(const PartitionSlot& s, double at, double tie,
                                                  std::size_t m) {
   return flipped_kernel<D4>(s, at, tie, m);
+}
+
+[[gnu::target("avx2")]] void grid_avx2(const double* a, const double* b, double* out) {
+  grid_kernel<D4>(a, b, out);
 }
 
 [[gnu::target("avx2")]] void step_avx2(const LawSlot* laws, int count, std::size_t m) {
@@ -235,6 +258,18 @@ void step_and_project(Width width, const LawSlot* laws, int count, std::size_t m
 
 void partition(const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out) {
   partition(Width::best, slots, count, m, out);
+}
+
+void grid_product(Width width, const double* a, const double* b, double* out) {
+#if defined(__x86_64__)
+  if (width == Width::best && simd::has_avx2()) return grid_avx2(a, b, out);
+#endif
+  (void)width;
+  grid_portable(a, b, out);
+}
+
+void grid_product(const double* a, const double* b, double* out) {
+  grid_product(Width::best, a, b, out);
 }
 
 void step_and_project(const LawSlot* laws, int count, std::size_t m) {

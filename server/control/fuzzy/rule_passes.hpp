@@ -66,11 +66,16 @@ void step_and_project(const LawSlot* laws, int count, std::size_t m);
 void step_then_partition(const LawSlot* laws, const PartitionSlot* slots, int count, std::size_t m,
                          PartitionSums* out);
 
+/// out[7 i + j] = a[i] · b[j] over the 7 × 7 grid, (23): the firing of every rule from the two
+/// inputs' seven factors.
+void grid_product(const double* a, const double* b, double* out);
+
 /// The same with a chosen implementation (`best`: AVX2 where the CPU has it; tests run both).
 using Width = simd::Width;
 void partition(Width width, const PartitionSlot* slots, int count, std::size_t m, PartitionSums* out);
 FlippedSums flipped_partition(Width width, const PartitionSlot& slot, double at, double tie, std::size_t m);
 void step_and_project(Width width, const LawSlot* laws, int count, std::size_t m);
+void grid_product(Width width, const double* a, const double* b, double* out);
 void step_then_partition(Width width, const LawSlot* laws, const PartitionSlot* slots, int count,
                          std::size_t m, PartitionSums* out);
 

@@ -157,6 +157,22 @@ TEST(RulePassesTest, StepThenPartitionIsTheStepFollowedByThePartition) {
   }
 }
 
+TEST(RulePassesTest, GridProductIsEveryPairOfFactors) {
+  std::mt19937_64 rng(30);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int n = 0; n < 500; ++n) {
+    std::array<double, 7> a{}, b{};
+    for (int i = 0; i < 7; ++i) a[i] = u(rng), b[i] = n % 4 == 0 ? 0.0 : u(rng);
+    for (Width width : {Width::best, Width::portable}) {
+      std::array<double, kRules> out;
+      out.fill(-1.0);
+      grid_product(width, a.data(), b.data(), out.data());
+      for (int i = 0; i < 7; ++i)
+        for (int j = 0; j < 7; ++j) ASSERT_EQ(bits(out[7 * i + j]), bits(a[i] * b[j])) << i << " " << j;
+    }
+  }
+}
+
 TEST(RulePassesTest, StepAndProjectIsTheEulerStepClampedToTheBox) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
