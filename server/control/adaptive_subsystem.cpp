@@ -52,12 +52,17 @@ AdaptiveSubsystem::AdaptiveSubsystem(const AdaptiveAxisConfig& config, const Foo
   state_.theta_gr.fill(theta_g_init);
 }
 
+std::array<rule_passes::LawSlot, 4> AdaptiveSubsystem::laws(const std::array<RuleVector*, 4>& theta) const {
+  std::array<rule_passes::LawSlot, 4> out;
+  for (std::size_t k = 0; k < 4; ++k)
+    out[k] = {theta[k]->data(), xi_[k].data(), step_[k].rate, step_[k].low, step_[k].high};
+  return out;
+}
+
 AdaptiveState AdaptiveSubsystem::state() const {
   if (!step_pending_) return state_;
   AdaptiveState now = state_;
-  std::array<rule_passes::LawSlot, 4> step = step_;
-  RuleVector* theta[4] = {&now.theta_fl, &now.theta_fr, &now.theta_gl, &now.theta_gr};
-  for (std::size_t k = 0; k < 4; ++k) step[k].theta = theta[k]->data();
+  const auto step = laws({&now.theta_fl, &now.theta_fr, &now.theta_gl, &now.theta_gr});
   rule_passes::step_and_project(step.data(), 4, firing_.size);
   return now;
 }
@@ -67,7 +72,8 @@ SubsystemOutput AdaptiveSubsystem::compute(const SubsystemInput& in) {
   const std::array<const RuleVector*, 4> theta{&state_.theta_fl, &state_.theta_fr, &state_.theta_gl,
                                                &state_.theta_gr};
   std::array<double, 4> y;
-  const rule_passes::LawSlot* step = step_pending_ ? step_.data() : nullptr;
+  const auto pending = laws({&state_.theta_fl, &state_.theta_fr, &state_.theta_gl, &state_.theta_gr});
+  const rule_passes::LawSlot* step = step_pending_ ? pending.data() : nullptr;
   step_pending_ = false;
   if (method_ == TypeReduction::fast) {
     FixedPointReducer::reduce_four(fixed_point_, kBounds, theta, firing_, y, xi_scale_, xi_, step);
@@ -98,17 +104,14 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
   const std::array<double, 4>& gamma = config_.gamma;
   const double mf = config_.theta_f_bound;
   const double g_min = config_.theta_g_bounds[0], g_max = config_.theta_g_bounds[1];
-  // ξ_k = xi_scale_[k] · xi_[k]: the scale joins the rate.
-  const auto law = [&](RuleVector& theta, Expansion k, double rate, double low, double high) {
-    return rule_passes::LawSlot{theta.data(), xi_[k].data(), rate * xi_scale_[k], low, high};
-  };
-  // The g-laws need the control that acted; while a clamp or a saturation decided it, adapting
-  // on it would wind θ_g to its bound (§7), so they hold still (a zero rate).
+  // ξ_k = xi_scale_[k] · xi_[k]: the scale joins the rate. The g-laws need the control that
+  // acted; while a clamp or a saturation decided it, adapting on it would wind θ_g to its bound
+  // (§7), so they hold still (a zero rate).
   step_ = {
-      law(state_.theta_fl, kFl, dt_ * gamma[0] * s_, -mf, mf),                                   // (32)
-      law(state_.theta_fr, kFr, dt_ * gamma[1] * s_, -mf, mf),                                   // (33)
-      law(state_.theta_gl, kGl, limited ? 0.0 : dt_ * gamma[2] * s_ * u_applied, g_min, g_max),  // (34)
-      law(state_.theta_gr, kGr, limited ? 0.0 : dt_ * gamma[3] * s_ * u_applied, g_min, g_max),  // (35)
+      PendingStep{dt_ * gamma[0] * s_ * xi_scale_[kFl], -mf, mf},                                     // (32)
+      PendingStep{dt_ * gamma[1] * s_ * xi_scale_[kFr], -mf, mf},                                     // (33)
+      PendingStep{(limited ? 0.0 : dt_ * gamma[2] * s_ * u_applied) * xi_scale_[kGl], g_min, g_max},  // (34)
+      PendingStep{(limited ? 0.0 : dt_ * gamma[3] * s_ * u_applied) * xi_scale_[kGr], g_min, g_max},  // (35)
   };
   step_pending_ = true;
 }

@@ -68,10 +68,16 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   FiringIntervals firing_;
   std::array<RuleVector, 4> xi_{};
   std::array<double, 4> xi_scale_{};
-  // adapt() only records the laws' steps, (32)-(35); the next compute() takes them in the same
-  // passes over the rules as its type reductions (rule_passes::step_then_partition).
-  std::array<rule_passes::LawSlot, 4> step_{};
+  // adapt() only records the laws' steps, (32)-(35): a rate and a box per consequent vector;
+  // the next compute() takes them in the same passes over the rules as its type reductions
+  // (rule_passes::step_then_partition).
+  struct PendingStep {
+    double rate, low, high;
+  };
+  std::array<PendingStep, 4> step_{};
   bool step_pending_ = false;
+  /// The pending steps on these four θ (in expansion order) and this subsystem's weights.
+  std::array<rule_passes::LawSlot, 4> laws(const std::array<RuleVector*, 4>& theta) const;
   double s_ = 0.0;
   bool pending_ = false;
 };

@@ -30,10 +30,10 @@ Verdict judge(const PartitionSums& p, const PartitionSlot& slot, std::size_t m, 
   if (!(p.den > 0.0)) return Verdict::unsure;
   next = p.num / p.den;
   if (crisp) return Verdict::settled;  // every partition gives this y
-  // Settled when no θ lies between y and next: both induce the same partition, so
-  // next = F(next). The pass found the nearest θ on either side of y, so
-  // that is below_max < next <= above_min. A step within rounding of y is settled too (near-
-  // equal θ would otherwise cycle on rounding); the tie check then decides if that is safe.
+  // Settled when no θ lies between y and next: both induce the same partition, so next = F(next).
+  // The pass found the nearest θ on either side of y, so that is below_max < next <= above_min.
+  // A step within rounding of y is settled too (near-equal θ would otherwise cycle on rounding);
+  // the tie check then decides if that is safe.
   const double tie = kTieTolerance * (1.0 + std::abs(next));
   const bool moved = !(p.below_max < next && next <= p.above_min);
   if (moved && std::abs(next - slot.y) > tie) return Verdict::moved;
