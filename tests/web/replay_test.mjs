@@ -144,6 +144,24 @@ await step('a server restart does not leave a dead page', async () => {
   check(true, 'launching and watching work after the restart');
 });
 
+await step('past 50 runs the list offers the older ones', async () => {
+  // Enough short runs that the list is longer than its first page.
+  const launched = [];
+  for (let i = 0; i < 52; i++) launched.push(await api.launch({ scenario: 'hover', duration: 0.2, pace: 0 }));
+  for (const r of launched) await api.waitFinished(r.id);
+  const total = (await api.get('/api/runs?limit=1000')).runs.length;
+  await loadDashboard(page, srv);
+  const listed = async () => (await page.$$('[data-testid="runs"] tr[data-run-id]')).length;
+  await until('the first page listed', async () => (await listed()) === 50, 10000);
+  check(await page.isVisible('[data-testid="runs-more"]'), `${total} runs: the first 50 listed, "show older" offered`);
+  const oldest = (await api.get('/api/runs?limit=1000')).runs.at(-1).id;
+  check(!(await page.$(`[data-testid="runs"] tr[data-run-id="${oldest}"]`)), 'the oldest run is not on the first page');
+  await page.click('[data-testid="runs-more"]');
+  await until('the older runs listed', async () => (await listed()) === Math.min(total, 100), 10000);
+  check(!!(await page.$(`[data-testid="runs"] tr[data-run-id="${oldest}"]`)), 'after "show older" the oldest run is listed');
+  check(total > 100 || !(await page.isVisible('[data-testid="runs-more"]')), 'nothing older left: the button goes');
+});
+
 await step('no unexpected console errors, nothing outside the server', async () => {
   // A server restart makes the browser log failed fetches and WebSocket attempts; nothing else.
   const rest = unexpected().filter((e) => !/ERR_CONNECTION_REFUSED|WebSocket connection to .* failed|net::ERR_/.test(e));

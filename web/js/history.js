@@ -5,6 +5,8 @@ import { api, kFinished } from './api.js';
 import { el, fmt, kMetricAxes, kPerAxis, kScalars } from './format.js';
 
 const kPollMs = 1500;
+const kPage = 50;         // runs listed at first, and added by "show older"
+const kMaxListed = 1000;  // the most GET /api/runs returns at once
 
 export class RunList {
   /**
@@ -23,6 +25,12 @@ export class RunList {
     this.ticked = new Set();
     this.timer = 0;
     this.failing = false;
+    this.limit = kPage;
+    this.more = table.closest('section')?.querySelector('[data-testid="runs-more"]') ?? null;
+    this.more?.addEventListener('click', () => {
+      this.limit = Math.min(this.limit + kPage, kMaxListed);
+      this.refresh();
+    });
   }
 
   start() { this.refresh(); }
@@ -30,9 +38,11 @@ export class RunList {
   async refresh() {
     clearTimeout(this.timer);
     try {
-      const list = await api.listRuns(50);
+      const list = await api.listRuns(this.limit);
       if (this.failing) { this.failing = false; this.on.report('server reachable again'); }
       this.#render(list.runs ?? []);
+      // Older runs exist past this page: offer them (up to the most one request returns).
+      if (this.more) this.more.hidden = !list.next_cursor || this.limit >= kMaxListed;
     } catch (e) {
       if (!this.failing) this.on.report(`run list: ${e.message}; retrying`, 'bad');
       this.failing = true;
