@@ -4,6 +4,8 @@
 // (paced, decoupled from arrival). Events are marked on the time axis of every plot.
 import uPlot from 'uplot';
 
+
+const kMaxPlotted = 20000;  // points per series a chart draws (Plots#data)
 export const kRotorColors = ['#e53e3e', '#dd6b20', '#d69e2e', '#38a169', '#319795', '#3182ce', '#805ad5', '#d53f8c'];
 const kAxisColors = { x: '#e53e3e', y: '#38a169', z: '#3182ce', psi: '#805ad5', phi: '#dd6b20', theta: '#319795' };
 const kEventColors = { gust: '#38a169', fault: '#e53e3e', mass: '#805ad5', variation: '#805ad5', setpoint: '#3182ce',
@@ -176,9 +178,12 @@ export class Plots {
     this.el.dataset.rows = '0';
   }
 
+  // A long watched run keeps every row in its trace, but the charts draw at most kMaxPlotted of
+  // them (evenly spaced, the newest always), so a frame costs the same after an hour as after a
+  // minute.
   #data(spec, n) {
     const tr = this.trace;
-    return [tr.column('t', n), ...spec.series.map((s) => tr.column(s.col, n))];
+    return [tr.sample('t', n, kMaxPlotted), ...spec.series.map((s) => tr.sample(s.col, n, kMaxPlotted))];
   }
 
   #redraw() { for (const c of this.charts) c.u.redraw(false); }

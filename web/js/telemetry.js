@@ -36,6 +36,24 @@ export class Trace {
     return c < 0 ? null : this.data[c].subarray(0, n);
   }
 
+  /**
+   * The first n values of a column, at most about maxPoints of them: every k-th row (k the
+   * smallest stride that fits) and always the last. Every column sampled with the same (n,
+   * maxPoints) takes the same rows, so a chart's series stay aligned on t. Within maxPoints it is
+   * column(name, n) itself.
+   */
+  sample(name, n, maxPoints) {
+    const all = this.column(name, n);
+    if (!all || n <= maxPoints) return all;
+    const k = Math.ceil(n / maxPoints);
+    const m = Math.ceil(n / k);  // rows 0, k, …, (m − 1) k
+    const lastTaken = (m - 1) * k === n - 1;
+    const out = new Float64Array(lastTaken ? m : m + 1);
+    for (let j = 0; j < m; j++) out[j] = all[j * k];
+    if (!lastTaken) out[m] = all[n - 1];
+    return out;
+  }
+
   value(i, name) {
     const c = this.col(name);
     return c < 0 || i < 0 || i >= this.length ? NaN : this.data[c][i];
