@@ -19,8 +19,8 @@ check(tr.length === n && tr.value(n - 1, 'x') === 2 * (n - 1) && Number.isNaN(tr
   `${n} rows appended, values kept, null as NaN`);
 
 const short = tr.sample('t', 1000, 20000);
-check(short === tr.column('t', 1000) || (short.length === 1000 && short.buffer === tr.column('t', 1000).buffer),
-  'a short trace is drawn whole (the column view itself)');
+check(short.length === 1000 && short.buffer === tr.column('t', 1000).buffer,
+  'a short trace is drawn whole (a view of the column itself)');
 
 for (const limit of [20000, 333, 2]) {
   const t = tr.sample('t', n, limit), x = tr.sample('x', n, limit);
