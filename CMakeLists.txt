@@ -62,6 +62,8 @@ function(octosim_layer name dir)
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
 endfunction()
 
+octosim_layer(octosim_core core)
+
 octosim_layer(octosim_sim sim)
 target_link_libraries(octosim_sim PUBLIC Eigen3::Eigen)
 
@@ -73,17 +75,24 @@ target_link_libraries(octosim_config PUBLIC octosim_sim octosim_control nlohmann
 
 find_package(Boost 1.81 REQUIRED)
 octosim_layer(octosim_engine engine)
-target_link_libraries(octosim_engine PUBLIC octosim_config Boost::headers Threads::Threads)
+target_link_libraries(octosim_engine PUBLIC octosim_core octosim_config Boost::headers Threads::Threads)
 target_compile_definitions(octosim_engine PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 
 find_package(SQLite3 REQUIRED)
 octosim_layer(octosim_store store)
-target_link_libraries(octosim_store PUBLIC SQLite::SQLite3 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(octosim_store PUBLIC octosim_core SQLite::SQLite3 nlohmann_json::nlohmann_json
+                      Threads::Threads)
 target_compile_definitions(octosim_store PRIVATE OCTOSIM_DB_DIR="${CMAKE_SOURCE_DIR}/db")
 
+# The run service: what the API offers, over engine + store, with no HTTP types.
+octosim_layer(octosim_service service)
+target_link_libraries(octosim_service PUBLIC octosim_engine octosim_store Boost::headers Threads::Threads)
+
+find_package(ZLIB REQUIRED)
 octosim_layer(octosim_http http)
-target_link_libraries(octosim_http PUBLIC octosim_engine octosim_store Boost::headers Threads::Threads)
+target_link_libraries(octosim_http PUBLIC octosim_service octosim_engine octosim_store ZLIB::ZLIB
+                      Boost::headers Threads::Threads)
 target_compile_definitions(octosim_http PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW BOOST_ASIO_NO_DEPRECATED)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/app/*.cpp)

@@ -11,8 +11,8 @@ profiles=("$@")
 [ ${#profiles[@]} -eq 0 ] && profiles=(all)
 
 build_pkgs=(g++ make cmake ccache git pkg-config libboost1.81-dev nlohmann-json3-dev libeigen3-dev
-  libsqlite3-dev libcli11-dev)
-runtime_pkgs=(libsqlite3-0 libstdc++6 ca-certificates curl)
+  libsqlite3-dev libcli11-dev zlib1g-dev)
+runtime_pkgs=(libsqlite3-0 zlib1g libstdc++6 ca-certificates curl)
 test_pkgs=(libgtest-dev libgmock-dev googletest libbenchmark-dev curl jq wrk sqlite3 chromium
   mmdebstrap iproute2 valgrind gnuplot-nox clang-format python3)
 

@@ -18,11 +18,13 @@ function(octosim_unit_tests layer lib)
   endif()
 endfunction()
 
+octosim_unit_tests(core octosim_core)
 octosim_unit_tests(sim octosim_sim)
 octosim_unit_tests(control octosim_control)
 octosim_unit_tests(config octosim_config)
 octosim_unit_tests(engine octosim_engine)
 octosim_unit_tests(store octosim_store)
+octosim_unit_tests(service octosim_service)
 octosim_unit_tests(http octosim_http)
 
 # The committed .clang-format holds for every C++ file. clang-format comes with the test packages

@@ -404,7 +404,7 @@ Response Api::list_runs(const Request& req) {
   if (!q) return bad_param("query", "malformed percent-escape");
   store::ListQuery lq;
   if (auto s = query_value(*q, "status"); s && !s->empty()) {
-    lq.status = store::parse_status(*s);
+    lq.status = parse_run_status(*s);
     if (!lq.status)
       return bad_param("status",
                        "must be one of queued, running, completed, diverged, cancelled, failed, interrupted");

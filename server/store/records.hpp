@@ -13,20 +13,15 @@
 #include <string_view>
 #include <vector>
 
+#include "core/run_status.hpp"
+
 namespace octosim::store {
 
-/// PRODUCT.md's run statuses. queued and running are "unfinished"; the rest are final.
-enum class RunStatus { queued, running, completed, diverged, cancelled, failed, interrupted };
-inline constexpr std::array<RunStatus, 7> kAllStatuses = {
-    RunStatus::queued,    RunStatus::running, RunStatus::completed,  RunStatus::diverged,
-    RunStatus::cancelled, RunStatus::failed,  RunStatus::interrupted};
-
-const char* to_string(RunStatus s);
-/// The status named `name` ("completed"...), or nullopt.
-std::optional<RunStatus> parse_status(std::string_view name);
-inline bool is_finished(RunStatus s) {
-  return s != RunStatus::queued && s != RunStatus::running;
-}
+/// The one run status (core/run_status.hpp), as the store keeps it.
+using octosim::is_finished;
+using octosim::kAllRunStatuses;
+using octosim::RunStatus;
+using octosim::to_string;
 
 /// One run, as stored. `id` is assigned by create_run when left empty.
 struct RunRecord {

@@ -35,7 +35,7 @@ constexpr const char* kOldestFinished =
     "SELECT id FROM runs WHERE status NOT IN ('queued', 'running') ORDER BY id ASC LIMIT 1";
 
 RunStatus status_of(const std::string& s) {
-  if (auto st = parse_status(s)) return *st;
+  if (auto st = parse_run_status(s)) return *st;
   throw StoreError(-1, "unknown run status in database: " + s);
 }
 
@@ -379,7 +379,7 @@ std::vector<EventRecord> RunRepository::events(const std::string& run_id) {
 
 std::map<RunStatus, std::int64_t> RunRepository::count_by_status() {
   std::map<RunStatus, std::int64_t> out;
-  for (RunStatus st : kAllStatuses) out[st] = 0;
+  for (RunStatus st : kAllRunStatuses) out[st] = 0;
   Statement s = db_.prepare("SELECT status, COUNT(*) FROM runs GROUP BY status");
   while (s.step()) out[status_of(s.column_text(0))] = s.column_int(1);
   return out;

@@ -358,7 +358,7 @@ TEST_F(RunRepositoryTest, CountsByStatus) {
   const std::string r = create(RunStatus::running);
   repo_.finish_run(r, {.status = RunStatus::diverged});
   const auto counts = repo_.count_by_status();
-  EXPECT_EQ(counts.size(), kAllStatuses.size());
+  EXPECT_EQ(counts.size(), kAllRunStatuses.size());
   EXPECT_EQ(counts.at(RunStatus::queued), 2);
   EXPECT_EQ(counts.at(RunStatus::diverged), 1);
   EXPECT_EQ(counts.at(RunStatus::running), 0);

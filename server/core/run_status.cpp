@@ -1,6 +1,6 @@
-#include "store/records.hpp"
+#include "core/run_status.hpp"
 
-namespace octosim::store {
+namespace octosim {
 
 const char* to_string(RunStatus s) {
   switch (s) {
@@ -22,10 +22,10 @@ const char* to_string(RunStatus s) {
   return "failed";
 }
 
-std::optional<RunStatus> parse_status(std::string_view name) {
-  for (RunStatus s : kAllStatuses)
+std::optional<RunStatus> parse_run_status(std::string_view name) {
+  for (RunStatus s : kAllRunStatuses)
     if (name == to_string(s)) return s;
   return std::nullopt;
 }
 
-}  // namespace octosim::store
+}  // namespace octosim
