@@ -11,6 +11,11 @@
 namespace octosim::control {
 
 enum class ControllerType { it2_adaptive, t1_adaptive, smc, pid };
+/// Whether a controller of this type reports s, F̂ and ĝ per axis (the adaptive ones), so its
+/// telemetry rows carry those columns. Controller::has_estimates() answers the same of an instance.
+constexpr bool has_estimates(ControllerType t) {
+  return t == ControllerType::it2_adaptive || t == ControllerType::t1_adaptive;
+}
 enum class Fou { scaled, uncertain_sigma, uncertain_mean };  // §5 controller.fou
 enum class TypeReduction { fast, km };                       // §5 controller.type_reduction
 enum class Switching { sat, sign };                          // §9 controller.switching

@@ -84,10 +84,18 @@ struct TelemetryQuery {
   std::size_t max_rows = 0;
 };
 
+/// Where a paged telemetry read stands: pass the same value to each read_telemetry_page call.
+struct TelemetryPosition {
+  std::int64_t next_seq = 0;  // the next chunk to read
+  std::size_t in_range = 0;   // rows with t in [t_from, t_to] seen so far, for `every`
+  bool done = false;          // no chunk left
+};
+
 struct ListQuery {
   std::optional<RunStatus> status;
-  int limit = 50;      // clamped to [1, 1000]
-  std::string cursor;  // next_cursor of the previous page, "" for the first
+  int limit = 50;           // clamped to [1, 1000]
+  std::string cursor;       // next_cursor of the previous page, "" for the first; else a run id
+  bool with_config = true;  // false: RunRecord::config left empty (a list does not show it)
 };
 
 struct ListPage {

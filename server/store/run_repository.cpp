@@ -39,14 +39,14 @@ RunStatus status_of(const std::string& s) {
   throw StoreError(-1, "unknown run status in database: " + s);
 }
 
-RunRecord read_run(const Statement& s) {
+RunRecord read_run(const Statement& s, bool with_config = true) {
   RunRecord r;
   r.id = s.column_text(0);
   r.name = s.column_text(1);
   r.scenario = s.column_text(2);
   r.controller = s.column_text(3);
   r.status = status_of(s.column_text(4));
-  r.config = nlohmann::json::parse(s.column_text(5));
+  if (with_config) r.config = nlohmann::json::parse(s.column_text(5));
   r.created_at = s.column_double(6);
   r.started_at = s.column_double_or_null(7);
   r.finished_at = s.column_double_or_null(8);
@@ -312,6 +312,8 @@ std::optional<RunStatus> RunRepository::get_status(const std::string& run_id) {
 ListPage RunRepository::list_runs(const ListQuery& query) {
   const int limit = std::clamp(query.limit, 1, 1000);
   const bool after = !query.cursor.empty();
+  if (after && !is_valid_run_id(query.cursor))
+    throw std::invalid_argument("list_runs: the cursor is not a run id");
   const char* sql =
       query.status ? (after ? kListStatusAfter : kListStatus) : (after ? kListAllAfter : kListAll);
   Statement s = db_.prepare(sql);
@@ -319,7 +321,7 @@ ListPage RunRepository::list_runs(const ListQuery& query) {
   if (after) s.bind(2, query.cursor);
   if (query.status) s.bind(3, to_string(*query.status));
   ListPage page;
-  while (s.step()) page.runs.push_back(read_run(s));
+  while (s.step()) page.runs.push_back(read_run(s, query.with_config));
   if (page.runs.size() > static_cast<std::size_t>(limit)) {
     page.runs.pop_back();
     page.next_cursor = page.runs.back().id;
@@ -364,6 +366,57 @@ TelemetryChunk RunRepository::read_telemetry(const std::string& run_id, const Te
       std::copy_n(out.data.begin() + static_cast<std::ptrdiff_t>(i * cols), cols,
                   out.data.begin() + static_cast<std::ptrdiff_t>(kept * cols));
     out.data.resize(kept * cols);
+  }
+  return out;
+}
+
+TelemetryChunk RunRepository::read_telemetry_page(const std::string& run_id, const TelemetryQuery& query,
+                                                  TelemetryPosition& pos, std::size_t min_rows) {
+  constexpr int kChunksPerQuery = 8;
+  const std::size_t every = std::max<std::size_t>(query.every, 1);
+  TelemetryChunk out;
+  if (pos.done) return out;
+  ReadTransaction snapshot(db_);
+  const auto state = run_state(db_, run_id);
+  if (!state) {
+    pos.done = true;
+    return out;
+  }
+  out.n_cols = static_cast<int>(state->n_columns);
+  std::vector<double> rows;
+  while (out.n_rows() < std::max<std::size_t>(min_rows, 1)) {
+    Statement s = db_.prepare(
+        "SELECT seq, n_cols, data FROM telemetry_chunks WHERE run_id = ?1 AND seq >= ?2 AND t_last >= ?3 "
+        "AND t_first <= ?4 ORDER BY seq LIMIT ?5");
+    s.bind(1, run_id)
+        .bind(2, pos.next_seq)
+        .bind(3, query.t_from)
+        .bind(4, query.t_to)
+        .bind(5, kChunksPerQuery);
+    int read = 0;
+    bool enough = false;
+    while (!enough && s.step()) {
+      ++read;
+      pos.next_seq = s.column_int(0) + 1;
+      const int n_cols = static_cast<int>(s.column_int(1));
+      rows.clear();
+      decode_doubles_into(s.column_blob(2), rows);
+      if (n_cols <= 0 || rows.size() % static_cast<std::size_t>(n_cols) != 0)
+        throw StoreError(-1, "corrupt telemetry chunk of run " + run_id);
+      out.n_cols = n_cols;
+      for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(n_cols)) {
+        const double t = rows[i];
+        if (t < query.t_from || t > query.t_to) continue;
+        if (pos.in_range++ % every != 0) continue;
+        out.data.insert(out.data.end(), rows.begin() + static_cast<std::ptrdiff_t>(i),
+                        rows.begin() + static_cast<std::ptrdiff_t>(i + static_cast<std::size_t>(n_cols)));
+      }
+      enough = out.n_rows() >= std::max<std::size_t>(min_rows, 1);
+    }
+    if (!enough && read < kChunksPerQuery) {
+      pos.done = true;
+      break;
+    }
   }
   return out;
 }

@@ -69,10 +69,17 @@ class RunRepository {
   std::optional<RunRecord> get_run(const std::string& run_id);
   std::optional<RunStatus> get_status(const std::string& run_id);
   /// Newest first; cursor-based: pass the page's next_cursor to get the following page.
+  /// Throws std::invalid_argument when the cursor is not one this store could have issued.
   ListPage list_runs(const ListQuery& query);
   /// Rows with t in [t_from, t_to] in recording order, thinned to every `every`-th, one
   /// snapshot. Empty (n_cols from the run's columns) when there are none.
   TelemetryChunk read_telemetry(const std::string& run_id, const TelemetryQuery& query = {});
+  /// The next rows of a paged read: whole chunks from `pos` on until at least `min_rows` rows
+  /// are kept (or none are left), thinned like read_telemetry over the pages together. Each
+  /// page is its own snapshot, so a download holds a page, not the run; rows recorded between
+  /// pages are read too. Empty with pos.done once every chunk is read.
+  TelemetryChunk read_telemetry_page(const std::string& run_id, const TelemetryQuery& query,
+                                     TelemetryPosition& pos, std::size_t min_rows);
   /// The run's events by simulation time, then insertion order.
   std::vector<EventRecord> events(const std::string& run_id);
   /// Number of runs of each status (every status present, 0 included).

@@ -69,6 +69,11 @@ bool StoreWriter::post(std::function<void(RunRepository&)> work) {
   return enqueue({std::move(work), {}, false, true}, true);
 }
 
+bool StoreWriter::post(std::function<void(RunRepository&)> work,
+                       std::function<void(std::exception_ptr)> done) {
+  return enqueue({std::move(work), std::move(done), false, true}, true);
+}
+
 bool StoreWriter::try_post(std::function<void(RunRepository&)> work) {
   return enqueue({std::move(work), {}, false, true}, false);
 }
@@ -132,24 +137,27 @@ bool StoreWriter::add_event(std::string run_id, EventRecord event) {
   });
 }
 
-bool StoreWriter::finish_run(std::string run_id, RunFinish finish) {
-  const bool posted = post([this, id = std::move(run_id), finish = std::move(finish)](RunRepository& repo) {
-    try {
-      if (!repo.finish_run(id, finish))
-        options_.log("finish_run: run " + id + " is missing or already finished");
-    } catch (const std::invalid_argument& e) {
-      // A final chunk the store refuses must not leave the run `running` for ever: it ends
-      // without those rows, and says so.
-      options_.log("finish_run: run " + id + ": final rows refused (" + e.what() +
-                   "); finishing without them");
-      RunFinish bare = finish;
-      bare.final_chunk = {};
-      bare.reason =
-          (finish.reason ? *finish.reason + "; " : std::string()) + "the last telemetry rows were refused";
-      if (!repo.finish_run(id, bare))
-        options_.log("finish_run: run " + id + " is missing or already finished");
-    }
-  });
+bool StoreWriter::finish_run(std::string run_id, RunFinish finish,
+                             std::function<void(std::exception_ptr)> committed) {
+  const bool posted = post(
+      [this, id = std::move(run_id), finish = std::move(finish)](RunRepository& repo) {
+        try {
+          if (!repo.finish_run(id, finish))
+            options_.log("finish_run: run " + id + " is missing or already finished");
+        } catch (const std::invalid_argument& e) {
+          // A final chunk the store refuses must not leave the run `running` for ever: it ends
+          // without those rows, and says so.
+          options_.log("finish_run: run " + id + ": final rows refused (" + e.what() +
+                       "); finishing without them");
+          RunFinish bare = finish;
+          bare.final_chunk = {};
+          bare.reason = (finish.reason ? *finish.reason + "; " : std::string()) +
+                        "the last telemetry rows were refused";
+          if (!repo.finish_run(id, bare))
+            options_.log("finish_run: run " + id + " is missing or already finished");
+        }
+      },
+      std::move(committed));
   if (posted && options_.retention.enabled()) {
     Job retention{[policy = options_.retention](RunRepository& repo) { repo.enforce_retention(policy); },
                   {},

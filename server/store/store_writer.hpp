@@ -64,7 +64,10 @@ class StoreWriter {
   bool append_telemetry(std::string run_id, TelemetryChunk chunk);
   bool add_event(std::string run_id, EventRecord event);
   /// Final chunk, metrics and status in one transaction; then retention, if configured.
-  bool finish_run(std::string run_id, RunFinish finish);
+  /// `committed`, when given, is called on the writer thread once the finish is committed (or
+  /// failed), before retention runs.
+  bool finish_run(std::string run_id, RunFinish finish,
+                  std::function<void(std::exception_ptr)> committed = {});
 
   /// Runs `f(RunRepository&)` on the writer thread inside the batch transaction; the future
   /// gets its result (or exception) once that transaction has committed. Do not wait on the
@@ -74,6 +77,9 @@ class StoreWriter {
 
   /// A job run in the batch transaction (in a savepoint of its own).
   bool post(std::function<void(RunRepository&)> work);
+  /// As post, and `done` is called on the writer thread once the job's transaction has
+  /// committed (nullptr) or the job failed (its exception). Not called when this returns false.
+  bool post(std::function<void(RunRepository&)> work, std::function<void(std::exception_ptr)> done);
   /// As post, but false at once when the queue is full.
   bool try_post(std::function<void(RunRepository&)> work);
   /// Waits until every job posted before it has committed (or failed). Never call it from a job.

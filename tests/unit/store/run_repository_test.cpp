@@ -226,6 +226,53 @@ TEST_F(RunRepositoryTest, ReadTelemetryRangeAndThinning) {
   EXPECT_TRUE(repo_.read_telemetry("missing").empty());
 }
 
+TEST_F(RunRepositoryTest, PagedReadEqualsTheWholeReadForEveryPageSize) {
+  const std::string id = create(RunStatus::running);
+  // 23 chunks of uneven sizes (1..17 rows), t = 0, 1, 2, ... across them.
+  int t = 0;
+  for (int c = 0; c < 23; ++c) {
+    TelemetryChunk ch = make_chunk(1 + (c * 7) % 17, kCols, 0, 0, static_cast<std::uint32_t>(c));
+    for (std::size_t i = 0; i < ch.n_rows(); ++i) ch.data[i * kCols] = t++;
+    ASSERT_TRUE(repo_.append_telemetry(id, ch));
+  }
+  const std::vector<TelemetryQuery> queries = {
+      {}, {.every = 3}, {.t_from = 11, .t_to = 140, .every = 7}, {.t_from = 50, .t_to = 50}, {.t_from = 1e6}};
+  for (const auto& q : queries) {
+    const TelemetryChunk whole = repo_.read_telemetry(id, q);
+    for (std::size_t page_rows : {1u, 2u, 5u, 16u, 100u, 10000u}) {
+      TelemetryPosition pos;
+      std::vector<double> paged;
+      int pages = 0;
+      while (!pos.done) {
+        const TelemetryChunk page = repo_.read_telemetry_page(id, q, pos, page_rows);
+        EXPECT_EQ(page.n_cols, kCols);
+        paged.insert(paged.end(), page.data.begin(), page.data.end());
+        ASSERT_LT(++pages, 1000) << "the paged read does not end";
+      }
+      EXPECT_TRUE(bit_equal(paged, whole.data)) << "page_rows " << page_rows << " every " << q.every;
+      // After the end, nothing more.
+      EXPECT_TRUE(repo_.read_telemetry_page(id, q, pos, page_rows).empty());
+    }
+  }
+  // A page is whole chunks, at least min_rows rows unless the run ends first.
+  TelemetryPosition pos;
+  const TelemetryChunk first = repo_.read_telemetry_page(id, {}, pos, 10);
+  EXPECT_GE(first.n_rows(), 10u);
+  EXPECT_LT(first.n_rows(), 10u + 17u);
+  // A missing run is an empty, finished read.
+  TelemetryPosition none;
+  EXPECT_TRUE(repo_.read_telemetry_page("missing", {}, none, 10).empty());
+  EXPECT_TRUE(none.done);
+}
+
+TEST_F(RunRepositoryTest, PagedReadSeesRowsRecordedBetweenPages) {
+  const std::string id = create(RunStatus::running);
+  ASSERT_TRUE(repo_.append_telemetry(id, make_chunk(4, kCols, 0.0, 1.0)));
+  TelemetryPosition pos;
+  EXPECT_EQ(repo_.read_telemetry_page(id, {}, pos, 100).n_rows(), 4u);
+  EXPECT_TRUE(pos.done);  // everything recorded so far was read
+}
+
 TEST_F(RunRepositoryTest, BadChunksAreRefused) {
   const std::string id = create(RunStatus::running);
   TelemetryChunk ragged = make_chunk(2, kCols, 0, 1);
@@ -319,6 +366,23 @@ TEST_F(RunRepositoryTest, ListNewestFirstWithCursor) {
   create();
   const ListPage second = repo_.list_runs({.limit = 2, .cursor = *first.next_cursor});
   EXPECT_EQ(second.runs[0].id, ids[4]);
+}
+
+TEST_F(RunRepositoryTest, ListRefusesACursorItDidNotIssue) {
+  create();
+  for (const char* bad : {"garbage", "'; DROP TABLE runs; --", "0000000000000000000000", "ZZZZZZZZZZZZZZZZ"})
+    EXPECT_THROW(repo_.list_runs({.cursor = bad}), std::invalid_argument) << bad;
+  const std::string id = create();
+  EXPECT_NO_THROW(repo_.list_runs({.cursor = id}));
+}
+
+TEST_F(RunRepositoryTest, ListWithoutConfigLeavesItEmpty) {
+  const std::string id = create();
+  const ListPage page = repo_.list_runs({.with_config = false});
+  ASSERT_EQ(page.runs.size(), 1u);
+  EXPECT_EQ(page.runs[0].id, id);
+  EXPECT_TRUE(page.runs[0].config.empty());
+  EXPECT_FALSE(repo_.list_runs({}).runs[0].config.empty());
 }
 
 TEST_F(RunRepositoryTest, ListIncludesMetrics) {
