@@ -11,6 +11,16 @@
       }
     },
     "responses": {
+      "HeadersTooLarge": {
+        "content": {
+          "application/problem+json": {
+            "schema": {
+              "$ref": "#/components/schemas/Problem"
+            }
+          }
+        },
+        "description": "the request headers are larger than the server takes; any request can get it"
+      },
       "Problem": {
         "content": {
           "application/problem+json": {
@@ -2818,6 +2828,7 @@
   "paths": {
     "/api/compare": {
       "get": {
+        "operationId": "compareRuns",
         "parameters": [
           {
             "description": "comma-separated run ids (at most 20)",
@@ -2845,13 +2856,18 @@
           },
           "404": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "metrics of several runs side by side"
       }
     },
     "/api/controllers": {
       "get": {
+        "operationId": "listControllers",
         "responses": {
           "200": {
             "content": {
@@ -2862,13 +2878,18 @@
               }
             },
             "description": "controllers"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "controller types with their full default configs"
       }
     },
     "/api/health": {
       "get": {
+        "operationId": "getHealth",
         "responses": {
           "200": {
             "content": {
@@ -2879,26 +2900,36 @@
               }
             },
             "description": "alive"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "liveness, version, workers, queue depth"
       }
     },
     "/api/openapi.json": {
       "get": {
+        "operationId": "getOpenapi",
         "responses": {
           "200": {
             "content": {
               "application/json": {}
             },
             "description": "OpenAPI 3.1"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "this document"
       }
     },
     "/api/runs": {
       "get": {
+        "operationId": "listRuns",
         "parameters": [
           {
             "in": "query",
@@ -2918,7 +2949,7 @@
             }
           },
           {
-            "description": "next_cursor of the previous page",
+            "description": "next_cursor of the previous page, as given; a cursor the server did not issue is answered 400 naming cursor",
             "in": "query",
             "name": "cursor",
             "schema": {
@@ -2939,11 +2970,16 @@
           },
           "400": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "runs, newest first, with their headline metrics"
       },
       "post": {
+        "operationId": "createRun",
         "requestBody": {
           "content": {
             "application/json": {
@@ -2987,6 +3023,9 @@
           "429": {
             "$ref": "#/components/responses/RetryLater"
           },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          },
           "503": {
             "$ref": "#/components/responses/RetryLater"
           }
@@ -3002,6 +3041,7 @@
     },
     "/api/runs/{id}": {
       "delete": {
+        "operationId": "deleteRun",
         "responses": {
           "204": {
             "description": "deleted"
@@ -3014,6 +3054,9 @@
           },
           "409": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
         "security": [
@@ -3025,6 +3068,7 @@
         "summary": "remove a finished run and its data"
       },
       "get": {
+        "operationId": "getRun",
         "responses": {
           "200": {
             "content": {
@@ -3038,8 +3082,12 @@
           },
           "404": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "config, status, progress, timings, metrics, error and events of a run"
       },
       "parameters": [
@@ -3055,6 +3103,7 @@
         }
       ],
       "post": {
+        "operationId": "cancelRun",
         "responses": {
           "202": {
             "description": "cancelling"
@@ -3067,6 +3116,9 @@
           },
           "409": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
         "security": [
@@ -3085,6 +3137,7 @@
         }
       ],
       "post": {
+        "operationId": "sendCommand",
         "requestBody": {
           "content": {
             "application/json": {
@@ -3118,8 +3171,14 @@
           "409": {
             "$ref": "#/components/responses/Problem"
           },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
           "422": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           },
           "504": {
             "$ref": "#/components/responses/Problem"
@@ -3136,6 +3195,18 @@
     },
     "/api/runs/{id}/stream": {
       "get": {
+        "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
+        "operationId": "openStream",
+        "parameters": [
+          {
+            "description": "the server's token, for clients that cannot set Authorization on a WebSocket: lets this socket send commands",
+            "in": "query",
+            "name": "token",
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
         "responses": {
           "101": {
             "description": "switching to WebSocket"
@@ -3149,10 +3220,29 @@
           "426": {
             "$ref": "#/components/responses/Problem"
           },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          },
           "503": {
             "$ref": "#/components/responses/Problem"
+          },
+          "default": {
+            "content": {
+              "application/problem+json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Problem"
+                }
+              }
+            },
+            "description": "any other answer is an error: 101 is the only success of an upgrade"
           }
         },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
         "summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage"
       },
       "parameters": [
@@ -3163,6 +3253,8 @@
     },
     "/api/runs/{id}/telemetry": {
       "get": {
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to or every).",
+        "operationId": "getTelemetry",
         "parameters": [
           {
             "in": "query",
@@ -3202,6 +3294,14 @@
               "minimum": 1,
               "type": "integer"
             }
+          },
+          {
+            "description": "with gzip among the codings, the body is gzip-compressed (Content-Encoding: gzip)",
+            "in": "header",
+            "name": "Accept-Encoding",
+            "schema": {
+              "type": "string"
+            }
           }
         ],
         "responses": {
@@ -3219,15 +3319,30 @@
                 }
               }
             },
-            "description": "rows"
+            "description": "rows, as JSON (format=json) or CSV (format=csv)",
+            "headers": {
+              "Content-Encoding": {
+                "description": "gzip when the request's Accept-Encoding names gzip; absent otherwise",
+                "schema": {
+                  "enum": [
+                    "gzip"
+                  ],
+                  "type": "string"
+                }
+              }
+            }
           },
           "400": {
             "$ref": "#/components/responses/Problem"
           },
           "404": {
             "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "recorded rows"
       },
       "parameters": [
@@ -3238,6 +3353,7 @@
     },
     "/api/scenarios": {
       "get": {
+        "operationId": "listScenarios",
         "responses": {
           "200": {
             "content": {
@@ -3248,21 +3364,30 @@
               }
             },
             "description": "presets"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "the presets with their full configs"
       }
     },
     "/metrics": {
       "get": {
+        "operationId": "getMetrics",
         "responses": {
           "200": {
             "content": {
               "text/plain": {}
             },
             "description": "metrics"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
+        "security": [],
         "summary": "Prometheus text: runs by status, queue depth, busy workers, steps/s, WebSocket clients, dropped frames, HTTP requests by code"
       }
     }

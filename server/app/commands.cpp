@@ -89,7 +89,7 @@ json result_json(const config::RunConfig& cfg, const engine::HeadlessResult& r) 
   for (const auto& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
   json out = {{"scenario", cfg.scenario},
               {"controller", config::to_json(cfg)["controller"]["type"]},
-              {"status", engine::status_name(r.outcome.status)},
+              {"status", octosim::to_string(r.outcome.status)},
               {"t_end", r.outcome.t},
               {"metrics", engine::metrics_to_json(r.metrics)},
               {"events", events}};
@@ -122,7 +122,7 @@ int cmd_run(const RunOptions& opts) {
     if (!m) throw std::runtime_error("cannot write " + opts.metrics_path);
     m << out.dump(2) << "\n";
   }
-  if (r.outcome.status == engine::RunStatus::diverged) {
+  if (r.outcome.status == RunStatus::diverged) {
     std::fprintf(stderr, "octosim: diverged at t = %.3f s: %s\n", r.outcome.t, r.outcome.reason.c_str());
     return kExitDiverged;
   }
@@ -175,7 +175,7 @@ int cmd_compare(const CompareOptions& opts) {
   std::printf("%-24s", ("scenario " + configs.front().scenario).c_str());
   for (const auto& c : opts.controllers) std::printf(" %14s", c.c_str());
   std::printf("\n%-24s", "status");
-  for (const auto& [cfg, r] : results) std::printf(" %14s", engine::status_name(r.outcome.status));
+  for (const auto& [cfg, r] : results) std::printf(" %14s", octosim::to_string(r.outcome.status));
   std::printf("\n");
   for (const Row& row : rows) {
     std::printf("%-24s", row.label);

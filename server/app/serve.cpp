@@ -12,8 +12,10 @@
 #include "engine/run_manager.hpp"
 #include "http/api.hpp"
 #include "http/openapi.hpp"
-#include "http/run_recorder.hpp"
 #include "http/server.hpp"
+#include "http/stream_json.hpp"
+#include "service/run_recorder.hpp"
+#include "service/run_service.hpp"
 #include "store/store.hpp"
 
 namespace octosim::app {
@@ -22,25 +24,26 @@ namespace fs = std::filesystem;
 
 CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   auto* s = app.add_subcommand("serve", "serve the dashboard, the REST API and the WebSocket streams");
-  s->add_option("--port", o.port, "TCP port (0: any free port)")
+  s->add_option("--port", o.server.port, "TCP port (0: any free port)")
       ->envname("OCTOSIM_PORT")
       ->check(CLI::Range(0, 65535));
-  s->add_option("--host", o.host, "address to listen on (0.0.0.0: every interface)")->envname("OCTOSIM_HOST");
+  s->add_option("--host", o.server.host, "address to listen on (0.0.0.0: every interface)")
+      ->envname("OCTOSIM_HOST");
   s->add_option("--db", o.db, "SQLite database file")->envname("OCTOSIM_DB");
   s->add_option("--web", o.web, "folder of the dashboard's static files")->envname("OCTOSIM_WEB");
-  s->add_option("--workers", o.workers, "simulation worker threads (0: one per core)")
+  s->add_option("--workers", o.engine.workers, "simulation worker threads (0: one per core)")
       ->envname("OCTOSIM_WORKERS")
       ->check(CLI::Range(0, 256));
-  s->add_option("--run-rate", o.run_rate, "runs created per second per client address (0: no limit)")
+  s->add_option("--run-rate", o.api.run_rate, "runs created per second per client address (0: no limit)")
       ->envname("OCTOSIM_RUN_RATE")
       ->check(CLI::Range(0.0, 1e6));
-  s->add_option("--run-burst", o.run_burst, "runs a client may create at once before --run-rate applies")
+  s->add_option("--run-burst", o.api.run_burst, "runs a client may create at once before --run-rate applies")
       ->envname("OCTOSIM_RUN_BURST")
       ->check(CLI::Range(1.0, 1e6));
-  s->add_option("--allow-origin", o.allow_origins, "another origin allowed to use the API from a browser")
+  s->add_option("--allow-origin", o.api.allow_origins, "another origin allowed to use the API from a browser")
       ->envname("OCTOSIM_ALLOW_ORIGIN")
       ->delimiter(',');
-  s->add_option("--token", o.token,
+  s->add_option("--token", o.api.token,
                 "secret: creating, changing and deleting need Authorization: Bearer SECRET")
       ->envname("OCTOSIM_TOKEN");
   s->add_option("--migrations", o.migrations,
@@ -53,13 +56,14 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   s->add_option("--max-db-mb", o.max_db_mb, "keep the database under this size [MiB] (0: no limit)")
       ->envname("OCTOSIM_MAX_DB_MB")
       ->check(CLI::Range(0.0, 1e7));
-  s->add_option("--queue", o.queue, "runs that may wait for a worker before POST /api/runs answers 503")
+  s->add_option("--queue", o.engine.max_queued,
+                "runs that may wait for a worker before POST /api/runs answers 503")
       ->envname("OCTOSIM_QUEUE")
       ->check(CLI::Range(0, 100000));
-  s->add_option("--io-threads", o.io_threads, "threads serving HTTP and WebSocket")
+  s->add_option("--io-threads", o.server.io_threads, "threads serving HTTP and WebSocket")
       ->envname("OCTOSIM_IO_THREADS")
       ->check(CLI::Range(1, 64));
-  s->add_option("--max-ws-clients", o.max_ws_clients, "WebSocket viewers at once")
+  s->add_option("--max-ws-clients", o.server.max_ws_clients, "WebSocket viewers at once")
       ->envname("OCTOSIM_MAX_WS_CLIENTS")
       ->check(CLI::Range(1, 100000));
   s->add_flag("--quiet", o.quiet, "no start-up line on stderr");
@@ -78,13 +82,13 @@ fs::path find_migrations(const ServeOptions& o) {
 }  // namespace
 
 int cmd_serve(const ServeOptions& o, const char* argv0) {
-  if (o.token.find_first_of(" \t\r\n") != std::string::npos) {
+  (void)argv0;
+  if (o.api.token.find_first_of(" \t\r\n") != std::string::npos) {
     std::fprintf(stderr, "octosim: bad argument: --token must not contain whitespace\n");
     return kExitBadConfig;
   }
   store::StoreOptions so;
   so.migrations_dir = find_migrations(o);
-  (void)argv0;
   so.writer.retention.max_runs = o.max_runs;
   so.writer.retention.max_bytes = static_cast<std::int64_t>(o.max_db_mb * 1024.0 * 1024.0);
   std::unique_ptr<store::Store> store;
@@ -98,29 +102,20 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
     std::fprintf(stderr, "octosim: %lld unfinished runs of a previous server marked interrupted\n",
                  static_cast<long long>(store->interrupted_at_open()));
 
-  http::RunRecorder recorder(store->writer());
-  engine::EngineOptions eo;
-  eo.workers = o.workers;
-  eo.max_queued = o.queue;
-  auto runs = std::make_unique<engine::RunManager>(eo, &recorder);
-
-  http::ServiceOptions svc;
+  // Wiring, bottom up: store ← recorder ← engine ← service ← API ← server.
+  service::RunRecorder recorder(store->writer());
+  http::JsonStreamEncoder encoder;
+  auto runs = std::make_unique<engine::RunManager>(o.engine, encoder, &recorder);
+  service::ServiceOptions svc = o.service;
   svc.version = OCTOSIM_VERSION;
   svc.git_commit = OCTOSIM_GIT_COMMIT;
-  svc.run_rate = o.run_rate;
-  svc.run_burst = o.run_burst;
-  svc.token = o.token;
-  svc.allow_origins = o.allow_origins;
-  svc.web_root = o.web;
+  svc.history_rows = o.engine.history_rows;
+  auto service = std::make_unique<service::RunService>(svc, *runs, *store, recorder);
+  http::ApiOptions ao = o.api;
+  ao.web_root = o.web;
   http::ServerMetrics metrics;
-  http::Api api(svc, *runs, *store, metrics);
-
-  http::ServerOptions hs;
-  hs.host = o.host;
-  hs.port = static_cast<std::uint16_t>(o.port);
-  hs.io_threads = o.io_threads;
-  hs.max_ws_clients = o.max_ws_clients;
-  auto server = std::make_unique<http::Server>(hs, api);
+  auto api = std::make_unique<http::Api>(ao, *service, metrics, OCTOSIM_VERSION);
+  auto server = std::make_unique<http::Server>(o.server, *api);
   try {
     server->start();
   } catch (const std::exception& e) {
@@ -131,18 +126,20 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   }
   if (!o.quiet) {
     std::fprintf(stderr, "octosim %s (%s) serving http://%s:%u/ (db %s, web %s%s)\n", OCTOSIM_VERSION,
-                 OCTOSIM_GIT_COMMIT, o.host.c_str(), static_cast<unsigned>(server->port()), o.db.c_str(),
-                 o.web.c_str(), fs::is_directory(o.web) ? "" : ": missing, placeholder page");
+                 OCTOSIM_GIT_COMMIT, o.server.host.c_str(), static_cast<unsigned>(server->port()),
+                 o.db.c_str(), o.web.c_str(), fs::is_directory(o.web) ? "" : ": missing, placeholder page");
     std::fflush(stderr);
   }
   server->wait_for_stop_signal();
   if (!o.quiet) std::fprintf(stderr, "octosim: stopping\n");
   // Order: no new requests, viewers told "going away", live runs end as interrupted (recorded
-  // through the writer), the writer drained, then everything goes.
+  // through the writer), the service's work done, the writer drained, then everything goes.
   server->stop(std::chrono::milliseconds(1000));
   runs->shutdown();
+  service.reset();
   store->writer().flush();
   server.reset();
+  api.reset();
   runs.reset();
   store.reset();
   return kExitOk;

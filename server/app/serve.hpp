@@ -6,29 +6,31 @@
 #include <string>
 #include <vector>
 
+#include "engine/run_manager.hpp"
+#include "http/api.hpp"
+#include "http/server.hpp"
+#include "service/run_service.hpp"
+
 namespace CLI {
 class App;
 }
 
 namespace octosim::app {
 
+/// Everything `octosim serve` is configured by. Each default lives once, in the struct of the
+/// part it configures (http::ServerOptions, http::ApiOptions, engine::EngineOptions,
+/// service::ServiceOptions): the flags, their OCTOSIM_* variables and --help read them there.
 struct ServeOptions {
-  int port = 8080;
-  std::string host = "127.0.0.1";
   std::string db = "data/octosim.db";
   std::string web = "web";
-  int workers = 0;         // 0: the number of cores
-  double run_rate = 10.0;  // run creations per second per client address; 0: no limit
-  double run_burst = 30.0;
-  std::vector<std::string> allow_origins;
-  std::string token;
   std::string migrations;  // empty: db/ next to the binary, else the source tree's db/
   std::int64_t max_runs = 0;
   double max_db_mb = 0;
-  int queue = 64;
-  int io_threads = 2;
-  int max_ws_clients = 256;
   bool quiet = false;
+  http::ServerOptions server;
+  http::ApiOptions api;
+  engine::EngineOptions engine;
+  service::ServiceOptions service;
 };
 
 /// Registers the `serve` subcommand (its flags and environment variables) on `app`.

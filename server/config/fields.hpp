@@ -4,7 +4,9 @@
 /// all visitors of this description, so a field cannot be read one way and shown another.
 ///
 /// A visitor provides: number, optional_number, integer, boolean, string, enumeration,
-/// numbers (a fixed-length array), object and list. See json_reader.cpp / json_writer.cpp.
+/// numbers (a fixed-length array), object and list. See JsonReader and JsonWriter in
+/// run_config_json.cpp, and SchemaWriter in json_schema.cpp (docs/config-reference.md is
+/// rendered from its schema).
 
 #include <array>
 #include <limits>

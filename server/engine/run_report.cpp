@@ -48,18 +48,6 @@ json metrics_to_json(const sim::Metrics& m) {
               {"realtime_factor", m.realtime_factor}};
 }
 
-const char* status_name(RunStatus s) {
-  switch (s) {
-    case RunStatus::running:
-      return "running";
-    case RunStatus::completed:
-      return "completed";
-    case RunStatus::diverged:
-      return "diverged";
-  }
-  return "failed";
-}
-
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);

@@ -10,7 +10,6 @@
 namespace octosim::engine {
 
 nlohmann::json metrics_to_json(const sim::Metrics& m);
-const char* status_name(RunStatus s);
 
 /// Runs a whole config headless (as fast as possible), streaming rows to `sink` (may be null),
 /// and fills the wall-time metrics.

@@ -11,6 +11,7 @@
 
 #include "config/run_config.hpp"
 #include "control/controller.hpp"
+#include "core/run_status.hpp"
 #include "engine/telemetry.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/metrics.hpp"
@@ -21,8 +22,7 @@
 
 namespace octosim::engine {
 
-enum class RunStatus { running, completed, diverged };
-
+/// How a flight ends by itself: running until then, completed or diverged (never another status).
 struct RunOutcome {
   RunStatus status = RunStatus::running;
   double t = 0.0;      // simulated time reached [s]

@@ -2,6 +2,8 @@
 /// Plain HTTP request and response values: what the routes see, with no Beast types, so the
 /// REST layer compiles (and is tested) without the Asio headers.
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -31,12 +33,25 @@ struct Request {
   }
 };
 
+/// A body written as it is produced (chunked transfer coding), in bounded memory: the session
+/// pulls one piece, writes it, and only then pulls the next, so a slow reader slows only its
+/// own download.
+class BodySource {
+ public:
+  enum class State { more, last, failed };  // failed: close without the last chunk
+  using Piece = std::function<void(std::string piece, State state)>;
+  virtual ~BodySource() = default;
+  /// Produces the next piece and calls `piece` once, from any thread.
+  virtual void pull(Piece piece) = 0;
+};
+
 struct Response {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;  // extra headers
   bool close = false;                                        // Connection: close after it
+  std::shared_ptr<BodySource> stream;                        // set: the body comes from it, chunked
 
   void set_header(std::string name, std::string value) {
     headers.emplace_back(std::move(name), std::move(value));

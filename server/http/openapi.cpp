@@ -30,7 +30,8 @@ constexpr const char* kSkeleton = R"json({
         "description": "retry after the given number of seconds",
         "headers": {"Retry-After": {"schema": {"type": "integer", "minimum": 1}}},
         "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}
-      }
+      },
+      "HeadersTooLarge": {"description": "the request headers are larger than the server takes; any request can get it", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
     },
     "schemas": {
       "RunId": {"type": "string", "pattern": "^[0-9a-hjkmnp-tv-z]{16}$", "description": "16 characters of lowercase Crockford base32, time-sortable"},
@@ -153,82 +154,149 @@ constexpr const char* kSkeleton = R"json({
     }
   },
   "paths": {
-    "/api/health": {"get": {"summary": "liveness, version, workers, queue depth", "responses": {"200": {"description": "alive", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Health"}}}}}}},
-    "/api/scenarios": {"get": {"summary": "the presets with their full configs", "responses": {"200": {"description": "presets", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Scenarios"}}}}}}},
-    "/api/controllers": {"get": {"summary": "controller types with their full default configs", "responses": {"200": {"description": "controllers", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Controllers"}}}}}}},
+    "/api/health": {
+      "get": {
+        "operationId": "getHealth", "summary": "liveness, version, workers, queue depth", "security": [],
+        "responses": {"200": {"description": "alive", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Health"}}}}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}
+      }
+    },
+    "/api/scenarios": {
+      "get": {
+        "operationId": "listScenarios", "summary": "the presets with their full configs", "security": [],
+        "responses": {"200": {"description": "presets", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Scenarios"}}}}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}
+      }
+    },
+    "/api/controllers": {
+      "get": {
+        "operationId": "listControllers", "summary": "controller types with their full default configs", "security": [],
+        "responses": {"200": {"description": "controllers", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Controllers"}}}}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}
+      }
+    },
     "/api/runs": {
       "get": {
-        "summary": "runs, newest first, with their headline metrics",
+        "operationId": "listRuns", "summary": "runs, newest first, with their headline metrics", "security": [],
         "parameters": [
           {"name": "status", "in": "query", "schema": {"$ref": "#/components/schemas/Status"}},
           {"name": "limit", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000, "default": 50}},
-          {"name": "cursor", "in": "query", "schema": {"type": "string"}, "description": "next_cursor of the previous page"}
+          {"name": "cursor", "in": "query", "schema": {"type": "string"}, "description": "next_cursor of the previous page, as given; a cursor the server did not issue is answered 400 naming cursor"}
         ],
-        "responses": {"200": {"description": "a page of runs", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunList"}}}}, "400": {"$ref": "#/components/responses/Problem"}}
+        "responses": {
+          "200": {"description": "a page of runs", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunList"}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
       },
       "post": {
-        "summary": "validate a config and queue a run",
+        "operationId": "createRun", "summary": "validate a config and queue a run",
         "security": [{}, {"bearer": []}],
         "requestBody": {"required": false, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunConfig"}}}},
         "responses": {
           "201": {"description": "queued", "headers": {"Location": {"schema": {"type": "string"}}}, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RunCreated"}}}},
           "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"},
           "413": {"$ref": "#/components/responses/Problem"}, "415": {"$ref": "#/components/responses/Problem"},
-          "429": {"$ref": "#/components/responses/RetryLater"}, "503": {"$ref": "#/components/responses/RetryLater"}
+          "429": {"$ref": "#/components/responses/RetryLater"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"},
+          "503": {"$ref": "#/components/responses/RetryLater"}
         }
       }
     },
     "/api/runs/{id}": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
-      "get": {"summary": "config, status, progress, timings, metrics, error and events of a run", "responses": {"200": {"description": "the run", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Run"}}}}, "404": {"$ref": "#/components/responses/Problem"}}},
-      "delete": {"summary": "remove a finished run and its data", "security": [{}, {"bearer": []}], "responses": {"204": {"description": "deleted"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "409": {"$ref": "#/components/responses/Problem"}}}
+      "get": {
+        "operationId": "getRun", "summary": "config, status, progress, timings, metrics, error and events of a run", "security": [],
+        "responses": {
+          "200": {"description": "the run", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Run"}}}},
+          "404": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
+      },
+      "delete": {
+        "operationId": "deleteRun", "summary": "remove a finished run and its data", "security": [{}, {"bearer": []}],
+        "responses": {
+          "204": {"description": "deleted"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
+      }
     },
     "/api/runs/{id}/telemetry": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "get": {
-        "summary": "recorded rows",
+        "operationId": "getTelemetry", "summary": "recorded rows", "security": [],
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to or every).",
         "parameters": [
           {"name": "format", "in": "query", "schema": {"type": "string", "enum": ["json", "csv"], "default": "json"}},
           {"name": "from", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
           {"name": "to", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
-          {"name": "every", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 1}, "description": "keep every N-th row"}
+          {"name": "every", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 1}, "description": "keep every N-th row"},
+          {"name": "Accept-Encoding", "in": "header", "schema": {"type": "string"}, "description": "with gzip among the codings, the body is gzip-compressed (Content-Encoding: gzip)"}
         ],
         "responses": {
-          "200": {"description": "rows", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Telemetry"}}, "text/csv": {"schema": {"type": "string", "description": "a header line of column names, then one line per row, numbers shortest round-trip"}}}},
-          "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}
+          "200": {
+            "description": "rows, as JSON (format=json) or CSV (format=csv)",
+            "headers": {"Content-Encoding": {"description": "gzip when the request's Accept-Encoding names gzip; absent otherwise", "schema": {"type": "string", "enum": ["gzip"]}}},
+            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Telemetry"}}, "text/csv": {"schema": {"type": "string", "description": "a header line of column names, then one line per row, numbers shortest round-trip"}}}
+          },
+          "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
         }
       }
     },
     "/api/runs/{id}/commands": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "post": {
-        "summary": "a live command to a queued or running run (the WebSocket's command message)",
+        "operationId": "sendCommand", "summary": "a live command to a queued or running run (the WebSocket's command message)",
         "security": [{}, {"bearer": []}],
         "requestBody": {"required": true, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Command"}}}},
         "responses": {
           "200": {"description": "applied", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Ack"}}}},
           "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
-          "409": {"$ref": "#/components/responses/Problem"}, "422": {"$ref": "#/components/responses/Problem"}, "504": {"$ref": "#/components/responses/Problem"}
+          "409": {"$ref": "#/components/responses/Problem"}, "413": {"$ref": "#/components/responses/Problem"}, "422": {"$ref": "#/components/responses/Problem"},
+          "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "504": {"$ref": "#/components/responses/Problem"}
         }
       }
     },
     "/api/runs/{id}/cancel": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
-      "post": {"summary": "stop a queued or running run", "security": [{}, {"bearer": []}], "responses": {"202": {"description": "cancelling"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "409": {"$ref": "#/components/responses/Problem"}}}
+      "post": {
+        "operationId": "cancelRun", "summary": "stop a queued or running run", "security": [{}, {"bearer": []}],
+        "responses": {
+          "202": {"description": "cancelling"}, "401": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
+      }
     },
     "/api/runs/{id}/stream": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
-      "get": {"summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage", "responses": {"101": {"description": "switching to WebSocket"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "426": {"$ref": "#/components/responses/Problem"}, "503": {"$ref": "#/components/responses/Problem"}}}
+      "get": {
+        "operationId": "openStream", "summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage",
+        "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
+        "security": [{}, {"bearer": []}],
+        "parameters": [{"name": "token", "in": "query", "schema": {"type": "string"}, "description": "the server's token, for clients that cannot set Authorization on a WebSocket: lets this socket send commands"}],
+        "responses": {
+          "101": {"description": "switching to WebSocket"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "426": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "503": {"$ref": "#/components/responses/Problem"},
+          "default": {"description": "any other answer is an error: 101 is the only success of an upgrade", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
+        }
+      }
     },
     "/api/compare": {
       "get": {
-        "summary": "metrics of several runs side by side",
+        "operationId": "compareRuns", "summary": "metrics of several runs side by side", "security": [],
         "parameters": [{"name": "ids", "in": "query", "required": true, "schema": {"type": "string"}, "description": "comma-separated run ids (at most 20)"}],
-        "responses": {"200": {"description": "metrics side by side", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Compare"}}}}, "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}}
+        "responses": {
+          "200": {"description": "metrics side by side", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Compare"}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
       }
     },
-    "/api/openapi.json": {"get": {"summary": "this document", "responses": {"200": {"description": "OpenAPI 3.1", "content": {"application/json": {}}}}}},
-    "/metrics": {"get": {"summary": "Prometheus text: runs by status, queue depth, busy workers, steps/s, WebSocket clients, dropped frames, HTTP requests by code", "responses": {"200": {"description": "metrics", "content": {"text/plain": {}}}}}}
+    "/api/openapi.json": {
+      "get": {
+        "operationId": "getOpenapi", "summary": "this document", "security": [],
+        "responses": {"200": {"description": "OpenAPI 3.1", "content": {"application/json": {}}}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}
+      }
+    },
+    "/metrics": {
+      "get": {
+        "operationId": "getMetrics", "summary": "Prometheus text: runs by status, queue depth, busy workers, steps/s, WebSocket clients, dropped frames, HTTP requests by code", "security": [],
+        "responses": {"200": {"description": "metrics", "content": {"text/plain": {}}}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}
+      }
+    }
   }
 })json";
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The HTTP and WebSocket server on one port (Boost.Beast; the Asio types stay in server.cpp):
+/// The HTTP and WebSocket server on one port (Boost.Beast; the Asio types stay in the .cpp files):
 /// Listener → HttpSession (REST, static files) → StreamSession (WebSocket upgrade at
 /// /api/runs/{id}/stream). Limits at the edge: body and header sizes, read timeouts, bounded
 /// WebSocket messages and clients, a bounded send queue per viewer that drops the oldest frames.

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # A newcomer's first minutes: clone the repository (its committed HEAD) into a temporary folder
-# and run the README's two set-up commands exactly as the README writes them. The commands are
-# read out of README.md's "Quick start" section (its first two ```sh blocks: run, then test), so
-# the README cannot drift from what works.
-#   1. the run command, in the background, until GET /api/health answers on :8080; then SIGTERM
-#      and it must exit 0;
-#   2. the test command, with OCTOSIM_SLOW=0 (so this test does not run itself again).
+# and check the README's two set-up commands, read out of README.md's "Quick start" section (its
+# first two ```sh blocks: run, then test), so the README cannot drift from what works:
+#   1. the test command is exactly what CI runs: the one command of the clone's .ci/run (CI runs
+#      it from a clean clone, so the suite is not run a second time here);
+#   2. the run command, run as written in the clone, in the background, builds and serves:
+#      GET /api/health answers ok on :8080 with the clone's commit, GET / is the dashboard,
+#      data/octosim.db is made; then SIGTERM, and it must exit 0.
 # Usage: tests/slow/fresh_clone_test.sh [SOURCE_TREE]
 # Env: OCTOSIM_SLOW=0 skips. The clone shares ccache with the source tree (scripts/build.sh sets
-# CCACHE_BASEDIR), so its builds mostly hit the cache.
+# CCACHE_BASEDIR), so its build mostly hits the cache.
 set -euo pipefail
 
 if [ "${OCTOSIM_SLOW:-1}" = 0 ]; then
@@ -58,7 +59,18 @@ head=$(git -C "$tmp/octosim" rev-parse --short=12 HEAD)
 log "cloned $head into $tmp/octosim"
 cd "$tmp/octosim"
 
-# ---- 1. the run command, until /api/health answers on :8080.
+# ---- 1. the test command is what CI runs: .ci/run's one command, after its cd to the root.
+ci="$tmp/octosim/.ci/run"
+[ -x "$ci" ] || die ".ci/run is not in the clone, or not executable"
+# shellcheck disable=SC2016  # the pattern is .ci/run's literal cd "$(dirname "$0")/.."
+mapfile -t ci_cmds < <(grep -vE '^[[:space:]]*(#|$)|^set -|^cd "\$\(dirname "\$0"\)/\.\."$' "$ci")
+[ "${#ci_cmds[@]}" -eq 1 ] || die ".ci/run runs ${#ci_cmds[@]} commands, not one: ${ci_cmds[*]}"
+[ "${ci_cmds[0]}" = "$test_cmd" ] || die "README's test command '$test_cmd' is not .ci/run's '${ci_cmds[0]}'"
+log ".ci/run runs the README's test command: ${ci_cmds[0]}"
+script=${test_cmd%% *}
+[ -x "$tmp/octosim/$script" ] || die "the test command's script $script is not executable in the clone"
+
+# ---- 2. the run command builds and serves, until /api/health answers on :8080.
 port_busy() { (exec 3<>/dev/tcp/127.0.0.1/8080) 2>/dev/null; }
 in_ns=()
 if port_busy; then
@@ -86,7 +98,12 @@ done
 [ -n "$health" ] || { tail -40 "$tmp/run.log"; die "no answer from /api/health within 30 min"; }
 log "the run command serves after $(($(date +%s) - t1)) s: $health"
 echo "$health" | grep -q "\"git_commit\":\"$head\"" || die "/api/health does not report the clone's commit $head"
-"${in_ns[@]}" curl -fsS -o /dev/null http://127.0.0.1:8080/ || die "GET / failed"
+echo "$health" | jq -e '.status == "ok"' >/dev/null || die "/api/health is not ok: $health"
+page=$("${in_ns[@]}" curl -fsS --max-time 5 http://127.0.0.1:8080/) || die "GET / failed"
+if ! grep -q '<title>octosim dashboard</title>' <<<"$page" || ! grep -q 'data-testid="launch"' <<<"$page"; then
+  die "GET / is not the dashboard: $(head -c 300 <<<"$page")"
+fi
+log "GET / is the dashboard"
 [ -f "$tmp/octosim/data/octosim.db" ] || die "no data/octosim.db in the clone"
 kill -TERM -- "-$pgid"
 rc=0
@@ -95,12 +112,4 @@ pgid=""
 [ "$rc" = 0 ] || { tail -20 "$tmp/run.log"; die "the server exited $rc on SIGTERM"; }
 log "stopped by SIGTERM, exit code 0"
 
-# ---- 2. the test command, without the slow suites.
-t2=$(date +%s)
-if ! OCTOSIM_SLOW=0 bash -c "$test_cmd" >"$tmp/test.log" 2>&1 </dev/null; then
-  tail -60 "$tmp/test.log"
-  die "the test command failed"
-fi
-grep -E "tests passed|tests failed" "$tmp/test.log" | sed 's/^/    /'
-log "the test command passed in $(($(date +%s) - t2)) s"
 log "1 passed, 0 failed ($(($(date +%s) - t0)) s)"

@@ -141,8 +141,8 @@ try {
     const err = await v.next((m) => m.type === 'error' && m.id === 'c2');
     check('error for an unknown command', typeof err.detail === 'string' && err.detail.length > 0);
     v.ws.send('not json at all');
-    const err2 = await v.next((m) => m.type === 'error' && m.id === null && /JSON/.test(m.detail));
-    check('error for bad JSON', !!err2);
+    const err2 = await v.next((m) => m.type === 'error' && m.id === null);
+    check('error for bad JSON, naming JSON', /JSON/.test(err2.detail), err2.detail);
     v.ws.send(JSON.stringify({ type: 'hello' }));
     await v.next((m) => m.type === 'error' && m.id === null && /command/.test(m.detail));
     const event = await v.next((m) => m.type === 'event' && m.kind === 'setpoint');

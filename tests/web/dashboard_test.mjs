@@ -107,7 +107,8 @@ await step('a gust from the button reaches the run', async () => {
   await page.click('[data-testid="cmd-gust"]');
   const ev = await until('a gust event in GET /api/runs/{id}', async () =>
     (await api.run(runId)).events.find((e) => e.kind === 'gust'), 10000, 200);
-  check(!!ev, `the run has the event: t = ${ev.t} s, ${ev.detail}`);
+  // The form sent direction +y, 3 m/s², 1 s: the run's event says what it applied.
+  check(ev.detail === '[0, 3, 0] m/s^2 for 1 s', `the run has the gust sent: t = ${ev.t} s, ${ev.detail}`);
   const marks = await page.evaluate(() => window.octosim.plots.events.filter((e) => e.kind === 'gust').length);
   check(marks >= 1, 'the gust is marked on the plots\' time axis');
 });
@@ -140,7 +141,16 @@ await step('mass, setpoint, pause and resume from the buttons', async () => {
     const e = (await api.run(runId)).events;
     return e.some((x) => x.kind === 'mass') && e.some((x) => x.kind === 'setpoint') ? e : null;
   }, 10000, 200);
-  check(true, `events: ${evs.map((e) => `${e.kind}@${e.t.toFixed(2)}`).join(', ')}`);
+  info(`events: ${evs.map((e) => `${e.kind}@${e.t.toFixed(2)}`).join(', ')}`);
+  const mass = evs.find((x) => x.kind === 'mass');
+  const sp = evs.find((x) => x.kind === 'setpoint');
+  check(mass.detail === 'mass x1.3', `the mass event is the scale sent, 1.3 (${mass.detail})`);
+  check(/^x 1 m, y -1 m, z 2\.5 m, psi 0 rad/.test(sp.detail), `the setpoint event is the target sent, (1, -1, 2.5, 0) (${sp.detail})`);
+  const marked = await until('mass and setpoint marked on the plots', () => page.evaluate(() => {
+    const kinds = window.octosim.plots.events.map((e) => e.kind);
+    return kinds.includes('mass') && kinds.includes('setpoint');
+  }), 5000).catch(() => false);
+  check(marked, 'the mass change and the setpoint are marked on the plots\' time axis');
   await page.click('[data-testid="cmd-pause"]');
   await until('the pause ack', async () => /pause: applied/.test(await page.textContent('[data-testid="cmd-result"]')), 5000);
   await sleep(400);
@@ -149,8 +159,9 @@ await step('mass, setpoint, pause and resume from the buttons', async () => {
   const b = await shown(page);
   check(b.t === a.t, `paused: data-t stays at ${a.t}`);
   await page.click('[data-testid="cmd-resume"]');
-  await until('data-t moving again', async () => (await shown(page)).t > b.t, 5000);
-  check(true, 'resumed: data-t advances');
+  await until('the resume ack', async () => /resume: applied/.test(await page.textContent('[data-testid="cmd-result"]')), 5000);
+  const rtResumed = await rate(1500);
+  check(rtResumed > 1.5, `resumed: data-t advances again (${rtResumed.toFixed(2)}×, the run's pace is 4×)`);
   await page.click('[data-testid="cam-follow"]');
   await sleep(700);
   await screenshot(page, 'dashboard-follow.png', page.getByTestId('view3d'));

@@ -134,14 +134,28 @@ await step('a server restart does not leave a dead page', async () => {
     return /interrupted/.test(s) && !/reconnecting/.test(s) ? s : null;
   }, 20000, 200);
   info('after restart:', back);
-  check(true, 'the stream reconnected and shows the run as interrupted');
+  const shownBack = await shown(page);
+  const stored = await api.run(before);
+  check(shownBack.run === before && stored.status === 'interrupted',
+    `the stream reconnected to the same run and shows it as the server has it, interrupted (page: ${shownBack.run}, server: ${stored.status})`);
   await until('the run list back', async () => (await page.getAttribute(`[data-testid="runs"] tr[data-run-id="${before}"]`, 'data-status')) === 'interrupted', 10000);
   await page.selectOption('[data-testid="scenario"]', 'hover');
   await page.fill('#f-duration', '3');
   await page.selectOption('#f-pace', '4');
   await page.click('[data-testid="launch"]');
-  await until('a new run live after the restart', async () => { const s = await shown(page); return s.run !== before && s.t > 0.2; }, 10000);
-  check(true, 'launching and watching work after the restart');
+  const fresh = await until('a new run live after the restart', async () => { const s = await shown(page); return s.run !== before && s.t > 0.2 ? s : null; }, 10000);
+  const launched = await api.run(fresh.run);
+  check(launched.scenario === 'hover' && launched.config.duration === 3 && launched.config.pace === 4,
+    `launching works after the restart: the server has the form's run (${launched.scenario}, ${launched.config.duration} s at ${launched.config.pace}×)`);
+  const done = await api.waitFinished(fresh.run);
+  const tel = await api.telemetry(fresh.run);
+  const lastT = tel.rows.at(-1)[0];
+  const end = await until('the page at the new run\'s last row', async () => {
+    const s = await shown(page);
+    return s.run === fresh.run && near(s.t, lastT) ? s : null;
+  }, 10000).catch(() => shown(page));
+  check(done.status === 'completed' && end.run === fresh.run && near(end.t, lastT) && end.rows > 0,
+    `watching works after the restart: the page followed the run to its last row (${done.status}, data-t ${end.t} of ${lastT}, ${end.rows} rows)`);
 });
 
 await step('past 50 runs the list offers the older ones', async () => {

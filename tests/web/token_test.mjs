@@ -27,12 +27,20 @@ await step('with ?token= once, the teacher launches and commands', async () => {
   await page.selectOption('[data-testid="scenario"]', 'hover');
   await page.click('[data-testid="launch"]');
   const id = await until('the run to appear', async () => (await api.get('/api/runs')).runs[0]?.id, 15000);
-  check(!!id, 'the teacher launched a run');
+  const listed = (await api.get('/api/runs')).runs;
+  check(listed.length === 1 && listed[0].id === id && listed[0].scenario === 'hover',
+    `the teacher launched the form's run (${listed.map((r) => `${r.id} ${r.scenario}`).join(', ')})`);
   await until('the stream to show the run', async () =>
     (await page.getByTestId('view3d').getAttribute('data-run')) === id && Number(await page.getByTestId('view3d').getAttribute('data-t')) > 0.5, 15000);
   await page.click('[data-testid="cmd-gust"]');
   const ev = await until('the gust event', async () => (await api.run(id)).events.find((e) => e.kind === 'gust'), 15000);
-  check(!!ev, 'a command from the page reached the run');
+  // The panel's defaults: +x, 2 m/s², 1 s; the page shows the server's ack.
+  const ack = await until('the ack on the page', async () => {
+    const t = await page.getByTestId('cmd-result').textContent();
+    return /gust: (applied|refused)/.test(t) ? t : null;
+  }, 5000).catch((e) => e.message);
+  check(ev.detail === '[2, 0, 0] m/s^2 for 1 s' && /gust: applied/.test(ack),
+    `a command from the page reached the run (event: ${ev.detail}; page: ${ack})`);
   check(consoleErrors.filter((e) => !/Failed to load resource/.test(e)).length === 0, `no console errors (${consoleErrors})`);
 });
 

@@ -1,6 +1,7 @@
 #pragma once
-/// Exact type reduction, (24)-(27), by one scan over every switch point (the default,
-/// controller.type_reduction = "fast").
+/// Exact type reduction, (24)-(27), by one scan over every switch point: the fallback of the
+/// default reducer, FixedPointReducer (controller.type_reduction = "fast",
+/// control/fuzzy/fixed_point_reducer.hpp), where its iteration cannot settle.
 
 #include "control/fuzzy/sorted_order.hpp"
 #include "control/fuzzy/type_reducer.hpp"

@@ -11,18 +11,16 @@
 #include "config/run_config_json.hpp"
 #include "engine/command_json.hpp"
 #include "engine/run_report.hpp"
+#include "unit/engine/engine_test_util.hpp"
 
 namespace octosim::engine {
 namespace {
 
 using nlohmann::json;
 using namespace std::chrono_literals;
-
-config::RunConfig parse(const json& doc) {
-  const config::ParseResult r = config::parse_run_config(doc);
-  if (!r.ok()) throw std::runtime_error(r.errors[0].message());
-  return *r.config;
-}
+using testing::parse;
+using testing::TestEncoder;
+using testing::wait_until;
 
 /// Records what the engine reports, per run.
 struct Recorder final : RunObserver {
@@ -31,17 +29,29 @@ struct Recorder final : RunObserver {
     std::vector<double> rows;
     int n_cols = 0;
     std::vector<FlightEvent> events;
-    std::optional<LiveStatus> final_status;
+    std::optional<RunStatus> final_status;
     std::string reason;
-    json metrics;
+    std::optional<sim::Metrics> metrics;
   };
   std::mutex mu;
   std::condition_variable cv;
   std::map<std::string, Run> runs;
+  bool hold_starts = false;  // on_started waits (holding its worker) until release_starts()
 
   void on_started(const std::string& id) override {
-    std::lock_guard l(mu);
+    std::unique_lock l(mu);
     runs[id].started = true;
+    cv.notify_all();
+    cv.wait(l, [&] { return !hold_starts; });
+  }
+  void release_starts() {
+    std::lock_guard l(mu);
+    hold_starts = false;
+    cv.notify_all();
+  }
+  bool wait_started(const std::string& id, std::chrono::seconds timeout = 30s) {
+    std::unique_lock l(mu);
+    return cv.wait_for(l, timeout, [&] { return runs[id].started; });
   }
   void on_rows(const std::string& id, std::vector<double> rows, int n_cols) override {
     std::lock_guard l(mu);
@@ -53,15 +63,15 @@ struct Recorder final : RunObserver {
     runs[id].events.push_back(e);
   }
   void on_progress(const std::string&, double, double) override {}
-  void on_finished(const std::string& id, LiveStatus status, const std::string& reason, const json& metrics,
-                   std::vector<double> final_rows, int n_cols, double) override {
+  void on_finished(const std::string& id, const RunEnd& end, std::vector<double> final_rows,
+                   int n_cols) override {
     std::lock_guard l(mu);
     Run& r = runs[id];
     r.rows.insert(r.rows.end(), final_rows.begin(), final_rows.end());
     if (n_cols) r.n_cols = n_cols;
-    r.final_status = status;
-    r.reason = reason;
-    r.metrics = metrics;
+    r.final_status = end.status;
+    r.reason = end.reason;
+    r.metrics = end.metrics;
     cv.notify_all();
   }
   bool wait_finished(const std::string& id, std::chrono::seconds timeout = 60s) {
@@ -82,6 +92,10 @@ struct Viewer final : StreamSubscriber {
     std::lock_guard l(mu);
     return messages;
   }
+  bool ended() {
+    std::lock_guard l(mu);
+    return !messages.empty() && messages.back()["type"] == "end";
+  }
 };
 
 struct CsvRows final : TelemetrySink {
@@ -91,7 +105,8 @@ struct CsvRows final : TelemetrySink {
 
 TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
   Recorder rec;
-  RunManager mgr({2, 0, 64, 4000}, &rec);
+  TestEncoder encoder;
+  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
   std::vector<config::RunConfig> configs;
   for (int i = 0; i < 8; ++i)
     configs.push_back(parse(json{{"scenario", i % 2 ? "hover" : "paper_nominal"},
@@ -110,12 +125,13 @@ TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
     std::lock_guard l(rec.mu);
     const auto& got = rec.runs[id];
     EXPECT_TRUE(got.started);
-    EXPECT_EQ(*got.final_status, LiveStatus::completed);
+    EXPECT_EQ(*got.final_status, RunStatus::completed);
     ASSERT_EQ(got.rows.size(), alone.flat.size()) << id;
     EXPECT_TRUE(std::equal(got.rows.begin(), got.rows.end(), alone.flat.begin(), [](double a, double b) {
       return std::memcmp(&a, &b, sizeof a) == 0;
     })) << id;
-    json m = got.metrics, r = metrics_to_json(ref.metrics);
+    ASSERT_TRUE(got.metrics) << id;
+    json m = metrics_to_json(*got.metrics), r = metrics_to_json(ref.metrics);
     for (const char* wall : {"wall_time_s", "cpu_time_s", "realtime_factor"}) m.erase(wall), r.erase(wall);
     EXPECT_EQ(m, r) << id;
   }
@@ -123,7 +139,8 @@ TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
 
 TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   Recorder rec;
-  RunManager mgr({2, 0, 64, 4000}, &rec);
+  TestEncoder encoder;
+  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
   config::RunConfig c = parse(json{{"scenario", "hover"},
                                    {"controller", {{"type", "pid"}}},
                                    {"duration", 3.0},
@@ -136,7 +153,7 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   ASSERT_TRUE(rec.wait_finished("v"));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_GT(wall, 0.6);  // 3 s at 4× real time is 0.75 s: it was paced, not run flat out
-  std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(wait_until([&] { return viewer->ended(); }));
   const auto msgs = viewer->copy();
   ASSERT_GE(msgs.size(), 3u);
   EXPECT_EQ(msgs.front()["type"], "hello");
@@ -160,58 +177,89 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   }
   EXPECT_GT(frames, 5);
   EXPECT_EQ(events, 1);
-  // A late viewer of a finished run still gets hello (with the history) and end.
-  auto late = std::make_shared<Viewer>();
-  ASSERT_TRUE(mgr.subscribe("v", late));
-  const auto late_msgs = late->copy();
-  ASSERT_EQ(late_msgs.size(), 2u);
-  EXPECT_GT(late_msgs[0]["history"].size(), 100u);
-  EXPECT_EQ(late_msgs[1]["type"], "end");
+  EXPECT_EQ(encoder.ends.load(), 1);  // one end, serialized once
+}
+
+TEST(RunManagerTest, AFinishedRunLeavesTheEngineOnceItsEndIsDelivered) {
+  Recorder rec;
+  rec.hold_starts = true;  // the run cannot finish before the viewer is there
+  TestEncoder encoder;
+  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  ASSERT_EQ(
+      mgr.submit("f",
+                 parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 1.0}})),
+      SubmitResult::accepted);
+  auto viewer = std::make_shared<Viewer>();
+  ASSERT_TRUE(mgr.subscribe("f", viewer));
+  rec.release_starts();
+  ASSERT_TRUE(rec.wait_finished("f"));
+  // No linger: the engine keeps nothing of a finished run (the store serves it from now on).
+  ASSERT_TRUE(wait_until([&] { return !mgr.snapshot("f"); }));
+  EXPECT_TRUE(viewer->ended());
+  EXPECT_FALSE(mgr.subscribe("f", std::make_shared<Viewer>()));
+  EXPECT_FALSE(mgr.cancel("f"));
+  EXPECT_TRUE(mgr.live_ids().empty());
+  EXPECT_EQ(mgr.stats().viewers, 0);
+  EXPECT_EQ(mgr.stats().active, 0);
 }
 
 TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
   Recorder rec;
-  RunManager mgr({2, 0, 64, 4000}, &rec);
+  TestEncoder encoder;
+  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
   ASSERT_EQ(mgr.submit("c", parse(json{{"scenario", "hover"},
                                        {"controller", {{"type", "pid"}}},
                                        {"pace", 2.0},
                                        {"duration", 4.0},
                                        {"record_every", 1}})),
             SubmitResult::accepted);
-  std::this_thread::sleep_for(200ms);
+  ASSERT_TRUE(wait_until([&] {
+    const auto s = mgr.snapshot("c");
+    return s && s->sim_time > 0.1;
+  }));
   std::mutex mu;
-  std::vector<json> replies;
+  std::vector<CommandReply> replies;
   auto send = [&](const json& msg) {
     const CommandParse p = parse_command(msg, true);
     ASSERT_TRUE(p.command.has_value()) << p.errors[0].message();
-    ASSERT_TRUE(mgr.command("c", *p.command, [&](const json& r) {
+    ASSERT_TRUE(mgr.command("c", *p.command, [&](const CommandReply& r) {
       std::lock_guard l(mu);
       replies.push_back(r);
     }));
   };
   send({{"type", "command"}, {"id", "g1"}, {"command", "gust"}, {"accel", {0.5, 0, 0}}, {"duration", 0.5}});
   send({{"type", "command"}, {"id", "p1"}, {"command", "pause"}});
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(wait_until([&] {
+    std::lock_guard l(mu);
+    return replies.size() == 2;
+  }));
   const auto paused = mgr.snapshot("c");
   ASSERT_TRUE(paused);
-  EXPECT_EQ(paused->status, LiveStatus::paused);
-  std::this_thread::sleep_for(200ms);
-  EXPECT_EQ(mgr.snapshot("c")->sim_time, paused->sim_time);  // time stands still while paused
+  EXPECT_EQ(paused->status, RunStatus::running);
+  EXPECT_TRUE(paused->paused);
+  {
+    std::lock_guard l(mu);
+    EXPECT_EQ(paused->sim_time, replies[1].t);  // it stopped where the pause took effect
+  }
+  // Time stands still while paused: nothing to wait for, so watch it for a while.
+  std::this_thread::sleep_for(100ms);
+  EXPECT_EQ(mgr.snapshot("c")->sim_time, paused->sim_time);
   send({{"type", "command"}, {"id", "f1"}, {"command", "fault"}, {"rotor", 3}, {"effectiveness", 0.0}});
   send({{"type", "command"}, {"id", "r1"}, {"command", "resume"}});
   send({{"type", "command"}, {"id", "x1"}, {"command", "pace"}, {"value", 0}});
   ASSERT_TRUE(rec.wait_finished("c"));
   std::lock_guard l(mu);
   ASSERT_EQ(replies.size(), 5u);
-  for (const auto& r : replies) EXPECT_EQ(r["type"], "ack") << r.dump();
-  EXPECT_EQ(replies[0]["id"], "g1");
-  EXPECT_GT(replies[0]["t"].get<double>(), 0.1);
+  for (const auto& r : replies) EXPECT_TRUE(r.ok) << r.id << ": " << r.detail;
+  EXPECT_EQ(replies[0].id, "g1");
+  EXPECT_EQ(replies[0].command, "gust");
+  EXPECT_GT(replies[0].t, 0.1);
   std::lock_guard rl(rec.mu);
   const auto& ev = rec.runs["c"].events;
   std::vector<std::string> kinds;
   for (const auto& e : ev) kinds.push_back(e.kind);
   EXPECT_EQ(kinds, (std::vector<std::string>{"gust", "pause", "fault", "resume", "pace"}));
-  EXPECT_EQ(*rec.runs["c"].final_status, LiveStatus::completed);
+  EXPECT_EQ(*rec.runs["c"].final_status, RunStatus::completed);
   // Every recorded row reaches the observer exactly once, in time order, commands or not.
   const auto& rows = rec.runs["c"].rows;
   const int nc = rec.runs["c"].n_cols;
@@ -223,23 +271,28 @@ TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
 
 TEST(RunManagerTest, CancelStopsARunWithinMilliseconds) {
   Recorder rec;
-  RunManager mgr({1, 0, 64, 4000}, &rec);
+  TestEncoder encoder;
+  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
   ASSERT_EQ(
       mgr.submit("k",
                  parse(json{{"scenario", "paper"}, {"controller", {{"type", "pid"}}}, {"duration", 3600}})),
       SubmitResult::accepted);
-  std::this_thread::sleep_for(50ms);
+  ASSERT_TRUE(wait_until([&] {
+    const auto s = mgr.snapshot("k");
+    return s && s->sim_time > 0;
+  }));
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(mgr.cancel("k"));
   ASSERT_TRUE(rec.wait_finished("k", 5s));
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 1s);
-  EXPECT_EQ(*rec.runs["k"].final_status, LiveStatus::cancelled);
+  EXPECT_EQ(*rec.runs["k"].final_status, RunStatus::cancelled);
   EXPECT_FALSE(mgr.cancel("k"));
 }
 
 TEST(RunManagerTest, QueueBoundsAndShutdownInterrupts) {
   Recorder rec;
-  RunManager mgr({1, 1, 2, 4000}, &rec);
+  TestEncoder encoder;
+  RunManager mgr({1, 1, 2, 4000}, encoder, &rec);
   const config::RunConfig slow =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
   EXPECT_EQ(mgr.submit("a", slow), SubmitResult::accepted);
@@ -248,17 +301,97 @@ TEST(RunManagerTest, QueueBoundsAndShutdownInterrupts) {
   EXPECT_EQ(mgr.submit("c", slow), SubmitResult::accepted);
   EXPECT_FALSE(mgr.can_accept());
   EXPECT_EQ(mgr.submit("d", slow), SubmitResult::queue_full);
-  std::this_thread::sleep_for(100ms);
-  EXPECT_EQ(mgr.snapshot("b")->status, LiveStatus::queued);
+  ASSERT_TRUE(rec.wait_started("a"));
+  EXPECT_EQ(mgr.snapshot("b")->status, RunStatus::queued);
   EXPECT_EQ(mgr.stats().queued, 2);
   EXPECT_TRUE(mgr.cancel("b"));  // a queued run can be cancelled
   ASSERT_TRUE(rec.wait_finished("b", 5s));
   mgr.shutdown();
   std::lock_guard l(rec.mu);
-  EXPECT_EQ(*rec.runs["a"].final_status, LiveStatus::interrupted);
-  EXPECT_EQ(*rec.runs["b"].final_status, LiveStatus::cancelled);
-  EXPECT_EQ(*rec.runs["c"].final_status, LiveStatus::interrupted);
+  EXPECT_EQ(*rec.runs["a"].final_status, RunStatus::interrupted);
+  EXPECT_EQ(*rec.runs["b"].final_status, RunStatus::cancelled);
+  EXPECT_EQ(*rec.runs["c"].final_status, RunStatus::interrupted);
+  EXPECT_FALSE(rec.runs["b"].started);
   EXPECT_FALSE(rec.runs["c"].started);
+  EXPECT_FALSE(rec.runs["c"].metrics);  // it never had a Simulation
+}
+
+// Defect 1 (issue 10): cancelling a queued run took a slot (`++active`) for finish() to give
+// back. With its only worker held, the engine shows the slot accounting before any finish runs.
+TEST(RunManagerTest, CancellingAQueuedRunTakesNoSlot) {
+  Recorder rec;
+  rec.hold_starts = true;
+  TestEncoder encoder;
+  RunManager mgr({1, 1, 2, 4000}, encoder, &rec);
+  const config::RunConfig slow =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
+  ASSERT_EQ(mgr.submit("a", slow), SubmitResult::accepted);
+  ASSERT_EQ(mgr.submit("b", slow), SubmitResult::accepted);
+  ASSERT_TRUE(rec.wait_started("a"));  // the only worker is now inside a's on_started
+  ASSERT_TRUE(mgr.cancel("b"));
+  const EngineStats s = mgr.stats();
+  EXPECT_EQ(s.active, 1);  // a alone holds a slot
+  EXPECT_EQ(s.queued, 0);
+  rec.release_starts();
+  ASSERT_TRUE(rec.wait_finished("b", 5s));
+  EXPECT_EQ(mgr.stats().active, 1);
+  std::lock_guard l(rec.mu);
+  EXPECT_EQ(*rec.runs["b"].final_status, RunStatus::cancelled);
+  EXPECT_FALSE(rec.runs["b"].started);
+}
+
+// Defect 2 (issue 10): shutdown() finished the queued runs as if they held a slot, so the
+// count of active runs went below zero.
+TEST(RunManagerTest, ShutdownReleasesOnlyTheSlotsThatWereHeld) {
+  Recorder rec;
+  TestEncoder encoder;
+  RunManager mgr({1, 1, 4, 4000}, encoder, &rec);
+  const config::RunConfig slow =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
+  for (const char* id : {"a", "b", "c", "d"}) ASSERT_EQ(mgr.submit(id, slow), SubmitResult::accepted);
+  ASSERT_TRUE(rec.wait_started("a"));
+  EXPECT_EQ(mgr.stats().active, 1);
+  EXPECT_EQ(mgr.stats().queued, 3);
+  mgr.shutdown();
+  const EngineStats s = mgr.stats();
+  EXPECT_EQ(s.active, 0);
+  EXPECT_EQ(s.queued, 0);
+  std::lock_guard l(rec.mu);
+  for (const char* id : {"a", "b", "c", "d"})
+    EXPECT_EQ(*rec.runs[id].final_status, RunStatus::interrupted) << id;
+  EXPECT_FALSE(mgr.can_accept());
+}
+
+// Defect 3 (issue 10): the snapshot showed the config's pace, not the one in force.
+TEST(RunManagerTest, SnapshotShowsThePaceInForce) {
+  Recorder rec;
+  TestEncoder encoder;
+  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  ASSERT_EQ(
+      mgr.submit("p", parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}})),
+      SubmitResult::accepted);
+  ASSERT_TRUE(rec.wait_started("p"));
+  EXPECT_EQ(mgr.snapshot("p")->pace, 1.0);
+  std::atomic<bool> acked{false};
+  ASSERT_TRUE(mgr.command("p", Command{"x", PaceCommand{3.0}}, [&](const CommandReply& r) { acked = r.ok; }));
+  ASSERT_TRUE(wait_until([&] { return acked.load(); }));
+  EXPECT_EQ(mgr.snapshot("p")->pace, 3.0);
+}
+
+TEST(RunManagerTest, AQueuedRunStartsWhenASlotIsFreed) {
+  Recorder rec;
+  TestEncoder encoder;
+  RunManager mgr({1, 1, 8, 4000}, encoder, &rec);
+  const config::RunConfig quick =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 0.5}});
+  for (const char* id : {"a", "b", "c"}) ASSERT_EQ(mgr.submit(id, quick), SubmitResult::accepted);
+  for (const char* id : {"a", "b", "c"}) {
+    ASSERT_TRUE(rec.wait_finished(id));
+    std::lock_guard l(rec.mu);
+    EXPECT_EQ(*rec.runs[id].final_status, RunStatus::completed) << id;
+  }
+  ASSERT_TRUE(wait_until([&] { return mgr.stats().active == 0; }));
+  EXPECT_EQ(mgr.stats().queued, 0);
 }
 
 TEST(CommandJsonTest, ParsesEveryCommandAndNamesBadFields) {

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <string>
 
 #include "config/json_schema.hpp"
 #include "config/presets.hpp"
@@ -91,6 +94,49 @@ TEST(OpenApiTest, DocumentHasThePathsAndTheSchema) {
     EXPECT_TRUE(doc["paths"].contains(p)) << p;
   EXPECT_TRUE(doc["components"]["schemas"].contains("RunConfig"));
   EXPECT_FALSE(doc["components"]["schemas"]["RunConfig"].contains("$schema"));
+}
+
+TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
+  const json doc = openapi_document("1");
+  std::set<std::string> ids;
+  for (auto path = doc["paths"].begin(); path != doc["paths"].end(); ++path) {
+    for (auto op = path->begin(); op != path->end(); ++op) {
+      if (op.key() == "parameters") continue;
+      const std::string where = op.key() + " " + path.key();
+      ASSERT_TRUE(op->contains("operationId")) << where;
+      const std::string id = (*op)["operationId"];
+      EXPECT_TRUE(std::regex_match(id, std::regex("[a-z]+([A-Z][a-z]*)*"))) << where << ": " << id;
+      EXPECT_TRUE(ids.insert(id).second) << where << ": " << id << " twice";
+      // Reads need no token; writes (and a stream's commands) take the bearer token when the
+      // server has one.
+      ASSERT_TRUE(op->contains("security")) << where;
+      if (op.key() == "get" && path.key() != "/api/runs/{id}/stream")
+        EXPECT_EQ((*op)["security"], json::array()) << where;
+      else
+        EXPECT_EQ((*op)["security"], json::parse(R"([{}, {"bearer": []}])")) << where;
+      bool client_error = false;
+      for (auto r = (*op)["responses"].begin(); r != (*op)["responses"].end(); ++r)
+        client_error = client_error || r.key()[0] == '4';
+      EXPECT_TRUE(client_error) << where << " has no 4xx answer";
+    }
+  }
+  EXPECT_EQ(ids, (std::set<std::string>{"listRuns", "createRun", "getRun", "deleteRun", "getTelemetry",
+                                        "sendCommand", "cancelRun", "openStream", "compareRuns", "getHealth",
+                                        "listScenarios", "listControllers", "getOpenapi", "getMetrics"}));
+}
+
+TEST(OpenApiTest, TelemetryAndCursorDocumentWhatTheServerDoes) {
+  const json doc = openapi_document("1");
+  const json& ok = doc["paths"]["/api/runs/{id}/telemetry"]["get"]["responses"]["200"];
+  EXPECT_TRUE(ok["content"].contains("application/json"));
+  EXPECT_TRUE(ok["content"].contains("text/csv"));
+  EXPECT_EQ(ok["headers"]["Content-Encoding"]["schema"]["enum"], json({"gzip"}));
+  const json& list = doc["paths"]["/api/runs"]["get"];
+  bool cursor = false;
+  for (const auto& p : list["parameters"])
+    if (p["name"] == "cursor") cursor = p["description"].get<std::string>().find("400") != std::string::npos;
+  EXPECT_TRUE(cursor) << "the cursor parameter says that a cursor the server did not issue is a 400";
+  EXPECT_TRUE(list["responses"].contains("400"));
 }
 
 }  // namespace

@@ -1,0 +1,244 @@
+#include "engine/live_run.hpp"
+
+#include <algorithm>
+#include <boost/asio/post.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/run_report.hpp"
+#include "engine/telemetry.hpp"
+
+namespace octosim::engine {
+
+namespace asio = boost::asio;
+
+namespace {
+
+constexpr auto kChunkBudget = std::chrono::microseconds(2000);  // work per chunk before yielding
+constexpr double kStoreFlushSeconds = 0.25;                     // rows handed to the observer
+constexpr double kProgressSeconds = 0.5;
+
+double seconds_since(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// The controller reports s, F̂, ĝ: the rows carry those columns.
+
+}  // namespace
+
+LiveRun::LiveRun(asio::io_context& io, RunContext& context, std::string id, const config::RunConfig& config)
+    : context_(context),
+      id_(std::move(id)),
+      config_(config),
+      n_cols_(control::has_estimates(config.controller.type) ? kMaxColumns : kBaseColumns),
+      strand_(asio::make_strand(io)),
+      timer_(strand_),
+      fanout_(context.encoder, id_, config, telemetry_columns(control::has_estimates(config.controller.type)),
+              context.history_rows),
+      pace_(config.pace) {}
+
+void LiveRun::start() {
+  asio::post(strand_, [self = shared_from_this()] { self->begin(); });
+}
+
+void LiveRun::cancel(bool never_started) {
+  cancel_requested_.store(true);
+  asio::post(strand_, [self = shared_from_this(), never_started] {
+    // A run that holds a slot but has not begun sees the flag in begin().
+    if (!self->finished_ && (self->sim_ || never_started)) self->finish(RunStatus::cancelled, "cancelled");
+  });
+}
+
+void LiveRun::command(Command cmd, std::function<void(const CommandReply&)> reply) {
+  asio::post(strand_, [self = shared_from_this(), cmd = std::move(cmd), reply = std::move(reply)] {
+    self->apply(cmd, reply);
+  });
+}
+
+void LiveRun::interrupt() {
+  asio::post(strand_,
+             [self = shared_from_this()] { self->finish(RunStatus::interrupted, "the server stopped"); });
+}
+
+void LiveRun::begin() {
+  if (finished_) return;
+  if (cancel_requested_.load()) return finish(RunStatus::cancelled, "cancelled");
+  if (context_.stopping.load()) return finish(RunStatus::interrupted, "the server stopped");
+  try {
+    sim_ = std::make_unique<Simulation>(config_);
+  } catch (const std::exception& e) {
+    return finish(RunStatus::failed, std::string("could not start: ") + e.what());
+  }
+  fanout_.set_status(RunStatus::running);
+  if (context_.observer) context_.observer->on_started(id_);
+  const auto now = Clock::now();
+  anchor_wall_ = now;
+  last_store_ = last_progress_ = now;
+  chunk_.flat.reserve(1 << 16);
+  chunk();
+}
+
+void LiveRun::schedule(Clock::duration wait) {
+  if (wait <= Clock::duration::zero()) {
+    if (chunk_posted_) return;  // one chain of chunks per run, whatever commands arrive
+    chunk_posted_ = true;
+    asio::post(strand_, [self = shared_from_this()] {
+      self->chunk_posted_ = false;
+      self->chunk();
+    });
+    return;
+  }
+  timer_.expires_after(wait);
+  timer_.async_wait([self = shared_from_this()](const boost::system::error_code& ec) {
+    if (!ec) self->chunk();
+  });
+}
+
+void LiveRun::chunk() {
+  if (!sim_ || finished_) return;
+  if (cancel_requested_.load()) return finish(RunStatus::cancelled, "cancelled");
+  if (paused_) return;
+  Simulation& sim = *sim_;
+  const auto start = Clock::now();
+  const double cpu0 = thread_cpu_seconds();
+  long long steps = steps_per_chunk_;
+  if (pace_ > 0.0) {
+    const double target = anchor_sim_ + pace_ * seconds_since(anchor_wall_, start);
+    steps = std::min(steps, static_cast<long long>(std::floor((target - sim.time()) / config_.dt_control)));
+  }
+  context_.busy.fetch_add(1);
+  if (steps > 0) {
+    chunk_.flat.clear();
+    const long long before = sim.step_index();
+    try {
+      sim.advance(steps, &chunk_);
+    } catch (const std::exception& e) {
+      context_.busy.fetch_sub(1);
+      return finish(RunStatus::failed, std::string("internal error: ") + e.what());
+    }
+    context_.total_steps.fetch_add(static_cast<std::uint64_t>(sim.step_index() - before));
+  }
+  const auto end = Clock::now();
+  context_.busy.fetch_sub(1);
+  const double spent = seconds_since(start, end);
+  compute_seconds_ += spent;
+  cpu_seconds_ += thread_cpu_seconds() - cpu0;
+  if (steps > 0 && spent > 0) {  // aim each chunk at kChunkBudget of work
+    const double per_step = spent / static_cast<double>(steps);
+    steps_per_chunk_ = std::clamp<long long>(
+        static_cast<long long>(std::chrono::duration<double>(kChunkBudget).count() / per_step), 10, 200000);
+  }
+  publish(end);
+  if (sim.finished()) return finish(sim.outcome().status, sim.outcome().reason);
+  if (context_.stopping.load()) return;  // interrupt() is on its way
+  if (pace_ > 0.0) {
+    // Wake when the next control step is due, or at the frame rate, whichever is sooner.
+    const double due = (sim.time() + config_.dt_control - anchor_sim_) / pace_;
+    const double wait = std::min(due - seconds_since(anchor_wall_, end), 0.5 / config_.stream_hz);
+    schedule(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(wait, 0.0))));
+  } else {
+    schedule({});
+  }
+}
+
+void LiveRun::publish(Clock::time_point now) {
+  Simulation& sim = *sim_;
+  const auto& flat = chunk_.flat;
+  store_rows_.insert(store_rows_.end(), flat.begin(), flat.end());
+  const std::span<const FlightEvent> fresh(sim.events().data() + events_seen_,
+                                           sim.events().size() - events_seen_);
+  events_seen_ = sim.events().size();
+  const double progress =
+      static_cast<double>(sim.step_index()) / static_cast<double>(std::max(1LL, sim.total_steps()));
+  fanout_.publish(flat, fresh, sim.time(), progress);
+  if (context_.observer) {
+    for (const FlightEvent& e : fresh) context_.observer->on_event(id_, e);
+    if (!store_rows_.empty() && seconds_since(last_store_, now) >= kStoreFlushSeconds) {
+      context_.observer->on_rows(id_, std::move(store_rows_), n_cols_);
+      store_rows_ = {};
+      last_store_ = now;
+    }
+    if (seconds_since(last_progress_, now) >= kProgressSeconds) {
+      context_.observer->on_progress(id_, progress, sim.time());
+      last_progress_ = now;
+    }
+  }
+  // The chunk's rows are consumed: a publish without a new chunk (a command, a wake-up before
+  // the next step is due) must not hand them out again.
+  chunk_.flat.clear();
+  fanout_.frame_if_due(now);
+}
+
+void LiveRun::finish(RunStatus status, const std::string& reason) {
+  if (finished_) return;
+  finished_ = true;
+  timer_.cancel();
+  RunEnd end{status, reason, std::nullopt, 0.0};
+  if (sim_) {
+    sim::Metrics m = sim_->metrics();
+    m.wall_time_s = compute_seconds_;
+    m.cpu_time_s = cpu_seconds_;
+    m.realtime_factor = compute_seconds_ > 0 ? sim_->time() / compute_seconds_ : 0.0;
+    end.metrics = m;
+    end.sim_time = sim_->time();
+    fanout_.flush_frame(Clock::now());
+  }
+  fanout_.finish(end);
+  if (context_.observer) context_.observer->on_finished(id_, end, std::move(store_rows_), n_cols_);
+  store_rows_ = {};
+  if (context_.on_done) context_.on_done(id_);
+}
+
+void LiveRun::apply(const Command& cmd, const std::function<void(const CommandReply&)>& reply) {
+  if (!sim_ || finished_) {
+    reply(CommandReply{cmd.id, false, command_name(cmd.body), 0.0, "the run is not running"});
+    return;
+  }
+  Simulation& sim = *sim_;
+  bool resume = false;
+  std::visit(
+      [&](const auto& c) {
+        using T = std::decay_t<decltype(c)>;
+        if constexpr (std::is_same_v<T, SetpointCommand>) {
+          sim.command_setpoint(c.target, c.blend);
+        } else if constexpr (std::is_same_v<T, PauseCommand>) {
+          if (!paused_) {
+            paused_ = true;
+            timer_.cancel();
+            sim.note_event("pause", "paused");
+            fanout_.set_paused(true);
+          }
+        } else if constexpr (std::is_same_v<T, ResumeCommand>) {
+          if (paused_) {
+            paused_ = false;
+            resume = true;
+            sim.note_event("resume", "resumed");
+            fanout_.set_paused(false);
+          }
+        } else if constexpr (std::is_same_v<T, PaceCommand>) {
+          pace_ = c.value;
+          fanout_.set_pace(c.value);
+          resume = !paused_;
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "pace %g", c.value);
+          sim.note_event("pace", buf);
+        } else if constexpr (std::is_same_v<T, GustCommand>) {
+          sim.command_gust(c.accel, c.duration);
+        } else if constexpr (std::is_same_v<T, FaultCommand>) {
+          sim.command_fault(c.rotor, c.effectiveness, c.known_to_allocator);
+        } else if constexpr (std::is_same_v<T, MassCommand>) {
+          sim.command_mass(c.scale);
+        }
+      },
+      cmd.body);
+  anchor_wall_ = Clock::now();
+  anchor_sim_ = sim.time();
+  reply(CommandReply{cmd.id, true, command_name(cmd.body), sim.time(), {}});
+  publish(Clock::now());  // the command's event goes out now, even while paused
+  if (resume) {
+    timer_.cancel();
+    schedule({});
+  }
+}
+
+}  // namespace octosim::engine

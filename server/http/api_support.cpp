@@ -1,0 +1,95 @@
+#include "http/api_support.hpp"
+
+#include <algorithm>
+
+#include "http/problem.hpp"
+#include "http/run_views.hpp"
+#include "http/text_util.hpp"
+
+namespace octosim::http {
+
+using nlohmann::json;
+
+namespace {
+constexpr int kMaxJsonDepth = 32;
+
+bool media_is_json(std::string_view ct) {
+  const auto semi = ct.find(';');
+  std::string base(ct.substr(0, semi));
+  while (!base.empty() && base.back() == ' ') base.pop_back();
+  std::transform(base.begin(), base.end(), base.begin(),
+                 [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c); });
+  return base == "application/json" || (base.size() > 5 && base.ends_with("+json"));
+}
+}  // namespace
+
+Response json_response(int status, const json& body) {
+  Response r;
+  r.status = status;
+  r.body = dump_json(body);
+  return r;
+}
+
+Response bad_param(const std::string& name, const std::string& why) {
+  return problem(400, "query parameter " + name + ": " + why, "bad-parameter",
+                 {config::FieldError{"", name + ": " + why}});
+}
+
+Response problem_response(const service::Problem& p) {
+  using service::Refusal;
+  int status = 500;
+  switch (p.kind) {
+    case Refusal::invalid:
+      status = 400;
+      break;
+    case Refusal::not_found:
+      status = 404;
+      break;
+    case Refusal::conflict:
+      status = 409;
+      break;
+    case Refusal::unavailable:
+      status = 503;
+      break;
+    case Refusal::internal:
+      status = 500;
+      break;
+  }
+  Response r = problem(status, p.detail, p.code, p.fields);
+  if (p.kind == Refusal::unavailable)
+    r.set_header("Retry-After", std::to_string(std::max(1, p.retry_after_s)));
+  return r;
+}
+
+std::optional<Response> parse_body(const Request& req, json& doc) {
+  std::string_view body = req.body;
+  if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    if (req.has_header("content-type") && !media_is_json(req.header("content-type")))
+      return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
+    doc = json::object();
+    return std::nullopt;
+  }
+  if (!media_is_json(req.header("content-type")))
+    return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
+  if (json_nesting_depth(body, kMaxJsonDepth) > kMaxJsonDepth)
+    return problem(400, "JSON nesting deeper than " + std::to_string(kMaxJsonDepth), "invalid-json",
+                   {config::FieldError{"", "JSON nesting deeper than " + std::to_string(kMaxJsonDepth)}});
+  try {
+    doc = json::parse(body.begin(), body.end());
+  } catch (const json::parse_error& e) {
+    const std::string d = "invalid JSON at byte " + std::to_string(e.byte);
+    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
+  } catch (const json::exception&) {
+    const std::string d = "invalid JSON: a number is out of range";
+    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> query_value(const Query& q, std::string_view key) {
+  for (const auto& [k, v] : q)
+    if (k == key) return v;
+  return std::nullopt;
+}
+
+}  // namespace octosim::http

@@ -1,0 +1,64 @@
+// What the server is and offers: GET /api/health, /api/scenarios, /api/controllers,
+// /api/openapi.json.
+#include <nlohmann/json.hpp>
+
+#include "config/presets.hpp"
+#include "config/run_config_json.hpp"
+#include "http/api.hpp"
+#include "http/api_support.hpp"
+
+namespace octosim::http {
+
+using nlohmann::json;
+
+namespace {
+
+// Built once: presets and controller defaults do not change while the server runs.
+std::string scenarios_body() {
+  json list = json::array();
+  for (const auto& p : config::preset_list())
+    list.push_back({{"name", p.name},
+                    {"description", p.description},
+                    {"config", config::to_json(*config::preset(p.name))}});
+  return json_response(200, {{"scenarios", list}}).body;
+}
+
+std::string controllers_body() {
+  json list = json::array();
+  for (const char* type : {"it2_adaptive", "t1_adaptive", "smc", "pid"}) {
+    const auto r = config::parse_run_config(json{{"controller", {{"type", type}}}});
+    if (!r.ok()) continue;
+    list.push_back({{"type", type}, {"config", config::to_json(*r.config)["controller"]}});
+  }
+  return json_response(200, {{"controllers", list}}).body;
+}
+
+Handler fixed_body(std::string body) {
+  return [body = std::move(body)](const Request&, const RouteParams&, Done done) {
+    Response r;
+    r.body = body;
+    done(std::move(r));
+  };
+}
+
+}  // namespace
+
+void add_meta_routes(Router& router, ApiContext& ctx) {
+  router.add("GET", "/api/health", [&ctx](const Request&, const RouteParams&, Done done) {
+    const engine::EngineStats s = ctx.service.engine_stats();
+    const auto& o = ctx.service.options();
+    done(json_response(200, {{"status", "ok"},
+                             {"version", o.version},
+                             {"git_commit", o.git_commit},
+                             {"workers", s.workers},
+                             {"busy_workers", s.busy_workers},
+                             {"queue_depth", s.queued},
+                             {"active_runs", s.active},
+                             {"accepting", ctx.service.accepting()}}));
+  });
+  router.add("GET", "/api/scenarios", fixed_body(scenarios_body()));
+  router.add("GET", "/api/controllers", fixed_body(controllers_body()));
+  router.add("GET", "/api/openapi.json", fixed_body(ctx.openapi_text));
+}
+
+}  // namespace octosim::http

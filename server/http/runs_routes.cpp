@@ -1,0 +1,211 @@
+// The runs resource: POST/GET /api/runs, GET/DELETE /api/runs/{id}, POST .../cancel,
+// POST .../commands, GET /api/compare.
+#include <nlohmann/json.hpp>
+
+#include "config/run_config_json.hpp"
+#include "engine/command_json.hpp"
+#include "http/api.hpp"
+#include "http/api_support.hpp"
+#include "http/problem.hpp"
+#include "http/run_views.hpp"
+#include "http/stream_json.hpp"
+#include "http/text_util.hpp"
+#include "store/run_id.hpp"
+
+namespace octosim::http {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr std::size_t kMaxCompareIds = 20;
+
+Response no_such_run() {
+  return problem(404, "no run with this id", "run-not-found");
+}
+
+void create_run(ApiContext& ctx, const Request& req, Done done) {
+  if (ctx.limiter.enabled()) {
+    const auto d = ctx.limiter.take(req.client);
+    if (!d.allowed) {
+      Response r = problem(429, "too many runs created from this address; retry later", "rate-limited");
+      r.set_header("Retry-After", std::to_string(d.retry_after_s));
+      return done(std::move(r));
+    }
+  }
+  json doc;
+  if (auto err = parse_body(req, doc)) return done(std::move(*err));
+  config::ParseResult parsed = config::parse_run_config(doc);
+  if (!parsed.ok()) {
+    std::string detail;
+    for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
+    return done(problem(400, detail, "invalid-config", parsed.errors));
+  }
+  if (!ctx.service.accepting())
+    return done(problem_response({service::Refusal::unavailable,
+                                  "queue-full",
+                                  "the run queue is full; retry later",
+                                  {},
+                                  ctx.service.options().retry_after_s}));
+  ctx.service.create(std::move(*parsed.config), [done](service::Outcome<service::CreatedRun> c) {
+    if (!c.ok()) return done(problem_response(c.problem()));
+    const std::string& id = c.value().id;
+    Response r = json_response(201, {{"id", id},
+                                     {"status", "queued"},
+                                     {"config", std::move(c.value().config)},
+                                     {"links", run_links(id)}});
+    r.set_header("Location", "/api/runs/" + id);
+    done(std::move(r));
+  });
+}
+
+void list_runs(ApiContext& ctx, const Request& req, Done done) {
+  auto q = parse_query(req.query);
+  if (!q) return done(bad_param("query", "malformed percent-escape"));
+  store::ListQuery lq;
+  if (auto s = query_value(*q, "status"); s && !s->empty()) {
+    lq.status = parse_run_status(*s);
+    if (!lq.status)
+      return done(bad_param(
+          "status", "must be one of queued, running, completed, diverged, cancelled, failed, interrupted"));
+  }
+  if (auto l = query_value(*q, "limit")) {
+    auto v = parse_int(*l);
+    if (!v || *v < 1 || *v > 1000) return done(bad_param("limit", "must be an integer in [1, 1000]"));
+    lq.limit = static_cast<int>(*v);
+  }
+  if (auto c = query_value(*q, "cursor")) {
+    if (!c->empty() && !store::is_valid_run_id(*c))
+      return done(bad_param("cursor", "is not a cursor of this server"));
+    lq.cursor = *c;
+  }
+  ctx.service.list(std::move(lq), [done](service::Outcome<service::RunPage> page) {
+    if (!page.ok()) return done(problem_response(page.problem()));
+    json list = json::array();
+    for (const auto& r : page.value().runs) list.push_back(run_summary_json(r));
+    const auto& next = page.value().next_cursor;
+    done(
+        json_response(200, {{"runs", std::move(list)}, {"next_cursor", next ? json(*next) : json(nullptr)}}));
+  });
+}
+
+void get_run(ApiContext& ctx, const std::string& id, Done done) {
+  if (auto body = ctx.finished.get(id)) {
+    Response r;
+    r.body = std::move(*body);
+    return done(std::move(r));
+  }
+  ctx.service.get(id, [&finished = ctx.finished, done](service::Outcome<service::RunDetail> d) {
+    if (!d.ok()) return done(problem_response(d.problem()));
+    Response r = json_response(200, run_detail_json(d.value()));
+    const auto& rec = d.value().run.record;
+    if (is_finished(rec.status)) finished.put(rec.id, r.body);
+    done(std::move(r));
+  });
+}
+
+void delete_run(ApiContext& ctx, const std::string& id, Done done) {
+  ctx.service.remove(id, [&finished = ctx.finished, id, done](service::Outcome<bool> d) {
+    if (!d.ok()) return done(problem_response(d.problem()));
+    finished.erase(id);
+    Response r;
+    r.status = 204;
+    r.content_type.clear();
+    done(std::move(r));
+  });
+}
+
+void cancel_run(ApiContext& ctx, const std::string& id, Done done) {
+  ctx.service.cancel(id, [id, done](service::Outcome<RunStatus> c) {
+    if (!c.ok()) return done(problem_response(c.problem()));
+    done(json_response(202, {{"id", id}, {"status", "cancelling"}, {"links", run_links(id)}}));
+  });
+}
+
+void send_command(ApiContext& ctx, const std::string& id, const Request& req, Done done) {
+  json doc;
+  if (auto err = parse_body(req, doc)) return done(std::move(*err));
+  if (!doc.is_object())
+    return done(
+        problem(400, "the command must be a JSON object", "invalid-command", {{"", "must be an object"}}));
+  engine::CommandParse parsed = engine::parse_command(doc, false);
+  if (!parsed.command) {
+    std::string detail;
+    for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
+    if (detail.empty()) detail = "invalid command";
+    return done(problem(400, detail, "invalid-command", parsed.errors));
+  }
+  ctx.service.command(id, std::move(*parsed.command), [done](service::Outcome<engine::CommandReply> r) {
+    if (!r.ok()) return done(problem_response(r.problem()));
+    const engine::CommandReply& a = r.value();
+    if (a.ok) return done(json_response(200, reply_message(a)));
+    Response p = problem(422, a.detail.empty() ? "command refused" : a.detail, "command-refused");
+    json body = json::parse(p.body);
+    body["id"] = a.id;
+    p.body = dump_json(body);
+    done(std::move(p));
+  });
+}
+
+void compare_runs(ApiContext& ctx, const Request& req, Done done) {
+  auto q = parse_query(req.query);
+  if (!q) return done(bad_param("query", "malformed percent-escape"));
+  const auto ids_text = query_value(*q, "ids");
+  if (!ids_text || ids_text->empty()) return done(bad_param("ids", "give run ids, comma-separated"));
+  std::vector<std::string> ids;
+  std::size_t start = 0;
+  while (start <= ids_text->size()) {
+    std::size_t comma = ids_text->find(',', start);
+    if (comma == std::string::npos) comma = ids_text->size();
+    std::string one = ids_text->substr(start, comma - start);
+    if (!one.empty()) ids.push_back(std::move(one));
+    start = comma + 1;
+  }
+  if (ids.empty()) return done(bad_param("ids", "give run ids, comma-separated"));
+  if (ids.size() > kMaxCompareIds)
+    return done(bad_param("ids", "at most " + std::to_string(kMaxCompareIds) + " runs"));
+  ctx.service.compare(ids, [ids, done](service::Outcome<std::vector<store::RunRecord>> runs) {
+    if (!runs.ok()) return done(problem_response(runs.problem()));
+    done(json_response(200, compare_json(ids, runs.value())));
+  });
+}
+
+/// A handler for /api/runs/{id}...: junk ids are a 404 at once.
+template <class F>
+Handler for_run(F f) {
+  return [f = std::move(f)](const Request& req, const RouteParams& p, Done done) {
+    const std::string& id = p["id"];
+    if (!store::is_valid_run_id(id)) return done(no_such_run());
+    f(id, req, std::move(done));
+  };
+}
+
+}  // namespace
+
+void add_run_routes(Router& router, ApiContext& ctx) {
+  router.add("POST", "/api/runs", [&ctx](const Request& req, const RouteParams&, Done done) {
+    create_run(ctx, req, std::move(done));
+  });
+  router.add("GET", "/api/runs", [&ctx](const Request& req, const RouteParams&, Done done) {
+    list_runs(ctx, req, std::move(done));
+  });
+  router.add("GET", "/api/runs/{id}", for_run([&ctx](const std::string& id, const Request&, Done done) {
+               get_run(ctx, id, std::move(done));
+             }));
+  router.add("DELETE", "/api/runs/{id}", for_run([&ctx](const std::string& id, const Request&, Done done) {
+               delete_run(ctx, id, std::move(done));
+             }));
+  router.add("POST", "/api/runs/{id}/cancel",
+             for_run([&ctx](const std::string& id, const Request&, Done done) {
+               cancel_run(ctx, id, std::move(done));
+             }));
+  router.add("POST", "/api/runs/{id}/commands",
+             for_run([&ctx](const std::string& id, const Request& req, Done done) {
+               send_command(ctx, id, req, std::move(done));
+             }));
+  router.add("GET", "/api/compare", [&ctx](const Request& req, const RouteParams&, Done done) {
+    compare_runs(ctx, req, std::move(done));
+  });
+}
+
+}  // namespace octosim::http

@@ -1,0 +1,64 @@
+// GET /api/runs/{id}/telemetry?format=csv|json&from=&to=&every=: a run's recorded rows,
+// streamed (chunked transfer coding), gzip when the client accepts it.
+#include <memory>
+
+#include "http/api.hpp"
+#include "http/api_support.hpp"
+#include "http/gzip.hpp"
+#include "http/problem.hpp"
+#include "http/telemetry_body.hpp"
+#include "http/text_util.hpp"
+#include "store/run_id.hpp"
+
+namespace octosim::http {
+
+void add_telemetry_routes(Router& router, ApiContext& ctx) {
+  router.add("GET", "/api/runs/{id}/telemetry", [&ctx](const Request& req, const RouteParams& p, Done done) {
+    const std::string& id = p["id"];
+    if (!store::is_valid_run_id(id)) return done(problem(404, "no run with this id", "run-not-found"));
+    auto q = parse_query(req.query);
+    if (!q) return done(bad_param("query", "malformed percent-escape"));
+    TelemetryFormat format = TelemetryFormat::json;
+    if (auto f = query_value(*q, "format")) {
+      if (*f == "csv")
+        format = TelemetryFormat::csv;
+      else if (*f != "json")
+        return done(bad_param("format", "must be csv or json"));
+    }
+    store::TelemetryQuery tq;
+    if (auto f = query_value(*q, "from")) {
+      auto v = parse_double(*f);
+      if (!v) return done(bad_param("from", "must be a number of simulated seconds"));
+      tq.t_from = *v;
+    }
+    if (auto t = query_value(*q, "to")) {
+      auto v = parse_double(*t);
+      if (!v) return done(bad_param("to", "must be a number of simulated seconds"));
+      tq.t_to = *v;
+    }
+    if (tq.t_from > tq.t_to) return done(bad_param("to", "must be >= from"));
+    if (auto e = query_value(*q, "every")) {
+      auto v = parse_int(*e);
+      if (!v || *v < 1 || *v > 1000000) return done(bad_param("every", "must be an integer in [1, 1000000]"));
+      tq.every = static_cast<std::size_t>(*v);
+    }
+    const bool gzip = accepts_gzip(req.header("accept-encoding"));
+    ctx.service.open_telemetry(
+        id, tq,
+        [&service = ctx.service, id, format, gzip,
+         done](service::Outcome<std::shared_ptr<service::TelemetryPull>> o) {
+          if (!o.ok()) return done(problem_response(o.problem()));
+          Response r;
+          if (format == TelemetryFormat::csv) {
+            r.content_type = "text/csv; charset=utf-8";
+            r.set_header("Content-Disposition", "attachment; filename=\"" + id + ".csv\"");
+          }
+          if (gzip) r.set_header("Content-Encoding", "gzip");
+          r.set_header("Vary", "Accept-Encoding");
+          r.stream = std::make_shared<TelemetryBody>(service, std::move(o.value()), format, gzip);
+          done(std::move(r));
+        });
+  });
+}
+
+}  // namespace octosim::http

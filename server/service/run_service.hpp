@@ -1,0 +1,143 @@
+#pragma once
+/// The run service: create, get, list, cancel, remove and compare runs, their events, their
+/// telemetry as a pull of row batches, live commands, and open_stream(), which serves a live
+/// run from the engine and a finished one from the store.
+///
+/// Threads: every call returns at once. Work that blocks (SQLite, waiting for the writer's
+/// commit) runs on the service's own executor, and the answer comes to the callback there; the
+/// callers (HTTP and WebSocket sessions on I/O threads) never wait. Answers that need neither
+/// the store nor the writer (a live run's snapshot, engine stats) are plain calls.
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/run_config.hpp"
+#include "engine/run_manager.hpp"
+#include "service/outcome.hpp"
+#include "service/run_recorder.hpp"
+#include "store/store.hpp"
+
+namespace octosim::service {
+
+struct ServiceOptions {
+  std::string version = "0";
+  std::string git_commit = "unknown";
+  int threads = 2;                                          // the executor's
+  int history_rows = engine::EngineOptions{}.history_rows;  // a stored run's hello
+  std::size_t telemetry_batch_rows = 2048;                  // rows per telemetry pull, at least
+  int retry_after_s = 2;                                    // of a full queue
+};
+
+/// A run as stored, with the engine's view while it is live.
+struct RunView {
+  store::RunRecord record;
+  std::optional<engine::RunSnapshot> live;  // while queued or running
+};
+
+struct RunDetail {
+  RunView run;
+  std::vector<store::EventRecord> events;  // stored events, or the live run's when it has more
+};
+
+struct RunPage {
+  std::vector<RunView> runs;
+  std::optional<std::string> next_cursor;
+};
+
+struct CreatedRun {
+  std::string id;
+  nlohmann::json config;  // normalised
+};
+
+/// A finished run's stream, read from the store: the record, its history thinned to
+/// history_rows, its events. (A live run's stream comes from the engine.)
+struct StoredStream {
+  store::RunRecord record;
+  store::TelemetryChunk history;
+  std::vector<store::EventRecord> events;
+};
+struct OpenedStream {
+  bool live = false;                   // the subscriber is subscribed to the live run
+  std::optional<StoredStream> stored;  // else: the stored run, to send as hello and end
+};
+
+/// A telemetry download in progress: the run's columns and where the read stands.
+class TelemetryPull {
+ public:
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::string& run_id() const { return run_id_; }
+
+ private:
+  friend class RunService;
+  std::string run_id_;
+  std::vector<std::string> columns_;
+  store::TelemetryQuery query_;
+  store::TelemetryPosition position_;
+};
+/// One batch of rows; `last` when no rows are left. From the executor's thread.
+using RowsBatch = std::function<void(Outcome<store::TelemetryChunk> rows, bool last)>;
+
+struct StatusCounts {
+  std::map<RunStatus, std::int64_t> runs;
+  store::WriterStats writer;
+};
+
+class RunService {
+ public:
+  template <class T>
+  using Reply = std::function<void(Outcome<T>)>;
+
+  RunService(ServiceOptions options, engine::RunManager& engine, store::Store& store, RunRecorder& recorder);
+  ~RunService();  // waits for the executor's work
+  RunService(const RunService&) = delete;
+  RunService& operator=(const RunService&) = delete;
+
+  void create(config::RunConfig config, Reply<CreatedRun> reply);
+  void get(std::string id, Reply<RunDetail> reply);
+  void list(store::ListQuery query, Reply<RunPage> reply);
+  /// Ids must be valid run ids; every one must exist (else not_found naming ids[i]).
+  void compare(std::vector<std::string> ids, Reply<std::vector<store::RunRecord>> reply);
+  void events(std::string id, Reply<std::vector<store::EventRecord>> reply);
+  void cancel(std::string id, Reply<RunStatus> reply);  // the status it had: queued or running
+  void remove(std::string id, Reply<bool> reply);
+  /// The reply comes from the run (its ack, or its refusal: CommandReply::ok false), or the
+  /// outcome is not_found / conflict when the run is not live.
+  void command(std::string id, engine::Command command, Reply<engine::CommandReply> reply);
+
+  /// Starts a telemetry download (not_found when there is no such run).
+  void open_telemetry(std::string id, store::TelemetryQuery query,
+                      Reply<std::shared_ptr<TelemetryPull>> reply);
+  /// The next batch of at least telemetry_batch_rows rows (fewer at the end).
+  void pull(std::shared_ptr<TelemetryPull> pull, RowsBatch batch);
+
+  /// Subscribes `viewer` to the live run, or reads the finished run (waiting for a finishing
+  /// run's commit rather than polling).
+  void open_stream(std::string id, std::shared_ptr<engine::StreamSubscriber> viewer,
+                   Reply<OpenedStream> reply);
+  void close_stream(const std::string& id, const engine::StreamSubscriber* viewer);
+
+  void status_counts(Reply<StatusCounts> reply);
+  engine::EngineStats engine_stats() const { return engine_.stats(); }
+  bool accepting() const { return engine_.can_accept(); }
+  const ServiceOptions& options() const { return options_; }
+
+ private:
+  struct Executor;
+  template <class F>
+  void run(F&& work);
+  void read_stored_stream(const std::string& id, const Reply<OpenedStream>& reply);
+
+  ServiceOptions options_;
+  engine::RunManager& engine_;
+  store::Store& store_;
+  RunRecorder& recorder_;
+  std::unique_ptr<Executor> executor_;
+};
+
+}  // namespace octosim::service
