@@ -72,13 +72,13 @@ if(OCTOSIM_BENCH AND benchmark_FOUND)
 endif()
 
 # Slow suites, tests/slow/*_test.sh (arguments: the source tree, the octosim binary): the Docker
-# image's steps replayed in a Debian 12 tree, a fresh clone running the README's two commands,
-# the generated docs against the committed ones. Each prints a SKIP line and passes when
+# image's steps replayed in a Debian 12 tree, a fresh clone serving with the README's run command
+# (and its test command being what .ci/run runs), the generated docs against the committed ones. Each prints a SKIP line and passes when
 # OCTOSIM_SLOW=0; they run one at a time.
 file(GLOB slow_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow/*_test.sh)
 foreach(t ${slow_tests})
   get_filename_component(n ${t} NAME_WE)
   add_test(NAME slow.${n} COMMAND bash ${t} ${CMAKE_SOURCE_DIR} $<TARGET_FILE:octosim>)
-  set_tests_properties(slow.${n} PROPERTIES LABELS slow TIMEOUT 3600 RUN_SERIAL TRUE
+  set_tests_properties(slow.${n} PROPERTIES LABELS slow TIMEOUT 1800 RUN_SERIAL TRUE
                        SKIP_REGULAR_EXPRESSION "^SKIP ")
 endforeach()

@@ -1,6 +1,6 @@
 #pragma once
 /// Live commands to a running run (PRODUCT.md, WebSocket "Client → server"). Parsed and
-/// validated at the edge (config/command_json.hpp); past it only these types.
+/// validated at the edge (engine/command_json.hpp); past it only these types.
 
 #include <array>
 #include <string>

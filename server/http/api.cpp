@@ -75,7 +75,8 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
       files_(options_.web_root),
       openapi_text_(dump_json(openapi_document(version))),
       finished_(options_.finished_cache_bytes),
-      ctx_{options_, service_, metrics_, limiter_, finished_, openapi_text_} {
+      summaries_(options_.summary_cache_bytes),
+      ctx_{options_, service_, metrics_, limiter_, finished_, summaries_, openapi_text_} {
   add_meta_routes(router_, ctx_);
   add_run_routes(router_, ctx_);
   add_telemetry_routes(router_, ctx_);

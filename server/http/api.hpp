@@ -29,6 +29,7 @@ struct ApiOptions {
   std::vector<std::string> allow_origins;        // extra origins for WebSocket and CORS
   std::filesystem::path web_root;                // static files; missing: a placeholder page
   std::size_t finished_cache_bytes = 32u << 20;  // GET /api/runs/{id} bodies of finished runs
+  std::size_t summary_cache_bytes = 8u << 20;    // their list entries
 };
 
 /// Bodies of finished runs' GET /api/runs/{id}, which no longer change: bounded in bytes, the
@@ -55,7 +56,8 @@ struct ApiContext {
   service::RunService& service;
   ServerMetrics& metrics;
   RateLimiter& limiter;
-  FinishedRunCache& finished;
+  FinishedRunCache& finished;   // GET /api/runs/{id} bodies
+  FinishedRunCache& summaries;  // a finished run's entry in GET /api/runs
   const std::string& openapi_text;
 };
 
@@ -93,6 +95,7 @@ class Api {
   StaticFiles files_;
   std::string openapi_text_;  // built once
   FinishedRunCache finished_;
+  FinishedRunCache summaries_;
   ApiContext ctx_;
   Router router_;
 };

@@ -72,7 +72,9 @@ json run_summary_json(const service::RunView& v) {
               {"started_at", optional_json(r.started_at)},
               {"finished_at", optional_json(r.finished_at)},
               {"error", optional_json(r.error)},
-              {"metrics", summary_metrics(r.metrics)}};
+              {"metrics", r.metrics || !r.metrics_text
+                              ? summary_metrics(r.metrics)
+                              : summary_metrics(json::parse(*r.metrics_text, nullptr, false))}};
   overlay_live(out, v);
   return out;
 }

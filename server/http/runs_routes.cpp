@@ -1,6 +1,8 @@
 // The runs resource: POST/GET /api/runs, GET/DELETE /api/runs/{id}, POST .../cancel,
 // POST .../commands, GET /api/compare.
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <unordered_map>
 
 #include "config/run_config_json.hpp"
 #include "engine/command_json.hpp"
@@ -79,14 +81,39 @@ void list_runs(ApiContext& ctx, const Request& req, Done done) {
       return done(bad_param("cursor", "is not a cursor of this server"));
     lq.cursor = *c;
   }
-  ctx.service.list(std::move(lq), [done](service::Outcome<service::RunPage> page) {
-    if (!page.ok()) return done(problem_response(page.problem()));
-    json list = json::array();
-    for (const auto& r : page.value().runs) list.push_back(run_summary_json(r));
-    const auto& next = page.value().next_cursor;
-    done(
-        json_response(200, {{"runs", std::move(list)}, {"next_cursor", next ? json(*next) : json(nullptr)}}));
-  });
+  // A finished run's entry never changes: it is written once and kept (bounded in bytes), and
+  // the store reads only the id and status of those it has (the predicate takes their text).
+  auto hits = std::make_shared<std::unordered_map<std::string, std::string>>();
+  lq.id_only = [&summaries = ctx.summaries, hits](const store::RunRecord& r) {
+    if (!is_finished(r.status)) return false;
+    auto text = summaries.get(r.id);
+    if (text) (*hits)[r.id] = std::move(*text);
+    return text.has_value();
+  };
+  ctx.service.list(std::move(lq),
+                   [&summaries = ctx.summaries, hits, done](service::Outcome<service::RunPage> page) {
+                     if (!page.ok()) return done(problem_response(page.problem()));
+                     Response r;
+                     std::string& out = r.body;
+                     out = "{\"runs\":[";
+                     bool first = true;
+                     for (const auto& v : page.value().runs) {
+                       if (!first) out += ',';
+                       first = false;
+                       if (auto it = hits->find(v.record.id); it != hits->end()) {
+                         out += it->second;
+                         continue;
+                       }
+                       std::string text = dump_json(run_summary_json(v));
+                       out += text;
+                       if (is_finished(v.record.status)) summaries.put(v.record.id, std::move(text));
+                     }
+                     const auto& next = page.value().next_cursor;
+                     out += "],\"next_cursor\":";
+                     out += next ? dump_json(*next) : std::string("null");
+                     out += '}';
+                     done(std::move(r));
+                   });
 }
 
 void get_run(ApiContext& ctx, const std::string& id, Done done) {
@@ -105,9 +132,10 @@ void get_run(ApiContext& ctx, const std::string& id, Done done) {
 }
 
 void delete_run(ApiContext& ctx, const std::string& id, Done done) {
-  ctx.service.remove(id, [&finished = ctx.finished, id, done](service::Outcome<bool> d) {
+  ctx.service.remove(id, [&ctx, id, done](service::Outcome<bool> d) {
     if (!d.ok()) return done(problem_response(d.problem()));
-    finished.erase(id);
+    ctx.finished.erase(id);
+    ctx.summaries.erase(id);
     Response r;
     r.status = 204;
     r.content_type.clear();

@@ -123,6 +123,7 @@ void RunService::get(std::string id, Reply<RunDetail> reply) {
 void RunService::list(store::ListQuery query, Reply<RunPage> reply) {
   run([this, query = std::move(query), reply = std::move(reply)]() mutable {
     query.with_config = false;
+    query.raw_metrics = true;  // parsed by the caller only for runs it has not seen finished
     RunPage page;
     try {
       store::ListPage p =

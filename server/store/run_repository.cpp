@@ -21,14 +21,14 @@ namespace {
   "FROM runs r LEFT JOIN metrics m ON m.run_id = r.id "
 
 constexpr const char* kGetRun = "SELECT " OCTOSIM_RUN_COLUMNS "WHERE r.id = ?1";
-constexpr const char* kListAll = "SELECT " OCTOSIM_RUN_COLUMNS "ORDER BY r.id DESC LIMIT ?1";
-constexpr const char* kListAllAfter =
-    "SELECT " OCTOSIM_RUN_COLUMNS "WHERE r.id < ?2 ORDER BY r.id DESC LIMIT ?1";
-constexpr const char* kListStatus =
-    "SELECT " OCTOSIM_RUN_COLUMNS "WHERE r.status = ?3 ORDER BY r.id DESC LIMIT ?1";
-constexpr const char* kListStatusAfter =
-    "SELECT " OCTOSIM_RUN_COLUMNS "WHERE r.status = ?3 AND r.id < ?2 ORDER BY r.id DESC LIMIT ?1";
 #undef OCTOSIM_RUN_COLUMNS
+// A list's first pass: ids and statuses only. They sit before config_json in the row, so SQLite
+// reads no overflow page to find them.
+constexpr const char* kIdsAll = "SELECT id, status FROM runs ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsAllAfter = "SELECT id, status FROM runs WHERE id < ?2 ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsStatus = "SELECT id, status FROM runs WHERE status = ?3 ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsStatusAfter =
+    "SELECT id, status FROM runs WHERE status = ?3 AND id < ?2 ORDER BY id DESC LIMIT ?1";
 
 constexpr const char* kUnfinished = "('queued', 'running')";
 constexpr const char* kOldestFinished =
@@ -39,7 +39,7 @@ RunStatus status_of(const std::string& s) {
   throw StoreError(-1, "unknown run status in database: " + s);
 }
 
-RunRecord read_run(const Statement& s, bool with_config = true) {
+RunRecord read_run(const Statement& s, bool with_config = true, bool raw_metrics = false) {
   RunRecord r;
   r.id = s.column_text(0);
   r.name = s.column_text(1);
@@ -59,7 +59,12 @@ RunRecord read_run(const Statement& s, bool with_config = true) {
   r.columns = nlohmann::json::parse(s.column_text(15)).get<std::vector<std::string>>();
   r.telemetry_rows = s.column_int(16);
   r.telemetry_bytes = s.column_int(17);
-  if (auto m = s.column_text_or_null(18)) r.metrics = nlohmann::json::parse(*m);
+  if (auto m = s.column_text_or_null(18)) {
+    if (raw_metrics)
+      r.metrics_text = std::move(*m);
+    else
+      r.metrics = nlohmann::json::parse(*m);
+  }
   return r;
 }
 
@@ -314,14 +319,28 @@ ListPage RunRepository::list_runs(const ListQuery& query) {
   const bool after = !query.cursor.empty();
   if (after && !is_valid_run_id(query.cursor))
     throw std::invalid_argument("list_runs: the cursor is not a run id");
-  const char* sql =
-      query.status ? (after ? kListStatusAfter : kListStatus) : (after ? kListAllAfter : kListAll);
-  Statement s = db_.prepare(sql);
-  s.bind(1, limit + 1);
-  if (after) s.bind(2, query.cursor);
-  if (query.status) s.bind(3, to_string(*query.status));
+  const char* sql = query.status ? (after ? kIdsStatusAfter : kIdsStatus) : (after ? kIdsAllAfter : kIdsAll);
+  ReadTransaction snapshot(db_);
   ListPage page;
-  while (s.step()) page.runs.push_back(read_run(s, query.with_config));
+  {
+    Statement s = db_.prepare(sql);
+    s.bind(1, limit + 1);
+    if (after) s.bind(2, query.cursor);
+    if (query.status) s.bind(3, to_string(*query.status));
+    while (s.step()) {
+      RunRecord r;
+      r.id = s.column_text(0);
+      r.status = status_of(s.column_text(1));
+      page.runs.push_back(std::move(r));
+    }
+  }
+  for (std::size_t i = 0; i < page.runs.size() && i < static_cast<std::size_t>(limit); ++i) {
+    RunRecord& r = page.runs[i];
+    if (query.id_only && query.id_only(r)) continue;
+    Statement s = db_.prepare(kGetRun);
+    s.bind(1, r.id);
+    if (s.step()) r = read_run(s, query.with_config, query.raw_metrics);
+  }
   if (page.runs.size() > static_cast<std::size_t>(limit)) {
     page.runs.pop_back();
     page.next_cursor = page.runs.back().id;

@@ -385,6 +385,18 @@ TEST_F(RunRepositoryTest, ListWithoutConfigLeavesItEmpty) {
   EXPECT_FALSE(repo_.list_runs({}).runs[0].config.empty());
 }
 
+TEST_F(RunRepositoryTest, ListWithRawMetricsKeepsTheirText) {
+  const std::string id = create(RunStatus::running);
+  repo_.finish_run(id, {.status = RunStatus::completed, .metrics = json{{"rmse", {{"z", 0.02}}}}});
+  ListQuery q;
+  q.raw_metrics = true;
+  const ListPage page = repo_.list_runs(q);
+  ASSERT_EQ(page.runs.size(), 1u);
+  EXPECT_FALSE(page.runs[0].metrics);
+  ASSERT_TRUE(page.runs[0].metrics_text);
+  EXPECT_EQ(json::parse(*page.runs[0].metrics_text), (json{{"rmse", {{"z", 0.02}}}}));
+}
+
 TEST_F(RunRepositoryTest, ListIncludesMetrics) {
   const std::string id = create(RunStatus::running);
   repo_.finish_run(id, {.status = RunStatus::completed, .metrics = json{{"rmse", {{"z", 0.02}}}}});
