@@ -16,6 +16,9 @@ namespace {
 
 constexpr auto kChunkBudget = std::chrono::microseconds(2000);  // work per chunk before yielding
 constexpr double kStoreFlushSeconds = 0.25;                     // rows handed to the observer
+// ... or sooner, once this many values wait: a fast run recording every step would otherwise
+// hold a quarter second of its rows (~45 MB at 500x real time) between hand-overs.
+constexpr std::size_t kStoreFlushValues = std::size_t{1} << 16;
 constexpr double kProgressSeconds = 0.5;
 
 double seconds_since(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
@@ -153,7 +156,8 @@ void LiveRun::publish(Clock::time_point now) {
   fanout_.publish(flat, fresh, sim.time(), progress);
   if (context_.observer) {
     for (const FlightEvent& e : fresh) context_.observer->on_event(id_, e);
-    if (!store_rows_.empty() && seconds_since(last_store_, now) >= kStoreFlushSeconds) {
+    if (!store_rows_.empty() &&
+        (seconds_since(last_store_, now) >= kStoreFlushSeconds || store_rows_.size() >= kStoreFlushValues)) {
       context_.observer->on_rows(id_, std::move(store_rows_), n_cols_);
       store_rows_ = {};
       last_store_ = now;

@@ -7,12 +7,16 @@
 
 namespace octosim::http {
 
+// zlib's fastest level: CSV digits still shrink ~3x, at several times level 6's speed, so a
+// compressed download is not held back by its compression.
+constexpr int kTelemetryGzipLevel = 1;
+
 TelemetryBody::TelemetryBody(service::RunService& service, std::shared_ptr<service::TelemetryPull> pull,
                              TelemetryFormat format, bool gzip)
     : service_(service),
       pull_(std::move(pull)),
       format_(format),
-      gzip_(gzip ? std::make_unique<GzipEncoder>() : nullptr) {}
+      gzip_(gzip ? std::make_unique<GzipEncoder>(kTelemetryGzipLevel) : nullptr) {}
 
 void TelemetryBody::append_csv(std::string& out, const store::TelemetryChunk& rows) {
   out.reserve(out.size() + rows.data.size() * 20);

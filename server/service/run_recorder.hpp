@@ -23,7 +23,7 @@
 namespace octosim::service {
 
 struct RecorderOptions {
-  std::size_t rows_per_chunk = 2048;
+  std::size_t rows_per_chunk = 512;  // ~180 kB a chunk: the writer's queue of 256 jobs stays < 50 MB
   std::chrono::milliseconds progress_interval{250};
 };
 

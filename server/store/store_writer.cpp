@@ -1,7 +1,12 @@
 #include "store/store_writer.hpp"
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include <sqlite3.h>
 
+#include <chrono>
 #include <cstdio>
 #include <stdexcept>
 #include <vector>
@@ -170,10 +175,27 @@ bool StoreWriter::finish_run(std::string run_id, RunFinish finish,
 
 void StoreWriter::run_loop() noexcept {
   std::deque<Job> batch;
+  bool idle_trimmed = true;
+  auto last_trim = std::chrono::steady_clock::now();
   for (;;) {
     {
       std::unique_lock lock(mutex_);
-      not_empty_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+      auto ready = [&] { return closing_ || !queue_.empty(); };
+      if (!idle_trimmed && !ready() &&
+          !not_empty_.wait_until(lock, last_trim + std::chrono::seconds(1), ready)) {
+        // The queue has drained (a burst of runs' rows is on disk) and no work came for a while:
+        // give back the memory those rows held (glibc keeps freed small blocks), at most once a
+        // second.
+        lock.unlock();
+#ifdef __GLIBC__
+        malloc_trim(0);
+#endif
+        idle_trimmed = true;
+        last_trim = std::chrono::steady_clock::now();
+        lock.lock();
+      }
+      not_empty_.wait(lock, ready);
+      idle_trimmed = false;
       if (queue_.empty()) break;  // closing and drained
       // A standalone job goes alone; otherwise take jobs up to the next standalone one.
       if (queue_.front().standalone) {
