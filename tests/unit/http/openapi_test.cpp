@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <string>
 
@@ -96,7 +95,23 @@ TEST(OpenApiTest, DocumentHasThePathsAndTheSchema) {
   EXPECT_FALSE(doc["components"]["schemas"]["RunConfig"].contains("$schema"));
 }
 
+/// [a-z]+([A-Z][a-z]*)*: letters only, a lower-case first, no two capitals in a row. (Not
+/// std::regex: GCC 12 warns falsely inside it under the sanitizers.)
+bool is_camel_case(const std::string& s) {
+  if (s.empty() || !(s[0] >= 'a' && s[0] <= 'z')) return false;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    const bool upper = s[i] >= 'A' && s[i] <= 'Z', lower = s[i] >= 'a' && s[i] <= 'z';
+    if (!upper && !lower) return false;
+    if (upper && s[i - 1] >= 'A' && s[i - 1] <= 'Z') return false;
+  }
+  return true;
+}
+
 TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
+  EXPECT_TRUE(is_camel_case("listRuns"));
+  EXPECT_FALSE(is_camel_case("ListRuns"));
+  EXPECT_FALSE(is_camel_case("list_runs"));
+  EXPECT_FALSE(is_camel_case("getAPI"));
   const json doc = openapi_document("1");
   std::set<std::string> ids;
   for (auto path = doc["paths"].begin(); path != doc["paths"].end(); ++path) {
@@ -105,7 +120,7 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       const std::string where = op.key() + " " + path.key();
       ASSERT_TRUE(op->contains("operationId")) << where;
       const std::string id = (*op)["operationId"];
-      EXPECT_TRUE(std::regex_match(id, std::regex("[a-z]+([A-Z][a-z]*)*"))) << where << ": " << id;
+      EXPECT_TRUE(is_camel_case(id)) << where << ": " << id;
       EXPECT_TRUE(ids.insert(id).second) << where << ": " << id << " twice";
       // Reads need no token; writes (and a stream's commands) take the bearer token when the
       // server has one.
