@@ -24,9 +24,9 @@ echo "== sanitizer unit tests"
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs" -L unit)
 
-echo "== thread-sanitizer build (engine)"
-OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine" \
+echo "== thread-sanitizer build (engine, run service)"
+OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
   "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF
-echo "== thread-sanitizer engine tests"
+echo "== thread-sanitizer engine and run-service tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  ctest --output-on-failure -j "$jobs" -R '^engine\.' -E 'PaperTargets')
+  ctest --output-on-failure -j "$jobs" -R '^(engine|service)\.' -E 'PaperTargets')

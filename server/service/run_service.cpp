@@ -42,6 +42,10 @@ RunService::RunService(ServiceOptions options, engine::RunManager& engine, store
       executor_(std::make_unique<Executor>(options_.threads)) {}
 
 RunService::~RunService() {
+  // Streams waiting for a finish to commit post back to the executor from the writer's thread:
+  // let every finish posted so far commit (and its waiters post) before the executor goes.
+  // The engine, which posts finishes, is stopped before the service.
+  store_.writer().flush();
   executor_->pool.join();
 }
 

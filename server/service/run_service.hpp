@@ -94,7 +94,7 @@ class RunService {
   using Reply = std::function<void(Outcome<T>)>;
 
   RunService(ServiceOptions options, engine::RunManager& engine, store::Store& store, RunRecorder& recorder);
-  ~RunService();  // waits for the executor's work
+  ~RunService();  // waits for the store's pending finishes and the executor's work; stop the engine first
   RunService(const RunService&) = delete;
   RunService& operator=(const RunService&) = delete;
 
