@@ -66,6 +66,18 @@ req GET "/api/runs/$id/telemetry?format=csv"
 csv_val=$(sed -n '39p' "$TMP/body" | cut -d, -f4)
 check "csv numbers round-trip exactly like json ($csv_val vs $json_rows)" \
   jq -ne --arg a "$csv_val" --arg b "$json_rows" '($a|tonumber) == ($b|tonumber)'
+cp "$TMP/body" "$TMP/whole.csv"
+check "telemetry is streamed (chunked)" bash -c "grep -qi '^transfer-encoding: chunked' '$TMP/headers'"
+req GET "/api/runs/$id/telemetry?format=csv" -H 'Accept-Encoding: gzip'
+check "gzip when asked" bash -c "grep -qi '^content-encoding: gzip' '$TMP/headers'"
+check "gzip body is the same CSV" bash -c "gzip -dc '$TMP/body' | cmp -s - '$TMP/whole.csv'"
+check "gzip body is smaller" bash -c "[ \$(stat -c %s '$TMP/body') -lt \$(stat -c %s '$TMP/whole.csv') ]"
+req GET "/api/runs/$id/telemetry?format=json" -H 'Accept-Encoding: gzip;q=0, identity'
+check "no gzip at q=0" bash -c "! grep -qi '^content-encoding:' '$TMP/headers'"
+check "json body whole" jq -e '(.rows|length) > 0' "$TMP/body"
+req GET "/api/runs?cursor=not-a-cursor"
+expect_problem 400 "list with a cursor the server did not issue"
+check "the problem names cursor" jq -e '.detail | test("cursor")' "$TMP/body"
 req GET "/api/runs/$id/telemetry?format=xml"
 expect_problem 400 "telemetry bad format"
 req GET "/api/runs/$id/telemetry?from=abc"
