@@ -349,33 +349,9 @@ ListPage RunRepository::list_runs(const ListQuery& query) {
 }
 
 TelemetryChunk RunRepository::read_telemetry(const std::string& run_id, const TelemetryQuery& query) {
-  const std::size_t every = std::max<std::size_t>(query.every, 1);
-  TelemetryChunk out;
-  ReadTransaction snapshot(db_);
-  const auto state = run_state(db_, run_id);
-  if (!state) return out;
-  out.n_cols = static_cast<int>(state->n_columns);
-  Statement s = db_.prepare(
-      "SELECT n_cols, data FROM telemetry_chunks WHERE run_id = ?1 AND t_last >= ?2 AND t_first <= ?3 "
-      "ORDER BY seq");
-  s.bind(1, run_id).bind(2, query.t_from).bind(3, query.t_to);
-  std::vector<double> rows;
-  std::size_t in_range = 0;  // rows with t in range so far, for the thinning
-  while (s.step()) {
-    const int n_cols = static_cast<int>(s.column_int(0));
-    rows.clear();
-    decode_doubles_into(s.column_blob(1), rows);
-    if (n_cols <= 0 || rows.size() % static_cast<std::size_t>(n_cols) != 0)
-      throw StoreError(-1, "corrupt telemetry chunk of run " + run_id);
-    out.n_cols = n_cols;
-    for (std::size_t i = 0; i < rows.size(); i += static_cast<std::size_t>(n_cols)) {
-      const double t = rows[i];
-      if (t < query.t_from || t > query.t_to) continue;
-      if (in_range++ % every != 0) continue;
-      out.data.insert(out.data.end(), rows.begin() + static_cast<std::ptrdiff_t>(i),
-                      rows.begin() + static_cast<std::ptrdiff_t>(i + static_cast<std::size_t>(n_cols)));
-    }
-  }
+  ReadTransaction snapshot(db_);  // the pages below share it: one state of the run
+  TelemetryPosition pos;
+  TelemetryChunk out = read_telemetry_page(run_id, query, pos, std::numeric_limits<std::size_t>::max());
   const std::size_t n = out.n_rows();
   if (query.max_rows > 0 && n > query.max_rows) {
     const std::size_t k = (n + query.max_rows - 1) / query.max_rows;
