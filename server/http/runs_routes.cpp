@@ -43,12 +43,6 @@ void create_run(ApiContext& ctx, const Request& req, Done done) {
     for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
     return done(problem(400, detail, "invalid-config", parsed.errors));
   }
-  if (!ctx.service.accepting())
-    return done(problem_response({service::Refusal::unavailable,
-                                  "queue-full",
-                                  "the run queue is full; retry later",
-                                  {},
-                                  ctx.service.options().retry_after_s}));
   ctx.service.create(std::move(*parsed.config), [done](service::Outcome<service::CreatedRun> c) {
     if (!c.ok()) return done(problem_response(c.problem()));
     const std::string& id = c.value().id;

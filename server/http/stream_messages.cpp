@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "http/run_views.hpp"
+#include "http/stream_json.hpp"
 #include "http/text_util.hpp"
 
 namespace octosim::http {
@@ -21,12 +22,7 @@ std::string stored_hello(const service::StoredStream& s) {
   out += ",\"history\":";
   append_rows_json(out, s.history.data, s.history.n_cols);
   json events = json::array();
-  for (const auto& e : s.events)
-    events.push_back(
-        {{"type", "event"},
-         {"t", e.t},
-         {"kind", e.kind},
-         {"detail", e.detail.is_object() ? e.detail.value("detail", std::string()) : std::string()}});
+  for (const auto& e : s.events) events.push_back(event_message(service::to_flight_event(e)));
   out += ",\"events\":";
   out += dump_json(events);
   out += '}';

@@ -250,8 +250,7 @@ void StreamSession::handle_message(const std::string& text) {
 }
 
 void StreamSession::post_error(const json& id, const std::string& detail) {
-  json e = {{"type", "error"}, {"id", id}, {"detail", detail}};
-  post_message({engine::MessageKind::error, std::make_shared<const std::string>(dump_json(e))});
+  net::post(ws_.get_executor(), [self = shared_from_this(), id, detail] { self->send_error(id, detail); });
 }
 
 void StreamSession::send_error(const json& id, const std::string& detail) {

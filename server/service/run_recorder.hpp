@@ -27,8 +27,9 @@ struct RecorderOptions {
   std::chrono::milliseconds progress_interval{250};
 };
 
-/// The event as stored: detail {"detail": text}.
+/// The event as stored: detail {"detail": text}; and back.
 store::EventRecord to_event_record(const engine::FlightEvent& e);
+engine::FlightEvent to_flight_event(const store::EventRecord& e);
 
 class RunRecorder final : public engine::RunObserver {
  public:
@@ -46,16 +47,12 @@ class RunRecorder final : public engine::RunObserver {
   bool when_settled(const std::string& id, std::function<void()> then);
 
  private:
-  struct PerRun {
-    store::TelemetryChunk buffer;
-    std::chrono::steady_clock::time_point last_progress{};
-  };
-  void post_full_chunks(const std::string& id, store::TelemetryChunk& buffer, bool all);
+  void post_chunks(const std::string& id, store::TelemetryChunk& rows, bool all);
 
   store::StoreWriter& writer_;
   RecorderOptions options_;
   std::mutex mutex_;
-  std::unordered_map<std::string, PerRun> runs_;
+  std::unordered_map<std::string, std::chrono::steady_clock::time_point> last_progress_;
   std::unordered_map<std::string, std::vector<std::function<void()>>> finishing_;
 };
 

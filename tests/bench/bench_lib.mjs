@@ -4,7 +4,9 @@
 import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { startOctosim } from '../node/octosim_server.mjs';
+import { api, startOctosim } from '../node/octosim_server.mjs';
+
+export { api };
 
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
@@ -29,17 +31,6 @@ export async function startServer(bin, root, extra = []) {
   return { proc, pid: proc.pid, port, base, dir, db, stop };
 }
 
-export async function api(base, method, p, body) {
-  const res = await fetch(base + p, {
-    method,
-    headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
-    body: body === undefined ? undefined : JSON.stringify(body),
-  });
-  const text = await res.text();
-  let json = null;
-  try { json = JSON.parse(text); } catch { /* not JSON */ }
-  return { status: res.status, json, text, headers: res.headers };
-}
 
 // POST /api/runs; on 503 (queue full) or 429 (rate) waits Retry-After and tries again.
 // Returns {id, refused}: refused counts the 503/429 answers met on the way.

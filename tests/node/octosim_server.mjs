@@ -1,5 +1,6 @@
 // Starts `octosim serve --port 0 ...` for the Node.js test and benchmark scripts and resolves once
-// it prints the port it chose. Returns {proc, port, base}; the caller stops proc.
+// it prints the port it chose. Returns {proc, port, base}; the caller stops proc. Also api(), a
+// REST call against such a server.
 import { spawn } from 'node:child_process';
 
 export async function startOctosim(bin, args) {
@@ -14,4 +15,17 @@ export async function startOctosim(bin, args) {
     proc.on('exit', () => reject(new Error(`server exited: ${err}`)));
   });
   return { proc, port, base: `http://127.0.0.1:${port}` };
+}
+
+// A REST call: {status, json (null when the body is not JSON), text, headers}.
+export async function api(base, method, p, body) {
+  const res = await fetch(base + p, {
+    method,
+    headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
+    body: body === undefined ? undefined : JSON.stringify(body),
+  });
+  const text = await res.text();
+  let json = null;
+  try { json = JSON.parse(text); } catch { /* not JSON */ }
+  return { status: res.status, json, text, headers: res.headers };
 }

@@ -9,6 +9,7 @@ import { createRequire } from 'node:module';
 import net from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
+import { api as apiAt } from '../node/octosim_server.mjs';
 
 const [octosim, root] = process.argv.slice(2);
 if (!octosim || !root) {
@@ -53,17 +54,7 @@ const port = await withTimeout(new Promise((resolve, reject) => {
 const base = `http://127.0.0.1:${port}`;
 const wsBase = `ws://127.0.0.1:${port}`;
 
-async function api(method, p, body) {
-  const res = await fetch(base + p, {
-    method,
-    headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
-    body: body === undefined ? undefined : JSON.stringify(body),
-  });
-  const text = await res.text();
-  let json = null;
-  try { json = JSON.parse(text); } catch { /* not JSON */ }
-  return { status: res.status, json, text };
-}
+const api = (method, p, body) => apiAt(base, method, p, body);
 async function waitStatus(id, statuses, ms = 30000) {
   const until = Date.now() + ms;
   while (Date.now() < until) {
