@@ -87,7 +87,8 @@ target_compile_definitions(octosim_store PRIVATE OCTOSIM_DB_DIR="${CMAKE_SOURCE_
 
 # The run service: what the API offers, over engine + store, with no HTTP types.
 octosim_layer(octosim_service service)
-target_link_libraries(octosim_service PUBLIC octosim_engine octosim_store Boost::headers Threads::Threads)
+target_link_libraries(octosim_service PUBLIC octosim_engine octosim_store octosim_sweep Boost::headers
+                      Threads::Threads)
 
 # Sweeps: many flights from one spec, flown on worker threads into a store file, merged, aggregated.
 octosim_layer(octosim_sweep sweep)

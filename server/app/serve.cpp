@@ -66,6 +66,12 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   s->add_option("--max-ws-clients", o.server.max_ws_clients, "WebSocket viewers at once")
       ->envname("OCTOSIM_MAX_WS_CLIENTS")
       ->check(CLI::Range(1, 100000));
+  s->add_option("--max-sweep-cases", o.sweeps.max_cases, "cases a sweep may have at most (POST /api/sweeps)")
+      ->envname("OCTOSIM_MAX_SWEEP_CASES")
+      ->check(CLI::Range(static_cast<std::int64_t>(1), sweep::kHardMaxCases));
+  s->add_option("--sweep-queue", o.sweeps.max_queued, "sweeps that may wait behind the one flying")
+      ->envname("OCTOSIM_SWEEP_QUEUE")
+      ->check(CLI::Range(0, 10000));
   s->add_flag("--quiet", o.quiet, "no start-up line on stderr");
   return s;
 }
@@ -111,16 +117,26 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   svc.git_commit = OCTOSIM_GIT_COMMIT;
   svc.history_rows = o.engine.history_rows;
   auto service = std::make_unique<service::RunService>(svc, *runs, *store, recorder);
+  // Sweeps fly on the engine's workers, as many flights at once as it has workers.
+  service::SweepServiceOptions swo = o.sweeps;
+  swo.workers = runs->stats().workers;
+  swo.version = OCTOSIM_VERSION;
+  swo.git_commit = OCTOSIM_GIT_COMMIT;
+  swo.migrations_dir = so.migrations_dir;
+  swo.import_dir = fs::path(o.db).parent_path().empty() ? fs::path(".") : fs::path(o.db).parent_path();
+  auto sweeps = std::make_unique<service::SweepService>(swo, *runs, *store);
+  sweeps->start();
   http::ApiOptions ao = o.api;
   ao.web_root = o.web;
   http::ServerMetrics metrics;
-  auto api = std::make_unique<http::Api>(ao, *service, metrics, OCTOSIM_VERSION);
+  auto api = std::make_unique<http::Api>(ao, *service, metrics, OCTOSIM_VERSION, sweeps.get());
   auto server = std::make_unique<http::Server>(o.server, *api);
   try {
     server->start();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "octosim: %s\n", e.what());
     server.reset();
+    sweeps->stop();
     runs->shutdown();
     return kExitFailure;
   }
@@ -132,14 +148,17 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   }
   server->wait_for_stop_signal();
   if (!o.quiet) std::fprintf(stderr, "octosim: stopping\n");
-  // Order: no new requests, viewers told "going away", live runs end as interrupted (recorded
+  // Order: no new requests, viewers told "going away", the sweep's flights stop, live runs end
+  // as interrupted (recorded
   // through the writer), the service's work done, the writer drained, then everything goes.
   server->stop(std::chrono::milliseconds(1000));
+  sweeps->stop();  // the sweep in the air goes back to queued: it resumes at the next start
   runs->shutdown();
   service.reset();
   store->writer().flush();
   server.reset();
   api.reset();
+  sweeps.reset();
   runs.reset();
   store.reset();
   return kExitOk;

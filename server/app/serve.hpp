@@ -10,6 +10,7 @@
 #include "http/api.hpp"
 #include "http/server.hpp"
 #include "service/run_service.hpp"
+#include "service/sweep_service.hpp"
 
 namespace CLI {
 class App;
@@ -19,7 +20,8 @@ namespace octosim::app {
 
 /// Everything `octosim serve` is configured by. Each default lives once, in the struct of the
 /// part it configures (http::ServerOptions, http::ApiOptions, engine::EngineOptions,
-/// service::ServiceOptions): the flags, their OCTOSIM_* variables and --help read them there.
+/// service::ServiceOptions, service::SweepServiceOptions): the flags, their OCTOSIM_* variables and --help
+/// read them there.
 struct ServeOptions {
   std::string db = "data/octosim.db";
   std::string web = "web";
@@ -31,6 +33,7 @@ struct ServeOptions {
   http::ApiOptions api;
   engine::EngineOptions engine;
   service::ServiceOptions service;
+  service::SweepServiceOptions sweeps;
 };
 
 /// Registers the `serve` subcommand (its flags and environment variables) on `app`.

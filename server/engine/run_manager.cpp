@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -130,6 +132,20 @@ bool RunManager::subscribe(const std::string& id, std::shared_ptr<StreamSubscrib
 
 void RunManager::unsubscribe(const std::string& id, const StreamSubscriber* viewer) {
   if (auto run = impl_->find(id)) run->fanout().unsubscribe(viewer);
+}
+
+bool RunManager::post_task(std::function<void()> task) {
+  if (impl_->context.stopping.load()) return false;
+  asio::post(impl_->io, [this, task = std::move(task)] {
+    impl_->context.busy.fetch_add(1);
+    try {
+      task();
+    } catch (const std::exception& e) {  // a worker thread must not die of it
+      std::fprintf(stderr, "octosim engine: a background task failed: %s\n", e.what());
+    }
+    impl_->context.busy.fetch_sub(1);
+  });
+  return true;
 }
 
 std::optional<RunSnapshot> RunManager::snapshot(const std::string& id) const {

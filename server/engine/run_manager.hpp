@@ -66,6 +66,12 @@ class RunManager {
   bool subscribe(const std::string& id, std::shared_ptr<StreamSubscriber> viewer);
   void unsubscribe(const std::string& id, const StreamSubscriber* viewer);
 
+  /// Runs `task` on one of the worker threads, in turn with the runs' chunks (FIFO): how
+  /// background work such as a sweep's flights shares the pool with interactive runs. Keep a
+  /// task short (one flight), since a run's next chunk may wait for it. False (and `task`
+  /// dropped) once shutdown() has begun.
+  bool post_task(std::function<void()> task);
+
   std::optional<RunSnapshot> snapshot(const std::string& id) const;
   std::vector<std::string> live_ids() const;
   EngineStats stats() const;

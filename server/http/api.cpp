@@ -67,7 +67,8 @@ std::size_t FinishedRunCache::bytes() const {
 
 // --- Api ---------------------------------------------------------------------------------------
 
-Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metrics, std::string version)
+Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metrics, std::string version,
+         service::SweepService* sweeps)
     : options_(std::move(options)),
       service_(service),
       metrics_(metrics),
@@ -81,6 +82,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
   add_run_routes(router_, ctx_);
   add_telemetry_routes(router_, ctx_);
   add_metrics_routes(router_, ctx_);
+  if (sweeps) add_sweep_routes(router_, *sweeps);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {
     done(problem(426, "this is a WebSocket endpoint: send an Upgrade request", "upgrade-required"));
   });

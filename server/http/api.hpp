@@ -19,6 +19,7 @@
 #include "http/server_metrics.hpp"
 #include "http/static_files.hpp"
 #include "service/run_service.hpp"
+#include "service/sweep_service.hpp"
 
 namespace octosim::http {
 
@@ -61,14 +62,17 @@ struct ApiContext {
   const std::string& openapi_text;
 };
 
-void add_run_routes(Router& router, ApiContext& ctx);        // runs_routes.cpp
-void add_telemetry_routes(Router& router, ApiContext& ctx);  // telemetry_routes.cpp
-void add_meta_routes(Router& router, ApiContext& ctx);       // meta_routes.cpp
-void add_metrics_routes(Router& router, ApiContext& ctx);    // metrics_routes.cpp
+void add_run_routes(Router& router, ApiContext& ctx);                  // runs_routes.cpp
+void add_telemetry_routes(Router& router, ApiContext& ctx);            // telemetry_routes.cpp
+void add_meta_routes(Router& router, ApiContext& ctx);                 // meta_routes.cpp
+void add_metrics_routes(Router& router, ApiContext& ctx);              // metrics_routes.cpp
+void add_sweep_routes(Router& router, service::SweepService& sweeps);  // sweeps_routes.cpp
 
 class Api {
  public:
-  Api(ApiOptions options, service::RunService& service, ServerMetrics& metrics, std::string version);
+  /// Without `sweeps`, the /api/sweeps routes are not there.
+  Api(ApiOptions options, service::RunService& service, ServerMetrics& metrics, std::string version,
+      service::SweepService* sweeps = nullptr);
   ~Api();
 
   /// Answers a request through `done`, now or later, from any thread.

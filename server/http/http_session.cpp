@@ -38,19 +38,45 @@ void HttpSession::run() {
 void HttpSession::do_read() {
   if (shared_->stopping) return do_close();
   parser_.emplace();
-  parser_->body_limit(shared_->options.body_limit);
+  body_limit_ = shared_->options.body_limit;
+  parser_->body_limit(body_limit_);
   parser_->header_limit(static_cast<std::uint32_t>(shared_->options.header_limit));
   stream_.expires_after(first_request_ ? shared_->options.read_timeout : shared_->options.idle_timeout);
   first_request_ = false;
-  bhttp::async_read(stream_, buffer_, *parser_,
-                    beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+  // The header first: the body's limit depends on the target (a sweep file may be large).
+  bhttp::async_read_header(stream_, buffer_, *parser_,
+                           beast::bind_front_handler(&HttpSession::on_header, shared_from_this()));
+}
+
+void HttpSession::on_header(beast::error_code ec, std::size_t n) {
+  if (ec) return on_read(ec, n);
+  const auto target = parser_->get().target();
+  if (parser_->get().method() == bhttp::verb::post &&
+      target.substr(0, target.find('?')) == "/api/sweeps/import") {
+    body_limit_ = std::max(shared_->options.body_limit, shared_->options.import_body_limit);
+    parser_->body_limit(body_limit_);
+  }
+  auto self = shared_from_this();
+  auto read_body = [self] {
+    bhttp::async_read(self->stream_, self->buffer_, *self->parser_,
+                      beast::bind_front_handler(&HttpSession::on_read, self));
+  };
+  // A client that waits for "100 Continue" before a large body (curl does) gets it at once.
+  if (beast::iequals(parser_->get()[bhttp::field::expect], "100-continue") &&
+      parser_->content_length().value_or(0) <= body_limit_) {
+    auto cont = std::make_shared<bhttp::response<bhttp::empty_body>>(bhttp::status::continue_, 11);
+    return bhttp::async_write(stream_, *cont, [self, cont, read_body](beast::error_code e, std::size_t) {
+      if (e) return self->do_close();
+      read_body();
+    });
+  }
+  read_body();
 }
 
 void HttpSession::on_read(beast::error_code ec, std::size_t) {
   if (ec == bhttp::error::end_of_stream) return do_close();
   if (ec == bhttp::error::body_limit)
-    return reply_error(413,
-                       "the body is larger than " + std::to_string(shared_->options.body_limit) + " bytes");
+    return reply_error(413, "the body is larger than " + std::to_string(body_limit_) + " bytes");
   if (ec == bhttp::error::header_limit)
     return reply_error(431, "the request headers are larger than " +
                                 std::to_string(shared_->options.header_limit) + " bytes");

@@ -23,7 +23,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
  private:
   void do_read();
+  void on_header(beast::error_code ec, std::size_t);
   void on_read(beast::error_code ec, std::size_t);
+  std::size_t body_limit_ = 0;  // of the request being read
   void respond(std::uint64_t seq, Response r);
   void reply_error(int status, std::string detail);
   template <class Res>

@@ -42,7 +42,9 @@ json summary_json(const Summary& s) {
           {"sd", number_or_null(s.sd)},
           {"min", number_or_null(s.min)},
           {"p5", number_or_null(s.p5)},
+          {"p25", number_or_null(s.p25)},
           {"p50", number_or_null(s.p50)},
+          {"p75", number_or_null(s.p75)},
           {"p95", number_or_null(s.p95)},
           {"max", number_or_null(s.max)}};
 }

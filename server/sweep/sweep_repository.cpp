@@ -284,12 +284,14 @@ FlightPage SweepRepository::page_flights(const std::string& sweep_id,
   std::string where = " WHERE f.sweep_id = ?1";
   if (q.controller) where += " AND f.controller_index = ?2";
   if (q.status) where += " AND f.status = ?3";
+  if (q.from_case) where += " AND f.case_index >= ?7";
   FlightPage page;
   {
     Statement c = db_.prepare("SELECT COUNT(*) FROM sweep_flights f" + where);
     c.bind(1, sweep_id);
     if (q.controller) c.bind(2, *q.controller);
     if (q.status) c.bind(3, to_string(*q.status));
+    if (q.from_case) c.bind(7, *q.from_case);
     page.total = c.step() ? c.column_int(0) : 0;
   }
   std::string sql = std::string("SELECT ") + OCTOSIM_FLIGHT_COLUMNS +
@@ -311,6 +313,7 @@ FlightPage SweepRepository::page_flights(const std::string& sweep_id,
   if (q.status) s.bind(3, to_string(*q.status));
   if (q.sort_metric) s.bind(4, *q.sort_metric);
   s.bind(5, std::clamp(q.limit, 1, 1000)).bind(6, std::max<std::int64_t>(0, q.offset));
+  if (q.from_case) s.bind(7, *q.from_case);
   while (s.step()) {
     FlightRecord f;
     read_flight(s, metric_names, q.with_config, f);

@@ -70,6 +70,9 @@ struct FlightQuery {
   bool descending = false;
   std::optional<int> controller;  // only this controller's flights
   std::optional<FlightStatus> status;
+  /// Only cases from this one on (for reading a growing sweep page after page by case; with
+  /// no sort_metric).
+  std::optional<std::int64_t> from_case;
   int limit = 50;  // clamped to [1, 1000]
   std::int64_t offset = 0;
   bool with_config = false;  // FlightRecord::config read too

@@ -156,6 +156,13 @@ bool record_flight(store::RunRepository& runs, const std::string& sweep_id, cons
 SweepRecord open_sweep(SweepRepository& repo, const SweepPlan& plan, const Shard& shard,
                        const std::string& version, const std::string& git_commit) {
   if (auto found = repo.find_sweep(plan.hash(), shard.index, shard.count)) return *found;
+  SweepRecord s = new_sweep_record(plan, shard, version, git_commit);
+  s.id = repo.create_sweep(s);
+  return *repo.get_sweep(s.id);
+}
+
+SweepRecord new_sweep_record(const SweepPlan& plan, const Shard& shard, const std::string& version,
+                             const std::string& git_commit) {
   SweepRecord s;
   s.name = plan.spec().name;
   s.spec = to_json(plan.spec());
@@ -167,8 +174,7 @@ SweepRecord open_sweep(SweepRepository& repo, const SweepPlan& plan, const Shard
   s.shard_flights = shard_cases(plan.n_cases(), shard) * plan.n_controllers();
   s.version = version;
   s.git_commit = git_commit;
-  s.id = repo.create_sweep(s);
-  return *repo.get_sweep(s.id);
+  return s;
 }
 
 RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::StoreWriter& writer,
@@ -287,16 +293,18 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
   auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
   const FlyOptions fly{options.cancel, options.version, options.git_commit};
 
-  auto worker = [&] {
+  // Flies the next flight not yet recorded; false when there is none left, the sweep is
+  // cancelled, or a write failed.
+  auto fly_next = [&]() -> bool {
     try {
       while (!cancelled()) {
         const std::int64_t f = next.fetch_add(1);
-        if (f >= total) break;
+        if (f >= total) return false;
         const std::int64_t k = shard.index + (f / n_ctrl) * shard.count;
         const int c = static_cast<int>(f % n_ctrl);
         if (std::binary_search(recorded.begin(), recorded.end(), k * n_ctrl + c)) continue;
         std::optional<FlownFlight> flown = fly_flight(plan, k, c, fly);
-        if (!flown) break;
+        if (!flown) return false;
         const std::size_t bytes = flown->kept ? flown->kept->rows.data.size() * sizeof(double) : 0;
         std::optional<Batch> due;
         {
@@ -314,19 +322,38 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
           batch.bytes += bytes;
           due = take_batch(false);
         }
-        if (due && !post_batch(std::move(*due))) break;
+        if (due && !post_batch(std::move(*due))) return false;
+        return true;
       }
     } catch (const std::exception& e) {
       std::lock_guard lock(mutex);
       record_error(e.what());
     }
+    return false;
+  };
+  auto worker_done = [&] {
     std::lock_guard lock(mutex);
     --workers_left;
     changed.notify_all();
   };
 
+  const int n_workers = std::max(1, options.workers);
   std::vector<std::thread> threads;
-  for (int i = 0; i < std::max(1, options.workers); ++i) threads.emplace_back(worker);
+  std::function<void()> chain;  // one flight, then the next posted behind whatever waits
+  if (options.post_flight) {
+    chain = [&] {
+      if (!fly_next() || !options.post_flight(chain)) worker_done();
+    };
+    for (int i = 0; i < n_workers; ++i)
+      if (!options.post_flight(chain)) worker_done();
+  } else {
+    for (int i = 0; i < n_workers; ++i)
+      threads.emplace_back([&] {
+        while (fly_next()) {
+        }
+        worker_done();
+      });
+  }
   auto snapshot = [&] {
     SweepProgress p = progress;
     p.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();

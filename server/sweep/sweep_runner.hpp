@@ -67,6 +67,9 @@ std::size_t record_flights(store::RunRepository& runs, const std::string& sweep_
 bool record_flight(store::RunRepository& runs, const std::string& sweep_id, const SweepPlan& plan,
                    FlownFlight flight);
 
+/// A new sweep row for this plan and shard (queued, no id yet).
+SweepRecord new_sweep_record(const SweepPlan& plan, const Shard& shard, const std::string& version,
+                             const std::string& git_commit);
 /// The sweep row of this plan and shard: found (to resume it) or created (queued).
 SweepRecord open_sweep(SweepRepository& repo, const SweepPlan& plan, const Shard& shard,
                        const std::string& version, const std::string& git_commit);
@@ -82,8 +85,17 @@ struct SweepProgress {
   double rate = 0.0;  // flights flown per second by this call
 };
 
+/// Hands a task to a thread pool; false when the pool takes no more (the task is dropped).
+using PostTask = std::function<bool(std::function<void()>)>;
+
 struct RunnerOptions {
+  /// Flights in the air at once: on this many threads of run_sweep's own, or, with post_flight,
+  /// this many chains of tasks.
   int workers = 1;
+  /// Set: flights fly on that pool instead, one task per flight, each posting the next, so
+  /// other work queued there (a server's interactive runs) waits for one flight at most. The
+  /// pool must run each task it accepts; run_sweep returns once every chain has ended.
+  PostTask post_flight;
   Shard shard;
   /// Read between flights and every engine::kCancelCheckSteps steps within one: once true, the
   /// flights in the air are dropped, the recorded ones committed, and run_sweep returns.

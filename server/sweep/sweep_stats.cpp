@@ -68,7 +68,7 @@ double quantile_sorted(std::span<const double> sorted, double p) {
 }
 
 Summary summarize(std::span<const double> values) {
-  Summary s{values.size(), kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+  Summary s{values.size(), kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
   if (values.empty()) return s;
   double sum = 0.0;
   for (double v : values) sum += v;
@@ -83,7 +83,9 @@ Summary summarize(std::span<const double> values) {
   s.min = sorted.front();
   s.max = sorted.back();
   s.p5 = quantile_sorted(sorted, 0.05);
+  s.p25 = quantile_sorted(sorted, 0.25);
   s.p50 = quantile_sorted(sorted, 0.50);
+  s.p75 = quantile_sorted(sorted, 0.75);
   s.p95 = quantile_sorted(sorted, 0.95);
   return s;
 }

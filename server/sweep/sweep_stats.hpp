@@ -9,11 +9,12 @@
 
 namespace octosim::sweep {
 
-/// n, mean, sample standard deviation (n − 1), min, p5, p50, p95, max of a set of values.
+/// n, mean, sample standard deviation (n − 1), min, p5, p25, p50, p75, p95, max of a set of
+/// values (p25 and p75 bound a box plot's box).
 /// NaN for what n does not define (everything at n = 0, sd at n = 1).
 struct Summary {
   std::size_t n = 0;
-  double mean, sd, min, p5, p50, p95, max;
+  double mean, sd, min, p5, p25, p50, p75, p95, max;
 };
 
 /// The p-quantile (0 ≤ p ≤ 1) of ascending values by linear interpolation between order

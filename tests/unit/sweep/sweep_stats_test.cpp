@@ -19,9 +19,12 @@ TEST(SweepStatsTest, SummaryOfOneToTenByHand) {
   EXPECT_NEAR(s.sd, std::sqrt(82.5 / 9.0), kTight);  // Σ(x − 5.5)² = 82.5 over n − 1 = 9
   EXPECT_EQ(s.min, 1.0);
   EXPECT_EQ(s.max, 10.0);
-  // Type 7: h = (n − 1) p; p5: h = 0.45 → 1 + 0.45 (2 − 1); p50: h = 4.5; p95: h = 8.55.
+  // Type 7: h = (n − 1) p; p5: h = 0.45 → 1 + 0.45 (2 − 1); p25: h = 2.25 → 3.25; p50: h = 4.5;
+  // p75: h = 6.75 → 7.75; p95: h = 8.55.
   EXPECT_NEAR(s.p5, 1.45, kTight);
+  EXPECT_NEAR(s.p25, 3.25, kTight);
   EXPECT_NEAR(s.p50, 5.5, kTight);
+  EXPECT_NEAR(s.p75, 7.75, kTight);
   EXPECT_NEAR(s.p95, 9.55, kTight);
 }
 
