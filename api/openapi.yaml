@@ -8,6 +8,15 @@
         "schema": {
           "$ref": "#/components/schemas/RunId"
         }
+      },
+      "SweepId": {
+        "description": "a sweep's id (the same form as a run's)",
+        "in": "path",
+        "name": "id",
+        "required": true,
+        "schema": {
+          "$ref": "#/components/schemas/RunId"
+        }
       }
     },
     "responses": {
@@ -279,6 +288,79 @@
         ],
         "type": "object"
       },
+      "Flight": {
+        "properties": {
+          "case": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "config": {
+            "description": "its run config: POST it to /api/runs to fly it again with full telemetry",
+            "type": "object"
+          },
+          "controller": {
+            "type": "string"
+          },
+          "controller_index": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "error": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "metrics": {
+            "additionalProperties": {
+              "type": [
+                "number",
+                "null"
+              ]
+            },
+            "type": "object"
+          },
+          "params": {
+            "description": "pointer -> value",
+            "type": "object"
+          },
+          "run_id": {
+            "description": "the run of its kept telemetry",
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "sim_time": {
+            "description": "[s]",
+            "type": "number"
+          },
+          "status": {
+            "enum": [
+              "completed",
+              "diverged",
+              "crashed"
+            ],
+            "type": "string"
+          },
+          "success": {
+            "type": "boolean"
+          }
+        },
+        "required": [
+          "case",
+          "controller",
+          "controller_index",
+          "params",
+          "status",
+          "success",
+          "sim_time",
+          "metrics",
+          "error",
+          "run_id"
+        ],
+        "type": "object"
+      },
       "Health": {
         "properties": {
           "accepting": {
@@ -371,6 +453,81 @@
           "title",
           "status",
           "detail"
+        ],
+        "type": "object"
+      },
+      "Quantiles": {
+        "description": "over the flights whose value is defined; null for what n does not define",
+        "properties": {
+          "max": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "mean": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "min": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "n": {
+            "type": "integer"
+          },
+          "p25": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "p5": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "p50": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "p75": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "p95": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "sd": {
+            "type": [
+              "number",
+              "null"
+            ]
+          }
+        },
+        "required": [
+          "n",
+          "mean",
+          "sd",
+          "min",
+          "p5",
+          "p25",
+          "p50",
+          "p75",
+          "p95",
+          "max"
         ],
         "type": "object"
       },
@@ -2857,6 +3014,338 @@
         ],
         "type": "string"
       },
+      "Sweep": {
+        "allOf": [
+          {
+            "$ref": "#/components/schemas/SweepSummary"
+          }
+        ],
+        "properties": {
+          "aggregates": {
+            "properties": {
+              "controllers": {
+                "items": {
+                  "properties": {
+                    "completed": {
+                      "type": "integer"
+                    },
+                    "crashed": {
+                      "type": "integer"
+                    },
+                    "diverged": {
+                      "type": "integer"
+                    },
+                    "flights": {
+                      "type": "integer"
+                    },
+                    "label": {
+                      "type": "string"
+                    },
+                    "metrics": {
+                      "additionalProperties": {
+                        "$ref": "#/components/schemas/Quantiles"
+                      },
+                      "type": "object"
+                    },
+                    "success_ci95": {
+                      "type": "array"
+                    },
+                    "success_rate": {
+                      "type": [
+                        "number",
+                        "null"
+                      ]
+                    },
+                    "successes": {
+                      "type": "integer"
+                    }
+                  },
+                  "required": [
+                    "label",
+                    "flights",
+                    "success_rate",
+                    "success_ci95",
+                    "metrics"
+                  ],
+                  "type": "object"
+                },
+                "type": "array"
+              },
+              "paired": {
+                "description": "controller a minus controller b on the same cases, per metric: n, mean, sd, ci95",
+                "type": "array"
+              },
+              "worst": {
+                "type": "array"
+              }
+            },
+            "type": [
+              "object",
+              "null"
+            ]
+          },
+          "controllers": {
+            "description": "labels; a flight's controller_index indexes this",
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "metrics": {
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "params": {
+            "description": "the pointers a case sets",
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "spec",
+          "controllers",
+          "metrics",
+          "params",
+          "aggregates"
+        ],
+        "type": "object"
+      },
+      "SweepLinks": {
+        "additionalProperties": false,
+        "properties": {
+          "cancel": {
+            "type": "string"
+          },
+          "cases": {
+            "type": "string"
+          },
+          "progress": {
+            "type": "string"
+          },
+          "results_csv": {
+            "type": "string"
+          },
+          "self": {
+            "type": "string"
+          }
+        },
+        "required": [
+          "self",
+          "cases",
+          "results_csv",
+          "progress",
+          "cancel"
+        ],
+        "type": "object"
+      },
+      "SweepProgress": {
+        "additionalProperties": false,
+        "properties": {
+          "cases_done": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "cases_total": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "completed": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "crashed": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "diverged": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "elapsed_s": {
+            "description": "[s] while running",
+            "minimum": 0,
+            "type": "number"
+          },
+          "eta_s": {
+            "description": "time left at the current rate [s], while running",
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "flights_done": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "flights_total": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "fraction": {
+            "maximum": 1,
+            "minimum": 0,
+            "type": "number"
+          },
+          "queue_position": {
+            "description": "while queued: 1 is next; else 0",
+            "minimum": 0,
+            "type": "integer"
+          },
+          "rate_flights_per_s": {
+            "description": "flights per second, while running [1/s]",
+            "minimum": 0,
+            "type": "number"
+          },
+          "status": {
+            "$ref": "#/components/schemas/Status"
+          }
+        },
+        "required": [
+          "status",
+          "flights_done",
+          "flights_total",
+          "fraction",
+          "cases_done",
+          "cases_total",
+          "completed",
+          "diverged",
+          "crashed",
+          "rate_flights_per_s",
+          "elapsed_s",
+          "eta_s",
+          "queue_position"
+        ],
+        "type": "object"
+      },
+      "SweepSpec": {
+        "description": "many flights from one run config: base (a run config with scenario), controllers (each case flown by each, on the same draws), grid (JSON Pointer -> values, full factorial), random {n, seed, draws: pointer -> {dist: uniform|normal|loguniform|integer|choice, min, max, mean, sd, values}}, metrics, success {max_abs_error: {axis: m}}, telemetry (none | {every: N} | failures), max_cases. Every flight is validated as a run config before anything flies; errors name the spec's pointer.",
+        "properties": {
+          "base": {
+            "type": "object"
+          },
+          "controllers": {
+            "type": "array"
+          },
+          "grid": {
+            "type": "object"
+          },
+          "max_cases": {
+            "minimum": 1,
+            "type": "integer"
+          },
+          "metrics": {
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          },
+          "name": {
+            "type": "string"
+          },
+          "random": {
+            "type": "object"
+          },
+          "success": {
+            "type": "object"
+          },
+          "telemetry": {}
+        },
+        "required": [
+          "base"
+        ],
+        "type": "object"
+      },
+      "SweepSummary": {
+        "properties": {
+          "created_at": {
+            "type": "number"
+          },
+          "error": {
+            "type": [
+              "string",
+              "null"
+            ]
+          },
+          "finished_at": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "flights_recorded": {
+            "type": "integer"
+          },
+          "git_commit": {
+            "type": "string"
+          },
+          "id": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "links": {
+            "$ref": "#/components/schemas/SweepLinks"
+          },
+          "n_cases": {
+            "type": "integer"
+          },
+          "n_flights": {
+            "type": "integer"
+          },
+          "name": {
+            "type": "string"
+          },
+          "progress": {
+            "$ref": "#/components/schemas/SweepProgress"
+          },
+          "shard_count": {
+            "type": "integer"
+          },
+          "shard_flights": {
+            "type": "integer"
+          },
+          "shard_index": {
+            "type": "integer"
+          },
+          "spec": {
+            "description": "the normalised spec",
+            "type": "object"
+          },
+          "spec_hash": {
+            "type": "string"
+          },
+          "started_at": {
+            "type": [
+              "number",
+              "null"
+            ]
+          },
+          "status": {
+            "$ref": "#/components/schemas/Status"
+          },
+          "version": {
+            "type": "string"
+          }
+        },
+        "required": [
+          "id",
+          "name",
+          "status",
+          "spec_hash",
+          "created_at",
+          "started_at",
+          "finished_at",
+          "n_cases",
+          "n_flights",
+          "flights_recorded",
+          "error",
+          "progress",
+          "links"
+        ],
+        "type": "object"
+      },
       "Telemetry": {
         "additionalProperties": false,
         "properties": {
@@ -3509,6 +3998,503 @@
         "security": [],
         "summary": "the presets with their full configs"
       }
+    },
+    "/api/sweeps": {
+      "get": {
+        "operationId": "listSweeps",
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "properties": {
+                    "sweeps": {
+                      "items": {
+                        "$ref": "#/components/schemas/SweepSummary"
+                      },
+                      "type": "array"
+                    }
+                  },
+                  "required": [
+                    "sweeps"
+                  ],
+                  "type": "object"
+                }
+              }
+            },
+            "description": "sweeps"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "every sweep, newest first"
+      },
+      "post": {
+        "operationId": "createSweep",
+        "requestBody": {
+          "content": {
+            "application/json": {
+              "schema": {
+                "$ref": "#/components/schemas/SweepSpec"
+              }
+            }
+          },
+          "required": true
+        },
+        "responses": {
+          "202": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/SweepSummary"
+                }
+              }
+            },
+            "description": "queued"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "415": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          },
+          "503": {
+            "$ref": "#/components/responses/Problem"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "queue a sweep (validated whole first)"
+      }
+    },
+    "/api/sweeps/import": {
+      "post": {
+        "operationId": "importSweep",
+        "requestBody": {
+          "content": {
+            "application/octet-stream": {
+              "schema": {
+                "format": "binary",
+                "type": "string"
+              }
+            },
+            "application/vnd.sqlite3": {
+              "schema": {
+                "format": "binary",
+                "type": "string"
+              }
+            }
+          },
+          "required": true
+        },
+        "responses": {
+          "201": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "properties": {
+                    "flights_added": {
+                      "type": "integer"
+                    },
+                    "ids": {
+                      "items": {
+                        "$ref": "#/components/schemas/RunId"
+                      },
+                      "type": "array"
+                    },
+                    "links": {
+                      "type": "array"
+                    }
+                  },
+                  "required": [
+                    "ids",
+                    "flights_added"
+                  ],
+                  "type": "object"
+                }
+              }
+            },
+            "description": "imported"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "415": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "add the sweeps of a sweep file (octosim sweep run/merge's sweep.db) to the server: idempotent"
+      }
+    },
+    "/api/sweeps/{id}": {
+      "delete": {
+        "operationId": "deleteSweep",
+        "responses": {
+          "204": {
+            "description": "deleted"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "delete a finished sweep, its flights and their kept runs"
+      },
+      "get": {
+        "operationId": "getSweep",
+        "parameters": [
+          {
+            "description": "false: without them (cheaper)",
+            "in": "query",
+            "name": "aggregates",
+            "schema": {
+              "type": "boolean"
+            }
+          },
+          {
+            "description": "the metric ranking the worst flights (default: the first)",
+            "in": "query",
+            "name": "worst_by",
+            "schema": {
+              "type": "string"
+            }
+          },
+          {
+            "in": "query",
+            "name": "worst_n",
+            "schema": {
+              "maximum": 1000,
+              "minimum": 0,
+              "type": "integer"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Sweep"
+                }
+              }
+            },
+            "description": "the sweep"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "a sweep: progress, spec, aggregates per controller and paired, worst flights"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        }
+      ]
+    },
+    "/api/sweeps/{id}/cancel": {
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        }
+      ],
+      "post": {
+        "operationId": "cancelSweep",
+        "responses": {
+          "202": {
+            "description": "cancelling"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "stop a queued or running sweep (its recorded flights stay)"
+      }
+    },
+    "/api/sweeps/{id}/cases": {
+      "get": {
+        "operationId": "listSweepCases",
+        "parameters": [
+          {
+            "description": "case (default) or one of the sweep's metrics; undefined values last",
+            "in": "query",
+            "name": "sort",
+            "schema": {
+              "type": "string"
+            }
+          },
+          {
+            "in": "query",
+            "name": "order",
+            "schema": {
+              "enum": [
+                "asc",
+                "desc"
+              ],
+              "type": "string"
+            }
+          },
+          {
+            "in": "query",
+            "name": "controller",
+            "schema": {
+              "minimum": 0,
+              "type": "integer"
+            }
+          },
+          {
+            "in": "query",
+            "name": "status",
+            "schema": {
+              "enum": [
+                "completed",
+                "diverged",
+                "crashed"
+              ],
+              "type": "string"
+            }
+          },
+          {
+            "in": "query",
+            "name": "limit",
+            "schema": {
+              "maximum": 1000,
+              "minimum": 1,
+              "type": "integer"
+            }
+          },
+          {
+            "in": "query",
+            "name": "offset",
+            "schema": {
+              "minimum": 0,
+              "type": "integer"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "properties": {
+                    "cases": {
+                      "items": {
+                        "$ref": "#/components/schemas/Flight"
+                      },
+                      "type": "array"
+                    },
+                    "offset": {
+                      "type": "integer"
+                    },
+                    "total": {
+                      "type": "integer"
+                    }
+                  },
+                  "required": [
+                    "total",
+                    "offset",
+                    "cases"
+                  ],
+                  "type": "object"
+                }
+              }
+            },
+            "description": "a page"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "the recorded flights, paged, sortable by any of the sweep's metrics"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        }
+      ]
+    },
+    "/api/sweeps/{id}/cases/{case}/{controller}": {
+      "get": {
+        "operationId": "getSweepFlight",
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Flight"
+                }
+              }
+            },
+            "description": "the flight"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "one flight with its run config"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        },
+        {
+          "in": "path",
+          "name": "case",
+          "required": true,
+          "schema": {
+            "minimum": 0,
+            "type": "integer"
+          }
+        },
+        {
+          "description": "its index in the sweep's controllers",
+          "in": "path",
+          "name": "controller",
+          "required": true,
+          "schema": {
+            "minimum": 0,
+            "type": "integer"
+          }
+        }
+      ]
+    },
+    "/api/sweeps/{id}/progress": {
+      "get": {
+        "operationId": "streamSweepProgress",
+        "responses": {
+          "200": {
+            "content": {
+              "text/event-stream": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            },
+            "description": "an event stream"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "server-sent events: `progress` (SweepProgress) on each change, `end` ({status}) once the sweep is over"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        }
+      ]
+    },
+    "/api/sweeps/{id}/results.csv": {
+      "get": {
+        "operationId": "getSweepCsv",
+        "responses": {
+          "200": {
+            "content": {
+              "text/csv": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            },
+            "description": "CSV"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "one row per flight (case, controller, parameters, status, success, metrics, error), streamed; the same as octosim sweep report --csv"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/SweepId"
+        }
+      ]
     },
     "/api/telemetry/columns": {
       "get": {

@@ -38,8 +38,9 @@ void HttpSession::run() {
 void HttpSession::do_read() {
   if (shared_->stopping) return do_close();
   parser_.emplace();
-  body_limit_ = shared_->options.body_limit;
-  parser_->body_limit(body_limit_);
+  // Until the target is known, the largest limit: Beast checks a Content-Length against it as
+  // soon as the header is parsed. on_header sets the target's own.
+  parser_->body_limit(std::max(shared_->options.body_limit, shared_->options.import_body_limit));
   parser_->header_limit(static_cast<std::uint32_t>(shared_->options.header_limit));
   stream_.expires_after(first_request_ ? shared_->options.read_timeout : shared_->options.idle_timeout);
   first_request_ = false;
@@ -51,11 +52,13 @@ void HttpSession::do_read() {
 void HttpSession::on_header(beast::error_code ec, std::size_t n) {
   if (ec) return on_read(ec, n);
   const auto target = parser_->get().target();
-  if (parser_->get().method() == bhttp::verb::post &&
-      target.substr(0, target.find('?')) == "/api/sweeps/import") {
-    body_limit_ = std::max(shared_->options.body_limit, shared_->options.import_body_limit);
-    parser_->body_limit(body_limit_);
-  }
+  const bool import = parser_->get().method() == bhttp::verb::post &&
+                      target.substr(0, target.find('?')) == "/api/sweeps/import";
+  body_limit_ = import ? std::max(shared_->options.body_limit, shared_->options.import_body_limit)
+                       : shared_->options.body_limit;
+  parser_->body_limit(body_limit_);  // a chunked body is held to it as it comes
+  if (parser_->content_length() && *parser_->content_length() > body_limit_)
+    return on_read(bhttp::error::body_limit, 0);
   auto self = shared_from_this();
   auto read_body = [self] {
     bhttp::async_read(self->stream_, self->buffer_, *self->parser_,

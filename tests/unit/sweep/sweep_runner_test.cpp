@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <sstream>
 
 #include "store/database.hpp"
@@ -152,6 +154,51 @@ TEST(SweepRunnerTest, ResultsDoNotDependOnWorkersShardsOrOrder) {
     EXPECT_EQ(SweepRepository(out).get_sweep(m.sweep_id)->status, RunStatus::completed);
   }
   EXPECT_EQ(csv_of(dir / "merged.db"), whole);
+}
+
+TEST(SweepRunnerTest, FlightsPostedToAPoolGiveTheSameResults) {
+  TempDir dir;
+  const SweepPlan plan = plan_of(small_spec());
+  RunnerOptions threads;
+  threads.workers = 2;
+  fly(dir / "threads.db", plan, threads);
+
+  // A pool of two threads taking one task per flight, as a server's engine does; every task it
+  // is given counted, so the chains are seen to post one flight at a time.
+  boost::asio::thread_pool pool(2);
+  std::atomic<int> tasks{0};
+  RunnerOptions posted;
+  posted.workers = 2;
+  posted.post_flight = [&](std::function<void()> task) {
+    ++tasks;
+    boost::asio::post(pool, std::move(task));
+    return true;
+  };
+  const Flown f = fly(dir / "posted.db", plan, posted);
+  pool.join();
+  EXPECT_EQ(f.summary.status, RunStatus::completed);
+  EXPECT_EQ(f.summary.progress.flights_done, 24);
+  EXPECT_EQ(tasks.load(), 24 + 2);  // one per flight, and each chain's last look finding none left
+  EXPECT_EQ(csv_of(dir / "posted.db"), csv_of(dir / "threads.db"));
+}
+
+TEST(SweepRunnerTest, APoolThatRefusesEndsTheSweepAsFailedNotHung) {
+  TempDir dir;
+  const SweepPlan plan = plan_of(small_spec());
+  boost::asio::thread_pool pool(1);
+  std::atomic<int> accepted{0};
+  RunnerOptions o;
+  o.workers = 2;
+  o.post_flight = [&](std::function<void()> task) {
+    if (accepted.fetch_add(1) >= 5) return false;  // a pool shutting down after 5 tasks
+    boost::asio::post(pool, std::move(task));
+    return true;
+  };
+  const Flown f = fly(dir / "refused.db", plan, o);
+  pool.join();
+  EXPECT_EQ(f.summary.status, RunStatus::failed);
+  EXPECT_LT(f.summary.progress.flights_done, 24);
+  EXPECT_GT(f.summary.progress.flights_done, 0);
 }
 
 TEST(SweepRunnerTest, AMissingShardIsNamedAndADifferentSpecRefused) {
