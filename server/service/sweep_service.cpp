@@ -174,13 +174,20 @@ struct SweepService::Impl {
     v.flights_done = rec.flights_recorded;
     v.cases_total = rec.n_cases;
     const int n_ctrl = rec.n_cases > 0 ? static_cast<int>(rec.n_flights / rec.n_cases) : 1;
-    if (cases && rec.shard_count == 1)
+    if (rec.flights_recorded >= rec.shard_flights)
+      v.cases_done = rec.n_cases;  // all there: no need to count
+    else if (cases && rec.shard_count == 1)
       v.cases_done =
           rec.n_cases - static_cast<std::int64_t>(repo.incomplete_cases(rec.id, rec.n_cases, n_ctrl).size());
     for (const auto& [status, n] : repo.count_by_status(rec.id)) {
       if (status == sweep::FlightStatus::completed) v.completed = n;
       if (status == sweep::FlightStatus::diverged) v.diverged = n;
       if (status == sweep::FlightStatus::crashed) v.crashed = n;
+    }
+    if (rec.started_at && rec.finished_at && *rec.finished_at > *rec.started_at) {
+      // A finished sweep's pace, from its stored times (a resumed one's include the pause).
+      v.elapsed_s = *rec.finished_at - *rec.started_at;
+      v.rate = static_cast<double>(v.flights_done) / v.elapsed_s;
     }
     std::lock_guard lock(mu);
     if (active && active->id == rec.id) {

@@ -167,8 +167,8 @@ class SpecReader {
 
   void read(const json& doc, SweepSpec& s) {
     if (!doc.is_object()) return error("", "the sweep spec must be a JSON object, " + got(doc));
-    static const std::set<std::string> kKnown = {"name",    "base",    "controllers", "grid",     "random",
-                                                 "metrics", "success", "telemetry",   "max_cases"};
+    static const std::set<std::string> kKnown = {"name", "base",    "controllers", "grid",      "random",
+                                                 "same", "metrics", "success",     "telemetry", "max_cases"};
     for (auto it = doc.begin(); it != doc.end(); ++it)
       if (!kKnown.contains(it.key())) error("/" + escape_pointer_token(it.key()), "unknown field");
     if (auto it = doc.find("name"); it != doc.end()) {
@@ -181,6 +181,7 @@ class SpecReader {
     read_controllers(doc, s);
     read_grid(doc, s);
     read_random(doc, s);
+    read_same(doc, s);
     read_metrics(doc, s);
     read_success(doc, s);
     read_telemetry(doc, s);
@@ -499,11 +500,37 @@ class SpecReader {
   }
 
   /// A pointer set twice, or a field and something inside it, cannot both be set by a case.
+  void read_same(const json& doc, SweepSpec& s) {
+    auto it = doc.find("same");
+    if (it == doc.end()) return;
+    if (!it->is_object())
+      return error("/same",
+                   "must be an object: JSON Pointer -> the grid's or the draws' pointer, " + got(*it));
+    for (auto e = it->begin(); e != it->end(); ++e) {
+      const std::string where = "/same/" + escape_pointer_token(e.key());
+      if (!pointer_key(e.key(), where)) continue;
+      if (!e->is_string()) {
+        error(where, "must be a pointer of the grid or of the draws, " + got(*e));
+        continue;
+      }
+      const std::string& src = e->get_ref<const std::string&>();
+      const bool known =
+          std::any_of(s.grid.begin(), s.grid.end(), [&](const GridAxis& g) { return g.pointer == src; }) ||
+          std::any_of(s.draws.begin(), s.draws.end(), [&](const RandomDraw& d) { return d.pointer == src; });
+      if (!known) {
+        error(where, "must be a pointer of the grid or of the draws, got \"" + src + "\"");
+        continue;
+      }
+      s.same.push_back({e.key(), src});
+    }
+  }
+
   void check_overlaps(const SweepSpec& s) {
     std::vector<std::pair<std::string, std::string>> all;  // run pointer, spec pointer
     for (const auto& g : s.grid) all.emplace_back(g.pointer, "/grid/" + escape_pointer_token(g.pointer));
     for (const auto& d : s.draws)
       all.emplace_back(d.pointer, "/random/draws/" + escape_pointer_token(d.pointer));
+    for (const auto& m : s.same) all.emplace_back(m.pointer, "/same/" + escape_pointer_token(m.pointer));
     for (std::size_t i = 0; i < all.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
         if (under(all[i].first, all[j].first) || under(all[j].first, all[i].first))
@@ -617,15 +644,22 @@ json to_json(const SweepSpec& s) {
   json telemetry = "none";
   if (s.telemetry.keep == TelemetryKeep::failures) telemetry = "failures";
   if (s.telemetry.keep == TelemetryKeep::every) telemetry = {{"every", s.telemetry.every}};
-  return {{"name", s.name},
-          {"base", s.base},
-          {"controllers", s.controllers},
-          {"grid", grid},
-          {"random", {{"n", s.n_random}, {"seed", s.seed}, {"draws", draws}}},
-          {"metrics", s.metrics},
-          {"success", {{"max_abs_error", mae}}},
-          {"telemetry", telemetry},
-          {"max_cases", s.max_cases}};
+  json out = {{"name", s.name},
+              {"base", s.base},
+              {"controllers", s.controllers},
+              {"grid", grid},
+              {"random", {{"n", s.n_random}, {"seed", s.seed}, {"draws", draws}}},
+              {"metrics", s.metrics},
+              {"success", {{"max_abs_error", mae}}},
+              {"telemetry", telemetry},
+              {"max_cases", s.max_cases}};
+  // Only when given: the spec hash of a sweep without it stays what it was before "same" was.
+  if (!s.same.empty()) {
+    json same = json::object();
+    for (const auto& m : s.same) same[m.pointer] = m.source;
+    out["same"] = std::move(same);
+  }
+  return out;
 }
 
 std::string spec_hash(const SweepSpec& spec) {
@@ -654,6 +688,15 @@ PlanResult SweepPlan::make(SweepSpec spec, const SweepLimits& limits) {
     p.draw_tokens_.push_back(split_pointer(d.pointer, why).value_or(std::vector<std::string>{}));
     p.draw_streams_.push_back(stream_of(d.pointer));
     p.param_pointers_.push_back(d.pointer);
+  }
+  for (const auto& m : s.same) {
+    p.same_tokens_.push_back(split_pointer(m.pointer, why).value_or(std::vector<std::string>{}));
+    std::pair<bool, std::size_t> src{false, 0};
+    for (std::size_t i = 0; i < s.grid.size(); ++i)
+      if (s.grid[i].pointer == m.source) src = {true, i};
+    for (std::size_t j = 0; j < s.draws.size(); ++j)
+      if (s.draws[j].pointer == m.source) src = {false, j};
+    p.same_sources_.push_back(src);
   }
 
   // Each controller's base: base + controller, parsed once.
@@ -785,6 +828,11 @@ std::optional<FieldError> SweepPlan::flight_document(std::int64_t k, int c, json
   const std::int64_t r = k % random_size();
   for (std::size_t j = 0; j < spec_.draws.size(); ++j)
     if (auto e = set_at(out, expanded, draw_tokens_[j], draw_value(j, r))) return e;
+  for (std::size_t m = 0; m < spec_.same.size(); ++m) {
+    const auto [grid, i] = same_sources_[m];
+    const json value = grid ? spec_.grid[i].values[grid_index(k, i)] : draw_value(i, r);
+    if (auto e = set_at(out, expanded, same_tokens_[m], value)) return e;
+  }
   return std::nullopt;
 }
 
@@ -802,6 +850,8 @@ std::string SweepPlan::spec_pointer(int c, const std::string& e, std::string_vie
                                     std::int64_t k) const {
   for (const auto& d : spec_.draws)
     if (under(e, d.pointer) || under(d.pointer, e)) return "/random/draws/" + escape_pointer_token(d.pointer);
+  for (const auto& m : spec_.same)
+    if (under(e, m.pointer) || under(m.pointer, e)) return "/same/" + escape_pointer_token(m.pointer);
   for (std::size_t i = 0; i < spec_.grid.size(); ++i) {
     const std::string& p = spec_.grid[i].pointer;
     const std::string key = "/grid/" + escape_pointer_token(p);

@@ -7,6 +7,7 @@
 ///    "random": {"n": 100, "seed": 7, "draws": {"/faults/0/t": {"dist": "uniform", "min": 10, "max": 30}}},
 ///    "metrics": ["rmse/x", "max_abs_error/x"],                  default: default_metrics()
 ///    "success": {"max_abs_error": {"x": 0.1, "y": 0.1, "z": 0.1}},
+///    "same": {"/plant/Iy": "/plant/Ix"},                          a field moved with a grid axis or draw
 ///    "telemetry": "none",                                       or {"every": N} or "failures"
 ///    "max_cases": 100000}
 ///
@@ -80,6 +81,14 @@ struct GridAxis {
   std::vector<nlohmann::json> values;
 };
 
+/// A field that takes, in every case, the value a grid axis or a draw sets elsewhere: `"same":
+/// {"/controller/y/c": "/controller/x/c"}` moves y's gain with x's (one axis of the study, not
+/// two). Not a parameter of its own (the CSV's columns are the grid's and the draws').
+struct SameAs {
+  std::string pointer;  // into the run config
+  std::string source;   // a pointer of the grid or of the draws
+};
+
 /// What telemetry a flight keeps: none (metrics only), every flight's rows one every N control
 /// steps (its record_every set to N), or the rows of the flights that are not a success (at the
 /// flight's own record_every).
@@ -114,6 +123,7 @@ struct SweepSpec {
   std::int64_t n_random = 0;
   std::uint64_t seed = 1;
   std::vector<RandomDraw> draws;  // sorted by pointer
+  std::vector<SameAs> same;       // sorted by pointer
   std::vector<std::string> metrics;
   SuccessRule success;
   TelemetryPolicy telemetry;
@@ -194,7 +204,8 @@ class SweepPlan {
   std::vector<nlohmann::json> expanded_;  // per controller: that, normalised (to_json)
   std::vector<std::string> labels_;
   std::vector<std::string> param_pointers_;
-  std::vector<std::vector<std::string>> grid_tokens_, draw_tokens_;
+  std::vector<std::vector<std::string>> grid_tokens_, draw_tokens_, same_tokens_;
+  std::vector<std::pair<bool, std::size_t>> same_sources_;  // (a grid axis?, its index) per same
   std::vector<std::uint64_t> draw_streams_;
 };
 

@@ -271,6 +271,51 @@ TEST(SweepSpecTest, NormalisedSpecReadsBackWithTheSameHash) {
 
 // --- Bad input: each names its place in the spec ------------------------------------------------
 
+TEST(SweepSpecTest, SameMovesAFieldWithAGridAxisOrADraw) {
+  json doc = minimal();
+  doc["grid"] = {{"/controller/pid/x/kp", {1.0, 2.0, 3.0}}};
+  doc["random"] = {
+      {"n", 4}, {"seed", 3}, {"draws", {{"/plant/Ix", {{"dist", "uniform"}, {"min", 0.03}, {"max", 0.06}}}}}};
+  doc["same"] = {{"/controller/pid/y/kp", "/controller/pid/x/kp"}, {"/plant/Iy", "/plant/Ix"}};
+  const SweepPlan plan = plan_of(doc);
+  EXPECT_EQ(plan.n_cases(), 12);  // one axis of 3, not two: y's gain is not crossed with x's
+  EXPECT_EQ(plan.param_pointers(), (std::vector<std::string>{"/controller/pid/x/kp", "/plant/Ix"}));
+  for (std::int64_t k = 0; k < plan.n_cases(); ++k) {
+    json d;
+    ASSERT_FALSE(plan.flight_document(k, 0, d).has_value());
+    EXPECT_EQ(d["controller"]["pid"]["y"]["kp"], d["controller"]["pid"]["x"]["kp"]) << k;
+    EXPECT_EQ(d["plant"]["Iy"], d["plant"]["Ix"]) << k;
+    EXPECT_EQ(d["plant"]["Ix"], plan.params(k)["/plant/Ix"]) << k;
+  }
+  // It is part of the spec (and its hash), and reads back as it was.
+  const json norm = to_json(plan.spec());
+  EXPECT_EQ(norm["same"]["/plant/Iy"], "/plant/Ix");
+  EXPECT_EQ(spec_hash(parse_sweep_spec(norm).spec.value()), plan.hash());
+  json without = doc;
+  without.erase("same");
+  EXPECT_NE(plan_of(without).hash(), plan.hash());
+  EXPECT_FALSE(to_json(plan_of(without).spec()).contains("same"));  // older specs keep their hash
+}
+
+TEST(SweepSpecBadInputTest, SameNeedsAGridOrDrawSourceAndAFieldOfItsOwn) {
+  json doc = minimal();
+  doc["grid"] = {{"/plant/mass", {1.4, 1.8}}};
+  doc["same"] = {{"/plant/Iy", "/plant/Ix"}};
+  FieldError e = first_error(doc);
+  EXPECT_EQ(e.pointer, "/same/~1plant~1Iy");
+  EXPECT_NE(e.detail.find("grid or of the draws"), std::string::npos) << e.detail;
+  doc["same"] = {{"/plant/mass", "/plant/mass"}};
+  e = first_error(doc);
+  EXPECT_EQ(e.pointer, "/same/~1plant~1mass");
+  EXPECT_NE(e.detail.find("overlaps"), std::string::npos) << e.detail;
+  doc["same"] = {{"/plant/Iy", 3}};
+  EXPECT_EQ(first_error(doc).pointer, "/same/~1plant~1Iy");
+  // A value the target field rejects names the same entry.
+  doc["grid"] = {{"/plant/Ix", {0.04, 2e9}}};
+  doc["same"] = {{"/plant/nope", "/plant/Ix"}};
+  EXPECT_EQ(first_error(doc).pointer, "/same/~1plant~1nope");
+}
+
 TEST(SweepSpecBadInputTest, UnknownPointer) {
   json doc = minimal();
   doc["grid"] = {{"/plant/mas", json::array({1.0})}};
