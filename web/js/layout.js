@@ -6,7 +6,7 @@
 // CSS-ordered, so the keyboard order is the visual order. Every panel body is watched with a
 // ResizeObserver and its owner told (plots and the 3D view size themselves to their panel).
 
-const kKey = 'octosim.layout.v2';  // {live: arrangement, replay: arrangement}
+const kKey = 'octosim.layout.v2';  // {live: arrangement, replay: arrangement, sweeps: arrangement}
 const kCols = 12;
 const kRow = 40;   // px per grid row (CSS grid-auto-rows)
 const kGap = 8;    // px (CSS gap)
@@ -34,6 +34,17 @@ export const kDefaultLayouts = {
       view: [7, 7], thrusts: [5, 3], events: [5, 4], 'plot-position': [6, 6], 'plot-attitude': [6, 6],
       'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], details: [12, 8], 'plot-ghat': [6, 6], 'plot-Fhat': [6, 6],
       commands: [5, 9],
+    },
+    collapsed: [],
+  },
+  // The Sweeps view: the builder beside the list, the progress and the box plots; then the
+  // success rates and the scatter, the case table and the paired differences.
+  sweeps: {
+    order: ['sweep-builder', 'sweep-list', 'sweep-progress', 'sweep-boxplot', 'sweep-success', 'sweep-scatter',
+      'sweep-cases', 'sweep-paired'],
+    size: {
+      'sweep-builder': [5, 17], 'sweep-list': [7, 5], 'sweep-progress': [7, 4], 'sweep-boxplot': [7, 8],
+      'sweep-success': [5, 8], 'sweep-scatter': [7, 8], 'sweep-cases': [12, 10], 'sweep-paired': [12, 6],
     },
     collapsed: [],
   },

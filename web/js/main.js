@@ -1,8 +1,9 @@
 // The dashboard's wiring: api.js (REST), stream.js (a run's WebSocket), launcher.js (the form),
 // history.js (run list and details), layout.js (the panels), view3d.js (three.js), plots.js
 // (uPlot), thrusts.js (bars), commands.js (live commands), playhead.js (the one playhead),
-// events.js (the events list), compare.js (runs side by side). Views: Live (a run flying, with
-// commands), Replay (a finished run from stored telemetry), Compare. One animation loop draws;
+// events.js (the events list), compare.js (runs side by side), sweeps.js (the Sweeps view's
+// panels). Views: Live (a run flying, with commands), Replay (a finished run from stored
+// telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One animation loop draws;
 // data arrive on their own and only mark the views dirty; plots are redrawn at most at the run's
 // stream rate. Column positions always come from the server (hello `columns` or the telemetry
 // JSON's `columns`).
@@ -16,6 +17,7 @@ import { PanelLayout } from './layout.js';
 import { Playhead } from './playhead.js';
 import { Plots } from './plots.js';
 import { RunStream } from './stream.js';
+import { Sweeps } from './sweeps.js';
 import { ThrustBars } from './thrusts.js';
 import { Trace } from './telemetry.js';
 import { View3D } from './view3d.js';
@@ -116,6 +118,7 @@ class App {
       resized: (id) => {
         if (id === 'view') this.view.resize();
         else if (id.startsWith('plot-')) this.plots.resize(id);
+        else if (id.startsWith('sweep-')) this.sweeps?.resized(id);
       },
     });
     this.plots = new Plots(this.panelsEl, bodyOf, {
@@ -137,6 +140,7 @@ class App {
     this.launcher = new Launcher($('#launch-form'), (run) => this.#launched(run), this.report);
     this.playhead = new Playhead($('#playhead'), (t) => this.#seek(t));
     this.compare = new Compare($('#compare-result'), this.report);
+    this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
     this.runs = new RunList($('#runs-root'), $('#run-details'), {
       open: (s) => this.open(s),
       checked: () => {},
@@ -170,7 +174,7 @@ class App {
     document.addEventListener('keydown', (ev) => this.#key(ev));
 
     this.mode = 'idle';         // idle | live | replay
-    this.viewName = 'live';     // live | replay | compare
+    this.viewName = 'live';     // live | replay | compare | sweeps
     this.runId = null;
     this.config = null;
     this.summary = null;        // {name, scenario, controller, status, paused}
@@ -201,7 +205,7 @@ class App {
     this.runs.start();
     for (;;) {
       try {
-        await this.launcher.load();
+        await Promise.all([this.launcher.load(), this.sweeps.load()]);
         break;
       } catch (e) {
         this.report(`cannot load scenarios: ${e.message}; retrying`, 'bad');
@@ -212,6 +216,11 @@ class App {
     const m = /run=([\w-]+)/.exec(location.hash);
     if (m) {
       try { this.open(await api.run(m[1])); } catch { /* an old link */ }
+    }
+    const sw = /sweep=([\w-]+)/.exec(location.hash);
+    if (sw) {
+      this.#setView('sweeps');
+      this.sweeps.select(sw[1]);
     }
   }
 
@@ -231,6 +240,7 @@ class App {
     savePrefs(this.prefs);
     this.plots.setFontScale(on ? 1.3 : 1);
     if (on && this.viewName === 'compare') this.#setView(this.mode === 'replay' ? 'replay' : 'live');
+    if (this.viewName === 'sweeps') requestAnimationFrame(() => { this.sweeps.resized('sweep-boxplot'); this.sweeps.resized('sweep-scatter'); });
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
   }
 
@@ -252,9 +262,10 @@ class App {
   }
 
   // The tabs: Live goes to the run flying (the one shown, else the newest running one), Replay to
-  // the run shown if finished (else the newest finished one), Compare to the last comparison.
+  // the run shown if finished (else the newest finished one), Compare to the last comparison,
+  // Sweeps to the sweeps (the run shown stays as it is, behind).
   async #tab(view) {
-    if (view === 'compare') { this.#setView('compare'); return; }
+    if (view === 'compare' || view === 'sweeps') { this.#setView(view); return; }
     if (view === this.mode) { this.#setView(view); return; }
     let list = [];
     try { list = (await api.listRuns(50)).runs ?? []; } catch { /* offline: say so below */ }
@@ -277,9 +288,11 @@ class App {
     if (compare && !$('#compare-result').childElementCount) {
       $('#compare-result').textContent = 'Tick two or more finished runs in the run list and press "Compare selected".';
     }
-    $('#playhead').hidden = compare || !this.trace;
+    const sweeps = view === 'sweeps';
+    $('#playhead').hidden = compare || sweeps || !this.trace;
     $('#empty-view').hidden = true;
     if (!compare) this.layout.show(view);
+    this.sweeps.setVisible(sweeps);
     document.body.dataset.view = view;
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
   }
@@ -334,7 +347,7 @@ class App {
     this.events.set(this.eventsList);
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
     this.viewDirty = this.plotDirty = true;
-    $('#playhead').hidden = this.viewName === 'compare';
+    $('#playhead').hidden = this.viewName === 'compare' || this.viewName === 'sweeps';
   }
 
   #addEvent(ev) {
@@ -441,12 +454,14 @@ class App {
 
   /** Replay from stored telemetry, with the playhead at the start or the end. */
   async replayRun(id, at = 'start') {
+    // A live run that ends while the Sweeps view is shown goes on to its replay behind it.
+    const behind = at === 'end' && this.viewName === 'sweeps';
     this.#stop();
     const seq = this.seq;
     this.mode = 'replay';
     this.runId = id;
     $('#view3d').dataset.run = id;
-    this.#setView('replay');
+    if (!behind) this.#setView('replay');
     this.status.set('run', `run ${id}: loading telemetry`);
     this.status.set('conn', '');
     let run, tel;
@@ -492,6 +507,8 @@ class App {
     const typing = t.closest?.('select, textarea, [contenteditable=""], [contenteditable="true"]') ||
       (t.tagName === 'INPUT' && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(t.type));
     if (typing) return;
+    // The Sweeps view has no playhead and no live run in front: only p and s apply there.
+    if (this.viewName === 'sweeps' && !['p', 'P', 's', 'S'].includes(ev.key)) return;
     const onControl = t.closest?.('button, a, [role=tab], [role=grid], [tabindex="0"]');
     const k = ev.key;
     if (k === ' ' && !onControl) {
