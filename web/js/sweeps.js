@@ -51,6 +51,7 @@ export class Sweeps {
     this.metric = null;
     this.scatterMetric = null;
     this.param = null;
+    this.picked = { box: false, scatter: false };   // a metric chosen by the user is kept
     this.es = null;
     this.events = 0;            // progress events received for the selected sweep
     this.timer = 0;
@@ -305,7 +306,7 @@ export class Sweeps {
     this.boxTable = el('div', { class: 'sw-scroll' });
     this.boxNote = el('span', { class: 'hint', 'data-testid': 'results-note' });
     this.bodyOf('sweep-boxplot').append(el('div', { class: 'sw-controls' }, mLab, this.boxNote), this.boxHost, this.boxTable);
-    m.addEventListener('change', () => { this.metric = m.value; this.#renderBox(); this.#renderPaired(); });
+    m.addEventListener('change', () => { this.metric = m.value; this.picked.box = true; this.#renderBox(); this.#renderPaired(); });
 
     this.successHost = el('div', {});
     this.bodyOf('sweep-success').append(this.successHost);
@@ -320,7 +321,7 @@ export class Sweeps {
     this.legend = el('div', { class: 'sw-legend' });
     this.scatterNote = el('span', { class: 'hint', 'data-testid': 'scatter-note' });
     this.bodyOf('sweep-scatter').append(el('div', { class: 'sw-controls' }, smLab, spLab, this.scatterNote), this.scatterHost, this.legend);
-    sm.addEventListener('change', () => { this.scatterMetric = sm.value; this.#renderScatter(); });
+    sm.addEventListener('change', () => { this.scatterMetric = sm.value; this.picked.scatter = true; this.#renderScatter(); });
     sp.addEventListener('change', () => { this.param = sp.value; this.#renderScatter(); });
   }
 
@@ -344,8 +345,10 @@ export class Sweeps {
     if (seq !== this.seq || id !== this.selected) return;
     this.detail = d;
     const metrics = d.metrics ?? [];
-    if (!metrics.includes(this.metric)) this.metric = firstSpread(d);
-    if (!metrics.includes(this.scatterMetric)) this.scatterMetric = this.metric;
+    // Until one is chosen, the metric shown is the first whose values spread (read again when the
+    // sweep ends: a running sweep's first flights may not spread yet).
+    if (!this.picked.box || !metrics.includes(this.metric)) this.metric = firstSpread(d);
+    if (!this.picked.scatter || !metrics.includes(this.scatterMetric)) this.scatterMetric = this.metric;
     const params = [...(d.params ?? []), 'case'];
     if (!params.includes(this.param)) this.param = params[0];
     const opt = (m) => new Option(metricTitle(m), m);
@@ -356,6 +359,8 @@ export class Sweeps {
     this.paramSel.replaceChildren(...params.map((p) => new Option(p === 'case' ? 'case number' : p, p)));
     this.paramSel.value = this.param;
     const done = kSweepFinished.has(d.status);
+    // What the results show, for tests and for scripts reading the page.
+    Object.assign(this.bodyOf('sweep-boxplot').dataset, { sweep: id, final: String(done) });
     this.boxNote.textContent = done ? `${fmtInt(d.flights_recorded ?? 0)} flights` : `partial: ${fmtInt(d.flights_recorded ?? 0)} of ${fmtInt(d.n_flights)} flights so far (refreshed when it ends)`;
     this.#renderBox();
     this.#renderSuccess();
