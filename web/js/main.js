@@ -3,9 +3,9 @@
 // (uPlot), thrusts.js (bars), commands.js (live commands), playhead.js (the one playhead),
 // events.js (the events list), compare.js (runs side by side), sweeps.js (the Sweeps view's
 // panels). Views: Live (a run flying, with commands), Replay (a finished run from stored
-// telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One animation loop draws;
-// data arrive on their own and only mark the views dirty; plots are redrawn at most at the run's
-// stream rate. Column positions always come from the server (hello `columns` or the telemetry
+// telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One
+// animation loop draws; data arrive on their own and only mark the views dirty; plots are redrawn
+// at most at the run's stream rate. Column positions always come from the server (hello `columns` or the telemetry
 // JSON's `columns`).
 import { api, kFinished } from './api.js';
 import { Commands } from './commands.js';
@@ -265,7 +265,13 @@ class App {
   // the run shown if finished (else the newest finished one), Compare to the last comparison,
   // Sweeps to the sweeps (the run shown stays as it is, behind).
   async #tab(view) {
-    if (view === 'compare' || view === 'sweeps') { this.#setView(view); return; }
+    if (view === 'compare') { this.#setView(view); return; }
+    if (view === 'sweeps') {
+      this.#setView(view);
+      // On a phone (one column) the sweeps are below the sidebar: bring them into view.
+      if (getComputedStyle($('.layout')).gridTemplateColumns.split(' ').length === 1) $('#main').scrollIntoView({ block: 'start' });
+      return;
+    }
     if (view === this.mode) { this.#setView(view); return; }
     let list = [];
     try { list = (await api.listRuns(50)).runs ?? []; } catch { /* offline: say so below */ }
