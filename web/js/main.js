@@ -5,8 +5,8 @@
 // panels). Views: Live (a run flying, with commands), Replay (a finished run from stored
 // telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One
 // animation loop draws; data arrive on their own and only mark the views dirty; plots are redrawn
-// at most at the run's stream rate. Column positions always come from the server (hello `columns` or the telemetry
-// JSON's `columns`).
+// at most at the run's stream rate. Column positions always come from the server (hello
+// `columns` or the telemetry JSON's `columns`).
 import { api, kFinished } from './api.js';
 import { Commands } from './commands.js';
 import { Compare } from './compare.js';
