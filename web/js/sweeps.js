@@ -126,8 +126,8 @@ export class Sweeps {
       const frac = Math.max(0, Math.min(1, p.fraction ?? 0));
       const tr = el('tr', { 'data-sweep-id': s.id, 'data-testid': 'sweep-row', 'data-status': s.status, class: s.id === this.selected ? 'selected' : '',
         'aria-selected': String(s.id === this.selected) },
-      el('td', {}, el('button', { type: 'button', class: 'link', 'data-act': 'select', title: `show sweep ${s.id}` }, s.name || shortId(s.id)),
-        el('div', { class: 'muted mono small' }, shortId(s.id))),
+      el('td', { class: 'c-name' }, el('button', { type: 'button', class: 'link', 'data-act': 'select', title: `show sweep ${s.name ? `${s.name} (${s.id})` : s.id}` },
+        s.name || shortId(s.id))),
       el('td', {}, el('span', { class: `st st-${s.status}`, title: s.error ?? '' }, s.status === 'queued' && p.queue_position ? `queued #${p.queue_position}` : s.status)),
       el('td', { class: 'c-prog' }, el('progress', { max: '1', value: String(frac), 'aria-label': `${s.name || s.id}: ${fmtInt(p.flights_done ?? 0)} of ${fmtInt(p.flights_total ?? s.n_flights)} flights` }),
         el('span', { class: 'muted small num' }, ` ${Math.round(100 * frac)} %`)),
@@ -136,7 +136,7 @@ export class Sweeps {
       el('td', { class: 'acts' },
         running ? el('button', { type: 'button', 'data-act': 'cancel', 'data-testid': 'sweep-cancel', 'aria-label': `cancel sweep ${s.name || s.id}` }, 'cancel')
           : el('button', { type: 'button', class: 'danger', 'data-act': 'delete', 'data-testid': 'sweep-delete', 'aria-label': `delete sweep ${s.name || s.id}` }, 'delete'),
-        el('button', { type: 'button', 'data-act': 'spec', title: 'put this sweep\u2019s spec into the builder, to edit and launch again', 'aria-label': `copy the spec of ${s.name || s.id} into the builder` }, 'edit a copy'),
+        el('button', { type: 'button', 'data-act': 'spec', title: 'put this sweep\u2019s spec into the builder, to edit and launch again', 'aria-label': `copy the spec of ${s.name || s.id} into the builder` }, 'copy spec'),
         kSweepFinished.has(s.status) ? el('a', { href: sweepApi.csvUrl(s.id), download: `sweep-${s.id}.csv`, 'aria-label': `download the results of ${s.name || s.id} as CSV` }, 'CSV') : null));
       return tr;
     }));
@@ -274,6 +274,10 @@ export class Sweeps {
     e.dataset.total = String(total);
     const frac = total ? done / total : 0;
     const running = p.status === 'running';
+    // A finished sweep's progress has no clock any more: its elapsed time is finished − started.
+    let elapsed = p.elapsed_s;
+    if (!running && !(elapsed > 0) && Number.isFinite(s?.started_at) && Number.isFinite(s?.finished_at)) elapsed = s.finished_at - s.started_at;
+    const rate = running ? p.rate_flights_per_s : elapsed > 0 ? done / elapsed : null;
     const name = s?.name || shortId(this.selected);
     const stat = (label, value, testid) => el('div', { class: 'sw-stat' }, el('span', { class: 'muted' }, label), el('strong', { class: 'num', 'data-testid': testid }, value));
     e.replaceChildren(
@@ -283,9 +287,9 @@ export class Sweeps {
       el('div', { class: 'sw-stats' },
         stat('flights', `${fmtInt(done)} / ${fmtInt(total)} (${Math.round(100 * frac)} %)`, 'progress-flights'),
         stat('cases', `${fmtInt(p.cases_done ?? 0)} / ${fmtInt(p.cases_total ?? 0)}`, 'progress-cases'),
-        stat('rate', running && p.rate_flights_per_s ? `${fmt(p.rate_flights_per_s, 3)} flights/s` : '–', 'progress-rate'),
+        stat(running ? 'rate' : 'mean rate', rate > 0 ? `${fmt(rate, 3)} flights/s` : '–', 'progress-rate'),
         stat('time left', running ? fmtDuration(p.eta_s) : p.status === 'queued' ? 'waiting' : '–', 'progress-eta'),
-        stat('elapsed', p.elapsed_s ? fmtDuration(p.elapsed_s) : '–', 'progress-elapsed')),
+        stat('elapsed', elapsed > 0 ? fmtDuration(elapsed) : '–', 'progress-elapsed')),
       el('div', { class: 'sw-outcomes', 'data-testid': 'progress-outcomes' },
         el('span', { class: 'st st-completed' }, `completed ${fmtInt(p.completed ?? 0)}`), ' ',
         el('span', { class: 'st st-diverged' }, `diverged ${fmtInt(p.diverged ?? 0)}`), ' ',
