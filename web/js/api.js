@@ -35,13 +35,15 @@ export function token() {
   }
 }
 
-async function request(method, path, body) {
+/** One JSON request. body: an object (sent as JSON) or a string (sent as it is: a pasted
+ *  document, even a broken one, so the server's own error comes back). */
+export async function request(method, path, body) {
   const init = { method, headers: { Accept: 'application/json' } };
   const t = method === 'GET' ? null : token();
   if (t) init.headers.Authorization = `Bearer ${t}`;
   if (body !== undefined) {
     init.headers['Content-Type'] = 'application/json';
-    init.body = JSON.stringify(body);
+    init.body = typeof body === 'string' ? body : JSON.stringify(body);
   }
   let res;
   try {

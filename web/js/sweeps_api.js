@@ -1,34 +1,10 @@
 // REST client of the sweeps (POST/GET /api/sweeps, cases, cancel, delete, the progress stream).
-// Same conventions as api.js: problem+json errors become an ApiError with the server's
-// errors [{pointer, detail}], and a server started with --token gets the dashboard's bearer token
-// on every request that changes something. The progress stream is an EventSource (a GET: no token).
-import { ApiError, token } from './api.js';
+// It is api.js's request(): problem+json errors become an ApiError with the server's errors
+// [{pointer, detail}], and a server started with --token gets the dashboard's bearer token on
+// every request that changes something. The progress stream is an EventSource (a GET: no token).
+import { request } from './api.js';
 
 const enc = encodeURIComponent;
-
-/** body: an object (sent as JSON) or a string (sent as it is: a pasted spec, even a broken one). */
-async function request(method, path, body) {
-  const init = { method, headers: { Accept: 'application/json' } };
-  const t = method === 'GET' ? null : token();
-  if (t) init.headers.Authorization = `Bearer ${t}`;
-  if (body !== undefined) {
-    init.headers['Content-Type'] = 'application/json';
-    init.body = typeof body === 'string' ? body : JSON.stringify(body);
-  }
-  let res;
-  try {
-    res = await fetch(path, init);
-  } catch {
-    throw new ApiError(0, null, 'the server cannot be reached');
-  }
-  const text = await res.text();
-  let json = null;
-  if (text) {
-    try { json = JSON.parse(text); } catch { json = null; }
-  }
-  if (!res.ok) throw new ApiError(res.status, json, json?.detail ?? `${res.status} ${res.statusText}`);
-  return json;
-}
 
 export const sweepApi = {
   list: () => request('GET', '/api/sweeps'),
