@@ -46,6 +46,8 @@ struct RunManager::Impl {
   RunScheduler scheduler;
   std::map<std::string, std::shared_ptr<LiveRun>> runs;
 
+  std::atomic<std::uint64_t> background_tasks{0};
+
   mutable std::mutex rate_mu;
   mutable SteadyClock::time_point rate_t = SteadyClock::now();
   mutable std::uint64_t rate_steps = 0;
@@ -144,6 +146,7 @@ bool RunManager::post_task(std::function<void()> task) {
       std::fprintf(stderr, "octosim engine: a background task failed: %s\n", e.what());
     }
     impl_->context.busy.fetch_sub(1);
+    impl_->background_tasks.fetch_add(1);
   });
   return true;
 }
@@ -175,6 +178,7 @@ EngineStats RunManager::stats() const {
   s.workers = impl_->options.workers;
   s.busy_workers = impl_->context.busy.load();
   s.total_steps = impl_->context.total_steps.load();
+  s.background_tasks = impl_->background_tasks.load();
   {
     std::lock_guard lock(impl_->rate_mu);
     const auto now = SteadyClock::now();

@@ -40,6 +40,7 @@ struct EngineStats {
   double steps_per_second = 0.0;  // control steps, recent average over all runs
   std::uint64_t total_steps = 0;
   int viewers = 0;
+  std::uint64_t background_tasks = 0;  // post_task()s run (a sweep's flights)
 };
 
 enum class SubmitResult { accepted, queue_full, duplicate };
