@@ -94,15 +94,28 @@ target_link_libraries(octosim_service PUBLIC octosim_engine octosim_store octosi
 octosim_layer(octosim_sweep sweep)
 target_link_libraries(octosim_sweep PUBLIC octosim_engine octosim_store Threads::Threads)
 
+# Export: a run as an MCAP file (our own writer) of Foxglove-schema JSON messages; no HTTP.
+# Chunks are zstd-compressed when Debian's libzstd-dev is present (scripts/install-deps.sh build).
+find_package(zstd CONFIG QUIET)
+octosim_layer(octosim_export export)
+target_link_libraries(octosim_export PUBLIC octosim_engine octosim_store octosim_sim nlohmann_json::nlohmann_json)
+if(TARGET zstd::libzstd_shared)
+  target_link_libraries(octosim_export PRIVATE zstd::libzstd_shared)
+  target_compile_definitions(octosim_export PRIVATE OCTOSIM_HAVE_ZSTD)
+else()
+  message(STATUS "libzstd not found: MCAP files are written uncompressed only")
+endif()
+target_compile_definitions(octosim_export PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}")
+
 find_package(ZLIB REQUIRED)
 octosim_layer(octosim_http http)
-target_link_libraries(octosim_http PUBLIC octosim_service octosim_engine octosim_store ZLIB::ZLIB
+target_link_libraries(octosim_http PUBLIC octosim_service octosim_export octosim_engine octosim_store ZLIB::ZLIB
                       Boost::headers Threads::Threads)
 target_compile_definitions(octosim_http PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW BOOST_ASIO_NO_DEPRECATED)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/app/*.cpp)
 add_executable(octosim ${app_srcs})
-target_link_libraries(octosim PRIVATE octosim_http octosim_sweep octosim_engine octosim_store CLI11::CLI11)
+target_link_libraries(octosim PRIVATE octosim_http octosim_export octosim_sweep octosim_engine octosim_store CLI11::CLI11)
 target_compile_definitions(octosim PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 

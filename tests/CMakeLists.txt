@@ -27,6 +27,7 @@ octosim_unit_tests(store octosim_store)
 octosim_unit_tests(service octosim_service)
 octosim_unit_tests(http octosim_http)
 octosim_unit_tests(sweep octosim_sweep)
+octosim_unit_tests(export octosim_export)
 
 # The committed .clang-format holds for every C++ file. clang-format comes with the test packages
 # (scripts/install-deps.sh test); without it the test fails, saying so.
