@@ -1,8 +1,10 @@
 #include "app/commands.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -10,6 +12,7 @@
 #include "config/run_config_json.hpp"
 #include "engine/run_report.hpp"
 #include "engine/telemetry.hpp"
+#include "export/mcap_export.hpp"
 
 namespace octosim::app {
 
@@ -45,6 +48,48 @@ class CsvFileSink final : public engine::TelemetrySink {
   static constexpr std::size_t kFlushAt = 1 << 20;
   std::ofstream out_;
   std::string buf_;
+};
+
+/// Streams the recorded rows into an MCAP file (export/mcap_export.hpp) as they come.
+class McapFileSink final : public engine::TelemetrySink {
+ public:
+  McapFileSink(const std::string& path, export_::McapRunInfo info, export_::McapCompression compression)
+      : out_(path, std::ios::binary),
+        export_(std::move(info), export_::McapExportOptions{compression},
+                [this](std::string_view bytes) {
+                  out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+                }),
+        path_(path) {
+    if (!out_) throw std::runtime_error("cannot write " + path);
+  }
+  void row(const engine::TelemetryRow& r) override {
+    export_.row(std::span<const double>(r.v.data(), static_cast<std::size_t>(r.size)));
+  }
+  void finish(const engine::HeadlessResult& r) {
+    std::vector<export_::RunEvent> events;
+    for (const auto& e : r.events) events.push_back({e.t, e.kind, e.detail});
+    export_.add_events(std::move(events));
+    export_.finish(octosim::to_string(r.outcome.status), engine::metrics_to_json(r.metrics));
+    out_.flush();
+    if (!out_) throw std::runtime_error("cannot write " + path_);
+  }
+
+ private:
+  std::ofstream out_;
+  export_::McapRunExport export_;
+  std::string path_;
+};
+
+/// Hands every row to each sink.
+class TeeSink final : public engine::TelemetrySink {
+ public:
+  explicit TeeSink(std::vector<engine::TelemetrySink*> sinks) : sinks_(std::move(sinks)) {}
+  void row(const engine::TelemetryRow& r) override {
+    for (auto* s : sinks_) s->row(r);
+  }
+
+ private:
+  std::vector<engine::TelemetrySink*> sinks_;
 };
 
 json load_document(const RunOptions& o) {
@@ -106,15 +151,39 @@ int cmd_run(const RunOptions& opts) {
   } catch (const BadConfig& e) {
     return bad_config(e);
   }
-  engine::HeadlessResult r;
-  if (!opts.csv_path.empty()) {
-    const bool estimates = cfg.controller.type == control::ControllerType::it2_adaptive ||
-                           cfg.controller.type == control::ControllerType::t1_adaptive;
-    CsvFileSink sink(opts.csv_path, estimates);
-    r = engine::run_headless(cfg, &sink);
-  } else {
-    r = engine::run_headless(cfg, nullptr);
+  export_::McapCompression compression = export_::default_compression();
+  if (opts.mcap_compression == "none") {
+    compression = export_::McapCompression::none;
+  } else if (opts.mcap_compression == "zstd") {
+    if (!export_::zstd_available()) return bad_config({"--mcap-compression: this build has no zstd"});
+    compression = export_::McapCompression::zstd;
+  } else if (!opts.mcap_compression.empty()) {
+    return bad_config({"--mcap-compression: must be zstd or none, got " + opts.mcap_compression});
   }
+  engine::HeadlessResult r;
+  const bool estimates = cfg.controller.type == control::ControllerType::it2_adaptive ||
+                         cfg.controller.type == control::ControllerType::t1_adaptive;
+  std::unique_ptr<CsvFileSink> csv;
+  std::unique_ptr<McapFileSink> mcap;
+  std::vector<engine::TelemetrySink*> sinks;
+  if (!opts.csv_path.empty())
+    sinks.push_back((csv = std::make_unique<CsvFileSink>(opts.csv_path, estimates)).get());
+  if (!opts.mcap_path.empty()) {
+    export_::McapRunInfo info;
+    info.name = cfg.name;
+    info.scenario = cfg.scenario;
+    info.controller = config::to_json(cfg)["controller"]["type"].get<std::string>();
+    // The wall-clock moment the flight starts: log_time = this + t (export/mcap_export.hpp).
+    info.start_unix_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    info.columns = engine::telemetry_columns(estimates);
+    info.plant = cfg.plant;
+    sinks.push_back(
+        (mcap = std::make_unique<McapFileSink>(opts.mcap_path, std::move(info), compression)).get());
+  }
+  TeeSink tee(sinks);
+  r = engine::run_headless(cfg, sinks.empty() ? nullptr : sinks.size() == 1 ? sinks[0] : &tee);
+  if (mcap) mcap->finish(r);
   const json out = result_json(cfg, r);
   std::cout << out.dump(2) << "\n";
   if (!opts.metrics_path.empty()) {

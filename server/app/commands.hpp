@@ -20,6 +20,8 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string csv_path;
   std::string metrics_path;
+  std::string mcap_path;         // the recorded telemetry as MCAP (export/mcap_export.hpp)
+  std::string mcap_compression;  // "zstd", "none"; "" = zstd when built with it
   std::optional<int> record_every;
 };
 

@@ -24,6 +24,11 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
   run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");
   run->add_option("--metrics", run_opts.metrics_path, "also write the metrics JSON to this file");
+  run->add_option(
+      "--mcap", run_opts.mcap_path,
+      "write the recorded telemetry, events and metrics as MCAP (Foxglove, Lichtblick, PlotJuggler)");
+  run->add_option("--mcap-compression", run_opts.mcap_compression,
+                  "chunk compression of --mcap: zstd (the default when built with libzstd) or none");
   run->add_option("--record-every", run_opts.record_every, "keep one telemetry row every N control steps");
 
   octosim::app::CompareOptions cmp_opts;
