@@ -3879,7 +3879,7 @@
     },
     "/api/runs/{id}/telemetry": {
       "get": {
-        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to or every).",
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every or compression). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
         "operationId": "getTelemetry",
         "parameters": [
           {
@@ -3889,7 +3889,20 @@
               "default": "json",
               "enum": [
                 "json",
-                "csv"
+                "csv",
+                "mcap"
+              ],
+              "type": "string"
+            }
+          },
+          {
+            "description": "format=mcap only: the chunk compression; zstd by default when the server is built with libzstd, else none",
+            "in": "query",
+            "name": "compression",
+            "schema": {
+              "enum": [
+                "zstd",
+                "none"
               ],
               "type": "string"
             }
@@ -3938,6 +3951,13 @@
                   "$ref": "#/components/schemas/Telemetry"
                 }
               },
+              "application/vnd.mcap": {
+                "schema": {
+                  "description": "an MCAP file: chunks with message indexes, then the summary (schemas, channels, statistics, chunk indexes) and the footer",
+                  "format": "binary",
+                  "type": "string"
+                }
+              },
               "text/csv": {
                 "schema": {
                   "description": "a header line of column names, then one line per row, numbers shortest round-trip",
@@ -3945,7 +3965,7 @@
                 }
               }
             },
-            "description": "rows, as JSON (format=json) or CSV (format=csv)",
+            "description": "rows, as JSON (format=json), CSV (format=csv) or an MCAP file (format=mcap)",
             "headers": {
               "Content-Encoding": {
                 "description": "gzip when the request's Accept-Encoding names gzip; absent otherwise",

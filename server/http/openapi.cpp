@@ -255,9 +255,10 @@ constexpr const char* kSkeleton = R"json({
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "get": {
         "operationId": "getTelemetry", "summary": "recorded rows", "security": [],
-        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to or every).",
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every or compression). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
         "parameters": [
-          {"name": "format", "in": "query", "schema": {"type": "string", "enum": ["json", "csv"], "default": "json"}},
+          {"name": "format", "in": "query", "schema": {"type": "string", "enum": ["json", "csv", "mcap"], "default": "json"}},
+          {"name": "compression", "in": "query", "schema": {"type": "string", "enum": ["zstd", "none"]}, "description": "format=mcap only: the chunk compression; zstd by default when the server is built with libzstd, else none"},
           {"name": "from", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
           {"name": "to", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
           {"name": "every", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 1}, "description": "keep every N-th row"},
@@ -265,9 +266,9 @@ constexpr const char* kSkeleton = R"json({
         ],
         "responses": {
           "200": {
-            "description": "rows, as JSON (format=json) or CSV (format=csv)",
+            "description": "rows, as JSON (format=json), CSV (format=csv) or an MCAP file (format=mcap)",
             "headers": {"Content-Encoding": {"description": "gzip when the request's Accept-Encoding names gzip; absent otherwise", "schema": {"type": "string", "enum": ["gzip"]}}},
-            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Telemetry"}}, "text/csv": {"schema": {"type": "string", "description": "a header line of column names, then one line per row, numbers shortest round-trip"}}}
+            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Telemetry"}}, "text/csv": {"schema": {"type": "string", "description": "a header line of column names, then one line per row, numbers shortest round-trip"}}, "application/vnd.mcap": {"schema": {"type": "string", "format": "binary", "description": "an MCAP file: chunks with message indexes, then the summary (schemas, channels, statistics, chunk indexes) and the footer"}}}
           },
           "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
         }

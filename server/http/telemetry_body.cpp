@@ -85,4 +85,40 @@ void TelemetryBody::pull(Piece piece) {
   });
 }
 
+McapTelemetryBody::McapTelemetryBody(service::RunService& service,
+                                     std::shared_ptr<service::TelemetryPull> pull,
+                                     const service::RunDetail& run, export_::McapCompression compression)
+    : service_(service),
+      pull_(std::move(pull)),
+      export_(
+          [&] {
+            auto info = export_::run_info(run.run.record);
+            info.columns = pull_->columns();
+            return info;
+          }(),
+          export_::McapExportOptions{compression}, [this](std::string_view bytes) { out_.append(bytes); }),
+      status_(to_string(run.run.record.status)),
+      metrics_(run.run.record.metrics.value_or(nlohmann::json())) {
+  std::vector<export_::RunEvent> events;
+  for (const auto& e : run.events) events.push_back(export_::run_event(e));
+  export_.add_events(std::move(events));
+}
+
+void McapTelemetryBody::pull(Piece piece) {
+  auto self = shared_from_this();
+  service_.pull(pull_, [self, piece = std::move(piece)](service::Outcome<store::TelemetryChunk> rows,
+                                                        bool last) mutable {
+    if (!rows.ok()) return piece({}, State::failed);
+    try {
+      self->export_.rows(rows.value());
+      if (last) self->export_.finish(self->status_, self->metrics_);
+    } catch (const std::exception&) {
+      return piece({}, State::failed);
+    }
+    std::string text = std::move(self->out_);
+    self->out_.clear();
+    piece(std::move(text), last ? State::last : State::more);
+  });
+}
+
 }  // namespace octosim::http

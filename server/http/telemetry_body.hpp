@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "export/mcap_export.hpp"
 #include "http/gzip.hpp"
 #include "http/http_types.hpp"
 #include "service/run_service.hpp"
@@ -35,6 +36,25 @@ class TelemetryBody final : public BodySource, public std::enable_shared_from_th
   std::unique_ptr<GzipEncoder> gzip_;
   bool started_ = false;    // the header (CSV line, JSON prefix) is out
   bool first_rows_ = true;  // no row is out yet
+};
+
+/// A run's telemetry as an MCAP file (export/mcap_export.hpp), produced as its rows are read:
+/// each batch of rows from the run service becomes the MCAP bytes it completes (whole chunks of
+/// about 1 MiB and their indexes), and the last adds the events left, /metrics and the summary.
+/// The run's record (start time, plant, status, metrics) and events come from RunService::get.
+class McapTelemetryBody final : public BodySource, public std::enable_shared_from_this<McapTelemetryBody> {
+ public:
+  McapTelemetryBody(service::RunService& service, std::shared_ptr<service::TelemetryPull> pull,
+                    const service::RunDetail& run, export_::McapCompression compression);
+  void pull(Piece piece) override;
+
+ private:
+  service::RunService& service_;
+  std::shared_ptr<service::TelemetryPull> pull_;
+  std::string out_;  // the bytes the writer has produced since the last piece
+  export_::McapRunExport export_;
+  std::string status_;
+  nlohmann::json metrics_;
 };
 
 }  // namespace octosim::http

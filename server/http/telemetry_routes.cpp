@@ -1,5 +1,6 @@
-// GET /api/runs/{id}/telemetry?format=csv|json&from=&to=&every=: a run's recorded rows,
-// streamed (chunked transfer coding), gzip when the client accepts it.
+// GET /api/runs/{id}/telemetry?format=csv|json|mcap&from=&to=&every=&compression=: a run's
+// recorded rows, streamed (chunked transfer coding); CSV and JSON gzip when the client accepts it,
+// MCAP (application/vnd.mcap) with zstd or uncompressed chunks.
 #include <memory>
 
 #include "http/api.hpp"
@@ -19,11 +20,26 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
     auto q = parse_query(req.query);
     if (!q) return done(bad_param("query", "malformed percent-escape"));
     TelemetryFormat format = TelemetryFormat::json;
+    bool mcap = false;
     if (auto f = query_value(*q, "format")) {
       if (*f == "csv")
         format = TelemetryFormat::csv;
+      else if (*f == "mcap")
+        mcap = true;
       else if (*f != "json")
-        return done(bad_param("format", "must be csv or json"));
+        return done(bad_param("format", "must be csv, json or mcap"));
+    }
+    export_::McapCompression compression = export_::default_compression();
+    if (auto c = query_value(*q, "compression")) {
+      if (!mcap) return done(bad_param("compression", "only with format=mcap"));
+      if (*c == "none")
+        compression = export_::McapCompression::none;
+      else if (*c == "zstd" && export_::zstd_available())
+        compression = export_::McapCompression::zstd;
+      else
+        return done(bad_param("compression", export_::zstd_available()
+                                                 ? "must be zstd or none"
+                                                 : "must be none (this build has no zstd)"));
     }
     store::TelemetryQuery tq;
     if (auto f = query_value(*q, "from")) {
@@ -41,6 +57,29 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
       auto v = parse_int(*e);
       if (!v || *v < 1 || *v > 1000000) return done(bad_param("every", "must be an integer in [1, 1000000]"));
       tq.every = static_cast<std::size_t>(*v);
+    }
+    if (mcap) {
+      // The record and events first (start time, plant, status, metrics), then the rows.
+      return ctx.service.get(id, [&service = ctx.service, id, tq, compression,
+                                  done](service::Outcome<service::RunDetail> run) {
+        if (!run.ok()) return done(problem_response(run.problem()));
+        service.open_telemetry(
+            id, tq,
+            [&service, id, compression, run = std::make_shared<service::RunDetail>(std::move(run.value())),
+             done](service::Outcome<std::shared_ptr<service::TelemetryPull>> o) {
+              if (!o.ok()) return done(problem_response(o.problem()));
+              Response r;
+              r.content_type = "application/vnd.mcap";
+              r.set_header("Content-Disposition", "attachment; filename=\"" + id + ".mcap\"");
+              try {
+                r.stream =
+                    std::make_shared<McapTelemetryBody>(service, std::move(o.value()), *run, compression);
+              } catch (const std::exception& e) {
+                return done(problem(500, std::string("cannot export the run: ") + e.what(), "export-failed"));
+              }
+              done(std::move(r));
+            });
+      });
     }
     const bool gzip = accepts_gzip(req.header("accept-encoding"));
     ctx.service.open_telemetry(
