@@ -54,6 +54,7 @@ foreach(t ${api_tests})
 endforeach()
 find_program(NODE_PROGRAM node)
 file(GLOB node_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.mjs ${CMAKE_CURRENT_SOURCE_DIR}/stream/*_test.mjs
+     ${CMAKE_CURRENT_SOURCE_DIR}/node/*_test.mjs
      ${CMAKE_CURRENT_SOURCE_DIR}/web/*_test.mjs)
 foreach(t ${node_tests})
   get_filename_component(n ${t} NAME_WE)

@@ -1,0 +1,295 @@
+// MCAP export (issue 13): a file made by `octosim run --mcap` and files downloaded from a running
+// server (GET /api/runs/{id}/telemetry?format=mcap, zstd and uncompressed chunks) read back with
+// npm's @mcap/core McapIndexedReader. Every message decodes as JSON valid against its channel's
+// schema, and against @foxglove/schemas' own for the foxglove.* ones (whose schemas must have
+// the same fields); message counts equal the recorded rows; log times increase and are the
+// run's start + t; the summary statistics and chunk indexes agree with the records; the data
+// section CRC is right; a truncated file is refused by the reader.
+//   node mcap_test.mjs <octosim binary> <source tree>
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { api, startOctosim } from './octosim_server.mjs';
+
+const [octosim, root] = process.argv.slice(2);
+if (!octosim || !root) {
+  console.error('usage: node mcap_test.mjs <octosim binary> <source tree>');
+  process.exit(2);
+}
+const require = createRequire(path.resolve(root, 'package.json'));
+const { McapIndexedReader, McapStreamReader } = require('@mcap/core');
+const { decompress } = require('fzstd');
+const foxglove = require('@foxglove/schemas/jsonschema');
+const Ajv = require('ajv');
+
+let failures = 0;
+let checks = 0;
+function check(what, ok, extra = '') {
+  checks++;
+  if (!ok) {
+    failures++;
+    console.error(`FAIL: ${what} ${extra}`);
+  }
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const decompressHandlers = { zstd: (buf, size) => decompress(buf, new Uint8Array(Number(size))) };
+const ROW_TOPICS = ['/state', '/reference', '/thrusts', '/disturbance', '/plant', '/controller', '/tf'];
+
+// A schema's fields without its prose: what must be the same as foxglove's own.
+function shape(n) {
+  if (Array.isArray(n)) return n.map(shape);
+  if (!n || typeof n !== 'object') return n;
+  const o = {};
+  for (const k of Object.keys(n).sort()) {
+    if (k === 'description' || k === '$comment') continue;
+    if (k === 'oneOf') o[k] = n[k].map((x) => ({ title: x.title, const: x.const }));
+    else if (k === 'required') o[k] = [...n[k]].sort();
+    else if (k === 'properties') {
+      o[k] = {};
+      for (const p of Object.keys(n[k]).sort()) o[k][p] = shape(n[k][p]);
+    } else o[k] = shape(n[k]);
+  }
+  return o;
+}
+
+function readable(buf) {
+  return {
+    size: async () => BigInt(buf.length),
+    read: async (offset, size) => {
+      if (offset + size > BigInt(buf.length)) throw new Error('read past the end');
+      return buf.subarray(Number(offset), Number(offset + size));
+    },
+  };
+}
+
+// Reads `buf` through the indexed reader and checks it. `expect`: {rows, events, startNs, csv}.
+async function checkFile(label, buf, expect) {
+  const reader = await McapIndexedReader.Initialize({ readable: readable(buf), decompressHandlers });
+  check(`${label}: header names the library`, /^octosim \d/.test(reader.header.library), reader.header.library);
+  check(`${label}: profile is empty`, reader.header.profile === '');
+
+  const ajv = new Ajv({ allErrors: true, strict: false });
+  const validators = new Map();
+  const theirs = new Map();
+  const topics = new Map();
+  for (const [id, ch] of reader.channelsById) {
+    const schema = reader.schemasById.get(ch.schemaId);
+    check(`${label}: ${ch.topic} is json with a jsonschema`, ch.messageEncoding === 'json' && schema.encoding === 'jsonschema');
+    const parsed = JSON.parse(new TextDecoder().decode(schema.data));
+    check(`${label}: ${ch.topic}'s schema title is its name`, parsed.title === schema.name, `${parsed.title} ${schema.name}`);
+    validators.set(id, ajv.compile(parsed));
+    topics.set(id, ch.topic);
+    if (schema.name.startsWith('foxglove.')) {
+      const ref = foxglove[schema.name.slice('foxglove.'.length)];
+      check(`${label}: @foxglove/schemas has ${schema.name}`, !!ref);
+      if (ref) {
+        check(`${label}: ${schema.name} has foxglove's fields`, JSON.stringify(shape(parsed)) === JSON.stringify(shape(ref)));
+        theirs.set(id, ajv.compile(ref));
+      }
+    }
+  }
+  for (const t of [...ROW_TOPICS, '/scene', '/events', '/metrics'])
+    check(`${label}: has ${t}`, [...topics.values()].includes(t));
+
+  const counts = new Map();
+  const lastTime = new Map();
+  let total = 0n;
+  let minT = null;
+  let maxT = null;
+  let invalid = 0;
+  let invalidTheirs = 0;
+  let decreasing = 0;
+  let timeMismatch = 0;
+  let csvMismatch = 0;
+  let stateIndex = 0;
+  let firstError = '';
+  for await (const m of reader.readMessages()) {
+    total++;
+    const topic = topics.get(m.channelId);
+    counts.set(topic, (counts.get(topic) ?? 0) + 1);
+    if (minT === null || m.logTime < minT) minT = m.logTime;
+    if (maxT === null || m.logTime > maxT) maxT = m.logTime;
+    const msg = JSON.parse(new TextDecoder().decode(m.data));
+    if (!validators.get(m.channelId)(msg)) {
+      invalid++;
+      firstError ||= `${topic}: ${JSON.stringify(validators.get(m.channelId).errors).slice(0, 300)}`;
+    }
+    const ref = theirs.get(m.channelId);
+    if (ref && !ref(msg)) {
+      invalidTheirs++;
+      firstError ||= `${topic} (foxglove): ${JSON.stringify(ref.errors).slice(0, 300)}`;
+    }
+    check(`${label}: publish_time = log_time`, m.publishTime === m.logTime);
+    const prev = lastTime.get(topic);
+    if (prev !== undefined && m.logTime <= prev && topic !== '/events') decreasing++;
+    lastTime.set(topic, m.logTime);
+    if (topic === '/state') {
+      // log_time = round((start + t) · 1e9): within 1 µs of the start in ns plus t (double sums).
+      const expectNs = Number(expect.startNs) + msg.t * 1e9;
+      if (Math.abs(Number(m.logTime) - expectNs) > 1000) timeMismatch++;
+      if (expect.csv) {
+        const row = expect.csv[stateIndex];
+        if (!row || row.t !== msg.t || row.x !== msg.x || row.z !== msg.z || row.psi !== msg.psi) csvMismatch++;
+      }
+      stateIndex++;
+    }
+  }
+  check(`${label}: every message valid against its channel's schema`, invalid === 0, `${invalid} invalid; ${firstError}`);
+  check(`${label}: foxglove.* messages valid against @foxglove/schemas`, invalidTheirs === 0, `${invalidTheirs}; ${firstError}`);
+  check(`${label}: log times increase on each topic`, decreasing === 0, `${decreasing} decreasing`);
+  check(`${label}: log_time = start + t`, timeMismatch === 0, `${timeMismatch} off`);
+  if (expect.csv) check(`${label}: /state equals the CSV rows, bit for bit`, csvMismatch === 0 && stateIndex === expect.csv.length, `${csvMismatch}`);
+  for (const t of ROW_TOPICS) check(`${label}: ${t} has one message a row`, counts.get(t) === expect.rows, `${counts.get(t)} vs ${expect.rows}`);
+  check(`${label}: /events has the run's events`, (counts.get('/events') ?? 0) === expect.events, `${counts.get('/events')} vs ${expect.events}`);
+  check(`${label}: /metrics once`, counts.get('/metrics') === 1);
+  check(`${label}: /scene every 0.1 s`, counts.get('/scene') > 0 && counts.get('/scene') < expect.rows);
+
+  // The summary against what was read.
+  const st = reader.statistics;
+  check(`${label}: statistics.messageCount`, st.messageCount === total, `${st.messageCount} vs ${total}`);
+  check(`${label}: statistics times`, st.messageStartTime === minT && st.messageEndTime === maxT);
+  check(`${label}: statistics channel and schema counts`, st.channelCount === reader.channelsById.size && st.schemaCount === reader.schemasById.size);
+  check(`${label}: statistics.chunkCount`, st.chunkCount === reader.chunkIndexes.length);
+  for (const [id, topic] of topics)
+    check(`${label}: channel_message_counts of ${topic}`, Number(st.channelMessageCounts.get(id) ?? 0n) === (counts.get(topic) ?? 0));
+
+  // Each chunk index against its chunk: read the chunk's bytes alone and its message indexes.
+  let indexed = 0n;
+  let chunkProblems = 0;
+  for (const ci of reader.chunkIndexes) {
+    const at = Number(ci.chunkStartOffset);
+    if (buf[at] !== 0x06) { chunkProblems++; continue; }
+    // The chunk record by hand: times, sizes, CRC of the uncompressed records, then its messages.
+    const c = at + 9;
+    const startTime = buf.readBigUInt64LE(c);
+    const endTime = buf.readBigUInt64LE(c + 8);
+    const uncompressedSize = buf.readBigUInt64LE(c + 16);
+    const crc = buf.readUInt32LE(c + 24);
+    const compLen = buf.readUInt32LE(c + 28);
+    const compression = buf.subarray(c + 32, c + 32 + compLen).toString();
+    const recLen = Number(buf.readBigUInt64LE(c + 32 + compLen));
+    const recAt = c + 40 + compLen;
+    let records = buf.subarray(recAt, recAt + recLen);
+    if (compression === 'zstd') records = Buffer.from(decompress(records, new Uint8Array(Number(uncompressedSize))));
+    if (recAt + recLen - at !== Number(ci.chunkLength) || startTime !== ci.messageStartTime || endTime !== ci.messageEndTime ||
+        uncompressedSize !== ci.uncompressedSize || BigInt(recLen) !== ci.compressedSize || compression !== ci.compression ||
+        BigInt(records.length) !== uncompressedSize || zlib.crc32(records) !== crc) chunkProblems++;
+    const inChunk = [];
+    for (let r = 0; r < records.length; r += 9 + Number(records.readBigUInt64LE(r + 1)))
+      if (records[r] === 0x05) inChunk.push({ channelId: records.readUInt16LE(r + 9), logTime: records.readBigUInt64LE(r + 15) });
+    if (inChunk.length && (inChunk.reduce((a, m) => (m.logTime < a ? m.logTime : a), inChunk[0].logTime) !== ci.messageStartTime ||
+        inChunk.reduce((a, m) => (m.logTime > a ? m.logTime : a), 0n) !== ci.messageEndTime)) chunkProblems++;
+    let fromIndex = 0;
+    for (const [channelId, off] of ci.messageIndexOffsets) {
+      const mi = new McapStreamReader({ noMagicPrefix: true });
+      const len = Number(buf.readBigUInt64LE(Number(off) + 1)) + 9;
+      mi.append(buf.subarray(Number(off), Number(off) + len));
+      const rec = mi.nextRecord();
+      if (!rec || rec.type !== 'MessageIndex' || rec.channelId !== channelId) { chunkProblems++; continue; }
+      fromIndex += rec.records.length;
+      if (rec.records.length !== inChunk.filter((m) => m.channelId === channelId).length) chunkProblems++;
+    }
+    if (fromIndex !== inChunk.length) chunkProblems++;
+    indexed += BigInt(inChunk.length);
+  }
+  check(`${label}: chunk indexes point at their chunks and agree with them`, chunkProblems === 0, `${chunkProblems} problems`);
+  check(`${label}: the chunks hold every message`, indexed === total);
+
+  // The data section CRC (DataEnd), over every byte before DataEnd.
+  const dataEnd = Number(reader.footer.summaryStart) - 13;
+  check(`${label}: DataEnd just before the summary`, buf[dataEnd] === 0x0f);
+  check(`${label}: data section CRC`, reader.dataSectionCrc === zlib.crc32(buf.subarray(0, dataEnd)) && reader.dataSectionCrc !== 0);
+
+  // A truncated file is refused, wherever it is cut.
+  for (const cut of [buf.length - 1, buf.length - 40, Math.floor(buf.length / 2)]) {
+    let threw = false;
+    try {
+      const r = await McapIndexedReader.Initialize({ readable: readable(buf.subarray(0, cut)), decompressHandlers });
+      for await (const m of r.readMessages()) void m;
+    } catch {
+      threw = true;
+    }
+    check(`${label}: cut at ${cut} of ${buf.length} is detected`, threw);
+  }
+  return { reader, counts };
+}
+
+function parseCsv(text) {
+  const lines = text.trim().split('\n');
+  const cols = lines[0].split(',');
+  return lines.slice(1).map((l) => {
+    const v = l.split(',').map(Number);
+    return Object.fromEntries(cols.map((c, i) => [c, v[i]]));
+  });
+}
+
+const dir = mkdtempSync(path.join(tmpdir(), 'octosim-mcap-'));
+let server;
+try {
+  // 1. octosim run --mcap (and --csv, to compare), zstd and uncompressed; rotor 3 fails at 30 s.
+  const args = ['run', '--scenario', 'rotor_failure', '--set', 'duration=32', '--record-every', '20'];
+  const out = JSON.parse(
+    execFileSync(octosim, [...args, '--mcap', path.join(dir, 'run.mcap'), '--csv', path.join(dir, 'run.csv')], { encoding: 'utf8' }),
+  );
+  const csv = parseCsv(readFileSync(path.join(dir, 'run.csv'), 'utf8'));
+  check('run: 1600 rows', csv.length === 1600, `${csv.length}`);
+  const file = readFileSync(path.join(dir, 'run.mcap'));
+  // The start is the moment the run began: take it from the first /state message, then check
+  // every other against it (and that it is now-ish).
+  const probe = await McapIndexedReader.Initialize({ readable: readable(file), decompressHandlers });
+  const first = (await probe.readMessages({ topics: ['/state'] }).next()).value;
+  const startNs = first.logTime - BigInt(Math.round(csv[0].t * 1e9));
+  check('run: the start is the wall clock', Math.abs(Number(startNs) / 1e9 - Date.now() / 1000) < 600);
+  const fromRun = await checkFile('run', file, { rows: csv.length, events: out.events.length, startNs, csv });
+  check('run: chunks are zstd', fromRun.reader.chunkIndexes.every((c) => c.compression === 'zstd'));
+  check('run: more than one chunk', fromRun.reader.chunkIndexes.length > 1);
+  check('run: the fault is an event', out.events.some((e) => e.kind === 'fault'));
+  execFileSync(octosim, [...args, '--mcap', path.join(dir, 'plain.mcap'), '--mcap-compression', 'none']);
+  const plain = readFileSync(path.join(dir, 'plain.mcap'));
+  const fromPlain = await checkFile('run, uncompressed', plain, { rows: csv.length, events: out.events.length,
+    startNs: (await (await McapIndexedReader.Initialize({ readable: readable(plain) })).readMessages({ topics: ['/state'] }).next()).value.logTime - BigInt(Math.round(csv[0].t * 1e9)) });
+  check('run, uncompressed: chunks are not compressed', fromPlain.reader.chunkIndexes.every((c) => c.compression === ''));
+  check('run: zstd is smaller', file.length * 2 < plain.length, `${file.length} vs ${plain.length}`);
+
+  // 2. The same run on a server, downloaded.
+  server = await startOctosim(octosim, ['--db', path.join(dir, 'octosim.db'), '--web', path.join(root, 'web')]);
+  const created = await api(server.base, 'POST', '/api/runs', { scenario: 'rotor_failure', duration: 32, record_every: 20 });
+  check('server: run created', created.status === 201 || created.status === 202, `${created.status}`);
+  const id = created.json.id;
+  let run;
+  for (let i = 0; i < 600; i++) {
+    run = (await api(server.base, 'GET', `/api/runs/${id}`)).json;
+    if (run.status === 'completed') break;
+    await sleep(100);
+  }
+  check('server: run completed', run.status === 'completed', run.status);
+  const nEvents = run.events.length;
+  check('server: the fault is an event', run.events.some((e) => e.kind === 'fault'));
+  const startedAt = run.timings.started_at ?? run.timings.created_at;
+  for (const q of ['', '&compression=zstd', '&compression=none']) {
+    const res = await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap${q}`, { headers: { 'Accept-Encoding': 'gzip' } });
+    check(`server${q}: 200`, res.status === 200, `${res.status}`);
+    check(`server${q}: application/vnd.mcap`, res.headers.get('content-type') === 'application/vnd.mcap');
+    check(`server${q}: not gzipped`, !res.headers.get('content-encoding'));
+    check(`server${q}: a download`, /filename=".*\.mcap"/.test(res.headers.get('content-disposition') ?? ''));
+    const buf = Buffer.from(await res.arrayBuffer());
+    const got = await checkFile(`server${q}`, buf, { rows: run.telemetry_rows, events: nEvents, startNs: BigInt(Math.round(startedAt * 1e9)) });
+    check(`server${q}: as many rows as the run's`, run.telemetry_rows === 1600, `${run.telemetry_rows}`);
+    check(`server${q}: compression`, got.reader.chunkIndexes.every((c) => c.compression === (q.endsWith('none') ? '' : 'zstd')));
+  }
+  const bad = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=mcap&compression=lz4`);
+  check('server: compression=lz4 is a 400 naming it', bad.status === 400 && /compression/.test(bad.json?.detail ?? ''), bad.text);
+  const notFound = await api(server.base, 'GET', '/api/runs/00000000000000/telemetry?format=mcap');
+  check('server: unknown run is 404', notFound.status === 404, `${notFound.status}`);
+} catch (e) {
+  failures++;
+  console.error('FAIL: exception', e);
+} finally {
+  if (server) server.proc.kill('SIGTERM');
+  rmSync(dir, { recursive: true, force: true });
+}
+console.log(`mcap_test: ${checks - failures}/${checks} checks passed`);
+process.exit(failures ? 1 : 0);
