@@ -493,6 +493,9 @@ export class RunList {
       try { await api.cancelRun(id); this.refresh(); } catch (e) { this.on.report(`cancel: ${e.message}`, 'bad'); }
     });
     const csv = el('a', { href: api.csvUrl(id), download: `octosim-${id}.csv`, class: 'button', 'data-testid': 'run-csv' }, 'CSV telemetry');
+    // The run as an MCAP file for Foxglove, Lichtblick or PlotJuggler (README: Open a run in Foxglove).
+    const mcap = el('a', { href: `/api/runs/${encodeURIComponent(id)}/telemetry?format=mcap`, download: `octosim-${id}.mcap`,
+      class: 'button', 'data-testid': 'run-mcap', title: 'for Foxglove, Lichtblick or PlotJuggler' }, 'MCAP');
     const created = run.timings?.created_at ?? run.created_at;
     const parts = [
       el('div', { class: 'run-head' },
@@ -507,7 +510,7 @@ export class RunList {
           ` s of ${fmt(run.config?.duration, 4, { trim: true })} s simulated`,
           m && typeof m.wall_time_s === 'number' ? ` in ${fmtUnit(m.wall_time_s, 's')} of wall time` : ''),
         run.error ? el('p', { class: 'err' }, run.error) : null),
-      el('div', { class: 'actions' }, csv, cancel, del),
+      el('div', { class: 'actions' }, csv, mcap, cancel, del),
     ];
     if (m) {
       parts.push(metricCards(m));
