@@ -27,6 +27,7 @@ octosim_unit_tests(store octosim_store)
 octosim_unit_tests(service octosim_service)
 octosim_unit_tests(http octosim_http)
 octosim_unit_tests(sweep octosim_sweep)
+octosim_unit_tests(export octosim_export)
 
 # The committed .clang-format holds for every C++ file. clang-format comes with the test packages
 # (scripts/install-deps.sh test); without it the test fails, saying so.
@@ -53,6 +54,7 @@ foreach(t ${api_tests})
 endforeach()
 find_program(NODE_PROGRAM node)
 file(GLOB node_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.mjs ${CMAKE_CURRENT_SOURCE_DIR}/stream/*_test.mjs
+     ${CMAKE_CURRENT_SOURCE_DIR}/node/*_test.mjs
      ${CMAKE_CURRENT_SOURCE_DIR}/web/*_test.mjs)
 foreach(t ${node_tests})
   get_filename_component(n ${t} NAME_WE)
