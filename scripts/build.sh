@@ -9,6 +9,10 @@ shift || true
 jobs=${OCTOSIM_JOBS:-$(nproc)}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+# The compiler runs in the C locale whatever the caller's (ccache keys its results on LANG and
+# LC_*, which only change the language of the messages): a build in the Docker image, which sets
+# no LANG, then finds what a build on the host compiled (tests/slow/docker_steps_test.sh).
+unset LANG LC_ALL LC_CTYPE LC_MESSAGES
 cmake -S "$root" -B "$dir" -DCMAKE_BUILD_TYPE=${OCTOSIM_BUILD_TYPE:-Release} "$@" >/dev/null
 if [ -n "${OCTOSIM_TARGETS:-}" ]; then
   # shellcheck disable=SC2086

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Installs what the tests need, builds everything, and runs every test:
-#   1. the Release build's whole CTest suite (unit, command line, and the slow suites unless
-#      OCTOSIM_SLOW=0),
-#   2. the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+#   1. the Release build's whole CTest suite: unit, command line, REST, WebSocket, dashboard and
+#      deployment tests, then the slow suites (label slow; they print SKIP when OCTOSIM_SLOW=0),
+#   2. the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer,
+#   3. the engine and run-service tests under ThreadSanitizer.
+# The slow suites spend most of their time in apt, dpkg and the network, not on the CPU, so they
+# run in the background while the two sanitizer builds compile; their output is printed when they
+# end. Each build compiles only what its tests run (OCTOSIM_TARGETS).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" test
@@ -15,11 +19,32 @@ if [ -f "$root/package-lock.json" ]; then
 fi
 echo "== release build"
 "$root/scripts/build.sh" "$root/build"
-echo "== release tests"
-(cd "$root/build" && ctest --output-on-failure -j "$jobs")
+echo "== release tests (all but the slow suites)"
+(cd "$root/build" && ctest --output-on-failure -j "$jobs" -LE '^slow$')
 
-echo "== sanitizer build (ASan + UBSan)"
-OCTOSIM_BUILD_TYPE=RelWithDebInfo "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF
+echo "== slow suites (in the background, one at a time; output below when they end)"
+slow_log=$(mktemp /tmp/octosim-slow.XXXXXX)
+(cd "$root/build" && ctest --output-on-failure -L '^slow$') >"$slow_log" 2>&1 &
+slow_pid=$!
+slow_rc=""
+wait_slow() {  # waits for the slow suites (once) and prints their output
+  [ -n "$slow_rc" ] && return 0
+  slow_rc=0
+  wait "$slow_pid" || slow_rc=$?
+  echo "== slow suites (exit $slow_rc)"
+  cat "$slow_log"
+  rm -f "$slow_log"
+}
+# On an early exit (a sanitizer build or test failing), the slow suites' output is still shown.
+trap 'rc=$?; [ -z "$slow_rc" ] && wait_slow; exit $rc' EXIT
+
+unit_targets="unit_core unit_sim unit_control unit_config unit_engine unit_store unit_service unit_http unit_sweep"
+# -O1: about half the compile time of -O2 with both sanitizers on (their checks are inserted all
+# the same; AddressSanitizer's own advice is -O1 or higher).
+echo "== sanitizer build (ASan + UBSan; the unit test programs)"
+OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS=$unit_targets \
+  "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG"
 echo "== sanitizer unit tests"
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs" -L unit)
@@ -30,3 +55,6 @@ OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
 echo "== thread-sanitizer engine and run-service tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --output-on-failure -j "$jobs" -R '^(engine|service)\.' -E 'PaperTargets')
+
+wait_slow
+exit "$slow_rc"

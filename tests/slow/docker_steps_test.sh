@@ -5,8 +5,8 @@
 # once with mmdebstrap --variant=minbase and cached), WORKDIR/ENV/USER are tracked, COPY copies
 # from the build context (the working tree less .dockerignore) or from an earlier stage, and each
 # RUN line is run in the tree with chroot (/proc, /dev mounted; a `--mount=type=cache` target
-# bind-mounted from a cache folder, which keeps ccache warm between runs). Every RUN line must
-# call one committed script (no shell lists). Then the last stage is started as the image would
+# bind-mounted from a cache folder, the ccache one from the host's ccache: see host_ccache below).
+# Every RUN line must call one committed script (no shell lists). Then the last stage is started as the image would
 # be (its USER, ENV, WORKDIR, ENTRYPOINT + CMD) in a network namespace of its own, so it listens
 # on 0.0.0.0:8080 exactly as in a container; the HEALTHCHECK command must pass, a short run is
 # created and completes (the database under the VOLUME, written as the non-root user), then
@@ -31,6 +31,14 @@ command -v mmdebstrap >/dev/null || { echo "FAIL docker_steps: mmdebstrap missin
 
 t0=$(date +%s)
 cache=${OCTOSIM_CACHE:-$HOME/.cache/octosim}/docker-steps
+# The ccache cache mount (/root/.cache/ccache) is the host's own ccache folder, as a builder that
+# built this tree before would have it. A compile in the tree is a hit only when the compiler
+# binary, the flags, every header and the source are the same as in a compile done on the host
+# (scripts/test.sh's release build of the same commit), so each one is still checked against the
+# image's own compiler and -dev packages, and the link is always done anew. OCTOSIM_STEPS_CCACHE
+# names another folder; OCTOSIM_STEPS_CCACHE=private uses a folder of the test's cache.
+host_ccache=${OCTOSIM_STEPS_CCACHE:-${CCACHE_DIR:-$HOME/.cache/ccache}}
+[ "$host_ccache" = private ] && host_ccache=""
 mkdir -p "$cache"
 work=$(mktemp -d /tmp/octosim-docker-steps.XXXXXX)
 netns="octosim-steps-$$"
@@ -256,10 +264,15 @@ do_run() {  # do_run LINE
           case "$x" in target=* | dst=* | destination=*) target=${x#*=} ;; type=*) type=${x#type=} ;; esac
         done
         [ "$type" = cache ] || die "RUN $flag: only cache mounts are replayed"
-        local key
+        local key from
         key=$(echo "$target" | tr '/' '_')
-        mkdir -p "$cache/mounts/$key"
-        mnt "$root$target" --bind "$cache/mounts/$key"
+        from="$cache/mounts/$key"
+        if [ "${target%/}" = /root/.cache/ccache ] && [ -n "$host_ccache" ]; then
+          from=$host_ccache
+          log "cache mount $target: the host's ccache, $host_ccache"
+        fi
+        mkdir -p "$from"
+        mnt "$root$target" --bind "$from"
         mounts_here+=("$root$target")
         ;;
       --network=* | --security=*) ;;
