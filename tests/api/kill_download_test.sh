@@ -43,12 +43,12 @@ check "the reference is a header and telemetry_rows lines ($ref_lines lines for 
 check "the reference starts with the column names" [ "$(head -c 2 "$TMP/ref.csv")" = "t," ]
 echo "reference: $ref_size bytes, $ref_lines lines, sha256 $ref_sum"
 
-round=0
-for threshold in 1000000 $((ref_size / 2)); do
-  round=$((round + 1))
-  # A slow download (2 MB/s) in the background; kill -9 the server once THRESHOLD bytes arrived.
+# kill_during THRESHOLD RATE: a slow download (RATE bytes/s) in the background; kill -9 the server
+# once THRESHOLD bytes arrived, then wait for curl to end. Sets got_at_kill, got, curl_rc.
+kill_during() {
+  local threshold=$1 rate=$2
   rm -f "$TMP/partial.csv"
-  curl -sS --max-time 120 --limit-rate 2M -o "$TMP/partial.csv" "$BASE/api/runs/$id/telemetry?format=csv" \
+  curl -sS --max-time 120 --limit-rate "$rate" -o "$TMP/partial.csv" "$BASE/api/runs/$id/telemetry?format=csv" \
     2>"$TMP/curl.err" &
   CURL_PID=$!
   deadline=$((SECONDS + 60))
@@ -57,10 +57,7 @@ for threshold in 1000000 $((ref_size / 2)); do
     if [ "$SECONDS" -ge "$deadline" ]; then break; fi
     sleep 0.05
   done
-  got=$(size_of "$TMP/partial.csv")
-  echo "round $round: kill -9 with $got of $ref_size bytes received"
-  check "round $round: $threshold bytes or more arrived before the kill ($got)" [ "$got" -ge "$threshold" ]
-  check "round $round: the download is still under way at the kill ($got of $ref_size bytes)" [ "$got" -lt "$ref_size" ]
+  got_at_kill=$(size_of "$TMP/partial.csv")
   kill -KILL "$PID"
   wait "$PID" 2>/dev/null || true
   PID=""
@@ -76,6 +73,24 @@ for threshold in 1000000 $((ref_size / 2)); do
   fi
   CURL_PID=""
   got=$(size_of "$TMP/partial.csv")
+}
+
+round=0
+for threshold in 1000000 $((ref_size / 2)); do
+  round=$((round + 1))
+  # What was already in the kernel's socket buffers when the server died still arrives (several
+  # MB on loopback). On a loaded machine the kill can land so late that the server had handed the
+  # whole body to the kernel: then the kill was not during the download, and the round is flown
+  # again, slower (so that the kill lands closer to the threshold), up to three times.
+  for rate in 2M 1M 1M; do
+    [ -z "$PID" ] && start_server --run-rate 0
+    kill_during "$threshold" "$rate"
+    [ "$got" -lt "$ref_size" ] && break
+    echo "round $round: killed at $got_at_kill bytes, after the server had sent all $ref_size (at $rate/s)"
+  done
+  echo "round $round: kill -9 with $got_at_kill of $ref_size bytes received"
+  check "round $round: $threshold bytes or more arrived before the kill ($got_at_kill)" [ "$got_at_kill" -ge "$threshold" ]
+  check "round $round: the download is still under way at the kill ($got_at_kill of $ref_size bytes)" [ "$got_at_kill" -lt "$ref_size" ]
   check "round $round: the interrupted download is short ($got of $ref_size bytes)" [ "$got" -lt "$ref_size" ]
   check "round $round: curl reports the cut (exit $curl_rc)" [ "$curl_rc" -ne 0 ]
 
