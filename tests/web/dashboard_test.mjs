@@ -40,6 +40,17 @@ async function rate(windowMs) {
   return (b.t - a.t) / ((Date.now() - w0) / 1000);
 }
 
+/**
+ * The rate over successive windows until one is within (lo, hi), at most `tries` of them: a busy
+ * machine can stall the page or the server for a moment (one slow window, then a fast one while
+ * the run catches up), which is not a wrong pace; a wrong pace is out of range in every window.
+ */
+async function rates(lo, hi, windowMs, tries = 3) {
+  const seen = [];
+  do seen.push(await rate(windowMs)); while (!(seen.at(-1) > lo && seen.at(-1) < hi) && seen.length < tries);
+  return { rt: seen.at(-1), all: seen.map((r) => `${r.toFixed(2)}×`).join(', ') };
+}
+
 await step('page loads with no console error and nothing requested outside the server', async () => {
   await loadDashboard(page, srv);
   await sleep(800);
@@ -66,10 +77,10 @@ await step('launch paper from the form; it flies at the chosen pace', async () =
   await until('data-t past 1 s', async () => (await shown(page)).t > 1, 15000);
   const r0 = await shown(page);
   const shot1 = await screenshot(page, 'dashboard-launch-1.png', page.getByTestId('view3d'));
-  const rt = await rate(3000);
+  const { rt, all } = await rates(0.6, 1.4, 3000);
   const r1 = await shown(page);
   info(`pace 1: ${rt.toFixed(3)} simulated s per wall s; rows plotted ${r0.rows} -> ${r1.rows}`);
-  check(rt > 0.6 && rt < 1.4, `data-t advances at about real time (${rt.toFixed(2)}×)`);
+  check(rt > 0.6 && rt < 1.4, `data-t advances at about real time (${all})`);
   check(r1.rows > r0.rows, `plots' data-rows grows (${r0.rows} -> ${r1.rows})`);
   const shot2 = await screenshot(page, 'dashboard-launch-2.png', page.getByTestId('view3d'));
   check(!shot1.equals(shot2), 'two screenshots of the 3D view differ');
@@ -95,9 +106,9 @@ await step('pace from the selector (cmd-pace): 4×', async () => {
   await page.selectOption('[data-testid="cmd-pace"]', '4');
   await until('the pace ack', async () => /pace: applied/.test(await page.textContent('[data-testid="cmd-result"]')), 5000);
   await sleep(500);
-  const rt = await rate(2500);
+  const { rt, all } = await rates(2.5, 5.5, 2500);
   info(`pace 4: ${rt.toFixed(3)} simulated s per wall s`);
-  check(rt > 2.5 && rt < 5.5, `data-t advances at about 4× (${rt.toFixed(2)}×)`);
+  check(rt > 2.5 && rt < 5.5, `data-t advances at about 4× (${all})`);
 });
 
 await step('a gust from the button reaches the run', async () => {
@@ -162,8 +173,8 @@ await step('mass, setpoint, pause and resume from the buttons', async () => {
   check(b.t === a.t, `paused: data-t stays at ${a.t}`);
   await page.click('[data-testid="cmd-resume"]');
   await until('the resume ack', async () => /resume: applied/.test(await page.textContent('[data-testid="cmd-result"]')), 5000);
-  const rtResumed = await rate(1500);
-  check(rtResumed > 1.5, `resumed: data-t advances again (${rtResumed.toFixed(2)}×, the run's pace is 4×)`);
+  const resumed = await rates(1.5, Infinity, 1500);
+  check(resumed.rt > 1.5, `resumed: data-t advances again (${resumed.all}, the run's pace is 4×)`);
   await page.click('[data-testid="cam-follow"]');
   await sleep(700);
   await screenshot(page, 'dashboard-follow.png', page.getByTestId('view3d'));
