@@ -138,10 +138,13 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       EXPECT_TRUE(client_error) << where << " has no 4xx answer";
     }
   }
-  EXPECT_EQ(ids, (std::set<std::string>{"listRuns", "createRun", "getRun", "deleteRun", "getTelemetry",
-                                        "sendCommand", "cancelRun", "openStream", "compareRuns", "getHealth",
-                                        "listScenarios", "listControllers", "getOpenapi", "getMetrics",
-                                        "listTelemetryColumns"}));
+  EXPECT_EQ(ids,
+            (std::set<std::string>{
+                "listRuns",      "createRun",       "getRun",         "deleteRun",   "getTelemetry",
+                "sendCommand",   "cancelRun",       "openStream",     "compareRuns", "getHealth",
+                "listScenarios", "listControllers", "getOpenapi",     "getMetrics",  "listTelemetryColumns",
+                "createSweep",   "listSweeps",      "importSweep",    "getSweep",    "deleteSweep",
+                "cancelSweep",   "listSweepCases",  "getSweepFlight", "getSweepCsv", "streamSweepProgress"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
