@@ -237,8 +237,10 @@ void LiveRun::apply(const Command& cmd, const std::function<void(const CommandRe
       cmd.body);
   anchor_wall_ = Clock::now();
   anchor_sim_ = sim.time();
+  // The command's event goes out now, even while paused, and before the ack: whoever hears the
+  // ack finds the event in the run's snapshot (its event counts) and stream.
+  publish(Clock::now());
   reply(CommandReply{cmd.id, true, command_name(cmd.body), sim.time(), {}});
-  publish(Clock::now());  // the command's event goes out now, even while paused
   if (resume) {
     timer_.cancel();
     schedule({});
