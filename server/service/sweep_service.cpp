@@ -92,6 +92,18 @@ struct SweepService::Impl {
     });
   }
 
+  /// Replies with `f()`, an Outcome, computed on the executor; an exception is an internal error.
+  template <class T, class F>
+  void answer(Reply<T> reply, F f) {
+    run([reply = std::move(reply), f = std::move(f)]() mutable {
+      try {
+        reply(f());
+      } catch (const std::exception& e) {
+        reply(internal(e));
+      }
+    });
+  }
+
   template <class F>
   auto read(F&& f) {
     return store.readers().with([&](store::RunRepository& r) {
@@ -314,142 +326,93 @@ void SweepService::create(nlohmann::json doc, Reply<CreatedSweep> reply) {
 }
 
 void SweepService::list(Reply<std::vector<SweepView>> reply) {
-  impl_->run([this, reply = std::move(reply)] {
-    try {
-      reply(impl_->read([&](sweep::SweepRepository& repo) {
-        std::vector<SweepView> out;
-        for (auto& rec : repo.list_sweeps()) {
-          SweepView v;
-          v.progress = impl_->progress_of(repo, rec, false);
-          v.record = std::move(rec);
-          out.push_back(std::move(v));
-        }
-        return out;
-      }));
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
+  impl_->answer(std::move(reply), [this]() -> Outcome<std::vector<SweepView>> {
+    return impl_->read([&](sweep::SweepRepository& repo) {
+      std::vector<SweepView> out;
+      for (auto& rec : repo.list_sweeps()) {
+        SweepView v;
+        v.progress = impl_->progress_of(repo, rec, false);
+        v.record = std::move(rec);
+        out.push_back(std::move(v));
+      }
+      return out;
+    });
   });
 }
 
 void SweepService::get(std::string id, bool with_aggregates, std::string worst_by, std::size_t worst_n,
                        Reply<SweepDetail> reply) {
-  impl_->run([this, id = std::move(id), with_aggregates, worst_by = std::move(worst_by), worst_n,
-              reply = std::move(reply)] {
-    try {
-      std::optional<Problem> problem;
-      auto found = impl_->read([&](sweep::SweepRepository& repo) -> std::optional<SweepDetail> {
-        auto rec = repo.get_sweep(id);
-        if (!rec) {
-          problem = sweep_not_found();
-          return std::nullopt;
-        }
-        SweepDetail d;
-        d.sweep.progress = impl_->progress_of(repo, *rec, true);
-        d.plan = impl_->plan_of(*rec);
-        if (with_aggregates) {
-          sweep::AggregateOptions a;
-          a.worst_n = worst_n;
-          if (!worst_by.empty()) {
-            auto m = metric_index(*d.plan, worst_by);
-            if (!m) {
-              problem = unknown_metric("worst_by", *d.plan);
-              return std::nullopt;
-            }
-            a.worst_metric = *m;
-          }
-          d.aggregates = sweep::aggregate_sweep(repo, *rec, *d.plan, a);
-        }
-        d.sweep.record = std::move(*rec);
-        return d;
-      });
-      if (!found) return reply(std::move(*problem));
-      reply(std::move(*found));
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
-  });
+  impl_->answer(std::move(reply),
+                [this, id = std::move(id), with_aggregates, worst_by = std::move(worst_by), worst_n]() {
+                  return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<SweepDetail> {
+                    auto rec = repo.get_sweep(id);
+                    if (!rec) return sweep_not_found();
+                    SweepDetail d;
+                    d.sweep.progress = impl_->progress_of(repo, *rec, true);
+                    d.plan = impl_->plan_of(*rec);
+                    if (with_aggregates) {
+                      sweep::AggregateOptions a;
+                      a.worst_n = worst_n;
+                      if (!worst_by.empty()) {
+                        auto m = metric_index(*d.plan, worst_by);
+                        if (!m) return unknown_metric("worst_by", *d.plan);
+                        a.worst_metric = *m;
+                      }
+                      d.aggregates = sweep::aggregate_sweep(repo, *rec, *d.plan, a);
+                    }
+                    d.sweep.record = std::move(*rec);
+                    return d;
+                  });
+                });
 }
 
 void SweepService::progress(std::string id, Reply<SweepProgressView> reply) {
-  impl_->run([this, id = std::move(id), reply = std::move(reply)] {
-    try {
-      auto found = impl_->read([&](sweep::SweepRepository& repo) -> std::optional<SweepProgressView> {
-        auto rec = repo.get_sweep(id);
-        if (!rec) return std::nullopt;
-        return impl_->progress_of(repo, *rec, true);
-      });
-      if (!found) return reply(sweep_not_found());
-      reply(std::move(*found));
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
+  impl_->answer(std::move(reply), [this, id = std::move(id)]() {
+    return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<SweepProgressView> {
+      auto rec = repo.get_sweep(id);
+      if (!rec) return sweep_not_found();
+      return impl_->progress_of(repo, *rec, true);
+    });
   });
 }
 
 void SweepService::flights(std::string id, sweep::FlightQuery query, std::string sort_by,
                            Reply<FlightPageView> reply) {
-  impl_->run(
-      [this, id = std::move(id), query, sort_by = std::move(sort_by), reply = std::move(reply)]() mutable {
-        try {
-          std::optional<Problem> problem;
-          auto found = impl_->read([&](sweep::SweepRepository& repo) -> std::optional<FlightPageView> {
-            auto rec = repo.get_sweep(id);
-            if (!rec) {
-              problem = sweep_not_found();
-              return std::nullopt;
-            }
-            FlightPageView v;
-            v.plan = impl_->plan_of(*rec);
-            if (!sort_by.empty()) {
-              auto m = metric_index(*v.plan, sort_by);
-              if (!m) {
-                problem = unknown_metric("sort", *v.plan);
-                return std::nullopt;
-              }
-              query.sort_metric = *m;
-            }
-            v.page = repo.page_flights(id, v.plan->spec().metrics, query);
-            return v;
-          });
-          if (!found) return reply(std::move(*problem));
-          reply(std::move(*found));
-        } catch (const std::exception& e) {
-          reply(internal(e));
-        }
-      });
+  impl_->answer(std::move(reply), [this, id = std::move(id), query, sort_by = std::move(sort_by)]() mutable {
+    return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<FlightPageView> {
+      auto rec = repo.get_sweep(id);
+      if (!rec) return sweep_not_found();
+      FlightPageView v;
+      v.plan = impl_->plan_of(*rec);
+      if (!sort_by.empty()) {
+        auto m = metric_index(*v.plan, sort_by);
+        if (!m) return unknown_metric("sort", *v.plan);
+        query.sort_metric = *m;
+      }
+      v.page = repo.page_flights(id, v.plan->spec().metrics, query);
+      return v;
+    });
+  });
 }
 
 void SweepService::flight(std::string id, std::int64_t case_index, int controller, Reply<FlightView> reply) {
-  impl_->run([this, id = std::move(id), case_index, controller, reply = std::move(reply)] {
-    try {
-      std::optional<Problem> problem;
-      auto found = impl_->read([&](sweep::SweepRepository& repo) -> std::optional<FlightView> {
-        auto rec = repo.get_sweep(id);
-        if (!rec) {
-          problem = sweep_not_found();
-          return std::nullopt;
-        }
-        FlightView v;
-        v.plan = impl_->plan_of(*rec);
-        auto f = repo.get_flight(id, case_index, controller, v.plan->spec().metrics);
-        if (!f) {
-          problem = Problem{Refusal::not_found,
-                            "flight-not-found",
-                            "case " + std::to_string(case_index) + " has no recorded flight of controller " +
-                                std::to_string(controller),
-                            {},
-                            0};
-          return std::nullopt;
-        }
-        v.flight = std::move(*f);
-        return v;
-      });
-      if (!found) return reply(std::move(*problem));
-      reply(std::move(*found));
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
+  impl_->answer(std::move(reply), [this, id = std::move(id), case_index, controller]() {
+    return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<FlightView> {
+      auto rec = repo.get_sweep(id);
+      if (!rec) return sweep_not_found();
+      FlightView v;
+      v.plan = impl_->plan_of(*rec);
+      auto f = repo.get_flight(id, case_index, controller, v.plan->spec().metrics);
+      if (!f)
+        return Problem{Refusal::not_found,
+                       "flight-not-found",
+                       "case " + std::to_string(case_index) + " has no recorded flight of controller " +
+                           std::to_string(controller),
+                       {},
+                       0};
+      v.flight = std::move(*f);
+      return v;
+    });
   });
 }
 
@@ -508,17 +471,13 @@ void SweepService::remove(std::string id, Reply<bool> reply) {
 }
 
 void SweepService::open_csv(std::string id, Reply<std::shared_ptr<SweepCsvPull>> reply) {
-  impl_->run([this, id = std::move(id), reply = std::move(reply)] {
-    try {
-      auto rec = impl_->read([&](sweep::SweepRepository& repo) { return repo.get_sweep(id); });
-      if (!rec) return reply(sweep_not_found());
-      auto pull = std::make_shared<SweepCsvPull>();
-      pull->sweep_id = id;
-      pull->plan = impl_->plan_of(*rec);
-      reply(std::move(pull));
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
+  impl_->answer(std::move(reply), [this, id = std::move(id)]() -> Outcome<std::shared_ptr<SweepCsvPull>> {
+    auto rec = impl_->read([&](sweep::SweepRepository& repo) { return repo.get_sweep(id); });
+    if (!rec) return sweep_not_found();
+    auto pull = std::make_shared<SweepCsvPull>();
+    pull->sweep_id = id;
+    pull->plan = impl_->plan_of(*rec);
+    return pull;
   });
 }
 
