@@ -180,15 +180,31 @@ struct SweepService::Impl {
 
   /// The progress of a stored sweep, with what is live about it.
   SweepProgressView progress_of(sweep::SweepRepository& repo, const sweep::SweepRecord& rec, bool cases) {
+    // What is live about it first: the runner's progress counts its cases already, so the
+    // store need not count them again for a flying sweep.
+    bool flying = false;
+    std::optional<sweep::SweepProgress> live;
+    int queue_position = 0;
+    {
+      std::lock_guard lock(mu);
+      if (active && active->id == rec.id) {
+        flying = true;
+        live = active->progress;
+      } else {
+        for (std::size_t i = 0; i < queue.size(); ++i)
+          if (queue[i].id == rec.id) queue_position = static_cast<int>(i) + 1;
+      }
+    }
     SweepProgressView v;
-    v.status = rec.status;
+    v.status = flying ? RunStatus::running : queue_position > 0 ? RunStatus::queued : rec.status;
+    v.queue_position = queue_position;
     v.flights_total = rec.shard_flights;
     v.flights_done = rec.flights_recorded;
     v.cases_total = rec.n_cases;
     const int n_ctrl = rec.n_cases > 0 ? static_cast<int>(rec.n_flights / rec.n_cases) : 1;
     if (rec.flights_recorded >= rec.shard_flights)
       v.cases_done = rec.n_cases;  // all there: no need to count
-    else if (cases && rec.shard_count == 1)
+    else if (cases && rec.shard_count == 1 && !live)
       v.cases_done =
           rec.n_cases - static_cast<std::int64_t>(repo.incomplete_cases(rec.id, rec.n_cases, n_ctrl).size());
     for (const auto& [status, n] : repo.count_by_status(rec.id)) {
@@ -201,23 +217,12 @@ struct SweepService::Impl {
       v.elapsed_s = *rec.finished_at - *rec.started_at;
       v.rate = static_cast<double>(v.flights_done) / v.elapsed_s;
     }
-    std::lock_guard lock(mu);
-    if (active && active->id == rec.id) {
-      v.status = RunStatus::running;
-      if (active->progress) {
-        const sweep::SweepProgress& p = *active->progress;
-        v.flights_done = std::max(v.flights_done, p.flights_done);
-        v.cases_done = std::max(v.cases_done, p.cases_done);
-        v.rate = p.rate;
-        v.elapsed_s = p.elapsed_s;
-        if (p.rate > 0) v.eta_s = static_cast<double>(v.flights_total - v.flights_done) / p.rate;
-      }
-    } else {
-      for (std::size_t i = 0; i < queue.size(); ++i)
-        if (queue[i].id == rec.id) {
-          v.status = RunStatus::queued;
-          v.queue_position = static_cast<int>(i) + 1;
-        }
+    if (live) {
+      v.flights_done = std::max(v.flights_done, live->flights_done);
+      v.cases_done = std::max(v.cases_done, live->cases_done);
+      v.rate = live->rate;
+      v.elapsed_s = live->elapsed_s;
+      if (live->rate > 0) v.eta_s = static_cast<double>(v.flights_total - v.flights_done) / live->rate;
     }
     return v;
   }
