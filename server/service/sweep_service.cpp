@@ -133,9 +133,8 @@ struct SweepService::Impl {
         if (stopping) return;
         next.emplace(std::move(queue.front()));
         queue.pop_front();
-        const Job& job = *next;
         mine = std::make_shared<Active>();
-        mine->id = job.id;
+        mine->id = next->id;
         active = mine;
       }
       const Job& job = *next;
