@@ -5,7 +5,7 @@
 //   node scripts/vendor-web.mjs --check  exit 1 if web/vendor/ differs from node_modules
 // The copies are committed, so a fresh checkout serves the dashboard without npm.
 import { createHash } from 'node:crypto';
-import { copyFileSync, existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -22,6 +22,16 @@ const kFiles = [
   ['uplot', 'dist/uPlot.esm.js', 'uplot/uPlot.esm.js'],
   ['uplot', 'dist/uPlot.min.css', 'uplot/uPlot.min.css'],
   ['uplot', 'LICENSE', 'uplot/LICENSE.txt'],
+  // KaTeX (the controller panel's formulas): its ES module, its CSS and the woff2 fonts the CSS
+  // names first (every browser that runs the dashboard's ES modules reads woff2).
+  ['katex', 'dist/katex.mjs', 'katex/katex.mjs'],
+  ['katex', 'dist/katex.min.css', 'katex/katex.min.css'],
+  ['katex', 'LICENSE', 'katex/LICENSE.txt'],
+  ...(() => {
+    const dir = join(nm, 'katex', 'dist', 'fonts');
+    return existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith('.woff2')).sort()
+      .map((f) => ['katex', `dist/fonts/${f}`, `katex/fonts/${f}`]) : [];
+  })(),
 ];
 
 const sha = (p) => createHash('sha256').update(readFileSync(p)).digest('hex');

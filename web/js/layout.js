@@ -1,5 +1,5 @@
 // The main area's panels: a 12-column grid whose panels (3D, plots, thrusts, commands, events,
-// details, and later ones) can be reordered (drag a panel's title bar, or its ◀ ▶ buttons in
+// details, the controller's insides, and later ones) can be reordered (drag a panel's title bar, or its ◀ ▶ buttons in
 // arrange mode) and resized (drag the corner grip, or − + in arrange mode). The arrangement is
 // kept in this browser (localStorage) and can be reset. Each panel says in which views it shows
 // (data-views="live replay"); the page switches views with show(view). Panels are DOM-moved, not
@@ -19,21 +19,21 @@ const kGap = 8;    // px (CSS gap)
 export const kDefaultLayouts = {
   live: {
     order: ['view', 'thrusts', 'commands', 'plot-position', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
-      'events', 'details', 'plot-ghat', 'plot-Fhat'],
+      'internals', 'events', 'details', 'plot-ghat', 'plot-Fhat'],
     size: {
       view: [7, 7], thrusts: [5, 3], commands: [5, 9], 'plot-position': [7, 6], 'plot-attitude': [6, 6],
-      'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], events: [4, 6], details: [8, 8], 'plot-ghat': [6, 6],
+      'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], internals: [12, 14], events: [4, 6], details: [8, 8], 'plot-ghat': [6, 6],
       'plot-Fhat': [6, 6],
     },
     collapsed: [],
   },
   replay: {
     order: ['view', 'thrusts', 'events', 'plot-position', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
-      'details', 'plot-ghat', 'plot-Fhat', 'commands'],
+      'internals', 'details', 'plot-ghat', 'plot-Fhat', 'commands'],
     size: {
       view: [7, 7], thrusts: [5, 3], events: [5, 4], 'plot-position': [6, 6], 'plot-attitude': [6, 6],
-      'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], details: [12, 8], 'plot-ghat': [6, 6], 'plot-Fhat': [6, 6],
-      commands: [5, 9],
+      'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], internals: [12, 14], details: [12, 8], 'plot-ghat': [6, 6],
+      'plot-Fhat': [6, 6], commands: [5, 9],
     },
     collapsed: [],
   },

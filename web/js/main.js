@@ -2,7 +2,7 @@
 // history.js (run list and details), layout.js (the panels), view3d.js (three.js), plots.js
 // (uPlot), thrusts.js (bars), commands.js (live commands), playhead.js (the one playhead),
 // events.js (the events list), compare.js (runs side by side), sweeps.js (the Sweeps view's
-// panels). Views: Live (a run flying, with commands), Replay (a finished run from stored
+// panels), internals.js (the controller's insides). Views: Live (a run flying, with commands), Replay (a finished run from stored
 // telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One
 // animation loop draws; data arrive on their own and only mark the views dirty; plots are redrawn
 // at most at the run's stream rate. Column positions always come from the server (hello
@@ -11,6 +11,7 @@ import { api, kFinished } from './api.js';
 import { Commands } from './commands.js';
 import { Compare } from './compare.js';
 import { EventList } from './events.js';
+import { InternalsPanel } from './internals.js';
 import { RunList } from './history.js';
 import { Launcher } from './launcher.js';
 import { PanelLayout } from './layout.js';
@@ -119,6 +120,7 @@ class App {
         if (id === 'view') this.view.resize();
         else if (id.startsWith('plot-')) this.plots.resize(id);
         else if (id.startsWith('sweep-')) this.sweeps?.resized(id);
+        else if (id === 'internals') this.internals?.resize();
       },
     });
     this.plots = new Plots(this.panelsEl, bodyOf, {
@@ -141,6 +143,12 @@ class App {
     this.playhead = new Playhead($('#playhead'), (t) => this.#seek(t));
     this.compare = new Compare($('#compare-result'), this.report);
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
+    this.internals = new InternalsPanel(this.panelsEl.querySelector('.panel[data-panel="internals"]'), {
+      stream: () => (this.mode === 'live' ? this.stream : null),
+      compare: (ids) => this.showCompare(ids),
+      launched: () => this.runs.refresh(),
+      report: this.report,
+    });
     this.runs = new RunList($('#runs-root'), $('#run-details'), {
       open: (s) => this.open(s),
       checked: () => {},
@@ -332,6 +340,7 @@ class App {
     this.liveTarget = null;
     this.view.setTrace(null);
     this.view.setRun('', null);
+    this.internals.setRun(null, null, 'idle');
     this.view.setTarget?.(null);
     this.plots.destroy();
     this.thrusts.clear();
@@ -352,6 +361,7 @@ class App {
     this.plots.setEvents(this.eventsList);
     this.events.set(this.eventsList);
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
+    this.internals.setRun(id, config, this.mode);
     this.viewDirty = this.plotDirty = true;
     $('#playhead').hidden = this.viewName === 'compare' || this.viewName === 'sweeps';
   }
@@ -413,6 +423,7 @@ class App {
         this.summary = { name: m.run?.name ?? '', scenario: m.run?.scenario ?? '', controller: m.run?.controller?.type ?? '',
           status: st === 'paused' ? 'running' : st, paused: st === 'paused' };
         this.#useTrace(id, trace, m.run, m.events);
+        this.internals.reconnected();
         this.playhead.open(trace.length ? trace.data[0][0] : 0, trace.lastTime, { live: true });
         this.commands.setEnabled(!kFinished.has(this.summary.status));
         this.#setPaused(this.summary.paused);
@@ -428,6 +439,11 @@ class App {
         this.playhead.extend(this.trace.lastTime);
         this.viewDirty = this.plotDirty = true;
         if (this.summary.status === 'queued') { this.summary.status = 'running'; this.#renderState(); }
+        this.perf.messages += performance.now() - t0;
+      },
+      internals: (m) => {
+        const t0 = performance.now();
+        this.internals.message(m);
         this.perf.messages += performance.now() - t0;
       },
       event: (m) => {
@@ -504,6 +520,8 @@ class App {
       this.index = i;
       this.viewDirty = true;
     }
+    // A replay's controller panel shows the stored row under the playhead.
+    if (this.mode === 'replay' && i >= 0) this.internals.seek(this.trace.data[0][i]);
     this.#renderState();
   }
 
@@ -573,6 +591,7 @@ class App {
         this.plotDirty = false;
       }
     }
+    this.internals.frame();
     this.view.frame(dt);
     this.perf.frame(start);
   }

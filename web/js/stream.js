@@ -1,7 +1,8 @@
 // A run's WebSocket stream (/api/runs/{id}/stream) that reconnects: a server restart or a dropped
 // connection never leaves a dead page. Messages: hello (config, columns, history, events), frame
-// (rows), event, ack, error, end. On every (re)connect the hello carries the whole flight so far,
-// so the page rebuilds its trace from it.
+// (rows), event, ack, error, end, internals (the controller's insides, sent only after the page
+// asks with setInternals). On every (re)connect the hello carries the whole flight so far, so the
+// page rebuilds its trace from it, and what was asked for is asked again.
 import { api } from './api.js';
 
 const kBackoffMs = [500, 1000, 2000, 3000, 5000];
@@ -10,7 +11,7 @@ export class RunStream {
   /**
    * @param {string} runId
    * @param {object} on  handlers: hello(msg), frame(msg), event(msg), ack(msg), error(msg),
-   *                     end(msg), state(state, detail) with state one of connecting, open,
+   *                     end(msg), internals(msg), state(state, detail) with state one of connecting, open,
    *                     reconnecting, ended, closed
    */
   constructor(runId, on) {
@@ -23,6 +24,7 @@ export class RunStream {
     this.ended = false;
     this.nextId = 1;
     this.pending = new Map();  // command id -> {resolve, reject, timer}
+    this.internalsAxis = null; // the axis whose internals the page wants (null: none)
   }
 
   open() {
@@ -65,6 +67,20 @@ export class RunStream {
     });
   }
 
+  /**
+   * Asks the server for one axis's controller internals on this connection ({"type":"internals",
+   * "axis":…}; null stops them). Kept, and asked again after a reconnect.
+   */
+  setInternals(axis) {
+    this.internalsAxis = axis ?? null;
+    this.#sendInternals();
+  }
+
+  #sendInternals() {
+    if (!this.isOpen) return;
+    this.ws.send(JSON.stringify({ type: 'internals', id: `i${this.nextId++}`, axis: this.internalsAxis }));
+  }
+
   #state(s, detail = '') { this.on.state?.(s, detail); }
 
   #connect() {
@@ -78,7 +94,11 @@ export class RunStream {
       return;
     }
     this.ws = ws;
-    ws.onopen = () => { this.attempt = 0; this.#state('open'); };
+    ws.onopen = () => {
+      this.attempt = 0;
+      this.#state('open');
+      if (this.internalsAxis !== null) this.#sendInternals();
+    };
     ws.onmessage = (ev) => this.#message(ev.data);
     ws.onerror = () => {};  // onclose follows and decides
     ws.onclose = () => {
@@ -127,6 +147,7 @@ export class RunStream {
         this.on.error?.(m);
         break;
       }
+      case 'internals': this.on.internals?.(m); break;
       case 'end':
         this.ended = true;
         this.on.end?.(m);

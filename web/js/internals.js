@@ -1,0 +1,188 @@
+// The controller panel (data-testid internals): one subsystem's interval type-2 fuzzy systems at
+// work. Pick an axis (internals-axis); live, the run's stream sends that axis's internals (≤ 10
+// Hz) while the panel is on screen; in a replay, the panel asks GET /api/runs/{id}/internals at
+// the playhead's stored row. Shown: each input's sets with its marker (internals_sets.js), the
+// rule grid's firing (internals_grid.js), the type-reduced intervals over time (internals_band.js),
+// the consequents θ (internals_theta.js), the laws with numbers (internals_laws.js) and a button
+// flying the scenario with each footprint (internals_fou.js). Snapshots only mark the panel dirty;
+// it draws in the page's animation frame (frame()), like every other view.
+import { kAxisSymbols } from './palette.js';
+import { BandCharts } from './internals_band.js';
+import { FootprintCompare } from './internals_fou.js';
+import { RuleGrid } from './internals_grid.js';
+import { LawsView } from './internals_laws.js';
+import { short } from './internals_math.js';
+import { SetsView } from './internals_sets.js';
+import { InternalsSource } from './internals_source.js';
+import { ThetaImages } from './internals_theta.js';
+
+const kAxes = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
+const kFuzzy = new Set(['it2_adaptive', 't1_adaptive']);
+
+const el = (tag, cls, attrs = {}) => {
+  const e = document.createElement(tag);
+  if (cls) e.className = cls;
+  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+  return e;
+};
+
+export class InternalsPanel {
+  /**
+   * @param {HTMLElement} panel  the section.panel[data-panel=internals] (its .pbody is filled)
+   * @param {{stream: () => object|null, compare: (ids: string[]) => void, launched: () => void,
+   *          report: (text: string, level?: string) => void}} on
+   */
+  constructor(panel, on) {
+    this.panel = panel;
+    this.on = on;
+    this.body = panel.querySelector('.pbody');
+    this.config = null;
+    this.runId = null;
+    this.mode = 'idle';
+    this.snap = null;
+    this.dirty = false;
+    this.visible = false;
+    this.source = new InternalsSource({
+      snapshot: (s) => this.#snapshot(s),
+      error: (text) => this.#say(text, 'bad'),
+      stream: () => on.stream(),
+    });
+
+    const bar = el('div', 'in-bar');
+    const lab = el('label', '', { for: 'internals-axis' });
+    lab.textContent = 'subsystem';
+    this.axisSel = el('select', '', { id: 'internals-axis', 'data-testid': 'internals-axis' });
+    this.axisSel.replaceChildren(...kAxes.map((a) => new Option(`${kAxisSymbols[a] ?? a} (${a})`, a)));
+    this.axisSel.addEventListener('change', () => this.#setAxis(this.axisSel.value));
+    this.when = el('span', 'in-when mono', { 'data-testid': 'internals-t', 'aria-live': 'off' });
+    this.status = el('span', 'in-status', { role: 'status' });
+    bar.append(lab, this.axisSel, this.when, this.status);
+    this.fou = new FootprintCompare(bar, {
+      config: () => this.config,
+      compare: (ids) => on.compare(ids),
+      launched: () => on.launched?.(),
+      report: on.report,
+    });
+
+    const sets = el('section', 'in-sets', { 'aria-label': 'the inputs\' fuzzy sets' });
+    this.sets = [new SetsView(sets), new SetsView(sets)];
+    const rules = el('section', 'in-rules', { 'aria-label': 'rule firing' });
+    this.grid = new RuleGrid(rules);
+    const theta = el('section', 'in-thetas', { 'aria-label': 'consequents θ' });
+    this.theta = new ThetaImages(theta);
+    const bands = el('section', 'in-bandsec', { 'aria-label': 'type-reduced intervals over time' });
+    this.bands = new BandCharts(bands);
+    const laws = el('section', 'in-lawsec', { 'aria-label': 'the adaptive laws with this step\'s numbers' });
+    this.laws = new LawsView(laws);
+    this.fuzzyParts = [sets, rules, theta, bands];
+    this.content = el('div', 'in-content');
+    this.content.append(sets, rules, theta, bands, laws);
+    this.empty = el('p', 'hint in-empty');
+    this.empty.textContent = 'Open a run: live, its controller\'s insides stream here; in a replay, they follow the playhead.';
+    this.body.replaceChildren(bar, this.empty, this.content);
+    this.content.hidden = true;
+
+    // Asked for only while on screen: not in another view, not collapsed, not scrolled away, the
+    // tab shown.
+    this.onScreen = false;
+    if (typeof IntersectionObserver === 'function') {
+      new IntersectionObserver((entries) => {
+        for (const e of entries) this.onScreen = e.isIntersecting;
+        this.#active();
+      }).observe(this.body);
+    } else {
+      this.onScreen = true;
+    }
+    document.addEventListener('visibilitychange', () => this.#active());
+    this.#active();
+  }
+
+  /** The run shown (mode live | replay | idle) and its config. */
+  setRun(id, config, mode) {
+    const changed = id !== this.runId;
+    this.runId = id;
+    this.config = config ?? null;
+    this.mode = id ? mode : 'idle';
+    if (changed) this.#reset();
+    const type = config?.controller?.type ?? '';
+    this.panel.dataset.controller = type;
+    this.fou.setEnabled(!!config && this.mode !== 'idle');
+    this.source.setRun(id, this.mode);
+    this.#say(this.mode === 'live' ? 'live: the stream sends this axis (≤ 10 Hz) while the panel is on screen'
+      : this.mode === 'replay' ? 'replay: at the playhead\'s stored row' : '');
+  }
+
+  /** The stream reconnected: ask again. */
+  reconnected() { this.source.reconnected(); }
+
+  /** Replay: the playhead's stored row is at t. */
+  seek(t) { if (this.mode === 'replay') this.source.seek(t); }
+
+  /** A live internals message from the run's stream. */
+  message(m) { this.source.message(m); }
+
+  resize() {
+    for (const s of this.sets) s.resize();
+    this.bands.resize();
+  }
+
+  /** Draws what arrived since the last frame (the page's animation loop calls it). */
+  frame() {
+    if (this.dirty && this.snap) {
+      this.dirty = false;
+      this.#render(this.snap);
+    }
+    if (this.visible) this.bands.frame();
+  }
+
+  #setAxis(a) {
+    this.#reset();
+    this.source.setAxis(a);
+  }
+
+  #reset() {
+    this.snap = null;
+    this.bands.clear();
+    this.panel.dataset.t = '';
+    this.when.textContent = '';
+  }
+
+  #active() {
+    const on = this.onScreen && !document.hidden && !this.panel.hidden;
+    this.visible = on;
+    this.panel.dataset.active = on ? 'yes' : 'no';
+    this.source.setActive(on);
+    if (on) requestAnimationFrame(() => this.resize());
+  }
+
+  #say(text, level = '') {
+    this.status.textContent = text;
+    this.status.className = `in-status ${level}`;
+  }
+
+  #snapshot(s) {
+    this.snap = s;
+    this.dirty = true;
+    if (s.type_reduced) this.bands.add(s);
+  }
+
+  #render(s) {
+    this.empty.hidden = true;
+    this.content.hidden = false;
+    const t = String(s.t);
+    this.panel.dataset.t = t;
+    this.panel.dataset.axis = s.axis ?? '';
+    this.when.textContent = `t = ${short(s.t, 7)} s · step ${s.step ?? '–'} · ${s.controller ?? ''}` +
+      (s.fou?.kind ? ` · FOU ${s.fou.kind}${s.fou.kind.startsWith('uncertain') ? ` δ = ${s.fou.delta}` : ''}` : '');
+    const fuzzy = kFuzzy.has(s.controller) && Array.isArray(s.inputs) && s.inputs.length === 2;
+    for (const p of this.fuzzyParts) p.hidden = !fuzzy;
+    if (fuzzy) {
+      s.inputs.forEach((inp, i) => this.sets[i].set(inp, s.fou, s.t));
+      this.grid.set(s, s.inputs.map((i) => i.name));
+      this.theta.set(s);
+      this.bands.show(s);
+    }
+    this.laws.set(s, this.config?.controller?.[s.axis] ?? null);
+    if (this.status.classList.contains('bad')) this.#say('');
+  }
+}

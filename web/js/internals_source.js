@@ -1,0 +1,131 @@
+// Where the controller panel's snapshots come from (docs: notes/internals_contract.md):
+// - live: the run's own WebSocket (the dashboard's RunStream): {"type":"internals","axis":…} asks,
+//   "axis": null stops; the server then sends internals messages (≤ 10 Hz). Asked only while the
+//   panel is on screen, so a dashboard nobody looks at costs the run nothing.
+// - replay: GET /api/runs/{id}/internals?axis=&t= at the stored row's t under the playhead,
+//   debounced while the scrubber moves, one request in flight, the newest wish wins.
+import { request } from './api.js';
+
+const kDebounceMs = 120;
+
+export class InternalsSource {
+  /**
+   * @param {{snapshot: (s: object) => void, error: (text: string) => void,
+   *          stream: () => ({setInternals: (axis: string|null) => void} | null)}} on
+   */
+  constructor(on) {
+    this.on = on;
+    this.mode = 'idle';   // idle | live | replay
+    this.runId = null;
+    this.axis = 'x';
+    this.active = false;  // the panel is on screen
+    this.asked = null;    // the axis the live stream was asked for
+    this.wantT = NaN;     // replay: the row time wanted
+    this.gotKey = '';     // replay: the (axis, t) shown or being fetched
+    this.timer = 0;
+    this.inflight = false;
+    this.seq = 0;
+  }
+
+  /** A run is shown (live over its stream, or replayed from stored telemetry), or none. */
+  setRun(runId, mode) {
+    if (runId !== this.runId || mode !== this.mode) {
+      this.#stopLive();
+      this.seq++;
+      this.gotKey = '';
+      this.wantT = NaN;
+    }
+    this.runId = runId;
+    this.mode = runId ? mode : 'idle';
+    this.#sync();
+  }
+
+  setAxis(axis) {
+    if (axis === this.axis) return;
+    this.axis = axis;
+    this.gotKey = '';
+    this.#sync();
+  }
+
+  setActive(on) {
+    if (on === this.active) return;
+    this.active = on;
+    this.#sync();
+  }
+
+  /** Replay: the playhead's row is at t (a stored row's t). */
+  seek(t) {
+    if (!Number.isFinite(t)) return;
+    this.wantT = t;
+    if (this.mode === 'replay' && this.active) this.#schedule();
+  }
+
+  /** A live internals message (the stream's handler passes them all here). */
+  message(m) {
+    if (this.mode !== 'live' || m?.axis !== this.axis) return;
+    this.on.snapshot(m);
+  }
+
+  /** The stream reconnected (a new hello): the server forgot what was asked. */
+  reconnected() {
+    this.asked = null;
+    this.#sync();
+  }
+
+  close() {
+    this.#stopLive();
+    clearTimeout(this.timer);
+    this.mode = 'idle';
+    this.runId = null;
+  }
+
+  #sync() {
+    if (this.mode === 'live') {
+      const want = this.active ? this.axis : null;
+      if (want !== this.asked) {
+        const s = this.on.stream();
+        if (s) {
+          s.setInternals(want);
+          this.asked = want;
+        }
+      }
+    } else {
+      this.#stopLive();
+      if (this.mode === 'replay' && this.active) this.#schedule();
+    }
+  }
+
+  #stopLive() {
+    if (this.asked !== null) {
+      this.on.stream()?.setInternals(null);
+      this.asked = null;
+    }
+  }
+
+  #schedule() {
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => this.#fetch(), kDebounceMs);
+  }
+
+  async #fetch() {
+    if (this.mode !== 'replay' || !this.active || !Number.isFinite(this.wantT) || !this.runId) return;
+    const key = `${this.runId} ${this.axis} ${this.wantT}`;
+    if (key === this.gotKey) return;
+    if (this.inflight) { this.#schedule(); return; }
+    this.inflight = true;
+    this.gotKey = key;
+    const seq = this.seq;
+    const { runId, axis, wantT } = this;
+    try {
+      const s = await request('GET', `/api/runs/${encodeURIComponent(runId)}/internals?axis=${encodeURIComponent(axis)}&t=${encodeURIComponent(String(wantT))}`);
+      if (seq === this.seq && axis === this.axis && runId === this.runId) this.on.snapshot(s);
+    } catch (e) {
+      if (seq === this.seq) {
+        this.gotKey = '';
+        this.on.error(e.status === 404 && !e.problem ? 'this server has no internals endpoint' : e.message);
+      }
+    } finally {
+      this.inflight = false;
+    }
+  }
+}
