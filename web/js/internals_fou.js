@@ -37,7 +37,7 @@ export class FootprintCompare {
     this.btn = document.createElement('button');
     this.btn.type = 'button';
     this.btn.setAttribute('data-testid', 'internals-fou-compare');
-    this.btn.textContent = 'fly it with each footprint and T1, then compare';
+    this.btn.textContent = 'compare footprints & T1';
     this.btn.title = 'launches this scenario four times (scaled, uncertain σ, uncertain mean, type-1) as fast as the server can and opens the comparison';
     this.btn.addEventListener('click', () => this.run());
     this.state = document.createElement('span');
@@ -69,7 +69,7 @@ export class FootprintCompare {
         const runs = await Promise.all(ids.map((id) => api.run(id)));
         const done = runs.filter((r) => kFinished.has(r.status)).length;
         const p = runs.map((r) => r.progress ?? 0).reduce((a, b) => a + b, 0) / runs.length;
-        this.state.textContent = `flying: ${done} of 4 done (${Math.round(100 * (p > 1 ? p / 100 : p))} %)`;
+        this.state.textContent = `flying: ${done} of 4 done (${Math.round(100 * p)} %)`;
         if (done === ids.length) break;
         await new Promise((r) => setTimeout(r, 500));
       }

@@ -13,6 +13,8 @@ const el = (tag, cls, attrs = {}) => {
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
   return e;
 };
+// A grade as read in the table (the marker's data- attributes keep the full number).
+const grade = (g) => (!Number.isFinite(g) ? '–' : g === 0 ? '0' : g < 1e-3 ? '<.001' : g.toFixed(3).replace(/^0/, ''));
 const str = (v) => (v === null || v === undefined ? '' : String(v));
 
 export class SetsView {
@@ -68,8 +70,8 @@ export class SetsView {
       this.marker.setAttribute(`data-upper-${k}`, str(input.grades?.upper?.[k]));
       this.marker.setAttribute(`data-lower-${k}`, str(input.grades?.lower?.[k]));
       const u = input.grades?.upper?.[k], l = input.grades?.lower?.[k];
-      this.upperRow.cells[k].textContent = short(u, 3);
-      this.lowerRow.cells[k].textContent = short(l, 3);
+      this.upperRow.cells[k].textContent = grade(u);
+      this.lowerRow.cells[k].textContent = grade(l);
       this.upperRow.cells[k].classList.toggle('hot', u >= 0.1);
       this.lowerRow.cells[k].classList.toggle('hot', l >= 0.1);
     }
@@ -128,10 +130,12 @@ export class SetsView {
     ctx.font = `${11 * (window.devicePixelRatio || 1)}px system-ui, "DejaVu Sans", sans-serif`;
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
-    for (let k = 0; k < 7; k += 1) {
-      const x = this.#xToPx(centers[k], W);
-      ctx.fillText(k % 2 === 0 ? short(centers[k], 2) : kSetNames[k], x, H);
-    }
+    for (let k = 0; k < 7; k += 1) ctx.fillText(kSetNames[k], this.#xToPx(centers[k], W), H);
+    // The range drawn, at the two ends.
+    ctx.textAlign = 'left';
+    ctx.fillText(short(this.range[0], 2), 2, H);
+    ctx.textAlign = 'right';
+    ctx.fillText(short(this.range[1], 2), W - 2, H);
   }
 
   #drawMarker() {
