@@ -97,8 +97,10 @@ export class InternalsPanel {
     this.#active();
   }
 
-  /** The run shown (mode live | replay | idle) and its config. */
-  setRun(id, config, mode) {
+  /** The run shown (mode live | replay | idle), its config and its telemetry. */
+  setRun(id, config, mode, trace = null) {
+    this.trace = trace;
+    this.bands.setTrace(trace, this.axisSel.value);
     const changed = id !== this.runId;
     this.runId = id;
     this.config = config ?? null;
@@ -108,8 +110,9 @@ export class InternalsPanel {
     this.panel.dataset.controller = type;
     this.fou.setEnabled(!!config && this.mode !== 'idle');
     this.source.setRun(id, this.mode);
-    this.#say(this.mode === 'live' ? 'live: the stream sends this axis (≤ 10 Hz) while the panel is on screen'
-      : this.mode === 'replay' ? 'replay: at the playhead\'s stored row' : '');
+    this.#say(this.mode === 'live' ? 'live, ≤ 10 Hz' : this.mode === 'replay' ? 'at the playhead' : '');
+    this.status.title = this.mode === 'live' ? 'the run\'s stream sends this axis\'s internals (at most 10 a second) while the panel is on screen'
+      : 'GET /api/runs/{id}/internals at the stored row under the playhead';
   }
 
   /** The stream reconnected: ask again. */
@@ -137,6 +140,7 @@ export class InternalsPanel {
 
   #setAxis(a) {
     this.#reset();
+    this.bands.setTrace(this.trace, a);
     this.source.setAxis(a);
   }
 

@@ -1,6 +1,7 @@
-// The type-reduced intervals over time: for F̂ and for ĝ, the band [y_l, y_r] around the crisp
-// value ½(y_l + y_r), from the snapshots seen (live: every internals message; replay: every time
-// the playhead stopped at), with the step shown marked. Under the charts, the interval of the step
+// The type-reduced intervals over time: for F̂ and for ĝ, the band [y_l, y_r] from the snapshots
+// seen (live: every internals message; replay: every step the playhead stopped at, drawn as dots
+// when sparse) around the crisp value, which comes from the telemetry (Fhat_<axis>, ghat_<axis>:
+// every row, the whole run in a replay), with the step shown marked. Under the charts, the interval of the step
 // shown as numbers with its switch points; the one of F̂ is data-testid tr-interval (data-yl,
 // data-yr, data-t: the server's numbers), the one of ĝ tr-interval-g.
 import uPlot from 'uplot';
@@ -8,6 +9,8 @@ import { axesFor, rangeAtLeast } from './plots.js';
 import { short } from './internals_math.js';
 
 const kMaxPoints = 4000;
+const kMaxRows = 1500;  // telemetry rows drawn for the crisp value
+const kJoin = 1.5;      // [s] snapshots closer than this are joined into one band
 const str = (v) => (v === null || v === undefined ? '' : String(v));
 const kColors = { F: '#2b6cb0', g: '#2f855a' };
 
@@ -15,6 +18,9 @@ export class BandCharts {
   constructor(parent) {
     this.points = [];   // {t, F: {yl, yr, value}, g: {...}} in time order
     this.t = NaN;
+    this.trace = null;
+    this.axis = '';
+    this.real = { F: [], g: [] };
     this.dirty = false;
     this.root = document.createElement('div');
     this.root.className = 'in-bands';
@@ -39,6 +45,13 @@ export class BandCharts {
       return { w, fig, box, line, u: null };
     });
     parent.append(this.root);
+  }
+
+  /** The telemetry of the run shown and the axis (for the crisp values). */
+  setTrace(trace, axis) {
+    this.trace = trace;
+    this.axis = axis;
+    this.dirty = true;
   }
 
   /** Forgets the points (another run or axis). */
@@ -91,12 +104,7 @@ export class BandCharts {
     if (!this.dirty) return;
     this.dirty = false;
     for (const c of this.charts) {
-      const data = [
-        this.points.map((p) => p.t),
-        this.points.map((p) => p[c.w].value ?? null),
-        this.points.map((p) => p[c.w].yl ?? null),
-        this.points.map((p) => p[c.w].yr ?? null),
-      ];
+      const data = this.#data(c.w);
       if (!c.u) {
         if (!c.box.clientWidth) { this.dirty = true; continue; }
         c.u = this.#make(c, data);
@@ -104,6 +112,48 @@ export class BandCharts {
         c.u.setData(data);
       }
     }
+  }
+
+  // The union of the telemetry's (sampled) times and the snapshots' times, each series null where
+  // it has no value (uPlot wants one x for all series; spanGaps joins them).
+  #data(w) {
+    const tr = this.trace;
+    const col = `${w === 'F' ? 'Fhat' : 'ghat'}_${this.axis}`;
+    const n = tr?.length ?? 0;
+    const tt = n && tr.has(col) ? tr.sample('t', n, kMaxRows) : new Float64Array(0);
+    const tv = n && tr.has(col) ? tr.sample(col, n, kMaxRows) : new Float64Array(0);
+    const pts = this.points;
+    const x = [], crisp = [], yl = [], yr = [];
+    const real = this.real[w] = [];  // the indices of the snapshots (drawn as dots while few)
+    let i = 0, j = 0;
+    while (i < tt.length || j < pts.length) {
+      const a = i < tt.length ? tt[i] : Infinity, b = j < pts.length ? pts[j].t : Infinity;
+      const t = Math.min(a, b);
+      x.push(t);
+      if (a === t) { crisp.push(Number.isFinite(tv[i]) ? tv[i] : null); i++; } else crisp.push(null);
+      if (b === t) {
+        real.push(x.length - 1);
+        const q = pts[j][w];
+        yl.push(q.yl ?? null); yr.push(q.yr ?? null);
+        if (!tt.length) crisp[crisp.length - 1] = q.value ?? null;
+        j++;
+      } else { yl.push(null); yr.push(null); }
+    }
+    // Between two snapshots at most kJoin apart the band is joined (interpolated at the rows in
+    // between); farther apart (a replay's scattered stops) each stands alone as a dot.
+    let last = -1;
+    for (let k = 0; k < x.length; k++) {
+      if (yl[k] === null && yr[k] === null) continue;
+      if (last >= 0 && k - last > 1 && x[k] - x[last] <= kJoin) {
+        for (let m = last + 1; m < k; m++) {
+          const f = (x[m] - x[last]) / (x[k] - x[last]);
+          yl[m] = yl[last] + f * (yl[k] - yl[last]);
+          yr[m] = yr[last] + f * (yr[k] - yr[last]);
+        }
+      }
+      last = k;
+    }
+    return [x, crisp, yl, yr];
   }
 
   resize() {
@@ -121,6 +171,7 @@ export class BandCharts {
   #make(c, data) {
     const col = kColors[c.w];
     const axes = axesFor(c.w === 'F' ? 'F̂' : 'ĝ', 11);
+    const dots = () => (this.points.length < 200 ? this.real[c.w] : null);
     const opts = {
       width: Math.max(160, c.box.clientWidth),
       height: Math.max(80, c.box.clientHeight),
@@ -130,9 +181,9 @@ export class BandCharts {
       axes,
       series: [
         {},
-        { label: 'crisp', stroke: col, width: 1.5, points: { show: false } },
-        { label: 'y_l', stroke: col, width: 0.75, dash: [3, 3], points: { show: false } },
-        { label: 'y_r', stroke: col, width: 0.75, dash: [3, 3], points: { show: false } },
+        { label: 'crisp', stroke: col, width: 1.5, points: { show: false }, spanGaps: true },
+        { label: 'y_l', stroke: col, width: 0.75, dash: [3, 3], points: { show: false, size: 5, fill: col, filter: dots } },
+        { label: 'y_r', stroke: col, width: 0.75, dash: [3, 3], points: { show: false, size: 5, fill: col, filter: dots } },
       ],
       bands: [{ series: [3, 2], fill: `${col}33` }],
       hooks: {

@@ -361,7 +361,7 @@ class App {
     this.plots.setEvents(this.eventsList);
     this.events.set(this.eventsList);
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
-    this.internals.setRun(id, config, this.mode);
+    this.internals.setRun(id, config, this.mode, trace);
     this.viewDirty = this.plotDirty = true;
     $('#playhead').hidden = this.viewName === 'compare' || this.viewName === 'sweeps';
   }
