@@ -118,7 +118,8 @@ export class RuleGrid {
       const f = max > 0 ? v(k) / max : 0;
       const bg = heat(f);
       if (c.style.backgroundColor !== bg) { c.style.backgroundColor = bg; c.style.color = inkOn(f); }
-      const text = f >= 0.05 ? short(v(k), 2) : '';
+      const x = v(k);
+      const text = f >= 0.05 ? (x >= 0.995 ? x.toFixed(1) : x.toFixed(2).replace(/^0/, '')) : '';
       if (c.textContent !== text) c.textContent = text;
     }
     this.grid.setAttribute('aria-label', `firing strength (${this.mode}) of the 49 rules: rows ${names?.[0] ?? 'input 1'}, ` +
