@@ -81,6 +81,15 @@ export class InternalsPanel {
     this.empty.textContent = 'Open a run: live, its controller\'s insides stream here; in a replay, they follow the playhead.';
     this.body.replaceChildren(bar, this.empty, this.content);
     this.content.hidden = true;
+    // The canvases and charts follow the size of what holds them (the panel's, the page's, a
+    // part shown again).
+    if (typeof ResizeObserver === 'function') {
+      let pending = 0;
+      new ResizeObserver(() => {
+        cancelAnimationFrame(pending);
+        pending = requestAnimationFrame(() => this.resize());
+      }).observe(this.content);
+    }
 
     // Asked for only while on screen: not in another view, not collapsed, not scrolled away, the
     // tab shown.
@@ -114,9 +123,6 @@ export class InternalsPanel {
     this.status.title = this.mode === 'live' ? 'the run\'s stream sends this axis\'s internals (at most 10 a second) while the panel is on screen'
       : 'GET /api/runs/{id}/internals at the stored row under the playhead';
   }
-
-  /** The stream reconnected: ask again. */
-  reconnected() { this.source.reconnected(); }
 
   /** Replay: the playhead's stored row is at t. */
   seek(t) { if (this.mode === 'replay') this.source.seek(t); }
@@ -172,6 +178,7 @@ export class InternalsPanel {
 
   #render(s) {
     this.empty.hidden = true;
+    const first = this.content.hidden;
     this.content.hidden = false;
     const t = String(s.t);
     this.panel.dataset.t = t;
@@ -181,6 +188,7 @@ export class InternalsPanel {
     const fuzzy = kFuzzy.has(s.controller) && Array.isArray(s.inputs) && s.inputs.length === 2;
     for (const p of this.fuzzyParts) p.hidden = !fuzzy;
     if (fuzzy) {
+      if (first) for (const v of this.sets) v.resize();
       s.inputs.forEach((inp, i) => this.sets[i].set(inp, s.fou, s.t));
       this.grid.set(s, s.inputs.map((i) => i.name));
       this.theta.set(s);

@@ -50,11 +50,7 @@ export class LawsView {
       th.textContent = no;
       const f = document.createElement('td');
       f.className = 'in-tex';
-      try {
-        katex.render(tex, f, { throwOnError: false, output: 'htmlAndMathml', displayMode: false });
-      } catch {
-        f.textContent = tex;
-      }
+      f.dataset.tex = tex;
       const v = document.createElement('td');
       v.className = 'in-num mono';
       tr.append(th, f, v);
@@ -74,8 +70,22 @@ export class LawsView {
     if (td && td.textContent !== text) td.textContent = text;
   }
 
+  // Typeset on first use (a page that never opens the panel spends nothing on it).
+  #typeset() {
+    if (this.typeset) return;
+    this.typeset = true;
+    for (const f of this.table.querySelectorAll('td.in-tex')) {
+      try {
+        katex.render(f.dataset.tex, f, { throwOnError: false, output: 'htmlAndMathml', displayMode: false });
+      } catch {
+        f.textContent = f.dataset.tex;
+      }
+    }
+  }
+
   /** gains: the axis's config block (c, eta, beta, gamma[4], theta_f_bound, theta_g_bounds). */
   set(snap, gains) {
+    this.#typeset();
     this.root.dataset.t = String(snap.t);
     const fuzzy = Array.isArray(snap.inputs) && snap.firing;
     this.table.hidden = !fuzzy;

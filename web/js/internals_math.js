@@ -88,7 +88,7 @@ export function heat(v) {
   const i = Math.min(stops.length - 2, Math.floor(f));
   const w = f - i;
   const c = stops[i].map((a, j) => Math.round(a + w * (stops[i + 1][j] - a)));
-  return `rgb(${c[0]},${c[1]},${c[2]})`;
+  return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
 }
 
 /** A diverging colour for v in [−1, 1] (blue below zero, white at zero, red above). */
@@ -97,7 +97,7 @@ export function diverging(v) {
   const a = Math.abs(t);
   const to = t < 0 ? [33, 102, 172] : [178, 24, 43];
   const c = [255, 255, 255].map((w, j) => Math.round(w + a * (to[j] - w)));
-  return `rgb(${c[0]},${c[1]},${c[2]})`;
+  return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
 }
 
 /** Text that reads on a background of luminance-ish brightness of the heat ramp at t. */

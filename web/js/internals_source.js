@@ -66,12 +66,6 @@ export class InternalsSource {
     this.on.snapshot(m);
   }
 
-  /** The stream reconnected (a new hello): the server forgot what was asked. */
-  reconnected() {
-    this.asked = null;
-    this.#sync();
-  }
-
   close() {
     this.#stopLive();
     clearTimeout(this.timer);

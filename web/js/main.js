@@ -423,7 +423,6 @@ class App {
         this.summary = { name: m.run?.name ?? '', scenario: m.run?.scenario ?? '', controller: m.run?.controller?.type ?? '',
           status: st === 'paused' ? 'running' : st, paused: st === 'paused' };
         this.#useTrace(id, trace, m.run, m.events);
-        this.internals.reconnected();
         this.playhead.open(trace.length ? trace.data[0][0] : 0, trace.lastTime, { live: true });
         this.commands.setEnabled(!kFinished.has(this.summary.status));
         this.#setPaused(this.summary.paused);
