@@ -8,6 +8,7 @@
 // screenshot of the panel goes to docs/img/internals-panel.png.
 //   node internals_test.mjs <octosim> <repo-root>
 import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
 import {
   check, finish, info, loadDashboard, openBrowser, rest, root, screenshot, sleep, startServer, step, until,
 } from './lib.mjs';
@@ -219,6 +220,20 @@ await step('the footprint comparison: four runs (scaled, uncertain σ, uncertain
   check(cfgs.every((r) => r.config.scenario === 'paper' && r.config.duration === duration), 'the same scenario and duration as the run shown');
   await until('the compare view on the four', async () => (await page.getAttribute('[data-testid="compare-result"]', 'data-runs')) === ids.join(','), 60000, 250);
   check(await page.isVisible('[data-testid="compare-result"]'), 'the compare view is open with them');
+  // The sets the panel draws are the server's: its membership() at each input's value gives the
+  // server's grades, for every footprint (and T1's lower = upper).
+  const { membership } = await import(pathToFileURL(join(root, 'web', 'js', 'internals_math.js')).href);
+  for (const [i, id] of ids.entries()) {
+    const s = await internalsAt(id, 'x', 12);
+    let worst = 0;
+    for (const inp of s.inputs) {
+      inp.centers.forEach((c, k) => {
+        const m = membership(inp.value, c, inp.sigma, s.fou);
+        worst = Math.max(worst, Math.abs(m.upper - inp.grades.upper[k]), Math.abs(m.lower - inp.grades.lower[k]));
+      });
+    }
+    check(worst <= 1e-12, `${kinds[i]} (fou ${s.fou.kind}): the drawn sets give the server's grades (worst difference ${worst.toExponential(2)})`);
+  }
 });
 
 await step('no console errors, nothing outside the server', async () => {
