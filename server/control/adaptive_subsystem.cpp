@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/fuzzy/rule_passes.hpp"
+#include "control/subsystem_internals.hpp"
 
 namespace octosim::control {
 
@@ -37,7 +38,8 @@ AdaptiveSubsystem::AdaptiveSubsystem(const AdaptiveAxisConfig& config, const Foo
       dt_(dt),
       fls_(config.range, footprint),
       hitting_(config.beta),
-      method_(method) {
+      method_(method),
+      footprint_(footprint) {
   if (method != TypeReduction::fast) {
     for (auto& r : reducers_) r = make_type_reducer(method);
   }
@@ -93,6 +95,11 @@ SubsystemOutput AdaptiveSubsystem::compute(const SubsystemInput& in) {
           out.g_hat;  // (31), (59)
   s_ = out.s;
   pending_ = true;
+  last_in_ = in;
+  last_in_.measurement = nullptr;  // not kept past the step
+  last_y_ = y;
+  last_u_ = out.u;
+  g_frozen_ = false;
   return out;
 }
 
@@ -100,7 +107,11 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
   if (!pending_) return;
   pending_ = false;
   // A non-finite s or u would poison θ for good; the run is ending as diverged anyway.
-  if (!std::isfinite(s_) || !std::isfinite(u_applied)) return;
+  if (!std::isfinite(s_) || !std::isfinite(u_applied)) {
+    g_frozen_ = true;
+    return;
+  }
+  g_frozen_ = limited;
   const std::array<double, 4>& gamma = config_.gamma;
   const double mf = config_.theta_f_bound;
   const double g_min = config_.theta_g_bounds[0], g_max = config_.theta_g_bounds[1];
@@ -114,6 +125,79 @@ void AdaptiveSubsystem::adapt(double u_applied, bool limited) {
       PendingStep{(limited ? 0.0 : dt_ * gamma[3] * s_ * u_applied) * xi_scale_[kGr], g_min, g_max},  // (35)
   };
   step_pending_ = true;
+}
+
+namespace {
+
+/// The switch point of an end at y: how many consequents lie below it (rules with θ^l < y take
+/// the firing of the `below` side, the partition of (24)-(27) read in ascending order of θ).
+int switch_point(const RuleVector& theta, std::size_t m, double y) {
+  int k = 0;
+  for (std::size_t l = 0; l < m; ++l) k += theta[l] < y ? 1 : 0;
+  return k;
+}
+
+int at_bounds(const RuleVector& a, const RuleVector& b, std::size_t m, double low, double high) {
+  int n = 0;
+  for (std::size_t l = 0; l < m; ++l) n += (a[l] <= low || a[l] >= high) + (b[l] <= low || b[l] >= high);
+  return n;
+}
+
+}  // namespace
+
+bool AdaptiveSubsystem::internals(SubsystemInternals& out) const {
+  out.kind = InternalsKind::fuzzy;
+  out.e = last_in_.e;
+  out.e_dot = last_in_.e_dot;
+  out.has_s = true;
+  out.s = s_;
+  out.c = config_.c;
+  out.u = last_u_;
+  out.type1 = footprint_.type1;
+  out.fou = footprint_.fou;
+  out.fou_delta = footprint_.type1 ? 0.0 : footprint_.delta;
+  const std::array<double, 2> value{last_in_.y, last_in_.y_dot};
+  for (std::size_t j = 0; j < 2; ++j) {
+    FuzzyInputInternals& in = out.inputs[j];
+    in.value = value[j];
+    in.sigma = fls_.set(j, 0).sigma();
+    for (std::size_t i = 0; i < It2TskFls::kSetsPerInput; ++i) {
+      const GaussianIt2Mf& set = fls_.set(j, i);
+      const Membership mu = set.membership(value[j]);
+      in.centre[i] = set.centre();
+      in.lower[i] = mu.lower;
+      in.upper[i] = mu.upper;
+    }
+  }
+  constexpr std::size_t n = It2TskFls::kSetsPerInput;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {  // (23): rule 7 i + j
+      out.firing_lower[n * i + j] = out.inputs[0].lower[i] * out.inputs[1].lower[j];
+      out.firing_upper[n * i + j] = out.inputs[0].upper[i] * out.inputs[1].upper[j];
+    }
+  }
+  // state_ holds θ as this step used it: compute() applied the last adapt()'s step, and the
+  // step adapt() recorded since waits for the next compute().
+  out.theta_fl = state_.theta_fl;
+  out.theta_fr = state_.theta_fr;
+  out.theta_gl = state_.theta_gl;
+  out.theta_gr = state_.theta_gr;
+  const std::size_t m = It2TskFls::kRules;
+  out.f = {last_y_[kFl], last_y_[kFr], switch_point(state_.theta_fl, m, last_y_[kFl]),
+           switch_point(state_.theta_fr, m, last_y_[kFr]), 0.5 * (last_y_[kFl] + last_y_[kFr])};
+  out.g = {last_y_[kGl], last_y_[kGr], switch_point(state_.theta_gl, m, last_y_[kGl]),
+           switch_point(state_.theta_gr, m, last_y_[kGr]), 0.5 * (last_y_[kGl] + last_y_[kGr])};
+  out.eta = config_.eta;
+  out.beta = config_.beta;
+  out.t1flc = hitting_.output(s_);
+  out.hitting_term = config_.eta * out.t1flc;
+  out.g_frozen = g_frozen_;
+  out.theta_g_at_bound =
+      at_bounds(state_.theta_gl, state_.theta_gr, m, config_.theta_g_bounds[0], config_.theta_g_bounds[1]);
+  out.theta_f_at_bound =
+      at_bounds(state_.theta_fl, state_.theta_fr, m, -config_.theta_f_bound, config_.theta_f_bound);
+  out.n_terms = 0;
+  return true;
 }
 
 }  // namespace octosim::control

@@ -43,6 +43,10 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   SubsystemOutput compute(const SubsystemInput& in) override;
   void adapt(double u_applied, bool limited) override;
   bool has_estimates() const override { return true; }
+  /// The last step's insides (after compute() and adapt()); recomputes the true grades and
+  /// firings from the inputs it kept, reads θ as the step used it, and the type-reduced ends it
+  /// computed. Does not allocate, changes nothing.
+  bool internals(SubsystemInternals& out) const override;
 
   /// The consequents, with the last adapt()'s step (which the next compute() applies) included.
   AdaptiveState state() const;
@@ -80,6 +84,12 @@ class AdaptiveSubsystem final : public SubsystemLaw {
   std::array<rule_passes::LawSlot, 4> laws(const std::array<RuleVector*, 4>& theta) const;
   double s_ = 0.0;
   bool pending_ = false;
+  // Kept for internals() only: plain stores, a few a step.
+  Footprint footprint_;
+  SubsystemInput last_in_{};
+  std::array<double, 4> last_y_{};
+  double last_u_ = 0.0;
+  bool g_frozen_ = false;
 };
 
 }  // namespace octosim::control

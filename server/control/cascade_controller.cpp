@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "control/subsystem_internals.hpp"
+
 namespace octosim::control {
 
 namespace {
@@ -94,6 +96,12 @@ void CascadeController::adapt(const AllocationFeedback& feedback) {
   laws_[idx(Axis::phi)]->adapt(feedback.achieved[1], lim[idx(Axis::phi)]);
   laws_[idx(Axis::theta)]->adapt(feedback.achieved[2], lim[idx(Axis::theta)]);
   laws_[idx(Axis::psi)]->adapt(feedback.achieved[3], lim[idx(Axis::psi)]);
+}
+
+bool CascadeController::internals(Axis axis, SubsystemInternals& out) const {
+  if (!laws_[idx(axis)]->internals(out)) return false;
+  out.axis = axis;
+  return true;
 }
 
 }  // namespace octosim::control

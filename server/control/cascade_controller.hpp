@@ -29,6 +29,7 @@ class CascadeController final : public Controller {
   ControlOutput compute(double t, const Measurement& m, const Reference& r) override;
   void adapt(const AllocationFeedback& feedback) override;
   bool has_estimates() const override { return laws_[0]->has_estimates(); }
+  bool internals(Axis axis, SubsystemInternals& out) const override;
 
   const SubsystemLaw& law(Axis a) const { return *laws_[idx(a)]; }
 

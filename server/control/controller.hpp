@@ -59,6 +59,8 @@ struct AllocationFeedback {
   std::array<bool, kAxes> limited{};
 };
 
+struct SubsystemInternals;  // control/subsystem_internals.hpp
+
 class Controller {
  public:
   virtual ~Controller() = default;
@@ -68,6 +70,10 @@ class Controller {
   virtual void adapt(const AllocationFeedback& /*feedback*/) {}
   /// True when ControlOutput::s / f_hat / g_hat carry meaningful values.
   virtual bool has_estimates() const { return false; }
+  /// Fills `out` with one subsystem's insides at the last step (compute() and adapt() done):
+  /// false if this controller has none to show. Must not allocate and changes nothing, so a
+  /// run whose internals are taken is bit for bit the run whose are not.
+  virtual bool internals(Axis /*axis*/, SubsystemInternals& /*out*/) const { return false; }
 };
 
 }  // namespace octosim::control

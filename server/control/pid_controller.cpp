@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "control/subsystem_internals.hpp"
+
 namespace octosim::control {
 
 namespace {
@@ -23,7 +25,32 @@ double PidController::channel(Axis a, double e, double e_dot, double feed_forwar
   integral += e * dt_;
   // Anti-windup: the integral term's contribution stays within ±i_limit.
   if (g.ki > 0.0) integral = std::clamp(integral, -g.i_limit / g.ki, g.i_limit / g.ki);
-  return feed_forward - g.kp * e - g.kd * e_dot - g.ki * integral;
+  const double accel = feed_forward - g.kp * e - g.kd * e_dot - g.ki * integral;
+  last_[idx(a)] = {e, e_dot, feed_forward, accel};
+  return accel;
+}
+
+bool PidController::internals(Axis axis, SubsystemInternals& out) const {
+  const PidAxisConfig& g = gains_.axes[idx(axis)];
+  const Channel& ch = last_[idx(axis)];
+  out.kind = InternalsKind::pid;
+  out.axis = axis;
+  out.e = ch.e;
+  out.e_dot = ch.e_dot;
+  out.has_s = false;
+  out.s = 0.0;
+  out.c = 0.0;
+  out.u = last_u_[idx(axis)];
+  out.n_terms = 0;
+  out.add_term("p", -g.kp * ch.e);
+  out.add_term("i", -g.ki * integral_[idx(axis)]);
+  out.add_term("d", -g.kd * ch.e_dot);
+  out.add_term("feed_forward", ch.feed_forward);
+  out.add_term("accel", ch.accel);
+  out.add_term("kp", g.kp);
+  out.add_term("ki", g.ki);
+  out.add_term("kd", g.kd);
+  return true;
 }
 
 ControlOutput PidController::compute(double /*t*/, const Measurement& m, const Reference& r) {
@@ -51,6 +78,7 @@ ControlOutput PidController::compute(double /*t*/, const Measurement& m, const R
   out.u = {tilt.u1, tilt.u2, u3, prior_.Ix * alpha_phi, prior_.Iy * alpha_theta, prior_.Iz * alpha_psi};
   out.phi_d = phi_filter_.value();
   out.theta_d = theta_filter_.value();
+  last_u_ = out.u;
   return out;
 }
 

@@ -16,6 +16,9 @@ class PidController final : public Controller {
  public:
   PidController(const ControllerConfig& config, double dt_control);
   ControlOutput compute(double t, const Measurement& m, const Reference& r) override;
+  /// The last step of one channel: e, ė, u (the axis's u1..u6) and the terms p = −kp e,
+  /// i = −ki ∫e, d = −kd ė, the feed-forward and the commanded acceleration they sum to.
+  bool internals(Axis axis, SubsystemInternals& out) const override;
 
  private:
   /// One PID channel on error e = y − y_d; returns the commanded acceleration.
@@ -27,6 +30,12 @@ class PidController final : public Controller {
   double dt_;
   std::array<double, kAxes> integral_{};
   CommandFilter phi_filter_, theta_filter_;
+  // The last step, for internals().
+  struct Channel {
+    double e = 0.0, e_dot = 0.0, feed_forward = 0.0, accel = 0.0;
+  };
+  std::array<Channel, kAxes> last_{};
+  std::array<double, 6> last_u_{};
 };
 
 }  // namespace octosim::control

@@ -17,12 +17,17 @@ class SmcSubsystem final : public SubsystemLaw {
 
   /// Needs in.measurement.
   SubsystemOutput compute(const SubsystemInput& in) override;
+  /// The last step: e, ė, s, u and the terms F_nom, g_nom, k, the switching function and k · sw.
+  bool internals(SubsystemInternals& out) const override;
 
  private:
   Axis axis_;
   SmcAxisConfig config_;
   Switching switching_;
   Prior prior_;
+  // The last step, for internals().
+  double e_ = 0.0, e_dot_ = 0.0, yd_ddot_ = 0.0, sw_ = 0.0;
+  SubsystemOutput last_{};
 };
 
 }  // namespace octosim::control

@@ -37,6 +37,8 @@ class SubsystemLaw {
   virtual void adapt(double /*u_applied*/, bool /*limited*/) {}
   /// True when SubsystemOutput::f_hat / g_hat are adaptive estimates.
   virtual bool has_estimates() const { return false; }
+  /// This law's insides at its last step (Controller::internals): false if it has none.
+  virtual bool internals(SubsystemInternals& /*out*/) const { return false; }
 };
 
 }  // namespace octosim::control

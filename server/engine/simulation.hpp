@@ -11,6 +11,7 @@
 
 #include "config/run_config.hpp"
 #include "control/controller.hpp"
+#include "control/subsystem_internals.hpp"
 #include "core/run_status.hpp"
 #include "engine/telemetry.hpp"
 #include "sim/disturbances.hpp"
@@ -51,6 +52,13 @@ class Simulation {
   long long step_index() const { return step_; }
   long long total_steps() const { return total_steps_; }
   bool has_estimates() const { return controller_->has_estimates(); }
+  /// One subsystem's insides at the last control step advanced (step_index() − 1, at
+  /// t = (step_index() − 1) · dt_control): false before the first step or when the controller
+  /// has none. Reads only; the flight goes on bit for bit as if it had not been asked.
+  bool internals(control::Axis axis, control::SubsystemInternals& out) const {
+    return step_ > 0 && controller_->internals(axis, out);
+  }
+  double dt_control() const { return dt_control_; }
 
   /// Metrics so far (the wall-time fields are the caller's to fill).
   sim::Metrics metrics() const;
