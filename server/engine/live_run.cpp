@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/internals.hpp"
 #include "engine/run_report.hpp"
 #include "engine/telemetry.hpp"
 
@@ -109,10 +110,22 @@ void LiveRun::chunk() {
     const double target = anchor_sim_ + pace_ * seconds_since(anchor_wall_, start);
     steps = std::min(steps, static_cast<long long>(std::floor((target - sim.time()) / config_.dt_control)));
   }
+  // A viewer wants internals (at most 10 Hz): end this chunk just after a recorded step, so
+  // that the snapshot's t is a telemetry row's. A run nobody watches pays this one check.
+  unsigned want = fanout_.internals_due(start);
+  const long long before = sim.step_index();
+  if (want && steps > 0) {
+    const long long every = std::max(1, config_.record_every);
+    const long long last = before + steps - 1;
+    const long long recorded = last - last % every;
+    if (recorded >= before)
+      steps = recorded - before + 1;
+    else
+      want = 0;  // no recorded step in this chunk: the next one
+  }
   context_.busy.fetch_add(1);
   if (steps > 0) {
     chunk_.flat.clear();
-    const long long before = sim.step_index();
     try {
       sim.advance(steps, &chunk_);
     } catch (const std::exception& e) {
@@ -132,6 +145,14 @@ void LiveRun::chunk() {
         static_cast<long long>(std::chrono::duration<double>(kChunkBudget).count() / per_step), 10, 200000);
   }
   publish(end);
+  if (want && steps > 0 && sim.step_index() == before + steps) {
+    std::array<InternalsSnapshot, control::kAxes> snaps;
+    std::size_t n = 0;
+    for (std::size_t a = 0; a < control::kAxes; ++a)
+      if (want & (1u << a))
+        n += take_internals(sim, config_.controller.type, static_cast<control::Axis>(a), snaps[n]) ? 1 : 0;
+    fanout_.publish_internals(std::span<const InternalsSnapshot>(snaps.data(), n), end);
+  }
   if (sim.finished()) return finish(sim.outcome().status, sim.outcome().reason);
   if (context_.stopping.load()) return;  // interrupt() is on its way
   if (pace_ > 0.0) {

@@ -136,6 +136,14 @@ void RunManager::unsubscribe(const std::string& id, const StreamSubscriber* view
   if (auto run = impl_->find(id)) run->fanout().unsubscribe(viewer);
 }
 
+bool RunManager::set_internals(const std::string& id, const StreamSubscriber* viewer,
+                               std::optional<control::Axis> axis) {
+  auto run = impl_->find(id);
+  if (!run) return false;
+  run->fanout().set_internals(viewer, axis);
+  return true;
+}
+
 bool RunManager::post_task(std::function<void()> task) {
   if (impl_->context.stopping.load()) return false;
   asio::post(impl_->io, [this, task = std::move(task)] {

@@ -66,6 +66,10 @@ class RunManager {
   /// events and end. False when the run is not live (read it from the store instead).
   bool subscribe(const std::string& id, std::shared_ptr<StreamSubscriber> viewer);
   void unsubscribe(const std::string& id, const StreamSubscriber* viewer);
+  /// A subscribed viewer's wish for one axis's internals (nullopt: none): false when the run
+  /// is not live.
+  bool set_internals(const std::string& id, const StreamSubscriber* viewer,
+                     std::optional<control::Axis> axis);
 
   /// Runs `task` on one of the worker threads, in turn with the runs' chunks (FIFO): how
   /// background work such as a sweep's flights shares the pool with interactive runs. Keep a

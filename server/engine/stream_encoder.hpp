@@ -13,20 +13,22 @@
 
 #include "config/run_config.hpp"
 #include "core/run_status.hpp"
+#include "engine/internals.hpp"
 #include "engine/simulation.hpp"
 #include "sim/metrics.hpp"
 
 namespace octosim::engine {
 
 /// What a stream message is, so that a viewer's queue can tell what it may drop.
-enum class MessageKind { hello, frame, event, ack, error, end };
+enum class MessageKind { hello, frame, event, ack, error, end, internals };
 
 /// One text message of the stream, serialized once and shared by all viewers.
 struct StreamMessage {
   MessageKind kind;
   std::shared_ptr<const std::string> text;
-  /// Only frames may be dropped by a slow viewer; hello, events, acks and end may not.
-  bool droppable() const { return kind == MessageKind::frame; }
+  /// Only frames and internals may be dropped by a slow viewer; hello, events, acks and end
+  /// may not.
+  bool droppable() const { return kind == MessageKind::frame || kind == MessageKind::internals; }
 };
 
 /// A viewer of one run (a WebSocket session). deliver() is called from worker threads; it must
@@ -105,6 +107,8 @@ class StreamEncoder {
   virtual Text event(const FlightEvent& event) const = 0;
   virtual Text reply(const CommandReply& reply) const = 0;
   virtual Text end(const RunEnd& end) const = 0;
+  /// A subsystem's insides at one control step, for the viewers that asked for its axis.
+  virtual Text internals(const InternalsSnapshot& snapshot) const = 0;
 };
 
 }  // namespace octosim::engine

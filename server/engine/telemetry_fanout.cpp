@@ -114,8 +114,52 @@ void TelemetryFanout::finish(const RunEnd& end) {
     end_ = msg;
     targets = targets_locked();
     viewers_.clear();
+    internals_wishes_.clear();
+    update_internals_axes_locked();
   }
   for (const auto& v : targets) v->deliver(msg);
+}
+
+unsigned TelemetryFanout::internals_due(Clock::time_point now) const {
+  const unsigned axes = internals_axes_.load(std::memory_order_relaxed);
+  if (axes == 0) return 0;
+  return std::chrono::duration<double>(now - last_internals_).count() >= 1.0 / kInternalsHz ? axes : 0;
+}
+
+void TelemetryFanout::publish_internals(std::span<const InternalsSnapshot> snapshots, Clock::time_point now) {
+  last_internals_ = now;
+  if (snapshots.empty()) return;
+  std::array<std::optional<StreamMessage>, control::kAxes> by_axis;
+  for (const InternalsSnapshot& s : snapshots)
+    by_axis[control::idx(s.in.axis)] = StreamMessage{MessageKind::internals, encoder_.internals(s)};
+  std::vector<std::pair<std::shared_ptr<StreamSubscriber>, StreamMessage>> targets;
+  {
+    std::lock_guard lock(mu_);
+    const std::vector<std::shared_ptr<StreamSubscriber>> live = targets_locked();
+    // A viewer that went away without unsubscribing wants nothing any more.
+    std::erase_if(internals_wishes_, [&](const InternalsWish& w) {
+      return std::none_of(live.begin(), live.end(), [&](const auto& v) { return v.get() == w.viewer; });
+    });
+    update_internals_axes_locked();
+    for (const std::shared_ptr<StreamSubscriber>& v : live)
+      for (const InternalsWish& w : internals_wishes_)
+        if (w.viewer == v.get() && by_axis[control::idx(w.axis)])
+          targets.emplace_back(v, *by_axis[control::idx(w.axis)]);
+  }
+  for (auto& [v, msg] : targets) v->deliver(std::move(msg));
+}
+
+void TelemetryFanout::set_internals(const StreamSubscriber* viewer, std::optional<control::Axis> axis) {
+  std::lock_guard lock(mu_);
+  std::erase_if(internals_wishes_, [viewer](const InternalsWish& w) { return w.viewer == viewer; });
+  if (axis && !end_) internals_wishes_.push_back({viewer, *axis});
+  update_internals_axes_locked();
+}
+
+void TelemetryFanout::update_internals_axes_locked() {
+  unsigned axes = 0;
+  for (const InternalsWish& w : internals_wishes_) axes |= 1u << control::idx(w.axis);
+  internals_axes_.store(axes, std::memory_order_relaxed);
 }
 
 std::vector<std::shared_ptr<StreamSubscriber>> TelemetryFanout::targets_locked() {
@@ -158,6 +202,8 @@ void TelemetryFanout::unsubscribe(const StreamSubscriber* viewer) {
     auto s = w.lock();
     return !s || s.get() == viewer;
   });
+  std::erase_if(internals_wishes_, [viewer](const InternalsWish& w) { return w.viewer == viewer; });
+  update_internals_axes_locked();
 }
 
 RunSnapshot TelemetryFanout::snapshot() const {

@@ -13,6 +13,8 @@
 /// thread. Shared state sits under one mutex, taken once per chunk, never per control step.
 /// A viewer that went away (its weak_ptr expired) is dropped at the next broadcast.
 
+#include <array>
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <memory>
@@ -63,12 +65,23 @@ class TelemetryFanout {
   /// Records the end, sends it to every viewer and lets them go; later subscribers get hello
   /// and end at once.
   void finish(const RunEnd& end);
+  /// The axes some viewer wants the internals of (bit idx(axis)), when an internals message is
+  /// due (at most kInternalsHz of wall-clock time): 0 when none is. One relaxed load when no
+  /// viewer asks.
+  unsigned internals_due(Clock::time_point now) const;
+  /// Sends these internals to the viewers that asked for their axis (and counts the time).
+  void publish_internals(std::span<const InternalsSnapshot> snapshots, Clock::time_point now);
+  static constexpr double kInternalsHz = 10.0;
 
   // --- any thread
   /// Sends the viewer its hello, then (if the run is over) the end; else it receives what the
   /// run publishes from now on. No frame or event can reach it before its hello.
   void subscribe(std::shared_ptr<StreamSubscriber> viewer);
   void unsubscribe(const StreamSubscriber* viewer);
+  /// The viewer's wish for one axis's internals (nullopt: none). It must be subscribed.
+  void set_internals(const StreamSubscriber* viewer, std::optional<control::Axis> axis);
+  /// The axes viewers want now (bit idx(axis)).
+  unsigned internals_axes() const { return internals_axes_.load(std::memory_order_relaxed); }
   RunSnapshot snapshot() const;
   bool finished() const;
   int viewer_count() const;
@@ -91,6 +104,7 @@ class TelemetryFanout {
   double next_frame_row_t_ = -1.0;
   double frame_spacing_;  // simulated time between two rows of a frame
   Clock::time_point last_frame_{};
+  Clock::time_point last_internals_{};
   double sim_time_ = 0.0, progress_ = 0.0;
 
   // Under mu_.
@@ -100,6 +114,14 @@ class TelemetryFanout {
   std::vector<double> history_;  // flat, every history_stride_-th row recorded
   long long history_stride_ = 1, history_seen_ = 0;
   std::optional<StreamMessage> end_;
+  struct InternalsWish {
+    const StreamSubscriber* viewer;
+    control::Axis axis;
+  };
+  std::vector<InternalsWish> internals_wishes_;
+  void update_internals_axes_locked();
+
+  std::atomic<unsigned> internals_axes_{0};
 };
 
 }  // namespace octosim::engine

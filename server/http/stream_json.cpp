@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/run_config_json.hpp"
+#include "engine/internals_json.hpp"
 #include "engine/run_report.hpp"
 
 namespace octosim::http {
@@ -64,6 +65,15 @@ json end_message(const engine::RunEnd& end) {
   return e;
 }
 
+json internals_message(const engine::InternalsSnapshot& snapshot) {
+  json m = engine::internals_to_json(snapshot);
+  m["type"] = "internals";
+  return m;
+}
+
+engine::StreamEncoder::Text JsonStreamEncoder::internals(const engine::InternalsSnapshot& s) const {
+  return text(internals_message(s));
+}
 engine::StreamEncoder::Text JsonStreamEncoder::hello(const engine::HelloData& h) const {
   return text(hello_message(h));
 }

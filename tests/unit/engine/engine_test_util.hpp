@@ -70,6 +70,15 @@ class TestEncoder final : public StreamEncoder {
   Text reply(const CommandReply& r) const override {
     return text({{"type", r.ok ? "ack" : "error"}, {"id", r.id}, {"t", r.t}, {"detail", r.detail}});
   }
+  Text internals(const InternalsSnapshot& s) const override {
+    ++internals_sent;
+    return text({{"type", "internals"},
+                 {"axis", control::kAxisNames[control::idx(s.in.axis)]},
+                 {"step", s.step},
+                 {"t", s.t},
+                 {"u", s.in.u}});
+  }
+  mutable std::atomic<int> internals_sent{0};
   Text end(const RunEnd& e) const override {
     ++ends;
     return text({{"type", "end"},

@@ -10,6 +10,7 @@
 
 #include "config/run_config_json.hpp"
 #include "engine/command_json.hpp"
+#include "engine/internals.hpp"
 #include "engine/run_report.hpp"
 #include "unit/engine/engine_test_util.hpp"
 
@@ -86,7 +87,7 @@ struct Viewer final : StreamSubscriber {
   void deliver(StreamMessage m) override {
     std::lock_guard l(mu);
     messages.push_back(json::parse(*m.text));
-    EXPECT_EQ(m.droppable(), messages.back()["type"] == "frame");
+    EXPECT_EQ(m.droppable(), messages.back()["type"] == "frame" || messages.back()["type"] == "internals");
   }
   std::vector<json> copy() {
     std::lock_guard l(mu);
@@ -178,6 +179,43 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   EXPECT_GT(frames, 5);
   EXPECT_EQ(events, 1);
   EXPECT_EQ(encoder.ends.load(), 1);  // one end, serialized once
+}
+
+TEST(RunManagerTest, InternalsGoOnlyToTheViewersWhoAskAtRecordedStepsAtMostTenHz) {
+  Recorder rec;
+  TestEncoder encoder;
+  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
+  const config::RunConfig c =
+      parse(json{{"scenario", "hover"}, {"duration", 3.0}, {"pace", 2.0}, {"record_every", 10}});
+  ASSERT_EQ(mgr.submit("i", c), SubmitResult::accepted);
+  auto asks = std::make_shared<Viewer>();
+  auto quiet = std::make_shared<Viewer>();
+  ASSERT_TRUE(mgr.subscribe("i", asks));
+  ASSERT_TRUE(mgr.subscribe("i", quiet));
+  ASSERT_TRUE(mgr.set_internals("i", asks.get(), control::Axis::z));
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(rec.wait_finished("i"));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(wait_until([&] { return asks->ended() && quiet->ended(); }));
+  int got = 0;
+  for (const auto& m : asks->copy()) {
+    if (m["type"] != "internals") continue;
+    ++got;
+    EXPECT_EQ(m["axis"], "z");
+    const long long step = m["step"];
+    EXPECT_EQ(step % 10, 0) << "not a recorded step";
+    EXPECT_EQ(m["t"].get<double>(), static_cast<double>(step) * c.dt_control);
+    if (got <= 3) {  // the re-flight to that step shows the same control
+      const Reflight r = fly_to_step(c, step, control::Axis::z);
+      ASSERT_TRUE(r.has_snapshot);
+      EXPECT_EQ(m["u"].get<double>(), r.snapshot.in.u);
+    }
+  }
+  EXPECT_GE(got, 5);
+  EXPECT_LE(got, static_cast<int>(wall * 10.0) + 2);  // at most 10 Hz of wall-clock time
+  for (const auto& m : quiet->copy()) EXPECT_NE(m["type"], "internals");
+  EXPECT_EQ(encoder.internals_sent.load(), got);
+  EXPECT_FALSE(mgr.set_internals("i", asks.get(), std::nullopt));  // no longer live
 }
 
 TEST(RunManagerTest, AFinishedRunLeavesTheEngineOnceItsEndIsDelivered) {

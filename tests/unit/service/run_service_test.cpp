@@ -31,6 +31,9 @@ struct NameEncoder final : engine::StreamEncoder {
     return std::make_shared<const std::string>("reply");
   }
   Text end(const engine::RunEnd&) const override { return std::make_shared<const std::string>("end"); }
+  Text internals(const engine::InternalsSnapshot&) const override {
+    return std::make_shared<const std::string>("internals");
+  }
 };
 
 struct Collector final : engine::StreamSubscriber {

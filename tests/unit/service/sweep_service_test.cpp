@@ -26,6 +26,9 @@ struct NullEncoder final : engine::StreamEncoder {
   Text event(const engine::FlightEvent&) const override { return std::make_shared<const std::string>(); }
   Text reply(const engine::CommandReply&) const override { return std::make_shared<const std::string>(); }
   Text end(const engine::RunEnd&) const override { return std::make_shared<const std::string>(); }
+  Text internals(const engine::InternalsSnapshot&) const override {
+    return std::make_shared<const std::string>();
+  }
 };
 
 template <class T>
