@@ -78,8 +78,26 @@
         ],
         "type": "object"
       },
+      "Axis": {
+        "enum": [
+          "x",
+          "y",
+          "z",
+          "phi",
+          "theta",
+          "psi"
+        ],
+        "type": "string"
+      },
       "ClientMessage": {
-        "$ref": "#/components/schemas/Command"
+        "oneOf": [
+          {
+            "$ref": "#/components/schemas/Command"
+          },
+          {
+            "$ref": "#/components/schemas/InternalsRequest"
+          }
+        ]
       },
       "Command": {
         "additionalProperties": false,
@@ -396,6 +414,280 @@
         ],
         "type": "object"
       },
+      "Internals": {
+        "description": "One subsystem's insides at one control step (the README's Controller internals). The same object is GET /api/runs/{id}/internals (with run), what octosim run --internals AXIS --at T prints, and the WebSocket internals message (with type).",
+        "properties": {
+          "axis": {
+            "$ref": "#/components/schemas/Axis"
+          },
+          "c": {
+            "$ref": "#/components/schemas/NumberOrNull",
+            "description": "the surface slope; null for pid"
+          },
+          "controller": {
+            "enum": [
+              "it2_adaptive",
+              "t1_adaptive",
+              "smc",
+              "pid"
+            ],
+            "type": "string"
+          },
+          "e": {
+            "$ref": "#/components/schemas/NumberOrNull"
+          },
+          "e_dot": {
+            "$ref": "#/components/schemas/NumberOrNull"
+          },
+          "firing": {
+            "description": "the true products of the grades",
+            "properties": {
+              "lower": {
+                "$ref": "#/components/schemas/Rules49"
+              },
+              "upper": {
+                "$ref": "#/components/schemas/Rules49"
+              }
+            },
+            "required": [
+              "lower",
+              "upper"
+            ],
+            "type": "object"
+          },
+          "fou": {
+            "properties": {
+              "delta": {
+                "$ref": "#/components/schemas/NumberOrNull"
+              },
+              "kind": {
+                "enum": [
+                  "scaled",
+                  "uncertain_sigma",
+                  "uncertain_mean",
+                  "type1"
+                ],
+                "type": "string"
+              }
+            },
+            "required": [
+              "kind",
+              "delta"
+            ],
+            "type": "object"
+          },
+          "hitting": {
+            "properties": {
+              "beta": {
+                "$ref": "#/components/schemas/NumberOrNull"
+              },
+              "eta": {
+                "$ref": "#/components/schemas/NumberOrNull"
+              },
+              "t1flc": {
+                "$ref": "#/components/schemas/NumberOrNull"
+              },
+              "term": {
+                "$ref": "#/components/schemas/NumberOrNull"
+              }
+            },
+            "required": [
+              "eta",
+              "beta",
+              "t1flc",
+              "term"
+            ],
+            "type": "object"
+          },
+          "inputs": {
+            "items": {
+              "properties": {
+                "centers": {
+                  "$ref": "#/components/schemas/Sets7"
+                },
+                "grades": {
+                  "properties": {
+                    "lower": {
+                      "$ref": "#/components/schemas/Sets7"
+                    },
+                    "upper": {
+                      "$ref": "#/components/schemas/Sets7"
+                    }
+                  },
+                  "required": [
+                    "lower",
+                    "upper"
+                  ],
+                  "type": "object"
+                },
+                "name": {
+                  "type": "string"
+                },
+                "sigma": {
+                  "$ref": "#/components/schemas/NumberOrNull"
+                },
+                "unit": {
+                  "type": "string"
+                },
+                "value": {
+                  "$ref": "#/components/schemas/NumberOrNull"
+                }
+              },
+              "required": [
+                "name",
+                "unit",
+                "value",
+                "centers",
+                "sigma",
+                "grades"
+              ],
+              "type": "object"
+            },
+            "maxItems": 2,
+            "minItems": 2,
+            "type": "array"
+          },
+          "projection": {
+            "properties": {
+              "g_frozen": {
+                "type": "boolean"
+              },
+              "theta_F_at_bound": {
+                "maximum": 98,
+                "minimum": 0,
+                "type": "integer"
+              },
+              "theta_g_at_bound": {
+                "maximum": 98,
+                "minimum": 0,
+                "type": "integer"
+              }
+            },
+            "required": [
+              "g_frozen",
+              "theta_g_at_bound",
+              "theta_F_at_bound"
+            ],
+            "type": "object"
+          },
+          "run": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "s": {
+            "$ref": "#/components/schemas/NumberOrNull",
+            "description": "s = e_dot + c e; null for pid"
+          },
+          "step": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "t": {
+            "description": "simulated time of the control step [s], step · dt_control: a telemetry row's t when the step was recorded",
+            "type": "number"
+          },
+          "terms": {
+            "additionalProperties": {
+              "$ref": "#/components/schemas/NumberOrNull"
+            },
+            "description": "smc and pid only: their named terms",
+            "type": "object"
+          },
+          "theta_F": {
+            "properties": {
+              "left": {
+                "$ref": "#/components/schemas/Rules49"
+              },
+              "right": {
+                "$ref": "#/components/schemas/Rules49"
+              }
+            },
+            "required": [
+              "left",
+              "right"
+            ],
+            "type": "object"
+          },
+          "theta_g": {
+            "properties": {
+              "left": {
+                "$ref": "#/components/schemas/Rules49"
+              },
+              "right": {
+                "$ref": "#/components/schemas/Rules49"
+              }
+            },
+            "required": [
+              "left",
+              "right"
+            ],
+            "type": "object"
+          },
+          "type": {
+            "const": "internals"
+          },
+          "type_reduced": {
+            "properties": {
+              "F": {
+                "$ref": "#/components/schemas/TypeReduced"
+              },
+              "g": {
+                "$ref": "#/components/schemas/TypeReduced"
+              }
+            },
+            "required": [
+              "F",
+              "g"
+            ],
+            "type": "object"
+          },
+          "u": {
+            "$ref": "#/components/schemas/NumberOrNull",
+            "description": "the subsystem's control as computed this step"
+          }
+        },
+        "required": [
+          "axis",
+          "controller",
+          "t",
+          "step",
+          "e",
+          "e_dot",
+          "s",
+          "c",
+          "u"
+        ],
+        "type": "object"
+      },
+      "InternalsRequest": {
+        "additionalProperties": false,
+        "description": "WebSocket only: ask for one axis's controller internals (thinned to at most 10 Hz of wall-clock time), or stop them with null. Needs no token. Answered with an Ack (command internals) or a CommandError.",
+        "properties": {
+          "axis": {
+            "oneOf": [
+              {
+                "$ref": "#/components/schemas/Axis"
+              },
+              {
+                "type": "null"
+              }
+            ]
+          },
+          "id": {
+            "type": [
+              "string",
+              "number"
+            ]
+          },
+          "type": {
+            "const": "internals"
+          }
+        },
+        "required": [
+          "type",
+          "axis"
+        ],
+        "type": "object"
+      },
       "Links": {
         "additionalProperties": false,
         "properties": {
@@ -420,6 +712,13 @@
       "Metrics": {
         "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
         "type": "object"
+      },
+      "NumberOrNull": {
+        "description": "null when not finite",
+        "type": [
+          "number",
+          "null"
+        ]
       },
       "Problem": {
         "properties": {
@@ -530,6 +829,15 @@
           "max"
         ],
         "type": "object"
+      },
+      "Rules49": {
+        "description": "one per rule; rule (i, j) at 7 i + j, i the set of input 0, j that of input 1",
+        "items": {
+          "$ref": "#/components/schemas/NumberOrNull"
+        },
+        "maxItems": 49,
+        "minItems": 49,
+        "type": "array"
       },
       "Run": {
         "properties": {
@@ -2973,6 +3281,18 @@
             "$ref": "#/components/schemas/CommandError"
           },
           {
+            "allOf": [
+              {
+                "$ref": "#/components/schemas/Internals"
+              },
+              {
+                "required": [
+                  "type"
+                ]
+              }
+            ]
+          },
+          {
             "properties": {
               "metrics": {
                 "oneOf": [
@@ -3001,6 +3321,14 @@
             "type": "object"
           }
         ]
+      },
+      "Sets7": {
+        "items": {
+          "$ref": "#/components/schemas/NumberOrNull"
+        },
+        "maxItems": 7,
+        "minItems": 7,
+        "type": "array"
       },
       "Status": {
         "enum": [
@@ -3434,6 +3762,38 @@
           "columns"
         ],
         "type": "object"
+      },
+      "TypeReduced": {
+        "description": "yl = θ_Lᵀξ_L, yr = θ_Rᵀξ_R; kl, kr: the switch points, how many rules in ascending order of θ take their upper (left end) or lower (right end) firing; value = (yl + yr) / 2",
+        "properties": {
+          "kl": {
+            "maximum": 49,
+            "minimum": 0,
+            "type": "integer"
+          },
+          "kr": {
+            "maximum": 49,
+            "minimum": 0,
+            "type": "integer"
+          },
+          "value": {
+            "$ref": "#/components/schemas/NumberOrNull"
+          },
+          "yl": {
+            "$ref": "#/components/schemas/NumberOrNull"
+          },
+          "yr": {
+            "$ref": "#/components/schemas/NumberOrNull"
+          }
+        },
+        "required": [
+          "yl",
+          "yr",
+          "kl",
+          "kr",
+          "value"
+        ],
+        "type": "object"
       }
     },
     "securitySchemes": {
@@ -3819,6 +4179,79 @@
         "summary": "a live command to a queued or running run (the WebSocket's command message)"
       }
     },
+    "/api/runs/{id}/internals": {
+      "get": {
+        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.3 s for the 120 s paper run), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
+        "operationId": "getInternals",
+        "parameters": [
+          {
+            "in": "query",
+            "name": "axis",
+            "required": true,
+            "schema": {
+              "$ref": "#/components/schemas/Axis"
+            }
+          },
+          {
+            "description": "simulated seconds, in [0, the run's end] (a live run's duration)",
+            "in": "query",
+            "name": "t",
+            "required": true,
+            "schema": {
+              "type": "number"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "allOf": [
+                    {
+                      "$ref": "#/components/schemas/Internals"
+                    },
+                    {
+                      "required": [
+                        "run"
+                      ]
+                    }
+                  ]
+                }
+              }
+            },
+            "description": "the internals",
+            "headers": {
+              "Octosim-Checked-Row-T": {
+                "description": "the t of the stored row the re-flight reproduced bit for bit",
+                "schema": {
+                  "type": "number"
+                }
+              }
+            }
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "one subsystem's controller internals at the control step nearest t"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ]
+    },
     "/api/runs/{id}/stream": {
       "get": {
         "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
@@ -3831,11 +4264,22 @@
             "schema": {
               "type": "string"
             }
+          },
+          {
+            "description": "send this axis's controller internals from the start (as the InternalsRequest message does); another value is a 400",
+            "in": "query",
+            "name": "internals",
+            "schema": {
+              "$ref": "#/components/schemas/Axis"
+            }
           }
         ],
         "responses": {
           "101": {
             "description": "switching to WebSocket"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
           },
           "403": {
             "$ref": "#/components/responses/Problem"
@@ -3869,7 +4313,7 @@
             "bearer": []
           }
         ],
-        "summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage"
+        "summary": "WebSocket upgrade: hello, frames, events, acks, internals, end (ServerMessage); accepts ClientMessage"
       },
       "parameters": [
         {

@@ -10,6 +10,8 @@
 
 #include "config/presets.hpp"
 #include "config/run_config_json.hpp"
+#include "engine/internals.hpp"
+#include "engine/internals_json.hpp"
 #include "engine/run_report.hpp"
 #include "engine/telemetry.hpp"
 #include "export/mcap_export.hpp"
@@ -142,6 +144,40 @@ json result_json(const config::RunConfig& cfg, const engine::HeadlessResult& r) 
   return out;
 }
 
+/// `run --internals AXIS --at T`: flies to the control step at T and prints that step's
+/// internals of AXIS (engine/internals_json.hpp), one JSON object.
+int run_internals(const RunOptions& opts, const config::RunConfig& cfg) {
+  if (opts.internals_axis.empty()) return bad_config({"--at: needs --internals AXIS"});
+  const auto axis = engine::axis_from_name(opts.internals_axis);
+  if (!axis)
+    return bad_config({"--internals: must be x, y, z, phi, theta or psi, got " + opts.internals_axis});
+  if (opts.internals_at.empty())
+    return bad_config({"--at: --internals needs the time T [s] of the step shown"});
+  if (!opts.csv_path.empty() || !opts.mcap_path.empty() || !opts.metrics_path.empty())
+    return bad_config({"--internals: prints the internals only; leave out --csv, --mcap and --metrics"});
+  double t = 0.0;
+  try {
+    std::size_t used = 0;
+    t = std::stod(opts.internals_at, &used);
+    if (used != opts.internals_at.size()) throw std::invalid_argument("trailing characters");
+  } catch (const std::exception&) {
+    return bad_config({"--at: must be a number of seconds, got " + opts.internals_at});
+  }
+  const long long total = std::llround(cfg.duration / cfg.dt_control);
+  if (!(t >= 0.0 && t <= cfg.duration + 0.5 * cfg.dt_control) || total < 1)
+    return bad_config({"--at: must be in [0, " + std::to_string(cfg.duration) + "], the run's duration"});
+  const long long step = std::min(engine::step_at(cfg, t), total - 1);
+  const engine::Reflight r = engine::fly_to_step(cfg, step, *axis);
+  if (!r.reached) {
+    std::fprintf(stderr, "octosim: %s at t = %.3f s, before --at: %s\n", octosim::to_string(r.outcome.status),
+                 r.outcome.t, r.outcome.reason.c_str());
+    return kExitDiverged;
+  }
+  if (!r.has_snapshot) throw std::runtime_error("the controller shows no internals");
+  std::cout << engine::internals_to_json(r.snapshot).dump(2) << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int cmd_run(const RunOptions& opts) {
@@ -151,6 +187,7 @@ int cmd_run(const RunOptions& opts) {
   } catch (const BadConfig& e) {
     return bad_config(e);
   }
+  if (!opts.internals_axis.empty() || !opts.internals_at.empty()) return run_internals(opts, cfg);
   export_::McapCompression compression = export_::default_compression();
   if (opts.mcap_compression == "none") {
     compression = export_::McapCompression::none;

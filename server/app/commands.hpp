@@ -23,6 +23,8 @@ struct RunOptions {
   std::string mcap_path;         // the recorded telemetry as MCAP (export/mcap_export.hpp)
   std::string mcap_compression;  // "zstd", "none"; "" = zstd when built with it
   std::optional<int> record_every;
+  std::string internals_axis;  // --internals: fly to --at and print that axis's internals instead
+  std::string internals_at;    // --at [s]
 };
 
 struct CompareOptions {

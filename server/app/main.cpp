@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   run->add_option("--mcap-compression", run_opts.mcap_compression,
                   "chunk compression of --mcap: zstd (the default when built with libzstd) or none");
   run->add_option("--record-every", run_opts.record_every, "keep one telemetry row every N control steps");
+  run->add_option("--internals", run_opts.internals_axis,
+                  "print the controller internals of this axis (x, y, z, phi, theta, psi) at --at, as JSON");
+  run->add_option("--at", run_opts.internals_at,
+                  "with --internals: the simulated time [s] of the control step shown");
 
   octosim::app::CompareOptions cmp_opts;
   auto* cmp = app.add_subcommand("compare", "fly one scenario with several controllers and compare metrics");

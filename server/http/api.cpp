@@ -81,6 +81,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
   add_meta_routes(router_, ctx_);
   add_run_routes(router_, ctx_);
   add_telemetry_routes(router_, ctx_);
+  add_internals_routes(router_, ctx_);
   add_metrics_routes(router_, ctx_);
   if (sweeps) add_sweep_routes(router_, *sweeps);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {

@@ -64,6 +64,7 @@ struct ApiContext {
 
 void add_run_routes(Router& router, ApiContext& ctx);                  // runs_routes.cpp
 void add_telemetry_routes(Router& router, ApiContext& ctx);            // telemetry_routes.cpp
+void add_internals_routes(Router& router, ApiContext& ctx);            // internals_routes.cpp
 void add_meta_routes(Router& router, ApiContext& ctx);                 // meta_routes.cpp
 void add_metrics_routes(Router& router, ApiContext& ctx);              // metrics_routes.cpp
 void add_sweep_routes(Router& router, service::SweepService& sweeps);  // sweeps_routes.cpp

@@ -4,6 +4,7 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 
+#include "engine/internals.hpp"
 #include "http/problem.hpp"
 #include "http/stream_session.hpp"
 #include "http/text_util.hpp"
@@ -282,16 +283,25 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
     return write(std::move(r));
   }
   bool may_command = api.authorized(req);
-  if (!may_command && !api.options().token.empty()) {
-    if (auto q = parse_query(req.query))
-      for (const auto& [k, v] : *q)
-        if (k == "token" && v == api.options().token) may_command = true;
+  std::optional<control::Axis> internals;
+  if (auto q = parse_query(req.query)) {
+    for (const auto& [k, v] : *q) {
+      if (k == "token" && !api.options().token.empty() && v == api.options().token) may_command = true;
+      if (k == "internals" && !v.empty()) {  // ?internals=x: that axis's internals from the start
+        internals = engine::axis_from_name(v);
+        if (!internals) {
+          shared_->ws_slots.fetch_sub(1);
+          return refuse(400, "query parameter internals: must be one of x, y, z, phi, theta, psi");
+        }
+      }
+    }
   }
   // Whether the run exists is the service's to say, off this thread: a run that does not is
   // refused with a 404 before the upgrade is accepted.
   shared_->api.metrics().count_request(101);
   beast::get_lowest_layer(stream_).expires_never();
-  std::make_shared<StreamSession>(stream_.release_socket(), shared_, id, may_command)->run(std::move(msg));
+  std::make_shared<StreamSession>(stream_.release_socket(), shared_, id, may_command, internals)
+      ->run(std::move(msg));
 }
 
 }  // namespace octosim::http

@@ -157,7 +157,48 @@ constexpr const char* kSkeleton = R"json({
       },
       "Ack": {"type": "object", "required": ["type", "t"], "properties": {"type": {"const": "ack"}, "id": {"type": "string"}, "t": {"type": "number"}}},
       "CommandError": {"type": "object", "required": ["type", "detail"], "properties": {"type": {"const": "error"}, "id": {"type": ["string", "null"]}, "detail": {"type": "string"}}},
-      "ClientMessage": {"$ref": "#/components/schemas/Command"},
+      "InternalsRequest": {
+        "description": "WebSocket only: ask for one axis's controller internals (thinned to at most 10 Hz of wall-clock time), or stop them with null. Needs no token. Answered with an Ack (command internals) or a CommandError.",
+        "type": "object", "required": ["type", "axis"], "additionalProperties": false,
+        "properties": {"type": {"const": "internals"}, "id": {"type": ["string", "number"]}, "axis": {"oneOf": [{"$ref": "#/components/schemas/Axis"}, {"type": "null"}]}}
+      },
+      "ClientMessage": {"oneOf": [{"$ref": "#/components/schemas/Command"}, {"$ref": "#/components/schemas/InternalsRequest"}]},
+      "Axis": {"type": "string", "enum": ["x", "y", "z", "phi", "theta", "psi"]},
+      "NumberOrNull": {"type": ["number", "null"], "description": "null when not finite"},
+      "Rules49": {"type": "array", "minItems": 49, "maxItems": 49, "items": {"$ref": "#/components/schemas/NumberOrNull"}, "description": "one per rule; rule (i, j) at 7 i + j, i the set of input 0, j that of input 1"},
+      "Sets7": {"type": "array", "minItems": 7, "maxItems": 7, "items": {"$ref": "#/components/schemas/NumberOrNull"}},
+      "TypeReduced": {
+        "type": "object", "required": ["yl", "yr", "kl", "kr", "value"],
+        "properties": {"yl": {"$ref": "#/components/schemas/NumberOrNull"}, "yr": {"$ref": "#/components/schemas/NumberOrNull"}, "kl": {"type": "integer", "minimum": 0, "maximum": 49}, "kr": {"type": "integer", "minimum": 0, "maximum": 49}, "value": {"$ref": "#/components/schemas/NumberOrNull"}},
+        "description": "yl = θ_Lᵀξ_L, yr = θ_Rᵀξ_R; kl, kr: the switch points, how many rules in ascending order of θ take their upper (left end) or lower (right end) firing; value = (yl + yr) / 2"
+      },
+      "Internals": {
+        "description": "One subsystem's insides at one control step (the README's Controller internals). The same object is GET /api/runs/{id}/internals (with run), what octosim run --internals AXIS --at T prints, and the WebSocket internals message (with type).",
+        "type": "object", "required": ["axis", "controller", "t", "step", "e", "e_dot", "s", "c", "u"],
+        "properties": {
+          "type": {"const": "internals"}, "run": {"$ref": "#/components/schemas/RunId"},
+          "axis": {"$ref": "#/components/schemas/Axis"},
+          "controller": {"type": "string", "enum": ["it2_adaptive", "t1_adaptive", "smc", "pid"]},
+          "t": {"type": "number", "description": "simulated time of the control step [s], step · dt_control: a telemetry row's t when the step was recorded"},
+          "step": {"type": "integer", "minimum": 0},
+          "e": {"$ref": "#/components/schemas/NumberOrNull"}, "e_dot": {"$ref": "#/components/schemas/NumberOrNull"},
+          "s": {"$ref": "#/components/schemas/NumberOrNull", "description": "s = e_dot + c e; null for pid"},
+          "c": {"$ref": "#/components/schemas/NumberOrNull", "description": "the surface slope; null for pid"},
+          "u": {"$ref": "#/components/schemas/NumberOrNull", "description": "the subsystem's control as computed this step"},
+          "fou": {"type": "object", "required": ["kind", "delta"], "properties": {"kind": {"type": "string", "enum": ["scaled", "uncertain_sigma", "uncertain_mean", "type1"]}, "delta": {"$ref": "#/components/schemas/NumberOrNull"}}},
+          "inputs": {"type": "array", "minItems": 2, "maxItems": 2, "items": {
+            "type": "object", "required": ["name", "unit", "value", "centers", "sigma", "grades"],
+            "properties": {"name": {"type": "string"}, "unit": {"type": "string"}, "value": {"$ref": "#/components/schemas/NumberOrNull"}, "centers": {"$ref": "#/components/schemas/Sets7"}, "sigma": {"$ref": "#/components/schemas/NumberOrNull"},
+              "grades": {"type": "object", "required": ["lower", "upper"], "properties": {"lower": {"$ref": "#/components/schemas/Sets7"}, "upper": {"$ref": "#/components/schemas/Sets7"}}}}}},
+          "firing": {"type": "object", "required": ["lower", "upper"], "properties": {"lower": {"$ref": "#/components/schemas/Rules49"}, "upper": {"$ref": "#/components/schemas/Rules49"}}, "description": "the true products of the grades"},
+          "theta_F": {"type": "object", "required": ["left", "right"], "properties": {"left": {"$ref": "#/components/schemas/Rules49"}, "right": {"$ref": "#/components/schemas/Rules49"}}},
+          "theta_g": {"type": "object", "required": ["left", "right"], "properties": {"left": {"$ref": "#/components/schemas/Rules49"}, "right": {"$ref": "#/components/schemas/Rules49"}}},
+          "type_reduced": {"type": "object", "required": ["F", "g"], "properties": {"F": {"$ref": "#/components/schemas/TypeReduced"}, "g": {"$ref": "#/components/schemas/TypeReduced"}}},
+          "hitting": {"type": "object", "required": ["eta", "beta", "t1flc", "term"], "properties": {"eta": {"$ref": "#/components/schemas/NumberOrNull"}, "beta": {"$ref": "#/components/schemas/NumberOrNull"}, "t1flc": {"$ref": "#/components/schemas/NumberOrNull"}, "term": {"$ref": "#/components/schemas/NumberOrNull"}}},
+          "projection": {"type": "object", "required": ["g_frozen", "theta_g_at_bound", "theta_F_at_bound"], "properties": {"g_frozen": {"type": "boolean"}, "theta_g_at_bound": {"type": "integer", "minimum": 0, "maximum": 98}, "theta_F_at_bound": {"type": "integer", "minimum": 0, "maximum": 98}}},
+          "terms": {"type": "object", "additionalProperties": {"$ref": "#/components/schemas/NumberOrNull"}, "description": "smc and pid only: their named terms"}
+        }
+      },
       "ServerMessage": {
         "description": "WebSocket messages from the server, one JSON text message each.",
         "oneOf": [
@@ -168,6 +209,7 @@ constexpr const char* kSkeleton = R"json({
           {"type": "object", "required": ["type", "t", "kind"], "properties": {"type": {"const": "event"}, "t": {"type": "number"}, "kind": {"type": "string"}}},
           {"$ref": "#/components/schemas/Ack"},
           {"$ref": "#/components/schemas/CommandError"},
+          {"allOf": [{"$ref": "#/components/schemas/Internals"}, {"required": ["type"]}]},
           {"type": "object", "required": ["type", "status"], "properties": {"type": {"const": "end"}, "status": {"$ref": "#/components/schemas/Status"}, "metrics": {"oneOf": [{"$ref": "#/components/schemas/Metrics"}, {"type": "null"}]}, "reason": {"type": "string"}}}
         ]
       }
@@ -274,6 +316,22 @@ constexpr const char* kSkeleton = R"json({
         }
       }
     },
+    "/api/runs/{id}/internals": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "get": {
+        "operationId": "getInternals", "summary": "one subsystem's controller internals at the control step nearest t", "security": [],
+        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.3 s for the 120 s paper run), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
+        "parameters": [
+          {"name": "axis", "in": "query", "required": true, "schema": {"$ref": "#/components/schemas/Axis"}},
+          {"name": "t", "in": "query", "required": true, "schema": {"type": "number"}, "description": "simulated seconds, in [0, the run's end] (a live run's duration)"}
+        ],
+        "responses": {
+          "200": {"description": "the internals", "headers": {"Octosim-Checked-Row-T": {"description": "the t of the stored row the re-flight reproduced bit for bit", "schema": {"type": "number"}}}, "content": {"application/json": {"schema": {"allOf": [{"$ref": "#/components/schemas/Internals"}, {"required": ["run"]}]}}}},
+          "400": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
+      }
+    },
     "/api/runs/{id}/commands": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "post": {
@@ -301,12 +359,13 @@ constexpr const char* kSkeleton = R"json({
     "/api/runs/{id}/stream": {
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "get": {
-        "operationId": "openStream", "summary": "WebSocket upgrade: hello, frames, events, acks, end (ServerMessage); accepts ClientMessage",
+        "operationId": "openStream", "summary": "WebSocket upgrade: hello, frames, events, acks, internals, end (ServerMessage); accepts ClientMessage",
         "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
         "security": [{}, {"bearer": []}],
-        "parameters": [{"name": "token", "in": "query", "schema": {"type": "string"}, "description": "the server's token, for clients that cannot set Authorization on a WebSocket: lets this socket send commands"}],
+        "parameters": [{"name": "token", "in": "query", "schema": {"type": "string"}, "description": "the server's token, for clients that cannot set Authorization on a WebSocket: lets this socket send commands"},
+          {"name": "internals", "in": "query", "schema": {"$ref": "#/components/schemas/Axis"}, "description": "send this axis's controller internals from the start (as the InternalsRequest message does); another value is a 400"}],
         "responses": {
-          "101": {"description": "switching to WebSocket"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
+          "101": {"description": "switching to WebSocket"}, "400": {"$ref": "#/components/responses/Problem"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
           "426": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "503": {"$ref": "#/components/responses/Problem"},
           "default": {"description": "any other answer is an error: 101 is the only success of an upgrade", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
         }

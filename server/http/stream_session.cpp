@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/command_json.hpp"
+#include "engine/internals.hpp"
 #include "http/problem.hpp"
 #include "http/run_views.hpp"
 #include "http/stream_json.hpp"
@@ -29,11 +30,12 @@ class StreamSession::Viewer final : public engine::StreamSubscriber {
 };
 
 StreamSession::StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id,
-                             bool may_command)
+                             bool may_command, std::optional<control::Axis> internals)
     : ws_(std::move(socket)),
       shared_(std::move(shared)),
       run_id_(std::move(run_id)),
-      may_command_(may_command) {}
+      may_command_(may_command),
+      internals_at_connect_(internals) {}
 
 StreamSession::~StreamSession() {
   if (opened_) shared_->api.metrics().ws_closed();
@@ -65,6 +67,8 @@ void StreamSession::on_opened(service::Outcome<service::OpenedStream> opened) {
     return refuse(missing ? 404 : 500, missing ? "no run with this id" : "internal error");
   }
   subscribed_ = opened.value().live;
+  if (subscribed_ && internals_at_connect_)
+    shared_->api.service().stream_internals(run_id_, viewer_.get(), internals_at_connect_);
   if (auto& stored = opened.value().stored) {
     queue_.push_back(
         {engine::MessageKind::hello, std::make_shared<const std::string>(stored_hello(*stored))});
@@ -224,8 +228,9 @@ void StreamSession::handle_message(const std::string& text) {
   json id = nullptr;
   if (doc.is_object())
     if (auto it = doc.find("id"); it != doc.end() && (it->is_string() || it->is_number())) id = *it;
+  if (doc.is_object() && doc.value("type", "") == "internals") return handle_internals(doc, id);
   if (!doc.is_object() || doc.value("type", "") != "command")
-    return send_error(id, "expected {\"type\":\"command\", ...}");
+    return send_error(id, "expected {\"type\":\"command\", ...} or {\"type\":\"internals\", \"axis\": ...}");
   if (!may_command_) return send_error(id, "this server needs the token to send commands (?token=)");
   engine::CommandParse parsed;
   try {
@@ -247,6 +252,29 @@ void StreamSession::handle_message(const std::string& text) {
         const auto kind = r.value().ok ? engine::MessageKind::ack : engine::MessageKind::error;
         s->post_message({kind, JsonStreamEncoder().reply(r.value())});
       });
+}
+
+// {"type":"internals","axis":"x"} asks for one axis's internals, "axis":null stops them. Read
+// only, so no token is needed. Answered with an ack like a command's, or an error.
+void StreamSession::handle_internals(const json& doc, const json& id) {
+  const auto it = doc.find("axis");
+  std::optional<control::Axis> axis;
+  if (it == doc.end() || !(it->is_null() || it->is_string()))
+    return send_error(id, "/axis: must be one of x, y, z, phi, theta, psi, or null");
+  if (it->is_string()) {
+    axis = engine::axis_from_name(it->get<std::string>());
+    if (!axis) return send_error(id, "/axis: must be one of x, y, z, phi, theta, psi, or null");
+  }
+  if (!subscribed_)
+    return send_error(id, "the run is not live: its internals are at GET /api/runs/{id}/internals");
+  const std::optional<double> t = shared_->api.service().stream_internals(run_id_, viewer_.get(), axis);
+  if (!t) return send_error(id, "the run is not live: its internals are at GET /api/runs/{id}/internals");
+  json ack = {{"type", "ack"},
+              {"id", id},
+              {"command", "internals"},
+              {"axis", axis ? json(control::kAxisNames[control::idx(*axis)]) : json(nullptr)},
+              {"t", *t}};
+  enqueue({engine::MessageKind::ack, std::make_shared<const std::string>(dump_json(ack))});
 }
 
 void StreamSession::post_error(const json& id, const std::string& detail) {

@@ -20,7 +20,9 @@ namespace octosim::http {
 
 class StreamSession : public std::enable_shared_from_this<StreamSession> {
  public:
-  StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, bool may_command);
+  /// `internals`: the axis `?internals=` asked for at connect, if any.
+  StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, bool may_command,
+                std::optional<control::Axis> internals = std::nullopt);
   ~StreamSession();
 
   void run(bhttp::request<bhttp::string_body> req);
@@ -41,6 +43,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   void do_read();
   void on_read(beast::error_code ec, std::size_t);
   void handle_message(const std::string& text);
+  void handle_internals(const nlohmann::json& doc, const nlohmann::json& id);
   void send_error(const nlohmann::json& id, const std::string& detail);
   void post_error(const nlohmann::json& id, const std::string& detail);  // from any thread
   void unsubscribe();
@@ -50,6 +53,7 @@ class StreamSession : public std::enable_shared_from_this<StreamSession> {
   std::shared_ptr<Shared> shared_;
   std::string run_id_;
   bool may_command_;
+  std::optional<control::Axis> internals_at_connect_;
   bhttp::request<bhttp::string_body> req_;
   beast::flat_buffer rbuf_;
   std::shared_ptr<Viewer> viewer_;

@@ -1,8 +1,11 @@
 #include "service/run_service.hpp"
 
+#include <algorithm>
 #include <boost/asio/post.hpp>
 #include <boost/asio/thread_pool.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include "config/run_config_json.hpp"
@@ -320,6 +323,99 @@ void RunService::read_stored_stream(const std::string& id, const Reply<OpenedStr
 
 void RunService::close_stream(const std::string& id, const engine::StreamSubscriber* viewer) {
   engine_.unsubscribe(id, viewer);
+}
+
+std::optional<double> RunService::stream_internals(const std::string& id,
+                                                   const engine::StreamSubscriber* viewer,
+                                                   std::optional<control::Axis> axis) {
+  if (!engine_.set_internals(id, viewer, axis)) return std::nullopt;
+  const auto s = engine_.snapshot(id);
+  return s ? s->sim_time : 0.0;
+}
+
+namespace {
+
+Problem bad_t(const std::string& why) {
+  return {Refusal::invalid,
+          "bad-parameter",
+          "query parameter t: " + why,
+          {config::FieldError{"", "t: " + why}},
+          0};
+}
+
+Problem not_reproduced(const std::string& why) {
+  return {Refusal::conflict, "not-reproducible", "the re-flight of the stored config " + why, {}, 0};
+}
+
+std::string seconds(double t) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.17g s", t);
+  return buf;
+}
+
+}  // namespace
+
+void RunService::internals(std::string id, control::Axis axis, double t, Reply<RunInternals> reply) {
+  run([this, id = std::move(id), axis, t, reply = std::move(reply)] {
+    RunInternals out;
+    try {
+      auto rec = store_.readers().with([&](store::RunRepository& repo) { return repo.get_run(id); });
+      if (!rec) return reply(run_not_found());
+      const config::ParseResult parsed = config::parse_run_config(rec->config);
+      if (!parsed.ok()) throw std::runtime_error("the stored config of " + id + " does not parse");
+      const config::RunConfig& cfg = *parsed.config;
+      const double dt = cfg.dt_control;
+      // The last control step the run computed: a finished run's from its end, a live run's
+      // from where it is now.
+      long long last_step = 0;
+      if (is_finished(rec->status)) {
+        if (!(t >= 0.0 && t <= rec->sim_time + 0.5 * dt))
+          return reply(bad_t("must be in [0, " + seconds(rec->sim_time) + "], the run's end"));
+        last_step = std::llround(rec->sim_time / dt) - 1;
+      } else {
+        if (!(t >= 0.0 && t <= cfg.duration + 0.5 * dt))
+          return reply(bad_t("must be in [0, " + seconds(cfg.duration) + "], the run's duration"));
+        const auto live = engine_.snapshot(id);
+        const double reached = live ? live->sim_time : rec->sim_time;
+        last_step = std::llround(reached / dt) - 1;
+        if (engine::step_at(cfg, t) > last_step)
+          return reply(Problem{Refusal::conflict,
+                               "not-reached",
+                               "the run is live and has not reached t = " + seconds(t) + " yet (it is at " +
+                                   seconds(reached) + ")",
+                               {},
+                               0});
+      }
+      if (last_step < 0) return reply(bad_t("the run computed no control step"));
+      const long long step = std::clamp(engine::step_at(cfg, t), 0LL, last_step);
+      const engine::Reflight flight = engine::fly_to_step(cfg, step, axis);
+      if (!flight.reached)
+        return reply(not_reproduced("ended (" + std::string(to_string(flight.outcome.status)) + ") at " +
+                                    seconds(flight.outcome.t) + ", before t"));
+      if (!flight.has_snapshot) throw std::runtime_error("the controller shows no internals");
+      out.snapshot = flight.snapshot;
+      if (flight.row) {
+        const double row_t = flight.row->v[0];
+        store::TelemetryQuery q;
+        q.t_from = q.t_to = row_t;
+        const store::TelemetryChunk stored =
+            store_.readers().with([&](store::RunRepository& repo) { return repo.read_telemetry(id, q); });
+        if (stored.n_rows() > 0) {
+          const auto row = stored.row(0);
+          const auto n = static_cast<std::size_t>(flight.row->size);
+          if (row.size() != n || std::memcmp(row.data(), flight.row->v.data(), n * sizeof(double)) != 0)
+            return reply(
+                not_reproduced("does not reproduce the stored telemetry row at t = " + seconds(row_t) +
+                               " (live commands, such as setpoints, gusts, faults and mass changes, "
+                               "change a run and are not replayed)"));
+          out.checked_row_t = row_t;
+        }
+      }
+    } catch (const std::exception& e) {
+      return reply(internal(e));
+    }
+    reply(std::move(out));
+  });
 }
 
 void RunService::status_counts(Reply<StatusCounts> reply) {

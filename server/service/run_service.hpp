@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config/run_config.hpp"
+#include "engine/internals.hpp"
 #include "engine/run_manager.hpp"
 #include "service/outcome.hpp"
 #include "service/run_recorder.hpp"
@@ -65,6 +66,16 @@ struct StoredStream {
 struct OpenedStream {
   bool live = false;                   // the subscriber is subscribed to the live run
   std::optional<StoredStream> stored;  // else: the stored run, to send as hello and end
+};
+
+/// A run's internals at one control step (GET /api/runs/{id}/internals), by a re-flight of its
+/// stored config.
+struct RunInternals {
+  engine::InternalsSnapshot snapshot;
+  /// The t of the stored row the re-flight was checked against bit for bit: the last recorded
+  /// at or before the step (rows are recorded every record_every steps). nullopt when that row
+  /// is not in the store (yet: a live run's rows reach it within a quarter second).
+  std::optional<double> checked_row_t;
 };
 
 /// A telemetry download in progress: the run's columns and where the read stands.
@@ -124,6 +135,17 @@ class RunService {
   void open_stream(std::string id, std::shared_ptr<engine::StreamSubscriber> viewer,
                    Reply<OpenedStream> reply);
   void close_stream(const std::string& id, const engine::StreamSubscriber* viewer);
+  /// A live run's viewer asks for one axis's internals on its stream (nullopt: no more). The
+  /// run's simulated time now, or nullopt when the run is not live. A plain call.
+  std::optional<double> stream_internals(const std::string& id, const engine::StreamSubscriber* viewer,
+                                         std::optional<control::Axis> axis);
+
+  /// One axis's internals at the control step nearest t, by flying the run's stored config
+  /// again to that step on the executor, and checking that the flight reproduces the stored
+  /// row (RunInternals::checked_row_t). Refusals: not_found (no run), invalid naming `t` (t
+  /// outside [0, the run's end]; a live run's end is its duration), conflict when a live run has
+  /// not reached t yet or when the re-flight does not reproduce the stored telemetry.
+  void internals(std::string id, control::Axis axis, double t, Reply<RunInternals> reply);
 
   void status_counts(Reply<StatusCounts> reply);
   engine::EngineStats engine_stats() const { return engine_.stats(); }

@@ -90,9 +90,10 @@ TEST(OpenApiTest, DocumentHasThePathsAndTheSchema) {
   const json doc = openapi_document("1.2.3");
   EXPECT_EQ(doc["openapi"], "3.1.0");
   EXPECT_EQ(doc["info"]["version"], "1.2.3");
-  for (const char* p : {"/api/health", "/api/scenarios", "/api/controllers", "/api/runs", "/api/runs/{id}",
-                        "/api/runs/{id}/telemetry", "/api/runs/{id}/commands", "/api/runs/{id}/cancel",
-                        "/api/runs/{id}/stream", "/api/compare", "/api/openapi.json", "/metrics"})
+  for (const char* p :
+       {"/api/health", "/api/scenarios", "/api/controllers", "/api/runs", "/api/runs/{id}",
+        "/api/runs/{id}/telemetry", "/api/runs/{id}/internals", "/api/runs/{id}/commands",
+        "/api/runs/{id}/cancel", "/api/runs/{id}/stream", "/api/compare", "/api/openapi.json", "/metrics"})
     EXPECT_TRUE(doc["paths"].contains(p)) << p;
   EXPECT_TRUE(doc["components"]["schemas"].contains("RunConfig"));
   EXPECT_FALSE(doc["components"]["schemas"]["RunConfig"].contains("$schema"));
@@ -138,13 +139,14 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       EXPECT_TRUE(client_error) << where << " has no 4xx answer";
     }
   }
-  EXPECT_EQ(ids,
-            (std::set<std::string>{
-                "listRuns",      "createRun",       "getRun",         "deleteRun",   "getTelemetry",
-                "sendCommand",   "cancelRun",       "openStream",     "compareRuns", "getHealth",
-                "listScenarios", "listControllers", "getOpenapi",     "getMetrics",  "listTelemetryColumns",
-                "createSweep",   "listSweeps",      "importSweep",    "getSweep",    "deleteSweep",
-                "cancelSweep",   "listSweepCases",  "getSweepFlight", "getSweepCsv", "streamSweepProgress"}));
+  EXPECT_EQ(ids, (std::set<std::string>{
+                     "listRuns",        "createRun",          "getRun",         "deleteRun",
+                     "getTelemetry",    "getInternals",       "sendCommand",    "cancelRun",
+                     "openStream",      "compareRuns",        "getHealth",      "listScenarios",
+                     "listControllers", "getOpenapi",         "getMetrics",     "listTelemetryColumns",
+                     "createSweep",     "listSweeps",         "importSweep",    "getSweep",
+                     "deleteSweep",     "cancelSweep",        "listSweepCases", "getSweepFlight",
+                     "getSweepCsv",     "streamSweepProgress"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
