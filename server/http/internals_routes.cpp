@@ -1,7 +1,6 @@
 // GET /api/runs/{id}/internals?axis=x&t=12.3: one subsystem's insides at the control step
 // nearest t (the contract of issue 14, engine/internals_json.hpp), by a re-flight of the run's
 // stored config that the service checks against the stored telemetry.
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "engine/internals.hpp"
@@ -33,11 +32,8 @@ void add_internals_routes(Router& router, ApiContext& ctx) {
       nlohmann::json body = engine::internals_to_json(r.value().snapshot);
       body["run"] = id;
       Response res = json_response(200, body);
-      if (const auto& row_t = r.value().checked_row_t) {
-        char buf[40];
-        std::snprintf(buf, sizeof buf, "%.17g", *row_t);
-        res.set_header("Octosim-Checked-Row-T", buf);
-      }
+      if (const auto& row_t = r.value().checked_row_t)  // shortest round-trip, as the body's numbers
+        res.set_header("Octosim-Checked-Row-T", nlohmann::json(*row_t).dump());
       done(std::move(res));
     });
   });
