@@ -188,8 +188,12 @@ await step('after the run: the steps shown equal GET /api/runs/{id}/internals at
 await step('replay: moving the scrubber updates the panel, equal to the API at its data-t', async () => {
   await until('the replay', async () => /REPLAY/.test(await page.textContent('[data-testid="run-state"]')), 15000);
   let prev = null;
+  await page.getByTestId('internals').scrollIntoViewIfNeeded();
+  // Dragging the scrubber (an input event; Playwright's fill() would first scroll the page to the
+  // bar's place at the top, taking the panel off screen).
+  const scrub = (t) => page.$eval('[data-testid="scrubber"]', (e, v) => { e.value = String(v); e.dispatchEvent(new Event('input', { bubbles: true })); }, t);
   for (const t of [12.5, 21.3, 4.2]) {
-    await page.getByTestId('scrubber').fill(String(t));
+    await scrub(t);
     const st = await until(`the panel near t = ${t}`, async () => { const s = await panelState(); return s.t && Math.abs(num(s.t) - t) < 0.1 && s.tr.t === s.t ? s : null; }, 15000, 150);
     const s = await internalsAt(run.id, 'x', st.t);
     const d = diff(st, s);
@@ -198,7 +202,8 @@ await step('replay: moving the scrubber updates the panel, equal to the API at i
     info(`playhead at ${row}, panel at ${st.t}`);
     prev = st;
   }
-  await page.getByTestId('scrubber').fill('12.5');
+  // Scrubbing fast through many rows: the panel ends on the last one (debounced, the newest wins).
+  for (let t = 5; t <= 12.5; t += 0.25) { await scrub(t); await sleep(10); }
   await until('back at 12.5', async () => Math.abs(num((await panelState()).t) - 12.5) < 0.1, 15000, 150);
   await sleep(600);
   await page.getByTestId('internals').scrollIntoViewIfNeeded();

@@ -9,7 +9,7 @@ import { axesFor, rangeAtLeast } from './plots.js';
 import { short } from './internals_math.js';
 
 const kMaxPoints = 4000;
-const kMaxRows = 1500;  // telemetry rows drawn for the crisp value
+const kMaxRows = 600;   // telemetry rows drawn for the crisp value (the charts are a few hundred px wide)
 const kJoin = 1.5;      // [s] snapshots closer than this are joined into one band
 const str = (v) => (v === null || v === undefined ? '' : String(v));
 const kColors = { F: '#2b6cb0', g: '#2f855a' };
@@ -124,7 +124,7 @@ export class BandCharts {
     const tv = n && tr.has(col) ? tr.sample(col, n, kMaxRows) : new Float64Array(0);
     const pts = this.points;
     const x = [], crisp = [], yl = [], yr = [];
-    const real = this.real[w] = [];  // the indices of the snapshots (drawn as dots while few)
+    const real = this.real[w] = [];  // the indices of the lone snapshots (drawn as dots)
     let i = 0, j = 0;
     while (i < tt.length || j < pts.length) {
       const a = i < tt.length ? tt[i] : Infinity, b = j < pts.length ? pts[j].t : Infinity;
@@ -132,7 +132,9 @@ export class BandCharts {
       x.push(t);
       if (a === t) { crisp.push(Number.isFinite(tv[i]) ? tv[i] : null); i++; } else crisp.push(null);
       if (b === t) {
-        real.push(x.length - 1);
+        // A dot for a snapshot with no neighbour near enough to join it into a band.
+        const near = (k) => k >= 0 && k < pts.length && Math.abs(pts[k].t - b) <= kJoin;
+        if (!near(j - 1) && !near(j + 1)) real.push(x.length - 1);
         const q = pts[j][w];
         yl.push(q.yl ?? null); yr.push(q.yr ?? null);
         if (!tt.length) crisp[crisp.length - 1] = q.value ?? null;
@@ -170,8 +172,11 @@ export class BandCharts {
 
   #make(c, data) {
     const col = kColors[c.w];
+    // Fixed axis sizes: measuring the tick labels on every redraw (10 a second) costs more than the
+    // rest of the panel.
     const axes = axesFor(c.w === 'F' ? 'F̂' : 'ĝ', 11);
-    const dots = () => (this.points.length < 200 ? this.real[c.w] : null);
+    axes[1].size = 54;
+    const dots = () => this.real[c.w];
     const opts = {
       width: Math.max(160, c.box.clientWidth),
       height: Math.max(80, c.box.clientHeight),
