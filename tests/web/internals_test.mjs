@@ -2,7 +2,8 @@
 // (the input markers' grades, the rule grid's firing, F̂'s type-reduced interval) equal the
 // internals of the step it shows, both as streamed live and as GET /api/runs/{id}/internals gives
 // them after the run, to 1e-9; the heat map and θ change while flying; the panel stops asking
-// when collapsed; the rule grid works from the keyboard; in the replay the scrubber moves it
+// when collapsed; with the playhead moved back it shows that row (from the API) and then follows
+// the stream again; the rule grid works from the keyboard; in the replay the scrubber moves it
 // (data-t changes, values equal the API's); the page's work per frame with the panel open is
 // measured; the footprint comparison launches the four runs and opens the compare view; a
 // screenshot of the panel goes to docs/img/internals-panel.png.
@@ -81,7 +82,7 @@ function diff(st, s) {
 
 const internalsAt = (id, axis, t) => api.get(`/api/runs/${id}/internals?axis=${axis}&t=${t}`);
 
-const duration = 30;
+const duration = 50;
 const run = await api.launch({ scenario: 'paper', duration, pace: 1, name: 'internals test' });
 const seen = [];   // panel states read while flying
 
@@ -121,32 +122,42 @@ await step('the heat map and θ change while flying (x steps at t = 10 s)', asyn
   check(rate <= 11, `thinned to ≤ 10 Hz (${rate.toFixed(1)} /s)`);
 });
 
-let perfOpen = null, perfClosed = null;
 await step('page work per frame with the panel open (and collapsed, for comparison)', async () => {
+  // The machine is shared, so open and collapsed alternate (3 × 2 s each) under the same load.
+  // The panel's own share is timed too (internals.cost: each redraw's DOM and canvas work and the
+  // chart draws uPlot defers).
   const measure = async () => {
-    await page.evaluate(() => window.octosimPerf.reset());
-    await sleep(4000);
-    return page.evaluate(() => {
-      const p = window.octosimPerf;
-      const s = [...p.work].sort((x, y) => x - y);
-      const q = (f) => s[Math.min(s.length - 1, Math.floor(f * s.length))];
-      return { frames: s.length, p50: q(0.5), p95: q(0.95), max: s.at(-1), msgPerFrame: p.messages / Math.max(1, s.length), span: performance.now() - p.t0 };
-    });
+    await page.evaluate(() => { window.octosimPerf.reset(); window.octosim.internals.cost = []; });
+    await sleep(2000);
+    return page.evaluate(() => ({ work: window.octosimPerf.work.slice(), panel: window.octosim.internals.cost.slice(), messages: window.octosimPerf.messages }));
   };
-  perfOpen = await measure();
-  console.log(`PERF panel open (x, live, 1280 × 720, SwiftShader WebGL): ${perfOpen.frames} frames in ${(perfOpen.span / 1000).toFixed(1)} s; page work per frame p50 ${perfOpen.p50.toFixed(2)} ms, p95 ${perfOpen.p95.toFixed(2)} ms, max ${perfOpen.max.toFixed(2)} ms; WebSocket handling ${perfOpen.msgPerFrame.toFixed(3)} ms/frame`);
-  // Collapsing the panel stops the messages (the page sends axis null) and its drawing.
-  const n0 = sent.length;
-  await page.evaluate(() => window.octosim.layout.toggleCollapsed('internals'));
-  await until('axis null sent', () => sent.slice(n0).some((x) => x.m.axis === null), 5000);
-  await sleep(500);
-  const count = live.size;
-  perfClosed = await measure();
-  console.log(`PERF panel collapsed: ${perfClosed.frames} frames; page work per frame p50 ${perfClosed.p50.toFixed(2)} ms, p95 ${perfClosed.p95.toFixed(2)} ms`);
-  check(live.size <= count + 1, `collapsed, no more internals arrive (${live.size - count} after the stop)`);
-  check(perfOpen.frames > 20, `measured over ${perfOpen.frames} frames`);
-  await page.evaluate(() => window.octosim.layout.toggleCollapsed('internals'));
-  await until('asked again', () => sent.slice(n0).some((x) => x.m.axis === 'x'), 5000);
+  const open = { work: [], panel: [], messages: 0 }, closed = { work: [], panel: [], messages: 0 };
+  const add = (to, m) => { to.work.push(...m.work); to.panel.push(...m.panel); to.messages += m.messages; };
+  let stopped = true, count = 0;
+  for (let k = 0; k < 3; k++) {
+    add(open, await measure());
+    const n0 = sent.length;
+    await page.evaluate(() => window.octosim.layout.toggleCollapsed('internals'));
+    await until('axis null sent', () => sent.slice(n0).some((x) => x.m.axis === null), 5000);
+    await sleep(300);
+    count = live.size;
+    add(closed, await measure());
+    stopped &&= live.size <= count + 1;
+    await page.evaluate(() => window.octosim.layout.toggleCollapsed('internals'));
+    await until('asked again', () => sent.slice(n0).some((x) => x.m.axis === 'x'), 5000);
+    await sleep(300);
+  }
+  const q = (a, p) => { const x = [...a].sort((u, v) => u - v); return x.length ? x[Math.min(x.length - 1, Math.floor(p * x.length))] : NaN; };
+  const f = (v) => v.toFixed(2);
+  const updates = open.panel;
+  console.log(`PERF page work per frame (rAF tick incl. uPlot draws; live paper run at 1×, 1280 × 720, SwiftShader WebGL, shared 2-core machine):`);
+  console.log(`PERF   panel open:      ${open.work.length} frames, p50 ${f(q(open.work, 0.5))} ms, p95 ${f(q(open.work, 0.95))} ms; WebSocket handling ${f(open.messages / open.work.length)} ms/frame`);
+  console.log(`PERF   panel collapsed: ${closed.work.length} frames, p50 ${f(q(closed.work, 0.5))} ms, p95 ${f(q(closed.work, 0.95))} ms; WebSocket handling ${f(closed.messages / closed.work.length)} ms/frame`);
+  const share = updates.reduce((a, b) => a + b, 0) / open.work.length;
+  console.log(`PERF   the panel's own work: ${updates.length} redraws (one per snapshot), each p50 ${f(q(updates, 0.5))} ms, p95 ${f(q(updates, 0.95))} ms; ${f(share)} ms per frame on average`);
+  check(closed.panel.length === 0, `collapsed, the panel draws nothing (${closed.panel.length} redraws)`);
+  check(stopped, 'collapsed, no more internals arrive');
+  check(open.work.length > 30 && updates.length > 10, `measured over ${open.work.length} frames and ${updates.length} panel redraws`);
 });
 
 await step('the rule grid from the keyboard: focus, arrows, each rule\'s consequents', async () => {
@@ -164,6 +175,21 @@ await step('the rule grid from the keyboard: focus, arrows, each rule\'s consequ
   await page.locator('[data-testid="internals"] [data-testid="rule-grid-width"]').click();
   check(await page.$eval('[data-testid="rule-grid"]', (g) => g.dataset.mode) === 'width', 'the width toggle switches the heat map');
   await page.locator('[data-testid="internals"] [data-testid="rule-grid-upper"]').click();
+});
+
+await step('live, the playhead moved back: the panel shows that row (from the API), then follows again', async () => {
+  await page.getByTestId('internals').scrollIntoViewIfNeeded();
+  const n0 = sent.length;
+  await page.$eval('[data-testid="scrubber"]', (e) => { e.value = '6'; e.dispatchEvent(new Event('input', { bubbles: true })); });
+  const st = await until('the panel near t = 6', async () => { const s = await panelState(); return Math.abs(num(s.t) - 6) < 0.1 && s.tr.t === s.t ? s : null; }, 15000, 150);
+  check(sent.slice(n0).some((x) => x.m.axis === null), 'reviewing, the page stops the stream\'s internals');
+  const s = await internalsAt(run.id, 'x', st.t);
+  const d = diff(st, s);
+  check(d.length === 0, `reviewing at t = ${st.t}: equal to the API's internals (${d.slice(0, 4).join('; ')})`);
+  seen.push(st);
+  await page.$eval('[data-testid="playhead-live"]', (b) => b.click());  // (page.click would scroll to the bar's place)
+  const back = await until('following again', async () => { const x = await panelState(); return num(x.t) > 15 && live.get(`x ${num(x.t)}`) ? x : null; }, 10000, 150);
+  check(diff(back, live.get(`x ${num(back.t)}`)).length === 0, `back to live: the streamed step at t = ${back.t}`);
 });
 
 await step('another axis: z', async () => {

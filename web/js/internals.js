@@ -42,6 +42,8 @@ export class InternalsPanel {
     this.snap = null;
     this.dirty = false;
     this.visible = false;
+    this.cost = [];
+    this.pendingCost = null;
     this.source = new InternalsSource({
       snapshot: (s) => this.#snapshot(s),
       error: (text) => this.#say(text, 'bad'),
@@ -115,6 +117,7 @@ export class InternalsPanel {
     this.config = config ?? null;
     this.mode = id ? mode : 'idle';
     if (changed) this.#reset();
+    this.reviewing = false;
     const type = config?.controller?.type ?? '';
     this.panel.dataset.controller = type;
     this.fou.setEnabled(!!config && this.mode !== 'idle');
@@ -127,6 +130,17 @@ export class InternalsPanel {
   /** Replay: the playhead's stored row is at t. */
   seek(t) { if (this.mode === 'replay') this.source.seek(t); }
 
+  /** Live: the playhead was moved back to the row at t (NaN: it follows the run again). */
+  review(t) {
+    if (this.mode !== 'live') return;
+    const on = Number.isFinite(t);
+    if (on !== this.reviewing) {
+      this.reviewing = on;
+      this.#say(on ? 'reviewing: at the playhead' : 'live, ≤ 10 Hz');
+    }
+    this.source.review(t);
+  }
+
   /** A live internals message from the run's stream. */
   message(m) { this.source.message(m); }
 
@@ -135,13 +149,26 @@ export class InternalsPanel {
     this.bands.resize();
   }
 
-  /** Draws what arrived since the last frame (the page's animation loop calls it). */
+  /**
+   * Draws what arrived since the last frame (the page's animation loop calls it). What each redraw
+   * cost (its DOM and canvas work, and the charts' draws that uPlot defers) is kept in `cost` [ms]
+   * for the tests.
+   */
   frame() {
+    if (this.pendingCost !== null) {
+      this.cost.push(this.pendingCost + this.bands.takeDrawMs());
+      if (this.cost.length > 5000) this.cost.splice(0, 1000);
+      this.pendingCost = null;
+    }
+    const t0 = performance.now();
+    let did = false;
     if (this.dirty && this.snap) {
       this.dirty = false;
       this.#render(this.snap);
+      did = true;
     }
-    if (this.visible) this.bands.frame();
+    if (this.visible && this.bands.frame()) did = true;
+    if (did) this.pendingCost = performance.now() - t0;
   }
 
   #setAxis(a) {

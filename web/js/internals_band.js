@@ -21,6 +21,8 @@ export class BandCharts {
     this.trace = null;
     this.axis = '';
     this.real = { F: [], g: [] };
+    this.drawMs = 0;
+    this.drawT0 = 0;
     this.dirty = false;
     this.root = document.createElement('div');
     this.root.className = 'in-bands';
@@ -99,9 +101,16 @@ export class BandCharts {
     }
   }
 
-  /** Redraws when something changed (called from the page's animation frame). */
+  /** The time the charts spent drawing since the last call [ms]. */
+  takeDrawMs() {
+    const ms = this.drawMs;
+    this.drawMs = 0;
+    return ms;
+  }
+
+  /** Redraws when something changed (called from the page's animation frame); true if it did. */
   frame() {
-    if (!this.dirty) return;
+    if (!this.dirty) return false;
     this.dirty = false;
     for (const c of this.charts) {
       const data = this.#data(c.w);
@@ -112,6 +121,7 @@ export class BandCharts {
         c.u.setData(data);
       }
     }
+    return true;
   }
 
   // The union of the telemetry's (sampled) times and the snapshots' times, each series null where
@@ -192,6 +202,7 @@ export class BandCharts {
       ],
       bands: [{ series: [3, 2], fill: `${col}33` }],
       hooks: {
+        drawClear: [() => { this.drawT0 = performance.now(); }],
         draw: [(u) => {
           if (!Number.isFinite(this.t)) return;
           const x = u.valToPos(this.t, 'x', true);
@@ -205,7 +216,7 @@ export class BandCharts {
           u.ctx.lineTo(x, top + height);
           u.ctx.stroke();
           u.ctx.restore();
-        }],
+        }, () => { if (this.drawT0) this.drawMs += performance.now() - this.drawT0; this.drawT0 = 0; }],
       },
     };
     return new uPlot(opts, data, c.box);

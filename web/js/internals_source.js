@@ -2,8 +2,9 @@
 // - live: the run's own WebSocket (the dashboard's RunStream): {"type":"internals","axis":…} asks,
 //   "axis": null stops; the server then sends internals messages (≤ 10 Hz). Asked only while the
 //   panel is on screen, so a dashboard nobody looks at costs the run nothing.
-// - replay: GET /api/runs/{id}/internals?axis=&t= at the stored row's t under the playhead,
-//   debounced while the scrubber moves, one request in flight, the newest wish wins.
+// - replay, and a live run whose playhead was moved back (reviewing): GET /api/runs/{id}/internals
+//   ?axis=&t= at the stored row's t under the playhead, debounced while the scrubber moves, one
+//   request in flight, the newest wish wins.
 import { request } from './api.js';
 
 const kDebounceMs = 120;
@@ -21,6 +22,7 @@ export class InternalsSource {
     this.active = false;  // the panel is on screen
     this.asked = null;    // the axis the live stream was asked for
     this.wantT = NaN;     // replay: the row time wanted
+    this.reviewT = NaN;   // live: the row time of a playhead moved back (NaN: following)
     this.gotKey = '';     // replay: the (axis, t) shown or being fetched
     this.timer = 0;
     this.inflight = false;
@@ -34,6 +36,7 @@ export class InternalsSource {
       this.seq++;
       this.gotKey = '';
       this.wantT = NaN;
+      this.reviewT = NaN;
     }
     this.runId = runId;
     this.mode = runId ? mode : 'idle';
@@ -57,12 +60,25 @@ export class InternalsSource {
   seek(t) {
     if (!Number.isFinite(t)) return;
     this.wantT = t;
-    if (this.mode === 'replay' && this.active) this.#schedule();
+    if (this.#fetching && this.active) this.#schedule();
   }
+
+  /** Live: the playhead moved back to the row at t (NaN: it follows the newest row again). */
+  review(t) {
+    const was = Number.isFinite(this.reviewT);
+    if (!was && !Number.isFinite(t)) return;
+    this.reviewT = t;
+    if (Number.isFinite(t)) this.wantT = t;
+    if (was !== Number.isFinite(t)) this.#sync();
+    else if (this.active) this.#schedule();
+  }
+
+  // Snapshots come from the REST endpoint (a replay, or a live run under review).
+  get #fetching() { return this.mode === 'replay' || (this.mode === 'live' && Number.isFinite(this.reviewT)); }
 
   /** A live internals message (the stream's handler passes them all here). */
   message(m) {
-    if (this.mode !== 'live' || m?.axis !== this.axis) return;
+    if (this.mode !== 'live' || this.#fetching || m?.axis !== this.axis) return;
     this.on.snapshot(m);
   }
 
@@ -74,7 +90,7 @@ export class InternalsSource {
   }
 
   #sync() {
-    if (this.mode === 'live') {
+    if (this.mode === 'live' && !this.#fetching) {
       const want = this.active ? this.axis : null;
       if (want !== this.asked) {
         const s = this.on.stream();
@@ -85,7 +101,7 @@ export class InternalsSource {
       }
     } else {
       this.#stopLive();
-      if (this.mode === 'replay' && this.active) this.#schedule();
+      if (this.#fetching && this.active) this.#schedule();
     }
   }
 
@@ -102,7 +118,7 @@ export class InternalsSource {
   }
 
   async #fetch() {
-    if (this.mode !== 'replay' || !this.active || !Number.isFinite(this.wantT) || !this.runId) return;
+    if (!this.#fetching || !this.active || !Number.isFinite(this.wantT) || !this.runId) return;
     const key = `${this.runId} ${this.axis} ${this.wantT}`;
     if (key === this.gotKey) return;
     if (this.inflight) { this.#schedule(); return; }

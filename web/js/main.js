@@ -519,8 +519,10 @@ class App {
       this.index = i;
       this.viewDirty = true;
     }
-    // A replay's controller panel shows the stored row under the playhead.
+    // The controller panel shows the stored row under the playhead in a replay, and in a live run
+    // whose playhead was moved back; following a live run, the stream's newest step.
     if (this.mode === 'replay' && i >= 0) this.internals.seek(this.trace.data[0][i]);
+    else if (this.mode === 'live') this.internals.review(this.playhead.follow || i < 0 ? NaN : this.trace.data[0][i]);
     this.#renderState();
   }
 
