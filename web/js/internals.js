@@ -86,8 +86,12 @@ export class InternalsPanel {
     // The canvases and charts follow the size of what holds them (the panel's, the page's, a
     // part shown again).
     if (typeof ResizeObserver === 'function') {
-      let pending = 0;
-      new ResizeObserver(() => {
+      let pending = 0, width = -1;
+      new ResizeObserver((entries) => {
+        // Only a change of width matters (the height follows the text, which changes every update).
+        const w = Math.round(entries.at(-1).contentRect.width);
+        if (w === width) return;
+        width = w;
         cancelAnimationFrame(pending);
         pending = requestAnimationFrame(() => this.resize());
       }).observe(this.content);

@@ -83,6 +83,7 @@ export class RuleGrid {
       this.grid.append(row);
     }
     this.grid.addEventListener('keydown', (ev) => this.#key(ev));
+    this.last = { lower: [], upper: [], bg: [], text: [] };
     this.detail = document.createElement('p');
     this.detail.className = 'in-detail mono';
     this.detail.setAttribute('data-testid', 'rule-detail');
@@ -110,17 +111,19 @@ export class RuleGrid {
     this.grid.dataset.t = str(snap.t);
     this.grid.dataset.max = str(max);
     this.scale.textContent = `max ${short(max, 3)}`;
+    // Only what changed is written (the DOM is never read back: 10 updates a second).
+    const last = this.last;
     for (let k = 0; k < 49; k++) {
       const c = this.cells[k];
       const l = str(lo[k]), u = str(up[k]);
-      if (c.dataset.lower !== l) c.dataset.lower = l;
-      if (c.dataset.upper !== u) c.dataset.upper = u;
-      const f = max > 0 ? v(k) / max : 0;
-      const bg = heat(f);
-      if (c.style.backgroundColor !== bg) { c.style.backgroundColor = bg; c.style.color = inkOn(f); }
+      if (last.lower[k] !== l) { c.setAttribute('data-lower', l); last.lower[k] = l; }
+      if (last.upper[k] !== u) { c.setAttribute('data-upper', u); last.upper[k] = u; }
       const x = v(k);
+      const f = max > 0 ? x / max : 0;
+      const bg = heat(f);
+      if (last.bg[k] !== bg) { c.style.backgroundColor = bg; c.style.color = inkOn(f); last.bg[k] = bg; }
       const text = f >= 0.05 ? (x >= 0.995 ? x.toFixed(1) : x.toFixed(2).replace(/^0/, '')) : '';
-      if (c.textContent !== text) c.textContent = text;
+      if (last.text[k] !== text) { c.textContent = text; last.text[k] = text; }
     }
     this.grid.setAttribute('aria-label', `firing strength (${this.mode}) of the 49 rules: rows ${names?.[0] ?? 'input 1'}, ` +
       `columns ${names?.[1] ?? 'input 2'}; arrow keys move between rules`);

@@ -50,6 +50,11 @@ export class ThetaImages {
       img.setAttribute('role', 'img');
       img.dataset.side = side;
       const cells = [];
+      // A cell's title is written when it is hovered (not 98 titles ten times a second).
+      img.addEventListener('pointerover', (ev) => {
+        const c = ev.target.closest?.('.th-cell');
+        if (c) c.title = this.#title(side, Number(c.dataset.rule));
+      });
       for (let k = 0; k < 49; k++) {
         const c = document.createElement('div');
         c.className = 'th-cell';
@@ -59,10 +64,19 @@ export class ThetaImages {
       }
       fig.append(cap, img);
       pair.append(fig);
-      return { side, cap, img, cells };
+      return { side, cap, img, cells, last: { bg: [], ink: [], sw: [], value: [] } };
     });
     this.root.append(tools, pair);
     parent.append(this.root);
+  }
+
+  #title(side, i) {
+    const s = this.sides.find((x) => x.side === side);
+    const th = this.which === 'F' ? this.snap?.theta_F : this.snap?.theta_g;
+    if (!th || !s) return '';
+    const sym = `${this.which === 'F' ? 'θ_F' : 'θ_g'}${side === 'left' ? 'L' : 'R'}`;
+    return `rule (${Math.floor(i / 7)}, ${i % 7}): ${sym} = ${short(th[side][i], 6)}` +
+      (s.uses?.(i) ? ` (its upper firing enters y_${side === 'left' ? 'l' : 'r'})` : '');
   }
 
   setWhich(w) {
@@ -92,17 +106,18 @@ export class ThetaImages {
       const k = s.side === 'left' ? tr?.kl : tr?.kr;
       const r = ranks(theta);
       s.cap.textContent = `${sym}${s.side === 'left' ? 'L' : 'R'} · k${s.side === 'left' ? 'l' : 'r'} = ${k ?? '–'}`;
+      const last = s.last;
       for (let i = 0; i < 49; i++) {
         const c = s.cells[i];
         const [bg, ink] = colour(theta[i]);
-        if (c.style.backgroundColor !== bg) c.style.backgroundColor = bg;
-        c.style.color = ink;
+        if (last.bg[i] !== bg) { c.style.backgroundColor = bg; last.bg[i] = bg; }
+        if (last.ink[i] !== ink) { c.style.color = ink; last.ink[i] = ink; }
         const usesUpper = Number.isInteger(k) && (s.side === 'left' ? r[i] < k : r[i] >= k);
-        c.classList.toggle('sw-upper', usesUpper);
-        c.dataset.value = str(theta[i]);
-        c.title = `rule (${Math.floor(i / 7)}, ${i % 7}): ${sym}${s.side === 'left' ? 'L' : 'R'} = ${short(theta[i], 6)}` +
-          `${usesUpper ? ' (its upper firing enters y_' + (s.side === 'left' ? 'l' : 'r') + ')' : ''}`;
+        if (last.sw[i] !== usesUpper) { c.classList.toggle('sw-upper', usesUpper); last.sw[i] = usesUpper; }
+        const v = str(theta[i]);
+        if (last.value[i] !== v) { c.setAttribute('data-value', v); last.value[i] = v; }
       }
+      s.uses = (i) => Number.isInteger(k) && (s.side === 'left' ? r[i] < k : r[i] >= k);
       s.img.setAttribute('aria-label', `${sym}${s.side === 'left' ? 'L' : 'R'} of the 49 rules, from ${short(Math.min(...theta), 4)} ` +
         `to ${short(Math.max(...theta), 4)}; switch point ${k ?? 'unknown'}`);
     }
