@@ -175,6 +175,8 @@ ojson log_schema() {
       {"timestamp", "level", "message", "name", "file", "line"});
 }
 
+const std::string kWorld = "world";
+
 // ---- Writing JSON text fast: one message a row per topic ----
 
 void num(std::string& out, double v) {
@@ -291,8 +293,9 @@ std::string foxglove_schema(std::string_view name) {
   throw std::invalid_argument("no schema " + std::string(name));
 }
 
-FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, const sim::PlantParams& plant)
-    : columns_(columns), plant_(plant) {
+FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, const sim::PlantParams& plant,
+                                   std::string frame_prefix)
+    : columns_(columns), plant_(plant), base_frame_(frame_prefix + "base_link"), frame_prefix_(frame_prefix) {
   auto index = [&](std::string_view n) {
     const auto it = std::find(columns_.begin(), columns_.end(), n);
     if (it == columns_.end()) throw std::invalid_argument("telemetry has no column " + std::string(n));
@@ -353,7 +356,7 @@ std::string FoxgloveMessages::transforms(std::span<const double> row, std::uint6
                                          bool with_rotors) const {
   std::string out;
   out.reserve(with_rotors ? 2400 : 260);
-  auto transform = [&](const char* parent, const std::string& child, double x, double y, double z,
+  auto transform = [&](const std::string& parent, const std::string& child, double x, double y, double z,
                        const std::array<double, 4>& q) {
     out += "{\"timestamp\":";
     time_json(out, time_ns);
@@ -368,14 +371,15 @@ std::string FoxgloveMessages::transforms(std::span<const double> row, std::uint6
     out += '}';
   };
   out += "{\"transforms\":[";
-  transform("world", "base_link", row[i_x_], row[i_y_], row[i_z_],
+  transform(kWorld, base_frame_, row[i_x_], row[i_y_], row[i_z_],
             euler_zyx_quaternion(row[i_phi_], row[i_theta_], row[i_psi_]));
   if (with_rotors) {
     const auto geometry = sim::coaxial_x_geometry(plant_.arm);
     for (std::size_t j = 0; j < geometry.size(); ++j) {
       out += ',';
       const double z = j % 2 == 0 ? kRotorHeight : -kRotorHeight;
-      transform("base_link", "rotor_" + std::to_string(j + 1), geometry[j].x, geometry[j].y, z, kIdentity);
+      transform(base_frame_, frame_prefix_ + "rotor_" + std::to_string(j + 1), geometry[j].x, geometry[j].y,
+                z, kIdentity);
     }
   }
   out += "]}";
@@ -385,7 +389,7 @@ std::string FoxgloveMessages::transforms(std::span<const double> row, std::uint6
 std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t time_ns) {
   std::string out;
   out.reserve(4096 + 60 * (flown_.size() + reference_.size()));
-  auto entity_head = [&](const char* frame, const std::string& id, bool frame_locked) {
+  auto entity_head = [&](const std::string& frame, const std::string& id, bool frame_locked) {
     out += "{\"timestamp\":";
     time_json(out, time_ns);
     out += ",\"frame_id\":\"";
@@ -403,7 +407,7 @@ std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t t
 
   out += "{\"deletions\":[],\"entities\":[";
   // The vehicle, in base_link: a body, four arms, eight rotors coloured by thrust.
-  entity_head("base_link", "vehicle", true);
+  entity_head(base_frame_, "vehicle", true);
   out += ",\"cubes\":[";
   out += "{\"pose\":";
   pose_json(out, 0, 0, 0, kIdentity);
@@ -443,7 +447,7 @@ std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t t
                   double b) {
     if (points.size() < 2) return;
     out += ',';
-    entity_head("world", std::string(id) + "/" + std::to_string(scene_count_), false);
+    entity_head(kWorld, std::string(id) + "/" + std::to_string(scene_count_), false);
     out += ",\"cubes\":[],\"spheres\":[],\"cylinders\":[],\"lines\":[{\"type\":0,\"pose\":";
     pose_json(out, 0, 0, 0, kIdentity);
     out += ",\"thickness\":";

@@ -58,8 +58,10 @@ std::string foxglove_schema(std::string_view name);  // "foxglove.FrameTransform
 class FoxgloveMessages {
  public:
   /// `columns`: the run's telemetry column names, in row order. Throws std::invalid_argument when
-  /// a base column (t, x, ..., F8, ...) is missing.
-  FoxgloveMessages(const std::vector<std::string>& columns, const sim::PlantParams& plant);
+  /// a base column (t, x, ..., F8, ...) is missing. `frame_prefix` goes before the vehicle's
+  /// frames (base_link, rotor_k): several runs in one viewer each have their own ("<id>/").
+  FoxgloveMessages(const std::vector<std::string>& columns, const sim::PlantParams& plant,
+                   std::string frame_prefix = "");
 
   const std::vector<TopicSpec>& topics() const { return topics_; }
 
@@ -83,6 +85,7 @@ class FoxgloveMessages {
   std::vector<TopicSpec> topics_;
   std::vector<Group> groups_;
   sim::PlantParams plant_;
+  std::string base_frame_, frame_prefix_;
   int i_t_, i_x_, i_y_, i_z_, i_phi_, i_theta_, i_psi_, i_xd_, i_yd_, i_zd_, i_f1_;
   double next_scene_t_ = -1e300, next_path_t_ = -1e300;
   std::vector<std::array<double, 3>> flown_, reference_;  // path points since the last scene

@@ -35,9 +35,15 @@ RunEvent run_event(const store::EventRecord& event) {
   return e;
 }
 
-std::uint64_t log_time_ns(double start_unix_s, double t) {
-  const double ns = std::round((start_unix_s + t) * 1e9);
+namespace {
+std::uint64_t to_ns(double s) {
+  const double ns = std::round(s * 1e9);
   return ns > 0 && std::isfinite(ns) ? static_cast<std::uint64_t>(ns) : 0;
+}
+}  // namespace
+
+std::uint64_t log_time_ns(double start_unix_s, double t) {
+  return to_ns(start_unix_s) + to_ns(t);
 }
 
 namespace {

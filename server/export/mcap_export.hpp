@@ -3,7 +3,7 @@
 /// an McapWriter, one batch of rows at a time (bounded memory, whatever the run's length).
 ///
 /// Times: every message's log_time is the run's wall-clock start plus its simulated time t, in
-/// nanoseconds since the Unix epoch: log_time = round((start + t) · 1e9), where start is the
+/// nanoseconds since the Unix epoch: log_time = round(start · 1e9) + round(t · 1e9), where start is the
 /// run's started_at (else created_at) on the server and the moment `octosim run` began flying
 /// on the command line. publish_time is the same (the simulation publishes as it steps), and
 /// the foxglove.* messages' `timestamp` fields carry it too. So a viewer's clock shows when the
@@ -35,7 +35,9 @@ struct McapRunInfo {
 McapRunInfo run_info(const store::RunRecord& record);
 RunEvent run_event(const store::EventRecord& event);
 
-/// round((start_unix_s + t) · 1e9) [ns], 0 for a time before the epoch.
+/// round(start_unix_s · 1e9) + round(t · 1e9) [ns] (each term 0 if negative): summed in
+/// integers, so the simulated time keeps its nanoseconds (a double of the sum would keep
+/// 256 ns steps) and the live Foxglove feed, which adds the same two terms, agrees exactly.
 std::uint64_t log_time_ns(double start_unix_s, double t);
 
 struct McapExportOptions {

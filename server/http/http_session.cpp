@@ -4,6 +4,8 @@
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
 
+#include "http/foxglove_protocol.hpp"
+#include "http/foxglove_session.hpp"
 #include "http/problem.hpp"
 #include "http/stream_session.hpp"
 #include "http/text_util.hpp"
@@ -262,17 +264,31 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
     r.close = true;
     write(std::move(r));
   };
-  // /api/runs/{id}/stream
-  constexpr std::string_view kPrefix = "/api/runs/", kSuffix = "/stream";
+  // /api/runs/{id}/stream (the dashboard's), /api/runs/{id}/foxglove and /api/foxglove
+  constexpr std::string_view kPrefix = "/api/runs/", kStream = "/stream", kFoxglove = "/foxglove";
   const std::string& p = req.path;
-  if (msg.method() != bhttp::verb::get || !p.starts_with(kPrefix) || !p.ends_with(kSuffix) ||
-      p.size() <= kPrefix.size() + kSuffix.size())
-    return refuse(404, "WebSockets are served at /api/runs/{id}/stream");
-  const std::string id = p.substr(kPrefix.size(), p.size() - kPrefix.size() - kSuffix.size());
+  const bool all_runs = p == "/api/foxglove";
+  const std::string_view suffix = p.ends_with(kFoxglove) ? kFoxglove : kStream;
+  const bool foxglove = all_runs || suffix == kFoxglove;
+  if (msg.method() != bhttp::verb::get || (!all_runs && (!p.starts_with(kPrefix) || !p.ends_with(suffix) ||
+                                                         p.size() <= kPrefix.size() + suffix.size())))
+    return refuse(
+        404, "WebSockets are served at /api/runs/{id}/stream, /api/runs/{id}/foxglove and /api/foxglove");
+  const std::string id = all_runs ? "" : p.substr(kPrefix.size(), p.size() - kPrefix.size() - suffix.size());
   Api& api = shared_->api;
   if (!api.origin_allowed(req)) return refuse(403, "this Origin may not open a WebSocket here");
   if (shared_->stopping) return refuse(503, "the server is stopping");
-  if (!store::is_valid_run_id(id)) return refuse(404, "no run with this id");
+  if (!all_runs && !store::is_valid_run_id(id)) return refuse(404, "no run with this id");
+  std::string subprotocol;
+  if (foxglove) {
+    auto chosen = foxglove::choose_subprotocol(req.header("sec-websocket-protocol"));
+    if (!chosen)
+      return refuse(400,
+                    "a Foxglove WebSocket needs the subprotocol foxglove.sdk.v1 or foxglove.websocket.v1 "
+                    "(Sec-WebSocket-Protocol); offered: \"" +
+                        std::string(req.header("sec-websocket-protocol")) + "\"");
+    subprotocol = std::move(*chosen);
+  }
   if (shared_->ws_slots.fetch_add(1) >= shared_->options.max_ws_clients) {
     shared_->ws_slots.fetch_sub(1);
     Response r = problem(503, "too many WebSocket clients", "websocket");
@@ -291,6 +307,9 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
   // refused with a 404 before the upgrade is accepted.
   shared_->api.metrics().count_request(101);
   beast::get_lowest_layer(stream_).expires_never();
+  if (foxglove)
+    return std::make_shared<FoxgloveSession>(stream_.release_socket(), shared_, id, may_command, subprotocol)
+        ->run(std::move(msg));
   std::make_shared<StreamSession>(stream_.release_socket(), shared_, id, may_command)->run(std::move(msg));
 }
 

@@ -6,11 +6,15 @@
 #include <thread>
 #include <vector>
 
+#include "http/foxglove_feed.hpp"
 #include "http/listener.hpp"
 #include "http/session_shared.hpp"
 #include "http/stream_session.hpp"
 
 namespace octosim::http {
+
+Shared::Shared(ServerOptions o, Api& a) : options(std::move(o)), api(a) {}
+Shared::~Shared() = default;
 
 // --- Server --------------------------------------------------------------------------------------
 
@@ -18,7 +22,9 @@ struct Server::Impl {
   Impl(ServerOptions o, Api& api)
       : ioc(std::max(1, o.io_threads)),
         shared(std::make_shared<Shared>(std::move(o), api)),
-        signals(ioc, SIGINT, SIGTERM) {}
+        signals(ioc, SIGINT, SIGTERM) {
+    shared->foxglove = std::make_unique<FoxgloveFeeds>(ioc.get_executor(), api.service());
+  }
 
   net::io_context ioc;
   std::shared_ptr<Shared> shared;
@@ -73,7 +79,7 @@ void Server::stop(std::chrono::milliseconds grace) {
   auto& shared = *impl_->shared;
   shared.stopping = true;
   if (impl_->listener) impl_->listener->close();
-  std::vector<std::shared_ptr<StreamSession>> streams;
+  std::vector<std::shared_ptr<ClosableSession>> streams;
   {
     std::lock_guard lock(shared.mutex);
     for (auto& [p, w] : shared.streams)

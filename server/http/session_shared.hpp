@@ -22,7 +22,14 @@ namespace websocket = beast::websocket;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
 
-class StreamSession;
+class FoxgloveFeeds;
+
+/// A WebSocket session the server closes with "going away" when it stops.
+class ClosableSession {
+ public:
+  virtual ~ClosableSession() = default;
+  virtual void post_going_away() = 0;  // from any thread
+};
 
 struct Shared {
   ServerOptions options;
@@ -31,9 +38,11 @@ struct Shared {
   std::atomic<int> connections{0};
   std::atomic<int> ws_slots{0};  // reserved at upgrade, released when the session goes
   std::mutex mutex;
-  std::unordered_map<StreamSession*, std::weak_ptr<StreamSession>> streams;
+  std::unordered_map<const void*, std::weak_ptr<ClosableSession>> streams;  // every open WebSocket
+  std::unique_ptr<FoxgloveFeeds> foxglove;  // the live runs followed by Foxglove viewers
 
-  Shared(ServerOptions o, Api& a) : options(std::move(o)), api(a) {}
+  Shared(ServerOptions o, Api& a);
+  ~Shared();
 };
 
 /// Logs a failed operation, except those that end because the peer or the server closed.

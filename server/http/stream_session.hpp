@@ -18,16 +18,16 @@
 
 namespace octosim::http {
 
-class StreamSession : public std::enable_shared_from_this<StreamSession> {
+class StreamSession : public ClosableSession, public std::enable_shared_from_this<StreamSession> {
  public:
   StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, bool may_command);
-  ~StreamSession();
+  ~StreamSession() override;
 
   void run(bhttp::request<bhttp::string_body> req);
   /// From any thread: queue a message (the engine's, or ours).
   void post_message(engine::StreamMessage msg);
   /// From any thread: close with "going away" (server shutdown).
-  void post_going_away();
+  void post_going_away() override;
 
  private:
   class Viewer;

@@ -128,6 +128,8 @@ class RunService {
   void status_counts(Reply<StatusCounts> reply);
   engine::EngineStats engine_stats() const { return engine_.stats(); }
   bool accepting() const { return engine_.can_accept(); }
+  /// The ids of the runs queued or flying now.
+  std::vector<std::string> live_ids() const { return engine_.live_ids(); }
   const ServiceOptions& options() const { return options_; }
 
  private:

@@ -127,9 +127,9 @@ async function checkFile(label, buf, expect) {
     if (prev !== undefined && m.logTime <= prev && topic !== '/events') decreasing++;
     lastTime.set(topic, m.logTime);
     if (topic === '/state') {
-      // log_time = round((start + t) · 1e9): within 1 µs of the start in ns plus t (double sums).
-      const expectNs = Number(expect.startNs) + msg.t * 1e9;
-      if (Math.abs(Number(m.logTime) - expectNs) > 1000) timeMismatch++;
+      // log_time = round(start · 1e9) + round(t · 1e9), summed in integers: exact.
+      const expectNs = expect.startNs + BigInt(Math.round(msg.t * 1e9));
+      if (m.logTime !== expectNs) timeMismatch++;
       if (expect.csv) {
         const row = expect.csv[stateIndex];
         if (!row || row.t !== msg.t || row.x !== msg.x || row.z !== msg.z || row.psi !== msg.psi) csvMismatch++;
