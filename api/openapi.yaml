@@ -3513,6 +3513,56 @@
         "summary": "controller types with their full default configs"
       }
     },
+    "/api/foxglove": {
+      "get": {
+        "description": "As /api/runs/{id}/foxglove, for every run queued or flying: its topics prefixed /runs/{id} and its frames {id}/base_link under one world, advertised when the run appears and unadvertised when it ends, so a viewer stays connected while runs come and go. No time capability (each run has its own clock); commands on /runs/{id}/commands.",
+        "operationId": "openFoxgloveAll",
+        "parameters": [
+          {
+            "description": "the server's token: lets this socket publish commands",
+            "in": "query",
+            "name": "token",
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "101": {
+            "description": "switching to WebSocket"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          },
+          "503": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "default": {
+            "content": {
+              "application/problem+json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Problem"
+                }
+              }
+            },
+            "description": "any other answer is an error: 101 is the only success of an upgrade"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "WebSocket upgrade: every live run on the Foxglove WebSocket protocol, each under /runs/{id}/"
+      }
+    },
     "/api/health": {
       "get": {
         "operationId": "getHealth",
@@ -3819,6 +3869,67 @@
         "summary": "a live command to a queued or running run (the WebSocket's command message)"
       }
     },
+    "/api/runs/{id}/foxglove": {
+      "get": {
+        "description": "Subprotocol foxglove.sdk.v1 or foxglove.websocket.v1 (the first offered is chosen; any other is a 400). serverInfo (capabilities time, clientPublish), advertise of the MCAP export's topics (/tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events, /metrics; JSON with JSON Schemas), subscribe/unsubscribe, binary MessageData (log time = the run's start + t, ns) and Time. Commands published on a client channel /commands (JSON, as POST /api/runs/{id}/commands) need the token when the server has one. A finished run is a 409 (open its MCAP file instead).",
+        "operationId": "openFoxglove",
+        "parameters": [
+          {
+            "description": "the server's token: lets this socket publish commands",
+            "in": "query",
+            "name": "token",
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "101": {
+            "description": "switching to WebSocket"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          },
+          "503": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "default": {
+            "content": {
+              "application/problem+json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Problem"
+                }
+              }
+            },
+            "description": "any other answer is an error: 101 is the only success of an upgrade"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "WebSocket upgrade: the live run on the Foxglove WebSocket protocol (Foxglove, Lichtblick, PlotJuggler)"
+      },
+      "parameters": [
+        {
+          "$ref": "#/components/parameters/RunId"
+        }
+      ]
+    },
     "/api/runs/{id}/stream": {
       "get": {
         "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
@@ -3879,7 +3990,7 @@
     },
     "/api/runs/{id}/telemetry": {
       "get": {
-        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every or compression). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every, compression or profile). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
         "operationId": "getTelemetry",
         "parameters": [
           {
@@ -3903,6 +4014,18 @@
               "enum": [
                 "zstd",
                 "none"
+              ],
+              "type": "string"
+            }
+          },
+          {
+            "description": "format=mcap only: the profile named in the file's Header (none by default)",
+            "in": "query",
+            "name": "profile",
+            "schema": {
+              "enum": [
+                "",
+                "foxglove"
               ],
               "type": "string"
             }

@@ -53,9 +53,9 @@ class CsvFileSink final : public engine::TelemetrySink {
 /// Streams the recorded rows into an MCAP file (export/mcap_export.hpp) as they come.
 class McapFileSink final : public engine::TelemetrySink {
  public:
-  McapFileSink(const std::string& path, export_::McapRunInfo info, export_::McapCompression compression)
+  McapFileSink(const std::string& path, export_::McapRunInfo info, const export_::McapExportOptions& options)
       : out_(path, std::ios::binary),
-        export_(std::move(info), export_::McapExportOptions{compression},
+        export_(std::move(info), options,
                 [this](std::string_view bytes) {
                   out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
                 }),
@@ -160,6 +160,10 @@ int cmd_run(const RunOptions& opts) {
   } else if (!opts.mcap_compression.empty()) {
     return bad_config({"--mcap-compression: must be zstd or none, got " + opts.mcap_compression});
   }
+  if (!export_::mcap_profile_valid(opts.mcap_profile))
+    return bad_config({"--mcap-profile: must be foxglove or empty, got " + opts.mcap_profile});
+  const export_::McapExportOptions mcap_options{compression, export_::McapExportOptions{}.chunk_size,
+                                                opts.mcap_profile};
   engine::HeadlessResult r;
   const bool estimates = cfg.controller.type == control::ControllerType::it2_adaptive ||
                          cfg.controller.type == control::ControllerType::t1_adaptive;
@@ -179,7 +183,7 @@ int cmd_run(const RunOptions& opts) {
     info.columns = engine::telemetry_columns(estimates);
     info.plant = cfg.plant;
     sinks.push_back(
-        (mcap = std::make_unique<McapFileSink>(opts.mcap_path, std::move(info), compression)).get());
+        (mcap = std::make_unique<McapFileSink>(opts.mcap_path, std::move(info), mcap_options)).get());
   }
   TeeSink tee(sinks);
   r = engine::run_headless(cfg, sinks.empty() ? nullptr : sinks.size() == 1 ? sinks[0] : &tee);

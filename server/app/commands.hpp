@@ -22,6 +22,7 @@ struct RunOptions {
   std::string metrics_path;
   std::string mcap_path;         // the recorded telemetry as MCAP (export/mcap_export.hpp)
   std::string mcap_compression;  // "zstd", "none"; "" = zstd when built with it
+  std::string mcap_profile;      // the MCAP Header's profile: "" or "foxglove"
   std::optional<int> record_every;
 };
 

@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
       "write the recorded telemetry, events and metrics as MCAP (Foxglove, Lichtblick, PlotJuggler)");
   run->add_option("--mcap-compression", run_opts.mcap_compression,
                   "chunk compression of --mcap: zstd (the default when built with libzstd) or none");
+  run->add_option("--mcap-profile", run_opts.mcap_profile,
+                  "the MCAP Header's profile: empty (the default) or foxglove");
   run->add_option("--record-every", run_opts.record_every, "keep one telemetry row every N control steps");
 
   octosim::app::CompareOptions cmp_opts;

@@ -42,6 +42,10 @@ std::uint64_t to_ns(double s) {
 }
 }  // namespace
 
+bool mcap_profile_valid(std::string_view profile) {
+  return profile.empty() || profile == "foxglove";
+}
+
 std::uint64_t log_time_ns(double start_unix_s, double t) {
   return to_ns(start_unix_s) + to_ns(t);
 }
@@ -52,6 +56,7 @@ McapWriterOptions writer_options(const McapExportOptions& o) {
   w.library = std::string("octosim ") + OCTOSIM_VERSION;
   w.compression = o.compression;
   w.chunk_size = o.chunk_size;
+  w.profile = o.profile;
   return w;
 }
 }  // namespace

@@ -43,7 +43,11 @@ std::uint64_t log_time_ns(double start_unix_s, double t);
 struct McapExportOptions {
   McapCompression compression = McapCompression::none;
   std::size_t chunk_size = std::size_t{1} << 20;
+  std::string profile;  // the Header's: "" or "foxglove" (mcap_profile_valid)
 };
+
+/// The Header profiles an export may name: "" (none) and "foxglove" (Foxglove's JSON schemas).
+bool mcap_profile_valid(std::string_view profile);
 
 class McapRunExport {
  public:

@@ -255,10 +255,11 @@ constexpr const char* kSkeleton = R"json({
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "get": {
         "operationId": "getTelemetry", "summary": "recorded rows", "security": [],
-        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every or compression). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
+        "description": "The body is written while the store is read in batches, with chunked transfer encoding (no Content-Length), so a download of any length holds little memory on the server. A 400 names the bad query parameter (format, from, to, every, compression or profile). format=mcap gives an MCAP file (https://mcap.dev) for Foxglove, Lichtblick and PlotJuggler: JSON messages with JSON Schemas on the topics /tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events and /metrics, each stamped with the run's wall-clock start (started_at, else created_at) plus its simulated time, in nanoseconds; it is never gzip-compressed (its chunks are zstd-compressed instead).",
         "parameters": [
           {"name": "format", "in": "query", "schema": {"type": "string", "enum": ["json", "csv", "mcap"], "default": "json"}},
           {"name": "compression", "in": "query", "schema": {"type": "string", "enum": ["zstd", "none"]}, "description": "format=mcap only: the chunk compression; zstd by default when the server is built with libzstd, else none"},
+          {"name": "profile", "in": "query", "schema": {"type": "string", "enum": ["", "foxglove"]}, "description": "format=mcap only: the profile named in the file's Header (none by default)"},
           {"name": "from", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
           {"name": "to", "in": "query", "schema": {"type": "number"}, "description": "simulated seconds, inclusive"},
           {"name": "every", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000000, "default": 1}, "description": "keep every N-th row"},
@@ -308,6 +309,34 @@ constexpr const char* kSkeleton = R"json({
         "responses": {
           "101": {"description": "switching to WebSocket"}, "403": {"$ref": "#/components/responses/Problem"}, "404": {"$ref": "#/components/responses/Problem"},
           "426": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "503": {"$ref": "#/components/responses/Problem"},
+          "default": {"description": "any other answer is an error: 101 is the only success of an upgrade", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
+        }
+      }
+    },
+    "/api/runs/{id}/foxglove": {
+      "parameters": [{"$ref": "#/components/parameters/RunId"}],
+      "get": {
+        "operationId": "openFoxglove", "summary": "WebSocket upgrade: the live run on the Foxglove WebSocket protocol (Foxglove, Lichtblick, PlotJuggler)",
+        "description": "Subprotocol foxglove.sdk.v1 or foxglove.websocket.v1 (the first offered is chosen; any other is a 400). serverInfo (capabilities time, clientPublish), advertise of the MCAP export's topics (/tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events, /metrics; JSON with JSON Schemas), subscribe/unsubscribe, binary MessageData (log time = the run's start + t, ns) and Time. Commands published on a client channel /commands (JSON, as POST /api/runs/{id}/commands) need the token when the server has one. A finished run is a 409 (open its MCAP file instead).",
+        "security": [{}, {"bearer": []}],
+        "parameters": [{"name": "token", "in": "query", "schema": {"type": "string"}, "description": "the server's token: lets this socket publish commands"}],
+        "responses": {
+          "101": {"description": "switching to WebSocket"}, "400": {"$ref": "#/components/responses/Problem"}, "403": {"$ref": "#/components/responses/Problem"},
+          "404": {"$ref": "#/components/responses/Problem"}, "409": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"},
+          "503": {"$ref": "#/components/responses/Problem"},
+          "default": {"description": "any other answer is an error: 101 is the only success of an upgrade", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
+        }
+      }
+    },
+    "/api/foxglove": {
+      "get": {
+        "operationId": "openFoxgloveAll", "summary": "WebSocket upgrade: every live run on the Foxglove WebSocket protocol, each under /runs/{id}/",
+        "description": "As /api/runs/{id}/foxglove, for every run queued or flying: its topics prefixed /runs/{id} and its frames {id}/base_link under one world, advertised when the run appears and unadvertised when it ends, so a viewer stays connected while runs come and go. No time capability (each run has its own clock); commands on /runs/{id}/commands.",
+        "security": [{}, {"bearer": []}],
+        "parameters": [{"name": "token", "in": "query", "schema": {"type": "string"}, "description": "the server's token: lets this socket publish commands"}],
+        "responses": {
+          "101": {"description": "switching to WebSocket"}, "400": {"$ref": "#/components/responses/Problem"}, "403": {"$ref": "#/components/responses/Problem"},
+          "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "503": {"$ref": "#/components/responses/Problem"},
           "default": {"description": "any other answer is an error: 101 is the only success of an upgrade", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}}
         }
       }

@@ -87,7 +87,7 @@ void TelemetryBody::pull(Piece piece) {
 
 McapTelemetryBody::McapTelemetryBody(service::RunService& service,
                                      std::shared_ptr<service::TelemetryPull> pull,
-                                     const service::RunDetail& run, export_::McapCompression compression)
+                                     const service::RunDetail& run, const export_::McapExportOptions& options)
     : service_(service),
       pull_(std::move(pull)),
       export_(
@@ -96,7 +96,7 @@ McapTelemetryBody::McapTelemetryBody(service::RunService& service,
             info.columns = pull_->columns();
             return info;
           }(),
-          export_::McapExportOptions{compression}, [this](std::string_view bytes) { out_.append(bytes); }),
+          options, [this](std::string_view bytes) { out_.append(bytes); }),
       status_(to_string(run.run.record.status)),
       metrics_(run.run.record.metrics.value_or(nlohmann::json())) {
   std::vector<export_::RunEvent> events;

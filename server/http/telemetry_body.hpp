@@ -45,7 +45,7 @@ class TelemetryBody final : public BodySource, public std::enable_shared_from_th
 class McapTelemetryBody final : public BodySource, public std::enable_shared_from_this<McapTelemetryBody> {
  public:
   McapTelemetryBody(service::RunService& service, std::shared_ptr<service::TelemetryPull> pull,
-                    const service::RunDetail& run, export_::McapCompression compression);
+                    const service::RunDetail& run, const export_::McapExportOptions& options);
   void pull(Piece piece) override;
 
  private:

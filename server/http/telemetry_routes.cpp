@@ -41,6 +41,13 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
                                                  ? "must be zstd or none"
                                                  : "must be none (this build has no zstd)"));
     }
+    export_::McapExportOptions mcap_options;
+    mcap_options.compression = compression;
+    if (auto p = query_value(*q, "profile")) {
+      if (!mcap) return done(bad_param("profile", "only with format=mcap"));
+      if (!export_::mcap_profile_valid(*p)) return done(bad_param("profile", "must be foxglove or empty"));
+      mcap_options.profile = std::string(*p);
+    }
     store::TelemetryQuery tq;
     if (auto f = query_value(*q, "from")) {
       auto v = parse_double(*f);
@@ -60,12 +67,12 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
     }
     if (mcap) {
       // The record and events first (start time, plant, status, metrics), then the rows.
-      return ctx.service.get(id, [&service = ctx.service, id, tq, compression,
+      return ctx.service.get(id, [&service = ctx.service, id, tq, mcap_options,
                                   done](service::Outcome<service::RunDetail> run) {
         if (!run.ok()) return done(problem_response(run.problem()));
         service.open_telemetry(
             id, tq,
-            [&service, id, compression, run = std::make_shared<service::RunDetail>(std::move(run.value())),
+            [&service, id, mcap_options, run = std::make_shared<service::RunDetail>(std::move(run.value())),
              done](service::Outcome<std::shared_ptr<service::TelemetryPull>> o) {
               if (!o.ok()) return done(problem_response(o.problem()));
               Response r;
@@ -73,7 +80,7 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
               r.set_header("Content-Disposition", "attachment; filename=\"" + id + ".mcap\"");
               try {
                 r.stream =
-                    std::make_shared<McapTelemetryBody>(service, std::move(o.value()), *run, compression);
+                    std::make_shared<McapTelemetryBody>(service, std::move(o.value()), *run, mcap_options);
               } catch (const std::exception& e) {
                 return done(problem(500, std::string("cannot export the run: ") + e.what(), "export-failed"));
               }

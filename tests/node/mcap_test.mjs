@@ -253,6 +253,15 @@ try {
     startNs: (await (await McapIndexedReader.Initialize({ readable: readable(plain) })).readMessages({ topics: ['/state'] }).next()).value.logTime - BigInt(Math.round(csv[0].t * 1e9)) });
   check('run, uncompressed: chunks are not compressed', fromPlain.reader.chunkIndexes.every((c) => c.compression === ''));
   check('run: zstd is smaller', file.length * 2 < plain.length, `${file.length} vs ${plain.length}`);
+  check('run: no profile by default', fromRun.reader.header.profile === '' && /^octosim /.test(fromRun.reader.header.library),
+    JSON.stringify(fromRun.reader.header));
+  execFileSync(octosim, [...args, '--mcap', path.join(dir, 'fox.mcap'), '--mcap-profile', 'foxglove']);
+  const fox = await McapIndexedReader.Initialize({ readable: readable(readFileSync(path.join(dir, 'fox.mcap'))), decompressHandlers });
+  check('run: --mcap-profile foxglove in the Header', fox.header.profile === 'foxglove', JSON.stringify(fox.header));
+  let refused = null;
+  try { execFileSync(octosim, [...args, '--mcap', path.join(dir, 'x.mcap'), '--mcap-profile', 'ros2'], { stdio: 'pipe' }); } catch (e) { refused = e; }
+  check('run: --mcap-profile ros2 exits 2 naming the flag', refused?.status === 2 && /--mcap-profile/.test(String(refused.stderr) + String(refused.stdout)),
+    `${refused?.status} ${refused?.stderr}`);
 
   // 2. The same run on a server, downloaded.
   server = await startOctosim(octosim, ['--db', path.join(dir, 'octosim.db'), '--web', path.join(root, 'web')]);
@@ -280,6 +289,13 @@ try {
     check(`server${q}: as many rows as the run's`, run.telemetry_rows === 1600, `${run.telemetry_rows}`);
     check(`server${q}: compression`, got.reader.chunkIndexes.every((c) => c.compression === (q.endsWith('none') ? '' : 'zstd')));
   }
+  const foxRes = await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap&profile=foxglove`);
+  const foxServer = await McapIndexedReader.Initialize({ readable: readable(Buffer.from(await foxRes.arrayBuffer())), decompressHandlers });
+  check('server: profile=foxglove in the Header', foxServer.header.profile === 'foxglove', JSON.stringify(foxServer.header));
+  const badProfile = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=mcap&profile=ros1`);
+  check('server: profile=ros1 is a 400 naming it', badProfile.status === 400 && /profile/.test(badProfile.json?.detail ?? ''), badProfile.text);
+  const csvProfile = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=csv&profile=foxglove`);
+  check('server: profile without mcap is a 400', csvProfile.status === 400 && /profile/.test(csvProfile.json?.detail ?? ''), csvProfile.text);
   const bad = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=mcap&compression=lz4`);
   check('server: compression=lz4 is a 400 naming it', bad.status === 400 && /compression/.test(bad.json?.detail ?? ''), bad.text);
   const notFound = await api(server.base, 'GET', '/api/runs/00000000000000/telemetry?format=mcap');

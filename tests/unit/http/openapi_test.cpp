@@ -92,7 +92,8 @@ TEST(OpenApiTest, DocumentHasThePathsAndTheSchema) {
   EXPECT_EQ(doc["info"]["version"], "1.2.3");
   for (const char* p : {"/api/health", "/api/scenarios", "/api/controllers", "/api/runs", "/api/runs/{id}",
                         "/api/runs/{id}/telemetry", "/api/runs/{id}/commands", "/api/runs/{id}/cancel",
-                        "/api/runs/{id}/stream", "/api/compare", "/api/openapi.json", "/metrics"})
+                        "/api/runs/{id}/stream", "/api/runs/{id}/foxglove", "/api/foxglove", "/api/compare",
+                        "/api/openapi.json", "/metrics"})
     EXPECT_TRUE(doc["paths"].contains(p)) << p;
   EXPECT_TRUE(doc["components"]["schemas"].contains("RunConfig"));
   EXPECT_FALSE(doc["components"]["schemas"]["RunConfig"].contains("$schema"));
@@ -128,7 +129,9 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       // Reads need no token; writes (and a stream's commands) take the bearer token when the
       // server has one.
       ASSERT_TRUE(op->contains("security")) << where;
-      if (op.key() == "get" && path.key() != "/api/runs/{id}/stream")
+      const bool websocket = path.key() == "/api/runs/{id}/stream" ||
+                             path.key() == "/api/runs/{id}/foxglove" || path.key() == "/api/foxglove";
+      if (op.key() == "get" && !websocket)
         EXPECT_EQ((*op)["security"], json::array()) << where;
       else
         EXPECT_EQ((*op)["security"], json::parse(R"([{}, {"bearer": []}])")) << where;
@@ -144,7 +147,8 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
                 "sendCommand",   "cancelRun",       "openStream",     "compareRuns", "getHealth",
                 "listScenarios", "listControllers", "getOpenapi",     "getMetrics",  "listTelemetryColumns",
                 "createSweep",   "listSweeps",      "importSweep",    "getSweep",    "deleteSweep",
-                "cancelSweep",   "listSweepCases",  "getSweepFlight", "getSweepCsv", "streamSweepProgress"}));
+                "cancelSweep",   "listSweepCases",  "getSweepFlight", "getSweepCsv", "streamSweepProgress",
+                "openFoxglove",  "openFoxgloveAll"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {

@@ -1,0 +1,81 @@
+// What Foxglove viewers cost a run (not a test: prints numbers, asserts nothing on time).
+//   node tests/bench/foxglove_fanout.mjs build/octosim [viewers=20] [pace=2] [duration=40]
+// The same paced `paper` run flown twice on one server, alone and then watched by `viewers`
+// Foxglove clients (npm @foxglove/ws-protocol) on /api/runs/{id}/foxglove, each subscribed to
+// every topic: the run's steps per CPU-second of the threads that flew it (its metrics'
+// cpu_time_s), the server's whole CPU time per simulated second, and the messages delivered.
+// The viewers run in this process and share the machine's cores.
+import { readFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { startOctosim } from '../node/octosim_server.mjs';
+
+const require = createRequire(resolve('package.json'));
+const WebSocket = require('ws');
+const { FoxgloveClient } = require('@foxglove/ws-protocol');
+
+const bin = process.argv[2] ?? 'build/octosim';
+const viewers = Number(process.argv[3] ?? 20);
+const pace = Number(process.argv[4] ?? 2);
+const duration = Number(process.argv[5] ?? 40);
+const dir = mkdtempSync(join(tmpdir(), 'octosim-foxglove-load-'));
+const { proc: server, base } = await startOctosim(bin, ['--db', join(dir, 'load.db'), '--workers', '2', '--run-rate', '0']);
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function post(config) {
+  const r = await fetch(`${base}/api/runs`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(config) });
+  if (r.status !== 201) throw new Error(`POST ${r.status}: ${await r.text()}`);
+  return (await r.json()).id;
+}
+async function finished(id) {
+  for (;;) {
+    const run = await (await fetch(`${base}/api/runs/${id}`)).json();
+    if (!['queued', 'running'].includes(run.status)) return run;
+    await sleep(50);
+  }
+}
+function cpuSeconds(pid) {  // utime + stime of the whole server process
+  const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
+  return (Number(f[11]) + Number(f[12])) / 100;
+}
+const config = { scenario: 'paper', pace, duration, stream_hz: 30 };
+
+async function fly(n) {
+  const id = await post({ ...config, name: `watched by ${n}` });
+  let messages = 0;
+  const clients = [];
+  for (let i = 0; i < n; i++) {
+    const ws = new WebSocket(`${base.replace('http', 'ws')}/api/runs/${id}/foxglove`, ['foxglove.sdk.v1']);
+    const c = new FoxgloveClient({ ws });
+    c.on('advertise', (channels) => { for (const ch of channels) c.subscribe(ch.id); });
+    c.on('message', () => { messages++; });
+    c.on('error', () => {});
+    clients.push(ws);
+  }
+  const cpu0 = cpuSeconds(server.pid);
+  const run = await finished(id);
+  const serverCpu = cpuSeconds(server.pid) - cpu0;
+  for (const ws of clients) ws.terminate();
+  return { run, messages, serverCpu };
+}
+
+try {
+  const alone = await fly(0);
+  const watched = await fly(viewers);
+  const rate = (r) => r.run.metrics.steps / r.run.metrics.cpu_time_s;
+  console.log(JSON.stringify({
+    viewers, pace, duration_s: duration,
+    run_steps_per_cpu_s_alone: Math.round(rate(alone)),
+    run_steps_per_cpu_s_watched: Math.round(rate(watched)),
+    run_cost_percent: +(100 * (1 - rate(watched) / rate(alone))).toFixed(1),
+    server_cpu_s_per_sim_s_alone: +(alone.serverCpu / duration).toFixed(4),
+    server_cpu_s_per_sim_s_watched: +(watched.serverCpu / duration).toFixed(4),
+    messages_delivered: watched.messages,
+    messages_per_viewer_per_sim_s: +(watched.messages / viewers / duration).toFixed(1),
+  }, null, 2));
+} finally {
+  server.kill('SIGTERM');
+  await sleep(500);
+  rmSync(dir, { recursive: true, force: true });
+}
