@@ -1,6 +1,6 @@
 // What Foxglove viewers cost a run (not a test: prints numbers, asserts nothing on time).
-//   node tests/bench/foxglove_fanout.mjs build/octosim [viewers=20] [pace=2] [duration=40]
-// The same paced `paper` run flown twice on one server, alone and then watched by `viewers`
+//   node tests/bench/foxglove_fanout.mjs build/octosim [viewers=20] [pace=2] [duration=40] [rounds=3]
+// The same paced `paper` run flown in turns on one server, alone and watched by `viewers`
 // Foxglove clients (npm @foxglove/ws-protocol) on /api/runs/{id}/foxglove, each subscribed to
 // every topic: the run's steps per CPU-second of the threads that flew it (its metrics'
 // cpu_time_s), the server's whole CPU time per simulated second, and the messages delivered.
@@ -19,6 +19,7 @@ const bin = process.argv[2] ?? 'build/octosim';
 const viewers = Number(process.argv[3] ?? 20);
 const pace = Number(process.argv[4] ?? 2);
 const duration = Number(process.argv[5] ?? 40);
+const rounds = Number(process.argv[6] ?? 3);
 const dir = mkdtempSync(join(tmpdir(), 'octosim-foxglove-load-'));
 const { proc: server, base } = await startOctosim(bin, ['--db', join(dir, 'load.db'), '--workers', '2', '--run-rate', '0']);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -61,18 +62,24 @@ async function fly(n) {
 }
 
 try {
-  const alone = await fly(0);
-  const watched = await fly(viewers);
   const rate = (r) => r.run.metrics.steps / r.run.metrics.cpu_time_s;
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  const perRound = [];
+  for (let k = 0; k < rounds; k++) {
+    // Alternate which goes first, so a drift in the machine's load falls on both.
+    let a, w;
+    if (k % 2 === 0) { a = await fly(0); w = await fly(viewers); } else { w = await fly(viewers); a = await fly(0); }
+    perRound.push({
+      alone: Math.round(rate(a)), watched: Math.round(rate(w)),
+      cost_percent: +(100 * (1 - rate(w) / rate(a))).toFixed(1),
+      server_cpu_s_per_sim_s: [+(a.serverCpu / duration).toFixed(4), +(w.serverCpu / duration).toFixed(4)],
+      messages_per_viewer_per_sim_s: +(w.messages / Math.max(1, viewers) / duration).toFixed(1),
+    });
+  }
   console.log(JSON.stringify({
-    viewers, pace, duration_s: duration,
-    run_steps_per_cpu_s_alone: Math.round(rate(alone)),
-    run_steps_per_cpu_s_watched: Math.round(rate(watched)),
-    run_cost_percent: +(100 * (1 - rate(watched) / rate(alone))).toFixed(1),
-    server_cpu_s_per_sim_s_alone: +(alone.serverCpu / duration).toFixed(4),
-    server_cpu_s_per_sim_s_watched: +(watched.serverCpu / duration).toFixed(4),
-    messages_delivered: watched.messages,
-    messages_per_viewer_per_sim_s: +(watched.messages / viewers / duration).toFixed(1),
+    viewers, pace, duration_s: duration, rounds: perRound,
+    run_steps_per_cpu_s: 'the run\'s steps per CPU-second of the threads that flew it (metrics.cpu_time_s)',
+    median_cost_percent: median(perRound.map((r) => r.cost_percent)),
   }, null, 2));
 } finally {
   server.kill('SIGTERM');

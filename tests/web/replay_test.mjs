@@ -56,7 +56,7 @@ await step('replay a finished run: the scrubber moves the view, plots and bars',
   await page.click('[data-testid="replay-play"]');
 });
 
-await step('run details: metrics table, config, CSV link', async () => {
+await step('run details: metrics table, config, CSV and MCAP links', async () => {
   await until('details of the run', () => page.$(`#run-details[data-run="${a.id}"] [data-testid="metrics"]`), 5000);
   const rmse = await page.$$eval(`#run-details [data-testid="metrics"] tbody tr`, (trs) => trs[0].textContent);
   check(/rmse/.test(rmse), `the metrics table has rmse (${rmse.slice(0, 60)}…)`);
@@ -64,6 +64,12 @@ await step('run details: metrics table, config, CSV link', async () => {
   const r = await fetch(srv.base + href);
   const csv = await r.text();
   check(r.ok && csv.startsWith('t,x,y,z'), `the CSV link downloads the telemetry (${href})`);
+  const mcapHref = await page.getAttribute('#run-details [data-testid="run-mcap"]', 'href');
+  const m = await fetch(srv.base + mcapHref);
+  const bytes = Buffer.from(await m.arrayBuffer());
+  check(m.ok && m.headers.get('content-type') === 'application/vnd.mcap' && bytes.subarray(0, 8).equals(Buffer.from('\x89MCAP0\r\n', 'latin1')) &&
+    bytes.subarray(-8).equals(Buffer.from('\x89MCAP0\r\n', 'latin1')), `the MCAP link downloads a whole MCAP file (${mcapHref}, ${bytes.length} bytes)`);
+  check(await page.isHidden('#run-details [data-testid="run-foxglove"]'), 'a finished run offers no live Foxglove URL');
   const cfg = JSON.parse(await page.textContent('#run-details [data-testid="run-config"]'));
   check(cfg.duration === 20 && cfg.scenario === 'paper', 'the config is shown');
 });

@@ -496,6 +496,13 @@ export class RunList {
     // The run as an MCAP file for Foxglove, Lichtblick or PlotJuggler (README: Open a run in Foxglove).
     const mcap = el('a', { href: `/api/runs/${encodeURIComponent(id)}/telemetry?format=mcap`, download: `octosim-${id}.mcap`,
       class: 'button', 'data-testid': 'run-mcap', title: 'for Foxglove, Lichtblick or PlotJuggler' }, 'MCAP');
+    // While it flies, the run is also a live Foxglove WebSocket source: its URL, to paste into
+    // Foxglove's, Lichtblick's or PlotJuggler's "open connection" (README: Live in Foxglove).
+    const live = run.status === 'running' || run.status === 'queued';
+    const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/api/runs/${encodeURIComponent(id)}/foxglove`;
+    const foxglove = el('label', { class: 'foxglove-url', hidden: !live, title: 'a live Foxglove WebSocket source: paste it into Open connection' },
+      'Foxglove ', el('input', { type: 'text', readonly: true, value: wsUrl, size: Math.min(60, wsUrl.length),
+        'data-testid': 'run-foxglove', 'aria-label': 'the live run as a Foxglove WebSocket URL' }));
     const created = run.timings?.created_at ?? run.created_at;
     const parts = [
       el('div', { class: 'run-head' },
@@ -510,7 +517,7 @@ export class RunList {
           ` s of ${fmt(run.config?.duration, 4, { trim: true })} s simulated`,
           m && typeof m.wall_time_s === 'number' ? ` in ${fmtUnit(m.wall_time_s, 's')} of wall time` : ''),
         run.error ? el('p', { class: 'err' }, run.error) : null),
-      el('div', { class: 'actions' }, csv, mcap, cancel, del),
+      el('div', { class: 'actions' }, csv, mcap, foxglove, cancel, del),
     ];
     if (m) {
       parts.push(metricCards(m));
