@@ -5,11 +5,10 @@
 // every topic: the run's steps per CPU-second of the threads that flew it (its metrics'
 // cpu_time_s), the server's whole CPU time per simulated second, and the messages delivered.
 // The viewers run in this process and share the machine's cores.
-import { readFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
-import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
-import { startOctosim } from '../node/octosim_server.mjs';
+import { resolve } from 'node:path';
+import { postRun, startServer, waitFinished } from './bench_lib.mjs';
 
 const require = createRequire(resolve('package.json'));
 const WebSocket = require('ws');
@@ -20,22 +19,9 @@ const viewers = Number(process.argv[3] ?? 20);
 const pace = Number(process.argv[4] ?? 2);
 const duration = Number(process.argv[5] ?? 40);
 const rounds = Number(process.argv[6] ?? 3);
-const dir = mkdtempSync(join(tmpdir(), 'octosim-foxglove-load-'));
-const { proc: server, base } = await startOctosim(bin, ['--db', join(dir, 'load.db'), '--workers', '2', '--run-rate', '0']);
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const server = await startServer(bin, resolve('.'), ['--run-rate', '0']);
+const { base } = server;
 
-async function post(config) {
-  const r = await fetch(`${base}/api/runs`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: JSON.stringify(config) });
-  if (r.status !== 201) throw new Error(`POST ${r.status}: ${await r.text()}`);
-  return (await r.json()).id;
-}
-async function finished(id) {
-  for (;;) {
-    const run = await (await fetch(`${base}/api/runs/${id}`)).json();
-    if (!['queued', 'running'].includes(run.status)) return run;
-    await sleep(50);
-  }
-}
 function cpuSeconds(pid) {  // utime + stime of the whole server process
   const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
   return (Number(f[11]) + Number(f[12])) / 100;
@@ -43,7 +29,7 @@ function cpuSeconds(pid) {  // utime + stime of the whole server process
 const config = { scenario: 'paper', pace, duration, stream_hz: 30 };
 
 async function fly(n) {
-  const id = await post({ ...config, name: `watched by ${n}` });
+  const { id } = await postRun(base, { ...config, name: `watched by ${n}` });
   let messages = 0;
   const clients = [];
   for (let i = 0; i < n; i++) {
@@ -55,7 +41,7 @@ async function fly(n) {
     clients.push(ws);
   }
   const cpu0 = cpuSeconds(server.pid);
-  const run = await finished(id);
+  const run = await waitFinished(base, id, 600000);
   const serverCpu = cpuSeconds(server.pid) - cpu0;
   for (const ws of clients) ws.terminate();
   return { run, messages, serverCpu };
@@ -82,7 +68,5 @@ try {
     median_cost_percent: median(perRound.map((r) => r.cost_percent)),
   }, null, 2));
 } finally {
-  server.kill('SIGTERM');
-  await sleep(500);
-  rmSync(dir, { recursive: true, force: true });
+  await server.stop();
 }

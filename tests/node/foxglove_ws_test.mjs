@@ -18,6 +18,7 @@ import { createRequire } from 'node:module';
 import net from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
+import { check, failed, finish, sleep, withTimeout } from './check.mjs';
 import { api as rest, startOctosim } from './octosim_server.mjs';
 
 const [octosim, root] = process.argv.slice(2);
@@ -29,23 +30,8 @@ const require = createRequire(path.resolve(root, 'package.json'));
 const WebSocket = require('ws');
 const { FoxgloveClient } = require('@foxglove/ws-protocol');
 
-let failures = 0;
-let checks = 0;
-function check(what, ok, extra = '') {
-  checks++;
-  if (!ok) {
-    failures++;
-    console.error(`FAIL: ${what} ${extra}`);
-  }
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const decoder = new TextDecoder();
 
-async function withTimeout(p, ms, what) {
-  let timer;
-  const t = new Promise((_, reject) => { timer = setTimeout(() => reject(new Error(`timeout: ${what}`)), ms); });
-  try { return await Promise.race([p, t]); } finally { clearTimeout(timer); }
-}
 
 // A Foxglove viewer: the client, what it was told, and the messages by subscription.
 function viewer(url, protocols, options = {}) {
@@ -324,12 +310,10 @@ try {
     fast.ws.close();
   }
 } catch (e) {
-  failures++;
-  console.error('FAIL:', e.stack ?? e);
+  failed(e);
 } finally {
   if (server) server.proc.kill('SIGTERM');
   await sleep(200);
   rmSync(dir, { recursive: true, force: true });
 }
-console.log(`${checks - failures}/${checks} checks passed`);
-process.exit(failures ? 1 : 0);
+finish('foxglove_ws_test');

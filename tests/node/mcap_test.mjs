@@ -12,6 +12,7 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
+import { check, failed, finish, sleep } from './check.mjs';
 import { api, startOctosim } from './octosim_server.mjs';
 
 const [octosim, root] = process.argv.slice(2);
@@ -25,16 +26,6 @@ const { decompress } = require('fzstd');
 const foxglove = require('@foxglove/schemas/jsonschema');
 const Ajv = require('ajv');
 
-let failures = 0;
-let checks = 0;
-function check(what, ok, extra = '') {
-  checks++;
-  if (!ok) {
-    failures++;
-    console.error(`FAIL: ${what} ${extra}`);
-  }
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const decompressHandlers = { zstd: (buf, size) => decompress(buf, new Uint8Array(Number(size))) };
 const ROW_TOPICS = ['/state', '/reference', '/thrusts', '/disturbance', '/plant', '/controller', '/tf'];
 
@@ -301,11 +292,9 @@ try {
   const notFound = await api(server.base, 'GET', '/api/runs/00000000000000/telemetry?format=mcap');
   check('server: unknown run is 404', notFound.status === 404, `${notFound.status}`);
 } catch (e) {
-  failures++;
-  console.error('FAIL: exception', e);
+  failed(e);
 } finally {
   if (server) server.proc.kill('SIGTERM');
   rmSync(dir, { recursive: true, force: true });
 }
-console.log(`mcap_test: ${checks - failures}/${checks} checks passed`);
-process.exit(failures ? 1 : 0);
+finish('mcap_test');
