@@ -108,7 +108,7 @@ try {
   // --- one run, each subprotocol
   for (const protocol of ['foxglove.sdk.v1', 'foxglove.websocket.v1']) {
     const label = protocol;
-    const r = await api('POST', '/api/runs', { scenario: 'hover', duration: 3, pace: 1, record_every: 10, stream_hz: 30 });
+    const r = await api('POST', '/api/runs', { scenario: 'hover', duration: 4, pace: 1, record_every: 10, stream_hz: 30 });
     check(`${label}: POST a run`, r.status === 201, r.text);
     const id = r.json.id;
     const v = viewer(`${ws}/api/runs/${id}/foxglove`, [protocol]);
@@ -149,6 +149,15 @@ try {
       v.statuses.some((s) => s.level === 2 && /\/commands/.test(s.message) && /\/elsewhere/.test(s.message)));
     check(`${label}: a bad command's error names the field`, v.statuses.some((s) => s.level === 2 && /\/rotor/.test(s.message)),
       JSON.stringify(v.statuses));
+    // Paused, the viewer's clock stops; resumed, it goes on.
+    v.client.sendMessage(cmd, new TextEncoder().encode('{"command":"pause"}'));
+    await sleep(400);
+    const pausedAt = v.times.at(-1);
+    await sleep(500);
+    check(`${label}: paused, no Time advances`, v.times.at(-1) === pausedAt, `${pausedAt} -> ${v.times.at(-1)}`);
+    v.client.sendMessage(cmd, new TextEncoder().encode('{"command":"resume"}'));
+    await sleep(500);
+    check(`${label}: resumed, Time advances`, v.times.at(-1) > pausedAt, `${pausedAt} -> ${v.times.at(-1)}`);
     // Unsubscribe /state: no more /state after what was in flight.
     v.client.unsubscribe(subState);
     await sleep(300);
