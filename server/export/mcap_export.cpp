@@ -35,9 +35,19 @@ RunEvent run_event(const store::EventRecord& event) {
   return e;
 }
 
-std::uint64_t log_time_ns(double start_unix_s, double t) {
-  const double ns = std::round((start_unix_s + t) * 1e9);
+namespace {
+std::uint64_t to_ns(double s) {
+  const double ns = std::round(s * 1e9);
   return ns > 0 && std::isfinite(ns) ? static_cast<std::uint64_t>(ns) : 0;
+}
+}  // namespace
+
+bool mcap_profile_valid(std::string_view profile) {
+  return profile.empty() || profile == "foxglove";
+}
+
+std::uint64_t log_time_ns(double start_unix_s, double t) {
+  return to_ns(start_unix_s) + to_ns(t);
 }
 
 namespace {
@@ -46,6 +56,7 @@ McapWriterOptions writer_options(const McapExportOptions& o) {
   w.library = std::string("octosim ") + OCTOSIM_VERSION;
   w.compression = o.compression;
   w.chunk_size = o.chunk_size;
+  w.profile = o.profile;
   return w;
 }
 }  // namespace
