@@ -57,6 +57,23 @@ expect 200 "z between recorded rows"
 check "the step nearest t, checked against the row before it" jq -e '.step == 3215' "$TMP/body"
 check "row before" [ "$(header Octosim-Checked-Row-T)" = "3.21" ]
 
+# A run changed by a live command: before it, the re-flight of its config is the run; after, 409.
+post_json /api/runs '{"scenario": "hover", "duration": 3, "pace": 3, "record_every": 10}'
+expect 201 "a run to command"
+cmd=$(jqb .id)
+wait_status "$cmd" running
+sleep 0.3
+post_json "/api/runs/$cmd/commands" '{"command": "setpoint", "x": 0.5, "y": 0.2, "z": 1.5, "psi": 0, "blend": 0.2}'
+expect 200 "a setpoint"
+tc=$(jqb .t)
+wait_status "$cmd" completed
+check "the setpoint came after t = 0.1 (at $tc)" jq -en --argjson t "$tc" '$t > 0.1'
+req GET "/api/runs/$cmd/internals?axis=x&t=0.1"
+expect 200 "before the command"
+req GET "/api/runs/$cmd/internals?axis=x&t=2.9"
+expect_problem 409 "after the command, the config no longer flies the run"
+check "says so" jq -e '.detail | contains("does not reproduce")' "$TMP/body"
+
 # Errors.
 req GET "/api/runs/$id/internals?axis=w&t=1"
 expect_problem 400 "bad axis"

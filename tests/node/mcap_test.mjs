@@ -12,6 +12,7 @@ import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
+import { check, failed, finish, sleep } from './check.mjs';
 import { api, startOctosim } from './octosim_server.mjs';
 
 const [octosim, root] = process.argv.slice(2);
@@ -25,16 +26,6 @@ const { decompress } = require('fzstd');
 const foxglove = require('@foxglove/schemas/jsonschema');
 const Ajv = require('ajv');
 
-let failures = 0;
-let checks = 0;
-function check(what, ok, extra = '') {
-  checks++;
-  if (!ok) {
-    failures++;
-    console.error(`FAIL: ${what} ${extra}`);
-  }
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const decompressHandlers = { zstd: (buf, size) => decompress(buf, new Uint8Array(Number(size))) };
 const ROW_TOPICS = ['/state', '/reference', '/thrusts', '/disturbance', '/plant', '/controller', '/tf'];
 
@@ -127,9 +118,9 @@ async function checkFile(label, buf, expect) {
     if (prev !== undefined && m.logTime <= prev && topic !== '/events') decreasing++;
     lastTime.set(topic, m.logTime);
     if (topic === '/state') {
-      // log_time = round((start + t) · 1e9): within 1 µs of the start in ns plus t (double sums).
-      const expectNs = Number(expect.startNs) + msg.t * 1e9;
-      if (Math.abs(Number(m.logTime) - expectNs) > 1000) timeMismatch++;
+      // log_time = round(start · 1e9) + round(t · 1e9), summed in integers: exact.
+      const expectNs = expect.startNs + BigInt(Math.round(msg.t * 1e9));
+      if (m.logTime !== expectNs) timeMismatch++;
       if (expect.csv) {
         const row = expect.csv[stateIndex];
         if (!row || row.t !== msg.t || row.x !== msg.x || row.z !== msg.z || row.psi !== msg.psi) csvMismatch++;
@@ -253,6 +244,15 @@ try {
     startNs: (await (await McapIndexedReader.Initialize({ readable: readable(plain) })).readMessages({ topics: ['/state'] }).next()).value.logTime - BigInt(Math.round(csv[0].t * 1e9)) });
   check('run, uncompressed: chunks are not compressed', fromPlain.reader.chunkIndexes.every((c) => c.compression === ''));
   check('run: zstd is smaller', file.length * 2 < plain.length, `${file.length} vs ${plain.length}`);
+  check('run: no profile by default', fromRun.reader.header.profile === '' && /^octosim /.test(fromRun.reader.header.library),
+    JSON.stringify(fromRun.reader.header));
+  execFileSync(octosim, [...args, '--mcap', path.join(dir, 'fox.mcap'), '--mcap-profile', 'foxglove']);
+  const fox = await McapIndexedReader.Initialize({ readable: readable(readFileSync(path.join(dir, 'fox.mcap'))), decompressHandlers });
+  check('run: --mcap-profile foxglove in the Header', fox.header.profile === 'foxglove', JSON.stringify(fox.header));
+  let refused = null;
+  try { execFileSync(octosim, [...args, '--mcap', path.join(dir, 'x.mcap'), '--mcap-profile', 'ros2'], { stdio: 'pipe' }); } catch (e) { refused = e; }
+  check('run: --mcap-profile ros2 exits 2 naming the flag', refused?.status === 2 && /--mcap-profile/.test(String(refused.stderr) + String(refused.stdout)),
+    `${refused?.status} ${refused?.stderr}`);
 
   // 2. The same run on a server, downloaded.
   server = await startOctosim(octosim, ['--db', path.join(dir, 'octosim.db'), '--web', path.join(root, 'web')]);
@@ -280,16 +280,21 @@ try {
     check(`server${q}: as many rows as the run's`, run.telemetry_rows === 1600, `${run.telemetry_rows}`);
     check(`server${q}: compression`, got.reader.chunkIndexes.every((c) => c.compression === (q.endsWith('none') ? '' : 'zstd')));
   }
+  const foxRes = await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap&profile=foxglove`);
+  const foxServer = await McapIndexedReader.Initialize({ readable: readable(Buffer.from(await foxRes.arrayBuffer())), decompressHandlers });
+  check('server: profile=foxglove in the Header', foxServer.header.profile === 'foxglove', JSON.stringify(foxServer.header));
+  const badProfile = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=mcap&profile=ros1`);
+  check('server: profile=ros1 is a 400 naming it', badProfile.status === 400 && /profile/.test(badProfile.json?.detail ?? ''), badProfile.text);
+  const csvProfile = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=csv&profile=foxglove`);
+  check('server: profile without mcap is a 400', csvProfile.status === 400 && /profile/.test(csvProfile.json?.detail ?? ''), csvProfile.text);
   const bad = await api(server.base, 'GET', `/api/runs/${id}/telemetry?format=mcap&compression=lz4`);
   check('server: compression=lz4 is a 400 naming it', bad.status === 400 && /compression/.test(bad.json?.detail ?? ''), bad.text);
   const notFound = await api(server.base, 'GET', '/api/runs/00000000000000/telemetry?format=mcap');
   check('server: unknown run is 404', notFound.status === 404, `${notFound.status}`);
 } catch (e) {
-  failures++;
-  console.error('FAIL: exception', e);
+  failed(e);
 } finally {
   if (server) server.proc.kill('SIGTERM');
   rmSync(dir, { recursive: true, force: true });
 }
-console.log(`mcap_test: ${checks - failures}/${checks} checks passed`);
-process.exit(failures ? 1 : 0);
+finish('mcap_test');
