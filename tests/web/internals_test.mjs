@@ -117,7 +117,8 @@ await step('the heat map and θ change while flying (x steps at t = 10 s)', asyn
   check(a.theta.some((v, k) => v !== b.theta[k]), 'θ changed (adapting)');
   const ma = live.get(`x ${num(b.t)}`);
   check(!!ma && diff(b, ma).length === 0, `still equal to the streamed message at t = ${b.t}`);
-  const rate = [...live.values()].filter((x) => x.t >= num(a.t) && x.t <= num(b.t)).length / Math.max(1e-9, num(b.t) - num(a.t));
+  // Messages per simulated second between the two steps shown (at pace 1, per wall second).
+  const rate = ([...live.values()].filter((x) => x.axis === 'x' && x.t >= num(a.t) && x.t <= num(b.t)).length - 1) / Math.max(1e-9, num(b.t) - num(a.t));
   info(`${live.size} internals messages so far; ${rate.toFixed(1)} per simulated second at pace 1 (≤ 10 Hz asked)`);
   check(rate <= 11, `thinned to ≤ 10 Hz (${rate.toFixed(1)} /s)`);
 });
@@ -265,6 +266,25 @@ await step('the footprint comparison: four runs (scaled, uncertain σ, uncertain
     }
     check(worst <= 1e-12, `${kinds[i]} (fou ${s.fou.kind}): the drawn sets give the server's grades (worst difference ${worst.toExponential(2)})`);
   }
+});
+
+await step('a controller without fuzzy systems (smc): the panel lists its terms', async () => {
+  const smc = await api.launch({ scenario: 'paper', duration: 3, pace: 0, controller: { type: 'smc' } });
+  await api.waitFinished(smc.id);
+  await page.goto(`${srv.base}/#run=${smc.id}`);
+  await page.reload();
+  await until('the replay', async () => /REPLAY/.test(await page.textContent('[data-testid="run-state"]')), 15000);
+  await page.getByTestId('internals').scrollIntoViewIfNeeded();
+  const st = await until('the panel on the smc run', async () => {
+    const x = await page.evaluate(() => {
+      const p = document.querySelector('[data-testid="internals"]');
+      return { t: p.dataset.t, text: p.querySelector('.in-terms')?.textContent ?? '', grid: !!p.querySelector('.in-rules')?.hidden };
+    });
+    return x.t && x.text ? x : null;
+  }, 15000, 150);
+  const s = await internalsAt(smc.id, 'x', st.t);
+  const names = Object.keys(s.terms ?? {});
+  check(st.grid && names.length > 0 && names.every((k) => st.text.includes(k)), `smc at t = ${st.t}: the sets and grid hidden, its terms shown (${names.join(', ')})`);
 });
 
 await step('no console errors, nothing outside the server', async () => {

@@ -166,7 +166,8 @@ export class InternalsPanel {
     }
     const t0 = performance.now();
     let did = false;
-    if (this.dirty && this.snap) {
+    // Off screen nothing is drawn (a message still in flight when the panel was hidden waits).
+    if (this.dirty && this.snap && this.visible) {
       this.dirty = false;
       this.#render(this.snap);
       did = true;
