@@ -70,12 +70,16 @@ target_link_libraries(octosim_sim PUBLIC Eigen3::Eigen)
 octosim_layer(octosim_control control)
 target_link_libraries(octosim_control PUBLIC Eigen3::Eigen)
 
+# The state estimator (an error-state EKF): Eigen only, like control; the engine wires it to the sensors.
+octosim_layer(octosim_estimation estimation)
+target_link_libraries(octosim_estimation PUBLIC Eigen3::Eigen)
+
 octosim_layer(octosim_config config)
-target_link_libraries(octosim_config PUBLIC octosim_sim octosim_control nlohmann_json::nlohmann_json)
+target_link_libraries(octosim_config PUBLIC octosim_sim octosim_control octosim_estimation nlohmann_json::nlohmann_json)
 
 find_package(Boost 1.81 REQUIRED)
 octosim_layer(octosim_engine engine)
-target_link_libraries(octosim_engine PUBLIC octosim_core octosim_config Boost::headers Threads::Threads)
+target_link_libraries(octosim_engine PUBLIC octosim_core octosim_config octosim_estimation Boost::headers Threads::Threads)
 target_compile_definitions(octosim_engine PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")
 

@@ -38,7 +38,7 @@ wait_slow() {  # waits for the slow suites (once) and prints their output
 # On an early exit (a sanitizer build or test failing), the slow suites' output is still shown.
 trap 'rc=$?; [ -z "$slow_rc" ] && wait_slow; exit $rc' EXIT
 
-unit_targets="unit_core unit_sim unit_control unit_config unit_engine unit_store unit_service unit_http unit_sweep unit_export"
+unit_targets="unit_core unit_sim unit_control unit_estimation unit_config unit_engine unit_store unit_service unit_http unit_sweep unit_export"
 # -O1: about half the compile time of -O2 with both sanitizers on (their checks are inserted all
 # the same; AddressSanitizer's own advice is -O1 or higher).
 echo "== sanitizer build (ASan + UBSan; the unit test programs)"

@@ -28,9 +28,10 @@ struct BadConfig {
 /// Buffers CSV rows and writes them in large blocks.
 class CsvFileSink final : public engine::TelemetrySink {
  public:
-  CsvFileSink(const std::string& path, bool with_estimates) : out_(path, std::ios::binary) {
+  CsvFileSink(const std::string& path, const std::vector<std::string>& columns)
+      : out_(path, std::ios::binary) {
     if (!out_) throw std::runtime_error("cannot write " + path);
-    buf_ = engine::csv_header(with_estimates);
+    buf_ = engine::csv_header(columns);
     buf_.reserve(kFlushAt + 4096);
   }
   ~CsvFileSink() override { flush(); }
@@ -165,13 +166,12 @@ int cmd_run(const RunOptions& opts) {
   const export_::McapExportOptions mcap_options{compression, export_::McapExportOptions{}.chunk_size,
                                                 opts.mcap_profile};
   engine::HeadlessResult r;
-  const bool estimates = cfg.controller.type == control::ControllerType::it2_adaptive ||
-                         cfg.controller.type == control::ControllerType::t1_adaptive;
+  const std::vector<std::string> columns = engine::run_telemetry_columns(cfg);
   std::unique_ptr<CsvFileSink> csv;
   std::unique_ptr<McapFileSink> mcap;
   std::vector<engine::TelemetrySink*> sinks;
   if (!opts.csv_path.empty())
-    sinks.push_back((csv = std::make_unique<CsvFileSink>(opts.csv_path, estimates)).get());
+    sinks.push_back((csv = std::make_unique<CsvFileSink>(opts.csv_path, columns)).get());
   if (!opts.mcap_path.empty()) {
     export_::McapRunInfo info;
     info.name = cfg.name;
@@ -180,7 +180,7 @@ int cmd_run(const RunOptions& opts) {
     // The wall-clock moment the flight starts: log_time = this + t (export/mcap_export.hpp).
     info.start_unix_s =
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    info.columns = engine::telemetry_columns(estimates);
+    info.columns = columns;
     info.plant = cfg.plant;
     sinks.push_back(
         (mcap = std::make_unique<McapFileSink>(opts.mcap_path, std::move(info), mcap_options)).get());

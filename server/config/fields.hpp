@@ -257,6 +257,61 @@ void describe_disturbances(V& v, sim::DisturbanceConfig& d) {
   });
 }
 
+/// The realistic sensor suites (sim/sensors/suite_config.hpp, where the datasheet defaults are).
+template <class V>
+void describe_sensor_suite(V& v, sim::SensorConfig& s) {
+  using sim::SensorSuiteModel;
+  v.enumeration("model", s.model,
+                EnumNames<SensorSuiteModel>{{"ideal", SensorSuiteModel::ideal},
+                                            {"imu_gnss", SensorSuiteModel::imu_gnss},
+                                            {"imu_mocap", SensorSuiteModel::imu_mocap}},
+                "ideal: the state with noise_std, bias, delay; imu_gnss / imu_mocap: an IMU at the control "
+                "rate, GNSS or motion-capture position, barometer and magnetometer (needs estimator ekf)");
+  using sim::GnssGrade;
+  v.enumeration("gnss_grade", s.gnss_grade,
+                EnumNames<GnssGrade>{{"rtk", GnssGrade::rtk}, {"standard", GnssGrade::standard}},
+                "the GNSS noise figures: RTK (centimetre, u-blox ZED-F9P) or standard (metre)");
+  const Range noise = Range::non_negative(1e3);
+  v.object("imu", "gyroscope and accelerometer, every control step (Bosch BMI088)", [&](V& w) {
+    w.number("gyro_noise_density", s.imu.gyro_noise_density, noise, "rad/s/sqrt(Hz)", "gyro white noise");
+    w.number("gyro_bias_walk", s.imu.gyro_bias_walk, noise, "rad/s/sqrt(s)", "gyro bias random walk");
+    w.number("gyro_turn_on_bias", s.imu.gyro_turn_on_bias, noise, "rad/s", "σ of the gyro bias at turn-on");
+    w.number("gyro_range", s.imu.gyro_range, Range::positive(1e3), "rad/s", "gyro saturation");
+    w.number("accel_noise_density", s.imu.accel_noise_density, noise, "m/s^2/sqrt(Hz)",
+             "accelerometer white noise");
+    w.number("accel_bias_walk", s.imu.accel_bias_walk, noise, "m/s^2/sqrt(s)",
+             "accelerometer bias random walk");
+    w.number("accel_turn_on_bias", s.imu.accel_turn_on_bias, noise, "m/s^2",
+             "σ of the accelerometer bias at turn-on");
+    w.number("accel_range", s.imu.accel_range, Range::positive(1e4), "m/s^2", "accelerometer saturation");
+  });
+  v.object("gnss", "GNSS position and velocity, for imu_gnss (u-blox ZED-F9P)", [&](V& w) {
+    w.number("rate", s.gnss.rate, Range::positive(1e3), "Hz", "fix rate; 1/rate a multiple of dt_control");
+    w.number("latency", s.gnss.latency, Range::closed(0, 1.0), "s", "age of a fix when it arrives");
+    w.optional_number("horizontal_std", s.gnss.horizontal_std, noise, "m",
+                      "σ of x and y; null: the grade's (RTK 0.0085, standard 1.27)");
+    w.optional_number("vertical_std", s.gnss.vertical_std, noise, "m",
+                      "σ of z; null: the grade's (RTK 0.0148, standard 2.5)");
+    w.optional_number("velocity_std", s.gnss.velocity_std, noise, "m/s", "σ per axis; null: 0.05");
+  });
+  v.object("mocap", "motion-capture position, for imu_mocap (OptiTrack / Vicon)", [&](V& w) {
+    w.number("rate", s.mocap.rate, Range::positive(1e3), "Hz", "frame rate; 1/rate a multiple of dt_control");
+    w.number("latency", s.mocap.latency, Range::closed(0, 1.0), "s", "age of a frame when it arrives");
+    w.number("position_std", s.mocap.position_std, noise, "m", "σ per axis");
+  });
+  v.object("baro", "barometric height (Bosch BMP388)", [&](V& w) {
+    w.boolean("enabled", s.baro.enabled, "fly with a barometer");
+    w.number("rate", s.baro.rate, Range::positive(1e3), "Hz", "1/rate a multiple of dt_control");
+    w.number("noise_std", s.baro.noise_std, noise, "m", "white noise");
+    w.number("drift", s.baro.drift, noise, "m/sqrt(s)", "random walk of the offset");
+  });
+  v.object("mag", "magnetic heading (Bosch BMM150)", [&](V& w) {
+    w.boolean("enabled", s.mag.enabled, "fly with a magnetometer (the ekf needs it)");
+    w.number("rate", s.mag.rate, Range::positive(1e3), "Hz", "1/rate a multiple of dt_control");
+    w.number("heading_std", s.mag.heading_std, noise, "rad", "σ of the heading");
+  });
+}
+
 template <class V>
 void describe_run(V& v, RunConfig& c) {
   v.string("name", c.name, 200, "a label for people");
@@ -276,6 +331,14 @@ void describe_run(V& v, RunConfig& c) {
     w.object("bias", "bias per state",
              [&](V& m) { describe_state_map(m, c.sensors.bias, Range::symmetric(100), "bias"); });
     w.number("delay", c.sensors.delay, Range::closed(0, 1.0), "s", "measurement delay");
+    describe_sensor_suite(w, c.sensors);
+  });
+  v.object("estimator", "the state estimator the controller flies on", [&](V& w) {
+    using estimation::EstimatorType;
+    w.enumeration("type", c.estimator.type,
+                  EnumNames<EstimatorType>{{"none", EstimatorType::none}, {"ekf", EstimatorType::ekf}},
+                  "none: the sensors' state as it is (ideal sensors); ekf: an error-state EKF on the "
+                  "imu_gnss or imu_mocap sensors");
   });
   v.object("reference", "the trajectory to track", [&](V& w) { describe_reference(w, c.reference); });
   v.object("disturbances", "wind, torque and gusts", [&](V& w) { describe_disturbances(w, c.disturbances); });

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/controller_config.hpp"
+#include "estimation/estimator_config.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/flight_events.hpp"
 #include "sim/plant_params.hpp"
@@ -33,6 +34,7 @@ struct RunConfig {
   control::ControllerConfig controller;
   sim::PlantParams plant;
   sim::SensorConfig sensors;
+  estimation::EstimatorConfig estimator;
   sim::ReferenceConfig reference;
   sim::DisturbanceConfig disturbances;
   std::vector<sim::Variation> variations;

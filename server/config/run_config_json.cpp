@@ -1,5 +1,6 @@
 #include "config/run_config_json.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -269,6 +270,44 @@ class JsonWriter {
   json& out_;
 };
 
+/// A period (or latency) that is not a whole number of control periods is an error at `pointer`.
+void check_whole_periods(double seconds, double dt, const std::string& pointer, const std::string& what,
+                         std::vector<FieldError>& errors) {
+  const double r = seconds / dt;
+  if (std::abs(r - std::round(r)) > 1e-9 * std::max(1.0, r) || (what == "period" && std::round(r) < 1))
+    errors.push_back({pointer, "the " + what + " (" + shortest(seconds) +
+                                   " s) must be a whole multiple of dt_control (" + shortest(dt) + " s)"});
+}
+
+/// The sensor suites and the estimator: each needs the other, and the EKF a heading.
+void validate_sensors(const RunConfig& c, std::vector<FieldError>& errors) {
+  using estimation::EstimatorType;
+  using sim::SensorSuiteModel;
+  const sim::SensorConfig& s = c.sensors;
+  const bool suite = s.model != SensorSuiteModel::ideal;
+  if (c.estimator.type == EstimatorType::ekf && !suite)
+    errors.push_back(
+        {"/sensors/model", "estimator ekf needs the imu_gnss or imu_mocap sensors, got \"ideal\""});
+  if (suite && c.estimator.type == EstimatorType::none)
+    errors.push_back({"/estimator/type",
+                      "the imu_gnss and imu_mocap sensors measure no state the controller "
+                      "can fly on without an estimator: use \"ekf\", got \"none\""});
+  if (c.estimator.type == EstimatorType::ekf && !s.mag.enabled)
+    errors.push_back(
+        {"/sensors/mag/enabled", "estimator ekf needs a heading: the magnetometer must be enabled"});
+  if (!suite) return;
+  const double dt = c.dt_control;
+  if (s.model == SensorSuiteModel::imu_gnss) {
+    check_whole_periods(1.0 / s.gnss.rate, dt, "/sensors/gnss/rate", "period", errors);
+    check_whole_periods(s.gnss.latency, dt, "/sensors/gnss/latency", "latency", errors);
+  } else {
+    check_whole_periods(1.0 / s.mocap.rate, dt, "/sensors/mocap/rate", "period", errors);
+    check_whole_periods(s.mocap.latency, dt, "/sensors/mocap/latency", "latency", errors);
+  }
+  if (s.baro.enabled) check_whole_periods(1.0 / s.baro.rate, dt, "/sensors/baro/rate", "period", errors);
+  if (s.mag.enabled) check_whole_periods(1.0 / s.mag.rate, dt, "/sensors/mag/rate", "period", errors);
+}
+
 }  // namespace
 
 std::vector<FieldError> validate(const RunConfig& c) {
@@ -299,6 +338,7 @@ std::vector<FieldError> validate(const RunConfig& c) {
                                                  shortest(a.theta_f_bound) + "), got " +
                                                  shortest(a.theta_f_init)});
   }
+  validate_sensors(c, errors);
   if (c.reference.type == sim::ReferenceType::waypoints) {
     double prev = 0.0;
     for (std::size_t i = 0; i < c.reference.waypoints.size(); ++i) {

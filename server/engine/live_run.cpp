@@ -33,11 +33,10 @@ LiveRun::LiveRun(asio::io_context& io, RunContext& context, std::string id, cons
     : context_(context),
       id_(std::move(id)),
       config_(config),
-      n_cols_(control::has_estimates(config.controller.type) ? kMaxColumns : kBaseColumns),
+      n_cols_(static_cast<int>(run_telemetry_columns(config).size())),
       strand_(asio::make_strand(io)),
       timer_(strand_),
-      fanout_(context.encoder, id_, config, telemetry_columns(control::has_estimates(config.controller.type)),
-              context.history_rows),
+      fanout_(context.encoder, id_, config, run_telemetry_columns(config), context.history_rows),
       pace_(config.pace) {}
 
 void LiveRun::start() {

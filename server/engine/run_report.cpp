@@ -27,25 +27,40 @@ json metrics_to_json(const sim::Metrics& m) {
   json ghat = json::object();
   static const char* kSubsystems[] = {"x", "y", "z", "phi", "theta", "psi"};
   for (int i = 0; i < 6; ++i) ghat[kSubsystems[i]] = m.ghat[i] ? json(*m.ghat[i]) : json(nullptr);
-  return json{{"rmse", per_axis(m.rmse)},
-              {"iae", per_axis(m.iae)},
-              {"ise", per_axis(m.ise)},
-              {"itae", per_axis(m.itae)},
-              {"max_abs_error", per_axis(m.max_abs_error)},
-              {"settling_time", per_axis_optional(m.settling_time)},
-              {"overshoot", per_axis_optional(m.overshoot)},
-              {"max_tilt", m.max_tilt},
-              {"min_thrust", m.min_thrust},
-              {"max_thrust", m.max_thrust},
-              {"chattering", m.chattering},
-              {"saturation_fraction", m.saturation_fraction},
-              {"effort", m.effort},
-              {"energy", m.energy},
-              {"ghat", ghat},
-              {"steps", m.steps},
-              {"wall_time_s", m.wall_time_s},
-              {"cpu_time_s", m.cpu_time_s},
-              {"realtime_factor", m.realtime_factor}};
+  json out{{"rmse", per_axis(m.rmse)},
+           {"iae", per_axis(m.iae)},
+           {"ise", per_axis(m.ise)},
+           {"itae", per_axis(m.itae)},
+           {"max_abs_error", per_axis(m.max_abs_error)},
+           {"settling_time", per_axis_optional(m.settling_time)},
+           {"overshoot", per_axis_optional(m.overshoot)},
+           {"max_tilt", m.max_tilt},
+           {"min_thrust", m.min_thrust},
+           {"max_thrust", m.max_thrust},
+           {"chattering", m.chattering},
+           {"saturation_fraction", m.saturation_fraction},
+           {"effort", m.effort},
+           {"energy", m.energy},
+           {"ghat", ghat},
+           {"steps", m.steps},
+           {"wall_time_s", m.wall_time_s},
+           {"cpu_time_s", m.cpu_time_s},
+           {"realtime_factor", m.realtime_factor}};
+  if (m.estimation) {
+    const sim::EstimationMetrics& e = *m.estimation;
+    out["estimation"] = {
+        {"position_rmse", {{"x", e.position_rmse[0]}, {"y", e.position_rmse[1]}, {"z", e.position_rmse[2]}}},
+        {"position_rmse_3d", e.position_rmse_3d},
+        {"position_max_error", e.position_max_error},
+        {"velocity_rmse_3d", e.velocity_rmse_3d},
+        {"attitude_rmse", e.attitude_rmse},
+        {"attitude_max_error", e.attitude_max_error},
+        {"nees_mean", e.nees_mean},
+        {"nees_mean_bounds", e.nees_mean_bounds},
+        {"nees_in_bounds", e.nees_in_bounds},
+        {"nees_samples", e.nees_samples}};
+  }
+  return out;
 }
 
 double thread_cpu_seconds() {

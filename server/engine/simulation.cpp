@@ -45,7 +45,7 @@ Simulation::Simulation(const config::RunConfig& config)
       allocator_(plant_.effectiveness(), config.plant.thrust_max),
       disturbances_(config.disturbances, config.dt_control / config.plant_steps_per_control(), config.seed),
       reference_(config.reference, start_of(config)),
-      sensors_(config.sensors, config.dt_control, config.seed),
+      nav_(config),
       controller_(control::make_controller(config.controller, config.dt_control)),
       metrics_acc_(config.dt_control, steps_of(reference_)),
       params_(config.plant),
@@ -92,8 +92,7 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     disturbances_.advance_to(t);  // the row at t records the disturbance the plant starts from
 
     const sim::RigidState truth = state_.head<sim::kRigidBodyStates>();
-    const sim::RigidState measured = sensors_.measure(truth);
-    for (int i = 0; i < sim::kRigidBodyStates; ++i) meas.v[i] = measured[i];
+    nav_.measure(step_, truth, meas);
     const sim::ReferenceSample ref = reference_.at(t);
     cref.x = {ref.pos[sim::kRefX], ref.vel[sim::kRefX], ref.acc[sim::kRefX]};
     cref.y = {ref.pos[sim::kRefY], ref.vel[sim::kRefY], ref.acc[sim::kRefY]};
@@ -209,6 +208,7 @@ void Simulation::record(double t, const sim::Thrusts& applied, const control::Co
       v[k++] = out.f_hat[a];
       v[k++] = out.g_hat[a];
     }
+  if (nav_.estimating()) k += nav_.write_columns(&v[k]);
   row_.size = k;
   sink->row(row_);
 }
@@ -217,6 +217,7 @@ sim::Metrics Simulation::metrics() const {
   sim::Metrics m = metrics_acc_.finish();
   if (controller_->has_estimates())
     for (std::size_t a = 0; a < control::kAxes; ++a) m.ghat[a] = last_ghat_[a];
+  m.estimation = nav_.metrics();
   return m;
 }
 

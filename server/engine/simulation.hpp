@@ -12,6 +12,7 @@
 #include "config/run_config.hpp"
 #include "control/controller.hpp"
 #include "core/run_status.hpp"
+#include "engine/navigation.hpp"
 #include "engine/telemetry.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/metrics.hpp"
@@ -51,6 +52,8 @@ class Simulation {
   long long step_index() const { return step_; }
   long long total_steps() const { return total_steps_; }
   bool has_estimates() const { return controller_->has_estimates(); }
+  /// The sensors and the estimator the controller flies on.
+  const Navigation& navigation() const { return nav_; }
 
   /// Metrics so far (the wall-time fields are the caller's to fill).
   sim::Metrics metrics() const;
@@ -75,7 +78,7 @@ class Simulation {
   sim::ThrustAllocator allocator_;
   sim::Disturbances disturbances_;
   sim::Reference reference_;
-  sim::SensorModel sensors_;
+  Navigation nav_;  // the sensors, and the estimator when one runs
   std::unique_ptr<control::Controller> controller_;
   sim::MetricsAccumulator metrics_acc_;
 

@@ -93,6 +93,63 @@ constexpr std::array<TelemetryColumn, kMaxColumns> kColumns{{
     {"ghat_psi", "1/(kg m²)", "adaptive estimate ĝ of ψ in ψ̈ = F + g u6 (g = 1/Iz)", "estimate", true},
 }};
 
+// Runs with an estimator only (engine/navigation.cpp writes them in this order).
+constexpr std::array<TelemetryColumn, kNavigationColumns> kNavigation{{
+    {"meas_gyro_x", "rad/s", "angular rate about body X the gyroscope delivered (mean over the step)",
+     "measurement", false},
+    {"meas_gyro_y", "rad/s", "angular rate about body Y the gyroscope delivered", "measurement", false},
+    {"meas_gyro_z", "rad/s", "angular rate about body Z the gyroscope delivered", "measurement", false},
+    {"meas_acc_x", "m/s²", "specific force along body X the accelerometer delivered", "measurement", false},
+    {"meas_acc_y", "m/s²", "specific force along body Y the accelerometer delivered", "measurement", false},
+    {"meas_acc_z", "m/s²", "specific force along body Z the accelerometer delivered", "measurement", false},
+    {"meas_x", "m", "position x of the last GNSS or motion-capture fix delivered", "measurement", false},
+    {"meas_y", "m", "position y of the last GNSS or motion-capture fix delivered", "measurement", false},
+    {"meas_z", "m", "position z of the last GNSS or motion-capture fix delivered", "measurement", false},
+    {"meas_baro", "m", "height of the last barometer reading", "measurement", false},
+    {"meas_heading", "rad", "heading of the last magnetometer reading", "measurement", false},
+    {"est_x", "m", "estimated position x (what the controller flies on)", "estimated_state", false},
+    {"est_y", "m", "estimated position y", "estimated_state", false},
+    {"est_z", "m", "estimated position z", "estimated_state", false},
+    {"est_dx", "m/s", "estimated velocity along x", "estimated_state", false},
+    {"est_dy", "m/s", "estimated velocity along y", "estimated_state", false},
+    {"est_dz", "m/s", "estimated velocity along z", "estimated_state", false},
+    {"est_phi", "rad", "estimated roll angle φ", "estimated_state", false},
+    {"est_theta", "rad", "estimated pitch angle θ", "estimated_state", false},
+    {"est_psi", "rad", "estimated yaw angle ψ, in (−π, π]", "estimated_state", false},
+    {"est_dphi", "rad/s", "estimated roll rate φ̇ (gyroscope minus its estimated bias)", "estimated_state",
+     false},
+    {"est_dtheta", "rad/s", "estimated pitch rate θ̇", "estimated_state", false},
+    {"est_dpsi", "rad/s", "estimated yaw rate ψ̇", "estimated_state", false},
+    {"est_bg_x", "rad/s", "estimated gyroscope bias, body X", "estimated_state", false},
+    {"est_bg_y", "rad/s", "estimated gyroscope bias, body Y", "estimated_state", false},
+    {"est_bg_z", "rad/s", "estimated gyroscope bias, body Z", "estimated_state", false},
+    {"est_ba_x", "m/s²", "estimated accelerometer bias, body X", "estimated_state", false},
+    {"est_ba_y", "m/s²", "estimated accelerometer bias, body Y", "estimated_state", false},
+    {"est_ba_z", "m/s²", "estimated accelerometer bias, body Z", "estimated_state", false},
+    {"est_b_baro", "m", "estimated barometer offset", "estimated_state", false},
+    {"var_x", "m²", "EKF covariance diagonal: position x", "covariance", false},
+    {"var_y", "m²", "EKF covariance diagonal: position y", "covariance", false},
+    {"var_z", "m²", "EKF covariance diagonal: position z", "covariance", false},
+    {"var_dx", "m²/s²", "EKF covariance diagonal: velocity x", "covariance", false},
+    {"var_dy", "m²/s²", "EKF covariance diagonal: velocity y", "covariance", false},
+    {"var_dz", "m²/s²", "EKF covariance diagonal: velocity z", "covariance", false},
+    {"var_att_x", "rad²", "EKF covariance diagonal: attitude error about body X", "covariance", false},
+    {"var_att_y", "rad²", "EKF covariance diagonal: attitude error about body Y", "covariance", false},
+    {"var_att_z", "rad²", "EKF covariance diagonal: attitude error about body Z", "covariance", false},
+    {"var_bg_x", "rad²/s²", "EKF covariance diagonal: gyroscope bias X", "covariance", false},
+    {"var_bg_y", "rad²/s²", "EKF covariance diagonal: gyroscope bias Y", "covariance", false},
+    {"var_bg_z", "rad²/s²", "EKF covariance diagonal: gyroscope bias Z", "covariance", false},
+    {"var_ba_x", "m²/s⁴", "EKF covariance diagonal: accelerometer bias X", "covariance", false},
+    {"var_ba_y", "m²/s⁴", "EKF covariance diagonal: accelerometer bias Y", "covariance", false},
+    {"var_ba_z", "m²/s⁴", "EKF covariance diagonal: accelerometer bias Z", "covariance", false},
+    {"var_b_baro", "m²", "EKF covariance diagonal: barometer offset", "covariance", false},
+    {"nees", "1", "normalised estimation error squared of the 15 inertial error states, sampled each second",
+     "covariance", false},
+    {"meas_dx", "m/s", "velocity x of the last GNSS fix delivered (imu_gnss only)", "measurement", false},
+    {"meas_dy", "m/s", "velocity y of the last GNSS fix delivered (imu_gnss only)", "measurement", false},
+    {"meas_dz", "m/s", "velocity z of the last GNSS fix delivered (imu_gnss only)", "measurement", false},
+}};
+
 // The row layout of TelemetryRow: the estimate columns come last, after every base column.
 constexpr bool estimates_last() {
   for (int i = 0; i < kMaxColumns; ++i)
@@ -105,6 +162,29 @@ static_assert(estimates_last(), "the first kBaseColumns columns are every run's,
 
 std::span<const TelemetryColumn, kMaxColumns> telemetry_column_table() {
   return kColumns;
+}
+
+std::span<const TelemetryColumn, kNavigationColumns> navigation_column_table() {
+  return kNavigation;
+}
+
+std::vector<std::string> telemetry_columns(bool with_estimates, const config::RunConfig& config) {
+  std::vector<std::string> c = telemetry_columns(with_estimates);
+  if (config.estimator.type == estimation::EstimatorType::none) return c;
+  const int n = kNavigationColumns -
+                (config.sensors.model == sim::SensorSuiteModel::imu_gnss ? 0 : kGnssVelocityColumns);
+  for (int i = 0; i < n; ++i) c.emplace_back(kNavigation[static_cast<std::size_t>(i)].name);
+  return c;
+}
+
+std::vector<std::string> run_telemetry_columns(const config::RunConfig& config) {
+  return telemetry_columns(control::has_estimates(config.controller.type), config);
+}
+
+std::string csv_header(const std::vector<std::string>& columns) {
+  std::string h;
+  for (const auto& c : columns) h += (h.empty() ? "" : ",") + c;
+  return h + "\n";
 }
 
 std::vector<std::string> telemetry_columns(bool with_estimates) {

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "config/run_config.hpp"
+
 namespace octosim::engine {
 
 /// t, the 12 states, x_d y_d z_d psi_d phi_d theta_d, u1..u6, F1..F8, W1..W3, d1..d3, m Ix Iy Iz.
@@ -14,6 +16,13 @@ inline constexpr int kBaseColumns = 43;
 /// s_<axis>, Fhat_<axis>, ghat_<axis> for x, y, z, phi, theta, psi.
 inline constexpr int kEstimateColumns = 18;
 inline constexpr int kMaxColumns = kBaseColumns + kEstimateColumns;
+/// Runs with an estimator (estimator.type = ekf) only, after all the others: what the controller
+/// received from the sensors, the estimated state, its covariance diagonal and the NEES; the last
+/// kGnssVelocityColumns (the GNSS velocity fix) with the imu_gnss sensors only.
+inline constexpr int kNavigationColumns = 50;
+inline constexpr int kGnssVelocityColumns = 3;
+/// The most columns a row can have.
+inline constexpr int kRowCapacity = kMaxColumns + kNavigationColumns;
 
 /// One telemetry column: what the CSV header, the JSON `columns` and GET /api/telemetry/columns
 /// name, and what the README's "Telemetry columns" table documents.
@@ -31,11 +40,20 @@ struct TelemetryColumn {
 /// below (telemetry_columns, csv_header) are read from it.
 std::span<const TelemetryColumn, kMaxColumns> telemetry_column_table();
 
+/// The columns of runs with an estimator, in row order (engine/navigation.cpp writes them).
+std::span<const TelemetryColumn, kNavigationColumns> navigation_column_table();
+
 /// The column names of a run's rows, in row order.
 std::vector<std::string> telemetry_columns(bool with_estimates);
+/// The same, for a run that may fly on an estimator: the base columns, the estimates of an
+/// adaptive controller, then the navigation columns of a run with an estimator. A run without an
+/// estimator has exactly telemetry_columns(with_estimates).
+std::vector<std::string> telemetry_columns(bool with_estimates, const config::RunConfig& config);
+/// telemetry_columns(has_estimates(controller), config): the columns of a run.
+std::vector<std::string> run_telemetry_columns(const config::RunConfig& config);
 
 struct TelemetryRow {
-  std::array<double, kMaxColumns> v{};
+  std::array<double, kRowCapacity> v{};
   int size = kBaseColumns;
 };
 
@@ -49,5 +67,7 @@ class TelemetrySink {
 /// Appends a row as CSV with round-trip (shortest exact) number formatting.
 void append_csv_row(std::string& out, const TelemetryRow& r);
 std::string csv_header(bool with_estimates);
+/// The CSV header of a run's rows (byte-identical to csv_header(with_estimates) without an estimator).
+std::string csv_header(const std::vector<std::string>& columns);
 
 }  // namespace octosim::engine

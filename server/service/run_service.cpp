@@ -75,7 +75,7 @@ void RunService::create(config::RunConfig cfg, Reply<CreatedRun> reply) {
       rec.config = created.config;
       rec.version = options_.version;
       rec.git_commit = options_.git_commit;
-      rec.columns = engine::telemetry_columns(control::has_estimates(cfg.controller.type));
+      rec.columns = engine::run_telemetry_columns(cfg);
       created.id = rec.id;
       // Committed before the answer, so a GET right after the 201 finds the run.
       store_.writer()

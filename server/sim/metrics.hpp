@@ -13,6 +13,25 @@ namespace octosim::sim {
 enum MetricAxis : int { kMx = 0, kMy, kMz, kMpsi, kMphi, kMtheta, kMetricAxes };
 inline constexpr const char* kMetricAxisNames[kMetricAxes] = {"x", "y", "z", "psi", "phi", "theta"};
 
+/// How well the estimator (estimator.type = ekf) knew the state it flew on: errors of the
+/// estimate against the truth, and its consistency. NEES ε = δxᵀ P⁻¹ δx of the 15 inertial error
+/// states (position, velocity, attitude, gyroscope and accelerometer biases), sampled once a
+/// second (t = 1, 2, ... s: the 1 kHz errors are far from independent). A consistent filter has
+/// ε ~ χ²(15): `nees_mean` should lie in `nees_mean_bounds` (the 95 % interval of χ²(15 N) / N
+/// for N samples), and about 95 % of the samples in the per-sample interval [6.26, 27.49].
+struct EstimationMetrics {
+  std::array<double, 3> position_rmse{};  // x, y, z [m]
+  double position_rmse_3d = 0.0;          // √(mean |δp|²) [m]
+  double position_max_error = 0.0;        // max |δp| [m]
+  double velocity_rmse_3d = 0.0;          // [m/s]
+  double attitude_rmse = 0.0;             // √(mean angle(q̂⁻¹ q)²) [rad]
+  double attitude_max_error = 0.0;        // [rad]
+  double nees_mean = 0.0;
+  std::array<double, 2> nees_mean_bounds{};
+  double nees_in_bounds = 0.0;  // fraction of the samples within the χ²(15) 95 % interval
+  long long nees_samples = 0;
+};
+
 struct Metrics {
   std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
   std::array<std::optional<double>, kMetricAxes> settling_time{}, overshoot{};
@@ -23,6 +42,7 @@ struct Metrics {
   double effort = 0.0;                          // ∫ΣF² dt [N² s]
   double energy = 0.0;                          // ∫ΣF^{3/2} dt
   std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
+  std::optional<EstimationMetrics> estimation;  // runs with an estimator only
   long long steps = 0;
   double wall_time_s = 0.0;
   double cpu_time_s = 0.0;  // CPU time of the thread(s) that flew the run

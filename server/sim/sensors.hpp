@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "sim/sensors/suite_config.hpp"
 #include "sim/state.hpp"
 
 namespace octosim::sim {
@@ -14,6 +15,14 @@ struct SensorConfig {
   std::array<double, kRigidBodyStates> noise_std{};  // per state, same units as the state
   std::array<double, kRigidBodyStates> bias{};
   double delay = 0.0;  // [s], rounded to whole control steps
+  // The realistic suites (sim/sensors/suite_config.hpp); the fields above are the ideal model's.
+  SensorSuiteModel model = SensorSuiteModel::ideal;
+  GnssGrade gnss_grade = GnssGrade::rtk;
+  ImuConfig imu;
+  GnssConfig gnss;
+  MocapConfig mocap;
+  BaroConfig baro;
+  MagConfig mag;
 };
 
 class SensorModel {

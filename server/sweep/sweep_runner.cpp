@@ -77,8 +77,7 @@ std::optional<FlownFlight> fly_flight(const SweepPlan& plan, std::int64_t k, int
       kept.run.controller = kept.run.config["controller"]["type"].get<std::string>();
       kept.run.version = o.version;
       kept.run.git_commit = o.git_commit;
-      const bool estimates = rows.chunk.n_cols > engine::kBaseColumns;
-      kept.run.columns = engine::telemetry_columns(estimates);
+      kept.run.columns = engine::run_telemetry_columns(cfg);
       kept.rows = std::move(rows.chunk);
       for (const auto& e : r.events)
         kept.events.push_back({e.t, e.kind, json::object({{"detail", e.detail}})});
