@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "config/presets.hpp"
 #include "engine/run_report.hpp"
 #include "engine/simulation.hpp"
