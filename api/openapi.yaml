@@ -4292,7 +4292,7 @@
     },
     "/api/runs/{id}/internals": {
       "get": {
-        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.3 s for the 120 s paper run), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
+        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.25 s for the 120 s paper run; the service keeps its last few re-flights and flies on from them when t moves forward), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
         "operationId": "getInternals",
         "parameters": [
           {

@@ -1,6 +1,7 @@
 #include "engine/internals.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace octosim::engine {
 
@@ -23,24 +24,22 @@ long long step_at(const config::RunConfig& config, double t) {
   return std::llround(t / config.dt_control);
 }
 
-namespace {
-/// Keeps the last row recorded.
-struct LastRow final : TelemetrySink {
-  std::optional<TelemetryRow> kept;
-  void row(const TelemetryRow& r) override { kept = r; }
-};
-}  // namespace
+ReflightCursor::ReflightCursor(const config::RunConfig& config)
+    : controller_(config.controller.type), sim_(config) {}
+
+Reflight ReflightCursor::fly_to(long long step, control::Axis axis) {
+  if (step < last_step()) throw std::logic_error("ReflightCursor: cannot fly back");
+  Reflight r;
+  sim_.advance(step + 1 - sim_.step_index(), &rows_);
+  r.outcome = sim_.outcome();
+  r.row = rows_.kept;
+  r.reached = sim_.step_index() == step + 1;
+  if (r.reached) r.has_snapshot = take_internals(sim_, controller_, axis, r.snapshot);
+  return r;
+}
 
 Reflight fly_to_step(const config::RunConfig& config, long long step, control::Axis axis) {
-  Reflight r;
-  Simulation sim(config);
-  LastRow last;
-  sim.advance(step + 1, &last);
-  r.outcome = sim.outcome();
-  r.row = std::move(last.kept);
-  r.reached = sim.step_index() == step + 1;
-  if (r.reached) r.has_snapshot = take_internals(sim, config.controller.type, axis, r.snapshot);
-  return r;
+  return ReflightCursor(config).fly_to(step, axis);
 }
 
 }  // namespace octosim::engine

@@ -44,4 +44,24 @@ struct Reflight {
 };
 Reflight fly_to_step(const config::RunConfig& config, long long step, control::Axis axis);
 
+/// A re-flight that goes on: fly_to() one step, then a later one (or the same one, for another
+/// axis) without flying from the start again, as a replay moving forward asks.
+class ReflightCursor {
+ public:
+  explicit ReflightCursor(const config::RunConfig& config);
+  /// The last step flown, −1 before any.
+  long long last_step() const { return sim_.step_index() - 1; }
+  /// Flies on to `step` and takes its snapshot. @throws std::logic_error if step < last_step().
+  Reflight fly_to(long long step, control::Axis axis);
+
+ private:
+  struct LastRow final : TelemetrySink {
+    std::optional<TelemetryRow> kept;
+    void row(const TelemetryRow& r) override { kept = r; }
+  };
+  control::ControllerType controller_;
+  Simulation sim_;
+  LastRow rows_;
+};
+
 }  // namespace octosim::engine

@@ -321,7 +321,7 @@ constexpr const char* kSkeleton = R"json({
       "parameters": [{"$ref": "#/components/parameters/RunId"}],
       "get": {
         "operationId": "getInternals", "summary": "one subsystem's controller internals at the control step nearest t", "security": [],
-        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.3 s for the 120 s paper run), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
+        "description": "The run's stored config is flown again to that step (runs are deterministic) on the service's executor, which costs the CPU time of the flight up to t (about 0.25 s for the 120 s paper run; the service keeps its last few re-flights and flies on from them when t moves forward), and the re-flight is checked bit for bit against the stored telemetry row recorded at or before the step (rows are kept every record_every steps): the header Octosim-Checked-Row-T gives that row's t, and is absent when the row is not stored yet. A run changed by live commands is not reproduced by its config: 409.",
         "parameters": [
           {"name": "axis", "in": "query", "required": true, "schema": {"$ref": "#/components/schemas/Axis"}},
           {"name": "t", "in": "query", "required": true, "schema": {"type": "number"}, "description": "simulated seconds, in [0, the run's end] (a live run's duration)"}

@@ -355,6 +355,24 @@ std::string seconds(double t) {
 
 }  // namespace
 
+std::unique_ptr<engine::ReflightCursor> RunService::take_cursor(const std::string& id, long long step) {
+  std::lock_guard lock(cursors_mu_);
+  for (auto it = cursors_.begin(); it != cursors_.end(); ++it) {
+    if (it->first == id && it->second->last_step() <= step) {
+      auto cursor = std::move(it->second);
+      cursors_.erase(it);
+      return cursor;
+    }
+  }
+  return nullptr;
+}
+
+void RunService::keep_cursor(const std::string& id, std::unique_ptr<engine::ReflightCursor> cursor) {
+  std::lock_guard lock(cursors_mu_);
+  cursors_.emplace_front(id, std::move(cursor));
+  if (cursors_.size() > kCursors) cursors_.pop_back();
+}
+
 void RunService::internals(std::string id, control::Axis axis, double t, Reply<RunInternals> reply) {
   run([this, id = std::move(id), axis, t, reply = std::move(reply)] {
     RunInternals out;
@@ -388,7 +406,10 @@ void RunService::internals(std::string id, control::Axis axis, double t, Reply<R
       }
       if (last_step < 0) return reply(bad_t("the run computed no control step"));
       const long long step = std::clamp(engine::step_at(cfg, t), 0LL, last_step);
-      const engine::Reflight flight = engine::fly_to_step(cfg, step, axis);
+      std::unique_ptr<engine::ReflightCursor> cursor = take_cursor(id, step);
+      if (!cursor) cursor = std::make_unique<engine::ReflightCursor>(cfg);
+      const engine::Reflight flight = cursor->fly_to(step, axis);
+      keep_cursor(id, std::move(cursor));
       if (!flight.reached)
         return reply(not_reproduced("ended (" + std::string(to_string(flight.outcome.status)) + ") at " +
                                     seconds(flight.outcome.t) + ", before t"));

@@ -10,8 +10,10 @@
 
 #include <cstddef>
 #include <functional>
+#include <list>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -159,6 +161,15 @@ class RunService {
   template <class F>
   void run(F&& work);
   void read_stored_stream(const std::string& id, const Reply<OpenedStream>& reply);
+
+  /// The re-flights of the last few internals asked for, kept to fly on from (a replay moves
+  /// forward): at most kCursors, the most recent first. A request takes its run's cursor out
+  /// while it flies (one flight per cursor at a time) and puts it back.
+  static constexpr std::size_t kCursors = 4;
+  std::unique_ptr<engine::ReflightCursor> take_cursor(const std::string& id, long long step);
+  void keep_cursor(const std::string& id, std::unique_ptr<engine::ReflightCursor> cursor);
+  std::mutex cursors_mu_;
+  std::list<std::pair<std::string, std::unique_ptr<engine::ReflightCursor>>> cursors_;
 
   ServiceOptions options_;
   engine::RunManager& engine_;

@@ -4,6 +4,8 @@
 
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <utility>
 
 #include "config/run_config_json.hpp"
 #include "engine/internals_json.hpp"
@@ -80,6 +82,25 @@ TEST(InternalsTest, AReflightGivesTheSnapshotOfTheFlightAtThatStep) {
   const Reflight beyond = fly_to_step(c, 5000, control::Axis::x);
   EXPECT_FALSE(beyond.reached);
   EXPECT_FALSE(beyond.has_snapshot);
+}
+
+TEST(InternalsTest, ACursorFliesOnAsAFreshReflightWould) {
+  const config::RunConfig c =
+      parse(json{{"scenario", "paper"}, {"controller", {{"type", "it2_adaptive"}}}, {"duration", 2.0}});
+  ReflightCursor cursor(c);
+  EXPECT_EQ(cursor.last_step(), -1);
+  for (const auto& [step, axis] : {std::pair{200LL, control::Axis::x}, std::pair{200LL, control::Axis::psi},
+                                   std::pair{655LL, control::Axis::z}, std::pair{1999LL, control::Axis::y}}) {
+    const Reflight on = cursor.fly_to(step, axis);
+    const Reflight fresh = fly_to_step(c, step, axis);
+    ASSERT_TRUE(on.reached && on.has_snapshot && fresh.has_snapshot) << step;
+    EXPECT_EQ(cursor.last_step(), step);
+    EXPECT_EQ(internals_to_json(on.snapshot), internals_to_json(fresh.snapshot)) << step;
+    ASSERT_TRUE(on.row && fresh.row);
+    EXPECT_TRUE(same_rows({*on.row}, {*fresh.row})) << step;
+  }
+  EXPECT_THROW(cursor.fly_to(100, control::Axis::x), std::logic_error);
+  EXPECT_FALSE(cursor.fly_to(2500, control::Axis::x).reached);  // past the end
 }
 
 TEST(InternalsTest, TheSnapshotAtARecordedStepHasItsRowsT) {
