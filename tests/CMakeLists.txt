@@ -21,6 +21,7 @@ endfunction()
 octosim_unit_tests(core octosim_core)
 octosim_unit_tests(sim octosim_sim)
 octosim_unit_tests(control octosim_control)
+octosim_unit_tests(estimation octosim_estimation)
 octosim_unit_tests(config octosim_config)
 octosim_unit_tests(engine octosim_engine)
 octosim_unit_tests(store octosim_store)
@@ -112,7 +113,7 @@ set(octosim_test_costs web.classroom_test 90 web.replay_test 60 web.dashboard_te
     deploy.slurm_test 25 web.commands_test 20 web.view3d_test 18 api.bad_input_test 15 api.rest_test 9
     stream.ws_test 9 api.crash_test 8 api.concurrency_test 8 cli.sweep_test 7 api.limits_test 7
     api.openapi_contract_test 5 api.kill_download_test 4 api.sweeps_test 40 web.sweeps_test 16 node.mcap_test 8
-    node.foxglove_ws_test 20)
+    node.foxglove_ws_test 20 web.internals_test 60)
 while(octosim_test_costs)
   list(POP_FRONT octosim_test_costs name cost)
   if(TEST ${name})

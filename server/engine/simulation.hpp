@@ -13,6 +13,7 @@
 #include "control/controller.hpp"
 #include "control/subsystem_internals.hpp"
 #include "core/run_status.hpp"
+#include "engine/navigation.hpp"
 #include "engine/telemetry.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/metrics.hpp"
@@ -59,6 +60,8 @@ class Simulation {
     return step_ > 0 && controller_->internals(axis, out);
   }
   double dt_control() const { return dt_control_; }
+  /// The sensors and the estimator the controller flies on.
+  const Navigation& navigation() const { return nav_; }
 
   /// Metrics so far (the wall-time fields are the caller's to fill).
   sim::Metrics metrics() const;
@@ -83,7 +86,7 @@ class Simulation {
   sim::ThrustAllocator allocator_;
   sim::Disturbances disturbances_;
   sim::Reference reference_;
-  sim::SensorModel sensors_;
+  Navigation nav_;  // the sensors, and the estimator when one runs
   std::unique_ptr<control::Controller> controller_;
   sim::MetricsAccumulator metrics_acc_;
 
