@@ -2246,6 +2246,22 @@
             "maximum": 3600.0,
             "type": "number"
           },
+          "estimator": {
+            "additionalProperties": false,
+            "description": "the state estimator the controller flies on",
+            "properties": {
+              "type": {
+                "default": "none",
+                "description": "none: the sensors' state as it is (ideal sensors); ekf: an error-state EKF on the imu_gnss or imu_mocap sensors",
+                "enum": [
+                  "none",
+                  "ekf"
+                ],
+                "type": "string"
+              }
+            },
+            "type": "object"
+          },
           "faults": {
             "description": "rotor effectiveness losses",
             "items": {
@@ -2822,6 +2838,39 @@
             "additionalProperties": false,
             "description": "what the controller measures",
             "properties": {
+              "baro": {
+                "additionalProperties": false,
+                "description": "barometric height (Bosch BMP388)",
+                "properties": {
+                  "drift": {
+                    "default": 0.005,
+                    "description": "random walk of the offset [m/sqrt(s)]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "enabled": {
+                    "default": true,
+                    "description": "fly with a barometer",
+                    "type": "boolean"
+                  },
+                  "noise_std": {
+                    "default": 0.05,
+                    "description": "white noise [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "rate": {
+                    "default": 50.0,
+                    "description": "1/rate a multiple of dt_control [Hz]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
               "bias": {
                 "additionalProperties": false,
                 "description": "bias per state",
@@ -2919,6 +2968,193 @@
                 "maximum": 1.0,
                 "minimum": 0.0,
                 "type": "number"
+              },
+              "gnss": {
+                "additionalProperties": false,
+                "description": "GNSS position and velocity, for imu_gnss (u-blox ZED-F9P)",
+                "properties": {
+                  "horizontal_std": {
+                    "default": null,
+                    "description": "σ of x and y; null: the grade's (RTK 0.0085, standard 1.27) [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  },
+                  "latency": {
+                    "default": 0.05,
+                    "description": "age of a fix when it arrives [s]",
+                    "maximum": 1.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "rate": {
+                    "default": 10.0,
+                    "description": "fix rate; 1/rate a multiple of dt_control [Hz]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  },
+                  "velocity_std": {
+                    "default": null,
+                    "description": "σ per axis; null: 0.05 [m/s]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  },
+                  "vertical_std": {
+                    "default": null,
+                    "description": "σ of z; null: the grade's (RTK 0.0148, standard 2.5) [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": [
+                      "number",
+                      "null"
+                    ]
+                  }
+                },
+                "type": "object"
+              },
+              "gnss_grade": {
+                "default": "rtk",
+                "description": "the GNSS noise figures: RTK (centimetre, u-blox ZED-F9P) or standard (metre)",
+                "enum": [
+                  "rtk",
+                  "standard"
+                ],
+                "type": "string"
+              },
+              "imu": {
+                "additionalProperties": false,
+                "description": "gyroscope and accelerometer, every control step (Bosch BMI088)",
+                "properties": {
+                  "accel_bias_walk": {
+                    "default": 0.0001,
+                    "description": "accelerometer bias random walk [m/s^2/sqrt(s)]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "accel_noise_density": {
+                    "default": 0.001716,
+                    "description": "accelerometer white noise [m/s^2/sqrt(Hz)]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "accel_range": {
+                    "default": 235.4,
+                    "description": "accelerometer saturation [m/s^2]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "accel_turn_on_bias": {
+                    "default": 0.0196,
+                    "description": "σ of the accelerometer bias at turn-on [m/s^2]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gyro_bias_walk": {
+                    "default": 1e-06,
+                    "description": "gyro bias random walk [rad/s/sqrt(s)]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gyro_noise_density": {
+                    "default": 0.0002443,
+                    "description": "gyro white noise [rad/s/sqrt(Hz)]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gyro_range": {
+                    "default": 34.91,
+                    "description": "gyro saturation [rad/s]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  },
+                  "gyro_turn_on_bias": {
+                    "default": 0.001745,
+                    "description": "σ of the gyro bias at turn-on [rad/s]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "mag": {
+                "additionalProperties": false,
+                "description": "magnetic heading (Bosch BMM150)",
+                "properties": {
+                  "enabled": {
+                    "default": true,
+                    "description": "fly with a magnetometer (the ekf needs it)",
+                    "type": "boolean"
+                  },
+                  "heading_std": {
+                    "default": 0.015,
+                    "description": "σ of the heading [rad]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "rate": {
+                    "default": 50.0,
+                    "description": "1/rate a multiple of dt_control [Hz]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "mocap": {
+                "additionalProperties": false,
+                "description": "motion-capture position, for imu_mocap (OptiTrack / Vicon)",
+                "properties": {
+                  "latency": {
+                    "default": 0.005,
+                    "description": "age of a frame when it arrives [s]",
+                    "maximum": 1.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "position_std": {
+                    "default": 0.0002,
+                    "description": "σ per axis [m]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "rate": {
+                    "default": 100.0,
+                    "description": "frame rate; 1/rate a multiple of dt_control [Hz]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 1000.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
+              "model": {
+                "default": "ideal",
+                "description": "ideal: the state with noise_std, bias, delay; imu_gnss / imu_mocap: an IMU at the control rate, GNSS or motion-capture position, barometer and magnetometer (needs estimator ekf)",
+                "enum": [
+                  "ideal",
+                  "imu_gnss",
+                  "imu_mocap"
+                ],
+                "type": "string"
               },
               "noise_std": {
                 "additionalProperties": false,
