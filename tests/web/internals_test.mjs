@@ -169,7 +169,10 @@ await step('the rule grid from the keyboard: focus, arrows, each rule\'s consequ
   const f = await page.evaluate(() => ({ rule: document.activeElement.dataset.rule, detail: document.querySelector('[data-testid="rule-detail"]').textContent,
     label: document.activeElement.getAttribute('aria-label') }));
   check(f.rule === '8', `ArrowDown, ArrowRight focus rule (1, 1) (rule ${f.rule})`);
-  check(/θ_F = \[/.test(f.detail) && /θ_g = \[/.test(f.detail) && f.label === f.detail, `its consequents shown and labelled (${f.detail})`);
+  // The label is what was announced when the rule got focus; the detail line follows the live
+  // numbers, so while flying the two name the same rule but may differ in their numbers.
+  check(/θ_F = \[/.test(f.detail) && /θ_g = \[/.test(f.detail) && /θ_F = \[/.test(f.label ?? '') &&
+    f.label.split(' · ')[0] === f.detail.split(' · ')[0], `its consequents shown and labelled (${f.detail} | ${f.label})`);
   const labelled = await page.evaluate(() => [...document.querySelectorAll('[data-testid="internals"] button, [data-testid="internals"] select')]
     .filter((e) => !e.closest('.ptools') && !(e.textContent.trim() || e.getAttribute('aria-label') || document.querySelector(`label[for="${e.id}"]`))).length);
   check(labelled === 0, `every button and select of the panel is named (${labelled} unnamed)`);

@@ -48,6 +48,7 @@ export class InternalsPanel {
       snapshot: (s) => this.#snapshot(s),
       error: (text) => this.#say(text, 'bad'),
       stream: () => on.stream(),
+      events: () => (on.events ? on.events() : []),
     });
 
     const bar = el('div', 'in-bar');

@@ -9,6 +9,22 @@ import { request } from './api.js';
 
 const kDebounceMs = 120;
 
+/**
+ * The first live command that changed the flight (a setpoint, gust, mass change or commanded
+ * fault; pace and pause change nothing the controller sees), or null. A re-flight replays the
+ * stored config only, so from that command on the server answers 409: the panel says so without
+ * asking. Scheduled faults are the config's ("(allocator informed)" or "not informed").
+ */
+export function firstLiveChange(events) {
+  let first = null;
+  for (const e of events ?? []) {
+    const live = e.kind === 'setpoint' || e.kind === 'gust' || e.kind === 'mass' ||
+      (e.kind === 'fault' && !/allocator/.test(e.detail ?? ''));
+    if (live && Number.isFinite(e.t) && (!first || e.t < first.t)) first = e;
+  }
+  return first;
+}
+
 export class InternalsSource {
   /**
    * @param {{snapshot: (s: object) => void, error: (text: string) => void,
@@ -126,6 +142,13 @@ export class InternalsSource {
     this.gotKey = key;
     const seq = this.seq;
     const { runId, axis, wantT } = this;
+    const change = firstLiveChange(this.on.events ? this.on.events() : []);
+    if (change && wantT >= change.t - 1e-9) {
+      this.inflight = false;
+      this.on.error(`not reproducible from t = ${change.t.toFixed(3)} s: a live ${change.kind} changed this run, ` +
+        'and a re-flight replays its stored config only');
+      return;
+    }
     try {
       const s = await request('GET', `/api/runs/${encodeURIComponent(runId)}/internals?axis=${encodeURIComponent(axis)}&t=${encodeURIComponent(String(wantT))}`);
       if (seq === this.seq && axis === this.axis && runId === this.runId) this.on.snapshot(s);

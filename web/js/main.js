@@ -145,6 +145,7 @@ class App {
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
     this.internals = new InternalsPanel(this.panelsEl.querySelector('.panel[data-panel="internals"]'), {
       stream: () => (this.mode === 'live' ? this.stream : null),
+      events: () => this.eventsList,
       compare: (ids) => this.showCompare(ids),
       launched: () => this.runs.refresh(),
       report: this.report,
