@@ -122,7 +122,7 @@ expect_problem 404 "junk id"
 
 # --- fairness: a large paper sweep holds both workers; a run launched meanwhile starts within
 # a couple of flights (a paper flight is ≈ 0.25 s here: "within a second"). Counted in flights
-# recorded by the sweep between the POST and the run's first simulated time, not in wall time.
+# recorded by the sweep between the POST's answer and the run's first simulated time, not in wall time.
 big='{"name":"big","base":{"scenario":"paper"},"controllers":["it2_adaptive","smc"],
  "random":{"n":30,"seed":5,"draws":{"/plant/mass":{"dist":"uniform","min":1.6,"max":2.4}}}}'
 post_json /api/sweeps "$big"
@@ -137,11 +137,14 @@ for _ in $(seq 1 200); do  # until the big sweep has flights landing
   [ "$(jqb .progress.flights_done)" -ge 4 ] && break
   sleep 0.05
 done
-before=$(jqb .progress.flights_done)
 t0=$(date +%s.%N)
 post_json /api/runs '{"scenario":"hover","duration":30,"pace":1}'
 expect 201 "an interactive run during the sweep"
 live=$(jqb .id)
+# Counted from the 201, when the run is in the engine's queue: what the POST itself took (the
+# service's executor and SQLite, slower on a loaded machine) is not the engine's fairness.
+req GET "/api/sweeps/$big_id?aggregates=false"
+before=$(jqb .progress.flights_done)
 echo "POST /api/runs answered after $(awk "BEGIN{printf \"%.3f\", $(date +%s.%N) - $t0}") s"
 for _ in $(seq 1 1000); do  # one curl per look, nothing else: the loop's own cost stays small
   st=$(curl -s --max-time 5 "$BASE/api/runs/$live" | sed -n 's/.*"sim_time":\([-0-9.e+]*\).*/\1/p')
