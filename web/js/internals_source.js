@@ -1,4 +1,4 @@
-// Where the controller panel's snapshots come from (docs: notes/internals_contract.md):
+// Where the controller panel's snapshots come from (README: Controller internals):
 // - live: the run's own WebSocket (the dashboard's RunStream): {"type":"internals","axis":…} asks,
 //   "axis": null stops; the server then sends internals messages (≤ 10 Hz). Asked only while the
 //   panel is on screen, so a dashboard nobody looks at costs the run nothing.
