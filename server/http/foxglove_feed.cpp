@@ -69,6 +69,11 @@ void FoxgloveFeed::remove(const FoxgloveListener* listener) {
 
 void FoxgloveFeed::start() {
   started_ = true;
+  ask_record();
+}
+
+// The run's record (columns, plant, start), on the service's executor; answered on the strand.
+void FoxgloveFeed::ask_record() {
   std::weak_ptr<FoxgloveFeed> weak = weak_from_this();
   service_.get(run_id_, [weak](service::Outcome<service::RunDetail> d) {
     if (auto self = weak.lock())
@@ -193,11 +198,7 @@ void FoxgloveFeed::frame_rows(const json& rows) {
       held_rows_.insert(held_rows_.end(), flat.begin(), flat.end());
     if (!asking_start_) {
       asking_start_ = true;
-      std::weak_ptr<FoxgloveFeed> weak = weak_from_this();
-      service_.get(run_id_, [weak](service::Outcome<service::RunDetail> d) {
-        if (auto self = weak.lock())
-          net::post(self->strand_, [self, d = std::move(d)]() mutable { self->on_record(std::move(d)); });
-      });
+      ask_record();
     }
     return;
   }

@@ -86,6 +86,7 @@ class FoxgloveFeed : public std::enable_shared_from_this<FoxgloveFeed> {
  private:
   class Subscriber;
   void start();
+  void ask_record();
   void on_record(service::Outcome<service::RunDetail> detail);
   void on_opened(service::Outcome<service::OpenedStream> opened);
   void on_stream(const std::string& text);

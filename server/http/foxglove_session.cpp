@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/command_json.hpp"
-#include "http/problem.hpp"
+#include "http/websocket_upgrade.hpp"
 
 #ifndef OCTOSIM_VERSION
 #define OCTOSIM_VERSION "0"
@@ -116,20 +116,7 @@ void FoxgloveSession::follow(const std::string& run_id) {
 void FoxgloveSession::accept() {
   poll_timer_.cancel();
   if (shared_->stopping) return refuse(503, "the server is stopping");
-  beast::get_lowest_layer(ws_).expires_never();
-  beast::error_code ec;
-  beast::get_lowest_layer(ws_).socket().set_option(
-      net::socket_base::send_buffer_size(static_cast<int>(shared_->options.ws_send_buffer)), ec);
-  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-  websocket::permessage_deflate pmd;
-  pmd.server_enable = false;
-  pmd.client_enable = false;
-  ws_.set_option(pmd);
-  ws_.read_message_max(shared_->options.ws_message_limit);
-  ws_.set_option(websocket::stream_base::decorator([protocol = subprotocol_](websocket::response_type& res) {
-    res.set(bhttp::field::server, "octosim");
-    res.set(bhttp::field::sec_websocket_protocol, protocol);
-  }));
+  prepare_accept(ws_, shared_->options, subprotocol_);
   ws_.async_accept(req_, beast::bind_front_handler(&FoxgloveSession::on_accept, shared_from_this()));
 }
 
@@ -138,20 +125,7 @@ void FoxgloveSession::refuse(int status, std::string detail) {
   refused_ = closing_ = true;
   stop_following();
   poll_timer_.cancel();
-  Response r = problem(status, std::move(detail), "websocket");
-  auto res = std::make_shared<bhttp::response<bhttp::string_body>>(static_cast<bhttp::status>(status),
-                                                                   req_.version(), std::move(r.body));
-  res->set(bhttp::field::server, "octosim");
-  res->set(bhttp::field::content_type, kProblemJson);
-  res->keep_alive(false);
-  res->prepare_payload();
-  auto& tcp = beast::get_lowest_layer(ws_);
-  tcp.expires_after(shared_->options.read_timeout);
-  bhttp::async_write(tcp, *res, [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
-    if (ec) fail(ec, "foxglove refusal");
-    beast::error_code ignored;
-    beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
-  });
+  refuse_upgrade(ws_, req_.version(), status, std::move(detail), shared_->options, shared_from_this());
 }
 
 void FoxgloveSession::on_accept(beast::error_code ec) {

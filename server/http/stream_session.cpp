@@ -12,6 +12,7 @@
 #include "http/stream_json.hpp"
 #include "http/stream_messages.hpp"
 #include "http/text_util.hpp"
+#include "http/websocket_upgrade.hpp"
 
 namespace octosim::http {
 
@@ -76,18 +77,7 @@ void StreamSession::on_opened(service::Outcome<service::OpenedStream> opened) {
         {engine::MessageKind::end, std::make_shared<const std::string>(stored_end(stored->record))});
   }
   if (shared_->stopping) return refuse(503, "the server is stopping");
-  beast::get_lowest_layer(ws_).expires_never();
-  beast::error_code ec;
-  beast::get_lowest_layer(ws_).socket().set_option(
-      net::socket_base::send_buffer_size(static_cast<int>(shared_->options.ws_send_buffer)), ec);
-  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-  websocket::permessage_deflate pmd;
-  pmd.server_enable = false;
-  pmd.client_enable = false;
-  ws_.set_option(pmd);
-  ws_.read_message_max(shared_->options.ws_message_limit);
-  ws_.set_option(websocket::stream_base::decorator(
-      [](websocket::response_type& res) { res.set(bhttp::field::server, "octosim"); }));
+  prepare_accept(ws_, shared_->options);
   ws_.async_accept(req_, beast::bind_front_handler(&StreamSession::on_accept, shared_from_this()));
 }
 
@@ -96,20 +86,7 @@ void StreamSession::refuse(int status, std::string detail) {
   unsubscribe();
   queue_.clear();
   closing_ = true;
-  Response r = problem(status, std::move(detail), "websocket");
-  auto res = std::make_shared<bhttp::response<bhttp::string_body>>(static_cast<bhttp::status>(status),
-                                                                   req_.version(), std::move(r.body));
-  res->set(bhttp::field::server, "octosim");
-  res->set(bhttp::field::content_type, kProblemJson);
-  res->keep_alive(false);
-  res->prepare_payload();
-  auto& tcp = beast::get_lowest_layer(ws_);
-  tcp.expires_after(shared_->options.read_timeout);
-  bhttp::async_write(tcp, *res, [self = shared_from_this(), res](beast::error_code ec, std::size_t) {
-    if (ec) fail(ec, "websocket refusal");
-    beast::error_code ignored;
-    beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
-  });
+  refuse_upgrade(ws_, req_.version(), status, std::move(detail), shared_->options, shared_from_this());
 }
 
 void StreamSession::post_message(engine::StreamMessage msg) {
