@@ -1,15 +1,18 @@
 #pragma once
-/// Helpers of the engine tests: waiting on a condition with a deadline, and a StreamEncoder
-/// that writes plain JSON (the wire's own encoder lives in http/ and is tested there).
+/// Helpers of the engine tests: waiting on a condition with a deadline, a config from JSON, a
+/// sink that keeps every telemetry row, and a StreamEncoder that writes plain JSON (the wire's
+/// own encoder lives in http/ and is tested there).
 
 #include <atomic>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "config/run_config_json.hpp"
 #include "engine/stream_encoder.hpp"
+#include "engine/telemetry.hpp"
 
 namespace octosim::engine::testing {
 
@@ -29,6 +32,12 @@ inline config::RunConfig parse(const nlohmann::json& doc) {
   if (!r.ok()) throw std::runtime_error(r.errors[0].message());
   return *r.config;
 }
+
+/// Keeps every row a flight records.
+struct RowCollector final : TelemetrySink {
+  std::vector<TelemetryRow> rows;
+  void row(const TelemetryRow& r) override { rows.push_back(r); }
+};
 
 /// Writes each message as a small JSON object and counts the calls.
 class TestEncoder final : public StreamEncoder {

@@ -9,22 +9,15 @@
 
 #include "config/run_config_json.hpp"
 #include "engine/internals_json.hpp"
+#include "engine_test_util.hpp"
 
 namespace octosim::engine {
 namespace {
 
 using nlohmann::json;
 
-config::RunConfig parse(const json& doc) {
-  const config::ParseResult r = config::parse_run_config(doc);
-  if (!r.ok()) throw std::runtime_error(r.errors[0].message());
-  return *r.config;
-}
-
-struct RowCollector final : TelemetrySink {
-  std::vector<TelemetryRow> rows;
-  void row(const TelemetryRow& r) override { rows.push_back(r); }
-};
+using testing::parse;
+using testing::RowCollector;
 
 bool same_rows(const std::vector<TelemetryRow>& a, const std::vector<TelemetryRow>& b) {
   if (a.size() != b.size()) return false;
