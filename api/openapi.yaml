@@ -3948,6 +3948,10 @@
             "description": "recorded only by controllers with estimates (it2_adaptive, t1_adaptive)",
             "type": "boolean"
           },
+          "estimator_only": {
+            "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only",
+            "type": "boolean"
+          },
           "group": {
             "enum": [
               "time",
@@ -3961,7 +3965,11 @@
               "disturbance",
               "plant",
               "sliding",
-              "estimate"
+              "estimate",
+              "estimate_interval",
+              "measurement",
+              "estimated_state",
+              "covariance"
             ],
             "type": "string"
           },
@@ -3979,7 +3987,8 @@
           "unit",
           "description",
           "group",
-          "estimates_only"
+          "estimates_only",
+          "estimator_only"
         ],
         "type": "object"
       },
@@ -3987,7 +3996,7 @@
         "additionalProperties": false,
         "properties": {
           "columns": {
-            "description": "every column in row (CSV) order; a run without estimates has those with estimates_only false, in the same order",
+            "description": "every column in row (CSV) order; a run without estimates has those with estimates_only false, in the same order; a run without an estimator none with estimator_only true",
             "items": {
               "$ref": "#/components/schemas/TelemetryColumn"
             },

@@ -90,6 +90,10 @@ SubsystemOutput AdaptiveSubsystem::compute(const SubsystemInput& in) {
   SubsystemOutput out;
   out.f_hat = 0.5 * (y[kFl] + y[kFr]);  // (29), (28)
   out.g_hat = 0.5 * (y[kGl] + y[kGr]);  // (30)
+  out.f_yl = y[kFl];
+  out.f_yr = y[kFr];
+  out.g_yl = y[kGl];
+  out.g_yr = y[kGr];
   out.s = in.e_dot + config_.c * in.e;  // sliding surface, (31)
   out.u = (-config_.c * in.e_dot - out.f_hat + in.yd_ddot - config_.eta * hitting_.output(out.s)) /
           out.g_hat;  // (31), (59)

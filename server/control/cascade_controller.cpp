@@ -53,6 +53,10 @@ ControlOutput CascadeController::compute(double /*t*/, const Measurement& m, con
     out.s[idx(a)] = o.s;
     out.f_hat[idx(a)] = o.f_hat;
     out.g_hat[idx(a)] = o.g_hat;
+    out.f_yl[idx(a)] = o.f_yl;
+    out.f_yr[idx(a)] = o.f_yr;
+    out.g_yl[idx(a)] = o.g_yl;
+    out.g_yr[idx(a)] = o.g_yr;
     return o.u;
   };
 

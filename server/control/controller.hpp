@@ -49,6 +49,8 @@ struct ControlOutput {
   std::array<double, kAxes> s{};
   std::array<double, kAxes> f_hat{};
   std::array<double, kAxes> g_hat{};
+  /// The type-reduced intervals behind them, (24)-(27): F̂ = ½(f_yl + f_yr), ĝ = ½(g_yl + g_yr).
+  std::array<double, kAxes> f_yl{}, f_yr{}, g_yl{}, g_yr{};
 };
 
 /// What the allocator made of u3..u6, fed back before the adaptive laws run.

@@ -25,6 +25,9 @@ struct SubsystemOutput {
   double s = 0.0;      ///< sliding surface ė + c e, (31)
   double f_hat = 0.0;  ///< drift estimate F̂ (or the nominal F)
   double g_hat = 0.0;  ///< gain estimate ĝ (or the nominal g)
+  /// The type-reduced ends behind F̂ and ĝ, (24)-(27): y_l with θ_L, y_r with θ_R (adaptive laws
+  /// only; equal for a type-1 law).
+  double f_yl = 0.0, f_yr = 0.0, g_yl = 0.0, g_yr = 0.0;
 };
 
 class SubsystemLaw {

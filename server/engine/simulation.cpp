@@ -208,6 +208,13 @@ void Simulation::record(double t, const sim::Thrusts& applied, const control::Co
       v[k++] = out.f_hat[a];
       v[k++] = out.g_hat[a];
     }
+  if (controller_->has_estimates())
+    for (std::size_t a = 0; a < control::kAxes; ++a) {
+      v[k++] = out.f_yl[a];
+      v[k++] = out.f_yr[a];
+      v[k++] = out.g_yl[a];
+      v[k++] = out.g_yr[a];
+    }
   if (nav_.estimating()) k += nav_.write_columns(&v[k]);
   row_.size = k;
   sink->row(row_);

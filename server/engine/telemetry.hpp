@@ -13,8 +13,9 @@ namespace octosim::engine {
 
 /// t, the 12 states, x_d y_d z_d psi_d phi_d theta_d, u1..u6, F1..F8, W1..W3, d1..d3, m Ix Iy Iz.
 inline constexpr int kBaseColumns = 43;
-/// s_<axis>, Fhat_<axis>, ghat_<axis> for x, y, z, phi, theta, psi.
-inline constexpr int kEstimateColumns = 18;
+/// s_<axis>, Fhat_<axis>, ghat_<axis> for x, y, z, phi, theta, psi; then, axis by axis, the
+/// type-reduced ends Fhat_yl_<axis>, Fhat_yr_<axis>, ghat_yl_<axis>, ghat_yr_<axis>.
+inline constexpr int kEstimateColumns = 18 + 24;
 inline constexpr int kMaxColumns = kBaseColumns + kEstimateColumns;
 /// Runs with an estimator (estimator.type = ekf) only, after all the others: what the controller
 /// received from the sensors, the estimated state, its covariance diagonal and the NEES; the last
@@ -31,7 +32,8 @@ struct TelemetryColumn {
   std::string_view unit;  // SI; "1" for a dimensionless value
   std::string_view description;
   std::string_view group;  // time, position, velocity, attitude, angular_rate, reference, control,
-                           // thrust, disturbance, plant, estimate
+                           // thrust, disturbance, plant, sliding, estimate,
+                           // estimate_interval, and the navigation groups
   bool estimates_only;     // recorded only for controllers with estimates (the adaptive ones)
 };
 

@@ -278,8 +278,9 @@ const std::vector<GroupDef>& group_defs() {
       {Topic::controller,
        "/controller",
        "octosim.Controller",
-       "The controller's commands and, for the adaptive ones, its sliding variables and estimates",
-       {"control", "sliding", "estimate"}},
+       "The controller's commands and, for the adaptive ones, its sliding variables, estimates and "
+       "the type-reduced intervals [y_l, y_r] behind them",
+       {"control", "sliding", "estimate", "estimate_interval"}},
   };
   return defs;
 }
@@ -508,7 +509,7 @@ std::string FoxgloveMessages::event(const RunEvent& e, std::uint64_t time_ns) co
   std::string out = "{\"timestamp\":";
   time_json(out, time_ns);
   out += ",\"level\":";
-  out += e.kind == "fault" ? "3" : "2";  // WARNING, INFO
+  out += e.kind == "fault" || e.kind == "fault_detected" ? "3" : "2";  // WARNING, INFO
   out += ",\"message\":";
   json_string(out, e.detail);
   out += ",\"name\":";

@@ -35,15 +35,20 @@ std::string controllers_body() {
   return json_response(200, {{"controllers", list}}).body;
 }
 
-// Every telemetry column, in row order, from the one table of them (engine/telemetry.hpp).
+// Every telemetry column, in row order, from the one table of them (engine/telemetry.hpp): those
+// of every run and of controllers with estimates, then those of runs with an estimator.
 std::string telemetry_columns_body() {
   json list = json::array();
-  for (const engine::TelemetryColumn& c : engine::telemetry_column_table())
+  auto add = [&](const engine::TelemetryColumn& c, bool estimator_only) {
     list.push_back({{"name", c.name},
                     {"unit", c.unit},
                     {"description", c.description},
                     {"group", c.group},
-                    {"estimates_only", c.estimates_only}});
+                    {"estimates_only", c.estimates_only},
+                    {"estimator_only", estimator_only}});
+  };
+  for (const engine::TelemetryColumn& c : engine::telemetry_column_table()) add(c, false);
+  for (const engine::TelemetryColumn& c : engine::navigation_column_table()) add(c, true);
   return json_response(200, {{"columns", list}}).body;
 }
 

@@ -12,15 +12,20 @@ start_server
 req GET /api/telemetry/columns
 expect 200 "GET /api/telemetry/columns"
 cp "$TMP/body" "$TMP/columns.json"
-check "every column has name, unit, description, group and estimates_only" jq -e '(.columns | length) == 61
+check "every column has name, unit, description, group, estimates_only and estimator_only" jq -e '(.columns | length) == 135
   and all(.columns[]; (.name|type) == "string" and (.unit|length) > 0 and (.description|length) > 0
-    and (.group|type) == "string" and (.estimates_only|type) == "boolean")' "$TMP/columns.json"
-check "the 18 estimate columns are the last ones" jq -e '[.columns[] | .estimates_only] as $e
-  | ($e | map(select(.)) | length) == 18 and ($e[:43] | all(. == false)) and ($e[43:] | all(.))' "$TMP/columns.json"
+    and (.group|type) == "string" and (.estimates_only|type) == "boolean" and (.estimator_only|type) == "boolean")' "$TMP/columns.json"
+check "43 of every run, 42 estimates (18 values, 24 interval ends), then 50 of an estimator" jq -e '
+  [.columns[] | .estimates_only] as $e | [.columns[] | .estimator_only] as $n
+  | ($e[:43] | all(. == false)) and ($e[43:85] | all(.)) and ($e[85:] | all(. == false))
+    and ($n[:85] | all(. == false)) and ($n[85:] | all(.)) and ($n | length) == 135
+    and ([.columns[43:85][] | select(.group == "estimate_interval")] | length) == 24' "$TMP/columns.json"
 check "units as the spec gives them" jq -e '[.columns[] | {(.name): .unit}] | add
   | .t == "s" and .x == "m" and .dz == "m/s" and .psi == "rad" and .dphi == "rad/s" and .u1 == "1"
     and .u3 == "N" and .u6 == "N m" and .F8 == "N" and .W1 == "m/s²" and .d3 == "rad/s²" and .m == "kg"
-    and .Iz == "kg m²" and .s_z == "m/s" and .s_phi == "rad/s" and .Fhat_psi == "rad/s²" and .ghat_z == "1/kg"' \
+    and .Iz == "kg m²" and .s_z == "m/s" and .s_phi == "rad/s" and .Fhat_psi == "rad/s²" and .ghat_z == "1/kg"
+    and .Fhat_yl_z == "m/s²" and .ghat_yr_z == "1/kg" and .ghat_yl_theta == "1/(kg m²)" and .est_x == "m"
+    and .var_att_x == "rad²" and .nees == "1"' \
   "$TMP/columns.json"
 etag=$(header ETag)
 check "an ETag" [ -n "$etag" ]
@@ -34,8 +39,8 @@ req GET /api/telemetry/columns -H 'If-None-Match: "something-else"'
 expect 200 "another ETag"
 
 # --- the columns runs record: all of them with estimates, the others without
-jq -r '[.columns[].name] | join(",")' "$TMP/columns.json" >"$TMP/all.csv"
-jq -r '[.columns[] | select(.estimates_only | not) | .name] | join(",")' "$TMP/columns.json" >"$TMP/base.csv"
+jq -r '[.columns[] | select(.estimator_only | not) | .name] | join(",")' "$TMP/columns.json" >"$TMP/all.csv"
+jq -r '[.columns[] | select((.estimates_only or .estimator_only) | not) | .name] | join(",")' "$TMP/columns.json" >"$TMP/base.csv"
 for controller in it2_adaptive pid; do
   post_json /api/runs "{\"scenario\":\"hover\",\"duration\":0.2,\"controller\":{\"type\":\"$controller\"}}"
   expect 201 "a $controller run"
@@ -53,12 +58,21 @@ for controller in it2_adaptive pid; do
     bash -c "jq -r '.columns | join(\",\")' '$TMP/body' | cmp -s - '$want'"
 done
 
+# --- a run with an estimator records every column (imu_gnss: the GNSS velocity columns too)
+jq -r '[.columns[].name] | join(",")' "$TMP/columns.json" >"$TMP/every.csv"
+post_json /api/runs '{"scenario":"hover","duration":0.2,"sensors":{"model":"imu_gnss"},"estimator":{"type":"ekf"}}'
+expect 201 "an it2_adaptive run on imu_gnss with the EKF"
+run=$(jqb .id)
+wait_status "$run" completed
+req GET "/api/runs/$run/telemetry?format=csv&every=1000"
+check "ekf: the CSV header is every served column" bash -c "head -1 '$TMP/body' | cmp -s - '$TMP/every.csv'"
+
 # --- the README's tables, row by row: "<table number> | `name` | unit | description |"
 awk '/^#### Every column, its unit and what it holds/ { on = 1; next }
      on && /^#/ { exit }
      on && /^\| `/ { print n + 0 "\t" $0; intable = 1; next }
      on && intable && !/^\|/ { n++; intable = 0 }' "$readme" >"$TMP/readme.rows"
-jq -r '.columns[] | "\(if .estimates_only then 1 else 0 end)\t| `\(.name)` | \(.unit) | \(.description) |"' \
+jq -r '.columns[] | "\(if .estimator_only then 2 elif .estimates_only then 1 else 0 end)\t| `\(.name)` | \(.unit) | \(.description) |"' \
   "$TMP/columns.json" >"$TMP/served.rows"
 check "the README has the section with its tables" [ -s "$TMP/readme.rows" ]
 if ! diff "$TMP/readme.rows" "$TMP/served.rows" >"$TMP/rows.diff"; then

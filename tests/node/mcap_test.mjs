@@ -96,6 +96,8 @@ async function checkFile(label, buf, expect) {
   let timeMismatch = 0;
   let csvMismatch = 0;
   let stateIndex = 0;
+  let controllerIndex = 0;
+  let intervalMismatch = 0;
   let firstError = '';
   for await (const m of reader.readMessages()) {
     total++;
@@ -127,12 +129,24 @@ async function checkFile(label, buf, expect) {
       }
       stateIndex++;
     }
+    if (topic === '/controller' && expect.csv) {
+      // The type-reduced intervals [y_l, y_r] of F̂ and ĝ, as the CSV has them, around the crisp values.
+      const row = expect.csv[controllerIndex++];
+      for (const a of ['x', 'y', 'z', 'phi', 'theta', 'psi']) {
+        for (const w of ['Fhat', 'ghat']) {
+          const yl = msg[`${w}_yl_${a}`], yr = msg[`${w}_yr_${a}`];
+          if (!row || yl !== row[`${w}_yl_${a}`] || yr !== row[`${w}_yr_${a}`] || msg[`${w}_${a}`] !== 0.5 * (yl + yr)) intervalMismatch++;
+        }
+      }
+    }
   }
   check(`${label}: every message valid against its channel's schema`, invalid === 0, `${invalid} invalid; ${firstError}`);
   check(`${label}: foxglove.* messages valid against @foxglove/schemas`, invalidTheirs === 0, `${invalidTheirs}; ${firstError}`);
   check(`${label}: log times increase on each topic`, decreasing === 0, `${decreasing} decreasing`);
   check(`${label}: log_time = start + t`, timeMismatch === 0, `${timeMismatch} off`);
   if (expect.csv) check(`${label}: /state equals the CSV rows, bit for bit`, csvMismatch === 0 && stateIndex === expect.csv.length, `${csvMismatch}`);
+  if (expect.csv) check(`${label}: /controller has the CSV's intervals [y_l, y_r] of F̂ and ĝ, F̂ and ĝ their midpoints`,
+    intervalMismatch === 0 && controllerIndex === expect.csv.length, `${intervalMismatch} off`);
   for (const t of ROW_TOPICS) check(`${label}: ${t} has one message a row`, counts.get(t) === expect.rows, `${counts.get(t)} vs ${expect.rows}`);
   check(`${label}: /events has the run's events`, (counts.get('/events') ?? 0) === expect.events, `${counts.get('/events')} vs ${expect.events}`);
   check(`${label}: /metrics once`, counts.get('/metrics') === 1);

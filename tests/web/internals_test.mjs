@@ -255,6 +255,27 @@ await step('the footprint comparison: four runs (scaled, uncertain σ, uncertain
   check(cfgs.every((r) => r.config.scenario === 'paper' && r.config.duration === duration), 'the same scenario and duration as the run shown');
   await until('the compare view on the four', async () => (await page.getAttribute('[data-testid="compare-result"]', 'data-runs')) === ids.join(','), 60000, 250);
   check(await page.isVisible('[data-testid="compare-result"]'), 'the compare view is open with them');
+  // Their type-reduced intervals overlaid: the four runs' bands of the axis and estimate chosen,
+  // T1's a line (y_l = y_r), the IT2 ones as wide as their telemetry's at most.
+  await until('the band section on the four', async () => (await page.getAttribute('[data-testid="compare-bands"]', 'data-runs')) === ids.join(','), 10000, 100);
+  await page.selectOption('[data-testid="compare-band-axis"]', 'z');
+  await page.selectOption('[data-testid="compare-band-which"]', 'g');
+  const drawn = await until('the band of ĝ_z drawn', async () => {
+    const d = await page.$eval('[data-plot="band"]', (e) => ({ axis: e.dataset.axis, which: e.dataset.which, widths: e.dataset.widths }));
+    return d.axis === 'z' && d.which === 'g' && d.widths ? JSON.parse(d.widths) : null;
+  }, 5000, 100);
+  for (const [i, id] of ids.entries()) {
+    const tel = await api.telemetry(id);
+    const c = (n) => tel.columns.indexOf(n);
+    let widest = 0, mid = 0;
+    for (const r of tel.rows) {
+      widest = Math.max(widest, Math.abs(r[c('ghat_yr_z')] - r[c('ghat_yl_z')]));
+      mid = Math.max(mid, Math.abs(r[c('ghat_z')] - 0.5 * (r[c('ghat_yl_z')] + r[c('ghat_yr_z')])));
+    }
+    check(mid === 0, `${kinds[i]}: ĝ_z is the midpoint of its recorded interval in every row`);
+    if (i === 3) check(drawn[i] === 0 && widest === 0, `${kinds[i]}: the band is a line (drawn ${drawn[i]}, recorded ${widest})`);
+    else check(drawn[i] > 0 && drawn[i] <= widest * (1 + 1e-12), `${kinds[i]}: a band drawn, no wider than recorded (${drawn[i]} ≤ ${widest})`);
+  }
   // The sets the panel draws are the server's: its membership() at each input's value gives the
   // server's grades, for every footprint (and T1's lower = upper).
   const { membership } = await import(pathToFileURL(join(root, 'web', 'js', 'internals_math.js')).href);

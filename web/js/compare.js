@@ -2,9 +2,11 @@
 // they did not go through the same disturbances, faults, variations or commands, their tracking
 // errors (x, y, z, ψ) and thrusts overlaid on a common time grid, their metrics side by side with
 // units (GET /api/compare?ids=a,b,...), and what differs between them: the config fields (as JSON
-// Pointer paths) whose values differ, and each run's events side by side.
+// Pointer paths) whose values differ, and each run's events side by side. For adaptive runs, the
+// type-reduced intervals of F̂ and ĝ of one axis overlaid (compare_bands.js).
 import uPlot from 'uplot';
 import { api } from './api.js';
+import { bandSection } from './compare_bands.js';
 import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, metricShownUnit, shortId } from './format.js';
 import { eventsTable, kPhysicalKinds, kindName, ownOrInner, runLabel } from './history.js';
 import { fitAxisSize, rangeAtLeast, tickValues } from './plots.js';
@@ -295,6 +297,11 @@ export class Compare {
       mk(`error-${a}`, `tracking error ${sym} − ${sym}_d`, `${sym} − ${sym}_d [${unit}]`, series(err(a)), rangeAtLeast(1e-6));
     }
     const tu = mk('thrust', 'thrust Σ F', 'Σ F [N]', series(thrust(0)), (u, min, max) => uPlot.rangeNum(Math.min(0, min), max, 0.1, true));
+    const band = bandSection(container, {
+      runs, grid, resample, font: kFont, height: kPlotHeight, width: (div) => this.#width(div),
+      plugins: [marks], sync: 'octosim-compare',
+    });
+    if (band) this.charts.push(band);
     thrustSel.addEventListener('change', () => {
       const j = Number(thrustSel.value);
       tu.setData([grid, ...series(thrust(j))]);

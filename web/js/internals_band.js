@@ -1,7 +1,8 @@
-// The type-reduced intervals over time: for F̂ and for ĝ, the band [y_l, y_r] from the snapshots
-// seen (live: every internals message; replay: every step the playhead stopped at, drawn as dots
-// when sparse) around the crisp value, which comes from the telemetry (Fhat_<axis>, ghat_<axis>:
-// every row, the whole run in a replay), with the step shown marked. Under the charts, the interval of the step
+// The type-reduced intervals over time: for F̂ and for ĝ, the band [y_l, y_r] around the crisp
+// value, both from the telemetry (Fhat_<axis>, Fhat_yl_<axis>, Fhat_yr_<axis>, ...: every row, the
+// whole run in a replay) and from the snapshots seen (live: every internals message; replay: every
+// step the playhead stopped at), with the step shown marked. A run recorded before the interval
+// columns existed has its band from the snapshots alone (dots where they are sparse). Under the charts, the interval of the step
 // shown as numbers with its switch points; the one of F̂ is data-testid tr-interval (data-yl,
 // data-yr, data-t: the server's numbers), the one of ĝ tr-interval-g.
 import uPlot from 'uplot';
@@ -132,6 +133,10 @@ export class BandCharts {
     const n = tr?.length ?? 0;
     const tt = n && tr.has(col) ? tr.sample('t', n, kMaxRows) : new Float64Array(0);
     const tv = n && tr.has(col) ? tr.sample(col, n, kMaxRows) : new Float64Array(0);
+    const bands = n && tr.has(`${col.slice(0, 4)}_yl_${this.axis}`);
+    const tl = bands ? tr.sample(`${col.slice(0, 4)}_yl_${this.axis}`, n, kMaxRows) : null;
+    const tu = bands ? tr.sample(`${col.slice(0, 4)}_yr_${this.axis}`, n, kMaxRows) : null;
+    const fin = (v) => (Number.isFinite(v) ? v : null);
     const pts = this.points;
     const x = [], crisp = [], yl = [], yr = [];
     const real = this.real[w] = [];  // the indices of the lone snapshots (drawn as dots)
@@ -140,16 +145,17 @@ export class BandCharts {
       const a = i < tt.length ? tt[i] : Infinity, b = j < pts.length ? pts[j].t : Infinity;
       const t = Math.min(a, b);
       x.push(t);
-      if (a === t) { crisp.push(Number.isFinite(tv[i]) ? tv[i] : null); i++; } else crisp.push(null);
+      const row = a === t ? i : -1;
+      if (row >= 0) { crisp.push(fin(tv[i])); i++; } else crisp.push(null);
       if (b === t) {
         // A dot for a snapshot with no neighbour near enough to join it into a band.
         const near = (k) => k >= 0 && k < pts.length && Math.abs(pts[k].t - b) <= kJoin;
-        if (!near(j - 1) && !near(j + 1)) real.push(x.length - 1);
+        if (!bands && !near(j - 1) && !near(j + 1)) real.push(x.length - 1);
         const q = pts[j][w];
         yl.push(q.yl ?? null); yr.push(q.yr ?? null);
         if (!tt.length) crisp[crisp.length - 1] = q.value ?? null;
         j++;
-      } else { yl.push(null); yr.push(null); }
+      } else if (row >= 0 && bands) { yl.push(fin(tl[row])); yr.push(fin(tu[row])); } else { yl.push(null); yr.push(null); }
     }
     // Between two snapshots at most kJoin apart the band is joined (interpolated at the rows in
     // between); farther apart (a replay's scattered stops) each stands alone as a dot.

@@ -1,6 +1,8 @@
 // Eight thrust bars (thrust-1 … thrust-8, data-value in newtons) against the saturation limit
 // plant.thrust_max of the run's config (dashed line); a saturated bar turns red; a failed or
-// degraded rotor is outlined and its label says so. Bar colours are the rotors' colours everywhere.
+// degraded rotor is outlined and its label says so; a rotor that fault detection isolated carries
+// a badge with its estimated effectiveness λ̂ (data-detected). Bar colours are the rotors' colours
+// everywhere.
 import { kRotorColors } from './palette.js';
 
 const kHeadroom = 1.15;  // the bar's full height is this × thrust_max, so the limit line shows
@@ -31,9 +33,12 @@ export class ThrustBars {
       const lbl = document.createElement('span');
       lbl.className = 'lbl';
       lbl.textContent = String(j);
-      cell.append(val, bar, lbl);
+      const fdi = document.createElement('span');
+      fdi.className = 'fdi';
+      fdi.hidden = true;
+      cell.append(val, bar, lbl, fdi);
       this.el.appendChild(cell);
-      this.bars.push({ cell, val, fill, limit, lbl, last: NaN });
+      this.bars.push({ cell, val, fill, limit, lbl, fdi, last: NaN, health: '' });
     }
     this.setLimit(6);
   }
@@ -70,7 +75,27 @@ export class ThrustBars {
       b.cell.classList.toggle('degraded', bad);
       b.cell.dataset.effectiveness = String(e);
       b.lbl.textContent = bad ? `${j + 1} ${e <= 0 ? '✕' : `${Math.round(100 * e)}%`}` : String(j + 1);
-      b.cell.title = bad ? `rotor ${j + 1}: effectiveness ${e}` : `rotor ${j + 1}`;
+      b.health = bad ? `rotor ${j + 1}: effectiveness ${e}` : `rotor ${j + 1}`;
+      b.cell.title = b.health;
+    }
+  }
+
+  /** Marks the rotors fault detection isolated, with their λ̂ (null: nothing detected). */
+  setDetected(lambdaHat) {
+    for (let j = 0; j < 8; j++) {
+      const b = this.bars[j];
+      const l = lambdaHat?.[j];
+      const on = l !== null && l !== undefined && Number.isFinite(l);
+      b.cell.classList.toggle('detected', on);
+      b.fdi.hidden = !on;
+      if (on) {
+        b.cell.dataset.detected = String(l);
+        b.fdi.textContent = `λ̂ ${l.toFixed(2)}`;
+        b.cell.title = `${b.health || `rotor ${j + 1}`}; fault detection: λ̂ = ${l}`;
+      } else {
+        delete b.cell.dataset.detected;
+        b.fdi.textContent = '';
+      }
     }
   }
 

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "config/run_config_json.hpp"
@@ -51,6 +54,51 @@ TEST_P(InternalsEngineTest, TakingInternalsEveryStepChangesNoBitOfTheRun) {
 
 INSTANTIATE_TEST_SUITE_P(Controllers, InternalsEngineTest,
                          ::testing::Values("it2_adaptive", "t1_adaptive", "smc", "pid"));
+
+// The rows' type-reduced ends (Fhat_yl_<axis>, ...) are the ones the snapshot of that step shows,
+// and F̂, ĝ are their midpoints; a type-1 law's intervals are points, an IT2 law's are not.
+class IntervalColumnsTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(IntervalColumnsTest, TheRowsIntervalsAreTheSnapshotsTypeReducedEnds) {
+  const std::string type = GetParam();
+  const config::RunConfig c = parse(
+      json{{"scenario", "paper"}, {"controller", {{"type", type}}}, {"duration", 1.5}, {"record_every", 1}});
+  const std::vector<std::string> names = telemetry_columns(true);
+  auto col = [&](const std::string& n) {
+    const auto it = std::find(names.begin(), names.end(), n);
+    if (it == names.end()) throw std::logic_error("no column " + n);
+    return static_cast<std::size_t>(it - names.begin());
+  };
+  Simulation sim(c);
+  RowCollector rows;
+  InternalsSnapshot snap;
+  double widest = 0.0;
+  while (!sim.finished()) {
+    sim.advance(1, &rows);
+    const TelemetryRow& r = rows.rows.back();
+    ASSERT_EQ(r.size, static_cast<int>(names.size()));
+    for (std::size_t a = 0; a < control::kAxes; ++a) {
+      ASSERT_TRUE(take_internals(sim, c.controller.type, static_cast<control::Axis>(a), snap));
+      const std::string ax = control::kAxisNames[a];
+      const double fl = r.v[col("Fhat_yl_" + ax)], fr = r.v[col("Fhat_yr_" + ax)];
+      const double gl = r.v[col("ghat_yl_" + ax)], gr = r.v[col("ghat_yr_" + ax)];
+      ASSERT_EQ(fl, snap.in.f.yl) << ax << " at t = " << r.v[0];
+      ASSERT_EQ(fr, snap.in.f.yr) << ax;
+      ASSERT_EQ(gl, snap.in.g.yl) << ax;
+      ASSERT_EQ(gr, snap.in.g.yr) << ax;
+      ASSERT_EQ(r.v[col("Fhat_" + ax)], 0.5 * (fl + fr)) << ax;
+      ASSERT_EQ(r.v[col("ghat_" + ax)], 0.5 * (gl + gr)) << ax;
+      widest = std::max({widest, std::abs(fr - fl), std::abs(gr - gl)});
+    }
+  }
+  if (type == "t1_adaptive")
+    EXPECT_EQ(widest, 0.0);
+  else
+    EXPECT_GT(widest, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(AdaptiveControllers, IntervalColumnsTest,
+                         ::testing::Values("it2_adaptive", "t1_adaptive"));
 
 TEST(InternalsTest, AReflightGivesTheSnapshotOfTheFlightAtThatStep) {
   const config::RunConfig c =

@@ -173,8 +173,15 @@ TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
   EXPECT_EQ(engine::telemetry_columns(false), base);
   EXPECT_EQ(base.size(), static_cast<std::size_t>(engine::kBaseColumns));
   EXPECT_EQ(all.front(), "t");
-  EXPECT_EQ(all.back(), "ghat_psi");
+  EXPECT_EQ(all.back(), "ghat_yr_psi");
   EXPECT_EQ(engine::csv_header(false).substr(0, 9), "t,x,y,z,d");
+  for (const engine::TelemetryColumn& c : engine::navigation_column_table()) {
+    const std::string name(c.name);
+    EXPECT_FALSE(c.unit.empty()) << name;
+    EXPECT_EQ(c.description.find('|'), std::string_view::npos) << name << ": breaks the README's table";
+    EXPECT_NE(std::find(groups.begin(), groups.end(), json(std::string(c.group))), groups.end()) << name;
+    EXPECT_FALSE(c.estimates_only) << name;
+  }
 }
 
 TEST(OpenApiTest, TelemetryAndCursorDocumentWhatTheServerDoes) {

@@ -1,0 +1,111 @@
+// The compare view's type-reduced intervals: for one axis, F̂ (or ĝ) of every run that has them
+// as its crisp value with the band [y_l, y_r] shaded in the run's colour (telemetry columns
+// Fhat_<axis>, Fhat_yl_<axis>, Fhat_yr_<axis>; ghat_… the same), so runs flown with different
+// footprints of uncertainty (and T1, whose band is a line) show what the footprint does to the
+// estimate. Runs without estimates (smc, pid) or recorded before the interval columns are named
+// and left out.
+import uPlot from 'uplot';
+import { el, fmt } from './format.js';
+import { fitAxisSize, rangeAtLeast, tickValues } from './plots.js';
+
+export const kBandAxes = [['x', 'x'], ['y', 'y'], ['z', 'z'], ['phi', 'φ'], ['theta', 'θ'], ['psi', 'ψ']];
+const kUnits = {
+  F: { x: 'm/s²', y: 'm/s²', z: 'm/s²', phi: 'rad/s²', theta: 'rad/s²', psi: 'rad/s²' },
+  g: { x: 'm/s²', y: 'm/s²', z: '1/kg', phi: '1/(kg m²)', theta: '1/(kg m²)', psi: '1/(kg m²)' },
+};
+
+/** The columns of one estimate: crisp value and the two ends. */
+export function bandColumns(which, axis) {
+  const p = which === 'F' ? 'Fhat' : 'ghat';
+  return { value: `${p}_${axis}`, yl: `${p}_yl_${axis}`, yr: `${p}_yr_${axis}` };
+}
+
+/**
+ * Builds the section in `container`: its selects, the plot, the note of runs left out.
+ * @param {{runs: object[], grid: number[], resample: Function, font: string, height: number,
+ *          width: (div) => number, plugins: object[], sync: string}} o
+ * @returns {{u: uPlot, div: HTMLElement} | null} the chart (for resize and destroy), null when no run has intervals
+ */
+export function bandSection(container, o) {
+  const shown = o.runs.filter((r) => r.tr.has(bandColumns('F', 'x').yl));
+  const left = o.runs.filter((r) => !shown.includes(r));
+  const note = left.length
+    ? el('p', { class: 'hint', 'data-testid': 'compare-bands-left-out' },
+      `Without type-reduced intervals (no estimates, or recorded before they were): ${left.map((r) => r.short).join(', ')}.`)
+    : null;
+  if (!shown.length) {
+    container.append(el('section', { class: 'compare-bands', 'data-testid': 'compare-bands', 'data-runs': '' },
+      el('h3', {}, 'type-reduced intervals'), note ?? el('p', { class: 'hint' }, 'No run has them.')));
+    return null;
+  }
+  const axisSel = el('select', { 'data-testid': 'compare-band-axis', 'aria-label': 'axis of the interval shown' },
+    kBandAxes.map(([a, sym]) => el('option', { value: a }, sym)));
+  const whichSel = el('select', { 'data-testid': 'compare-band-which', 'aria-label': 'estimate whose interval is shown' },
+    el('option', { value: 'F' }, 'F̂ (drift)'), el('option', { value: 'g' }, 'ĝ (gain)'));
+  const div = el('div', { class: 'plot', 'data-plot': 'band' });
+  const section = el('section', { class: 'compare-bands', 'data-testid': 'compare-bands', 'data-runs': shown.map((r) => r.id).join(',') },
+    el('h3', {}, 'type-reduced intervals [y_l, y_r] (shaded) around the estimate'),
+    el('div', { class: 'actions' }, el('label', {}, 'axis ', axisSel), ' ', el('label', {}, 'estimate ', whichSel)),
+    div, note);
+  container.append(section);
+
+  const data = () => {
+    const out = [o.grid];
+    for (const r of shown) {
+      const c = bandColumns(whichSel.value, axisSel.value);
+      const t = r.tr.column('t');
+      for (const name of [c.value, c.yl, c.yr]) out.push(o.resample(t, r.tr.column(name), o.grid));
+    }
+    return out;
+  };
+  const title = () => {
+    const sym = kBandAxes.find(([a]) => a === axisSel.value)[1];
+    return `${whichSel.value === 'F' ? 'F̂' : 'ĝ'}_${sym} and its interval`;
+  };
+  const yLabel = () => `${whichSel.value === 'F' ? 'F̂' : 'ĝ'} [${kUnits[whichSel.value][axisSel.value]}]`;
+  const series = [{ label: 't [s]', value: (_, v) => (v == null ? '–' : fmt(v, 4)) }];
+  const bands = [];
+  shown.forEach((r, k) => {
+    const v = (_, x) => (x == null ? '–' : fmt(x, 4));
+    series.push({ label: r.label, stroke: r.color, width: 1.5, points: { show: false }, value: v });
+    series.push({ label: `${r.short} y_l`, stroke: r.color, width: 0.5, dash: [3, 3], points: { show: false }, value: v });
+    series.push({ label: `${r.short} y_r`, stroke: r.color, width: 0.5, dash: [3, 3], points: { show: false }, value: v });
+    bands.push({ series: [3 * k + 3, 3 * k + 2], fill: `${r.color}2e` });
+  });
+  const u = new uPlot({
+    title: title(), width: o.width(div), height: o.height,
+    cursor: { sync: { key: o.sync } },
+    scales: { x: { time: false }, y: { range: rangeAtLeast(1e-6) } },
+    axes: [
+      { label: 't [s]', labelSize: 16, size: 30, font: o.font, labelFont: o.font, values: tickValues },
+      { label: yLabel(), labelSize: 18, labelFont: o.font, font: o.font, size: fitAxisSize, values: tickValues },
+    ],
+    series, bands, plugins: o.plugins,
+  }, data(), div);
+  // What is drawn, for tests and screen readers: each run's widest band on the grid.
+  const describe = (d) => {
+    const widths = shown.map((r, k) => {
+      let w = 0;
+      const lo = d[3 * k + 2], hi = d[3 * k + 3];
+      for (let i = 0; i < lo.length; i++) if (lo[i] != null && hi[i] != null) w = Math.max(w, Math.abs(hi[i] - lo[i]));
+      return w;
+    });
+    div.dataset.widths = JSON.stringify(widths);
+    div.setAttribute('aria-label', `${title()}: widest interval ${shown.map((r, k) => `${r.short} ${fmt(widths[k], 3)}`).join(', ')}`);
+  };
+  describe(u.data);
+  const update = () => {
+    u.setData(data());
+    describe(u.data);
+    u.root.querySelector('.u-title').textContent = title();
+    u.axes[1].label = yLabel();
+    u.redraw(false, true);
+    div.dataset.axis = axisSel.value;
+    div.dataset.which = whichSel.value;
+  };
+  div.dataset.axis = axisSel.value;
+  div.dataset.which = whichSel.value;
+  axisSel.addEventListener('change', update);
+  whichSel.addEventListener('change', update);
+  return { u, div };
+}
