@@ -21,6 +21,10 @@ constexpr double kStoreFlushSeconds = 0.25;                     // rows handed t
 // hold a quarter second of its rows (~45 MB at 500x real time) between hand-overs.
 constexpr std::size_t kStoreFlushValues = std::size_t{1} << 16;
 constexpr double kProgressSeconds = 0.5;
+// A paced run sleeps at least this long between chunks: waking for every 1 ms control step cost
+// a live classroom run 7 % of a core in timer wake-ups alone; the viewers see frames at stream_hz
+// (30 Hz by default) anyway, and a command waits at most this long more.
+constexpr double kMinPacedSleepSeconds = 0.004;
 
 double seconds_since(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -155,9 +159,11 @@ void LiveRun::chunk() {
   if (sim.finished()) return finish(sim.outcome().status, sim.outcome().reason);
   if (context_.stopping.load()) return;  // interrupt() is on its way
   if (pace_ > 0.0) {
-    // Wake when the next control step is due, or at the frame rate, whichever is sooner.
+    // Wake when the next control step is due (but not before kMinPacedSleepSeconds), or at the
+    // frame rate, whichever is sooner.
     const double due = (sim.time() + config_.dt_control - anchor_sim_) / pace_;
-    const double wait = std::min(due - seconds_since(anchor_wall_, end), 0.5 / config_.stream_hz);
+    const double wait = std::min(std::max(due - seconds_since(anchor_wall_, end), kMinPacedSleepSeconds),
+                                 0.5 / config_.stream_hz);
     schedule(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(wait, 0.0))));
   } else {
     schedule({});
