@@ -215,7 +215,9 @@ TEST(RunManagerTest, InternalsGoOnlyToTheViewersWhoAskAtRecordedStepsAtMostTenHz
   EXPECT_LE(got, static_cast<int>(wall * 10.0) + 2);  // at most 10 Hz of wall-clock time
   for (const auto& m : quiet->copy()) EXPECT_NE(m["type"], "internals");
   EXPECT_EQ(encoder.internals_sent.load(), got);
-  EXPECT_FALSE(mgr.set_internals("i", asks.get(), std::nullopt));  // no longer live
+  // No longer live once the engine has let the run go (just after its end reached the viewers).
+  ASSERT_TRUE(wait_until([&] { return !mgr.snapshot("i"); }));
+  EXPECT_FALSE(mgr.set_internals("i", asks.get(), std::nullopt));
 }
 
 TEST(RunManagerTest, AFinishedRunLeavesTheEngineOnceItsEndIsDelivered) {
