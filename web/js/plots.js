@@ -30,7 +30,25 @@ export function chartSpecs() {
       series: kAxes.map((a) => ({ col: `ghat_${a}`, label: `ĝ_${kSym[a]}`, stroke: kAxisColors[a] })) },
     { id: 'plot-Fhat', title: 'Adaptive estimates F̂ (θ_F)', unit: 'm/s², rad/s²',
       series: kAxes.map((a) => ({ col: `Fhat_${a}`, label: `F̂_${kSym[a]}`, stroke: kAxisColors[a] })) },
+    // Runs with an estimator: what the controller flew on against the truth, with the filter's
+    // own 3σ (dashed, ±): a consistent filter keeps its error inside.
+    { id: 'plot-estimation', title: 'Estimation error x̂ − x, ŷ − y, ẑ − z and ±3σ (dashed)', unit: 'm',
+      series: ['x', 'y', 'z'].flatMap((a) => [
+        { col: `est_${a}`, minus: a, label: `${kSym[a]}\u0302 − ${kSym[a]}`.normalize('NFC'), stroke: kAxisColors[a] },
+        { col: `var_${a}`, scale: 3, sqrt: true, label: `3σ_${kSym[a]}`, stroke: kAxisColors[a], dash: [4, 4], width: 1 },
+        { col: `var_${a}`, scale: -3, sqrt: true, label: `−3σ_${kSym[a]}`, stroke: kAxisColors[a], dash: [4, 4], width: 1 },
+      ]) },
   ];
+}
+
+/** A series' values from the trace, sampled: its column, less another (minus), or scale·√column. */
+function seriesValues(tr, s, n, max) {
+  const v = tr.sample(s.col, n, max);
+  if (!s.minus && !s.sqrt) return v;
+  const b = s.minus ? tr.sample(s.minus, n, max) : null;
+  const out = new Float64Array(v.length);
+  for (let i = 0; i < v.length; i++) out[i] = b ? v[i] - b[i] : (s.scale ?? 1) * Math.sqrt(v[i]);
+  return out;
 }
 
 /** Decimals that show a tick increment exactly (0.0005 → 4, 2.5 → 1, 10 → 0). */
@@ -364,7 +382,7 @@ export class Plots {
   // minute.
   #data(spec, n) {
     const tr = this.trace;
-    return [tr.sample('t', n, kMaxPlotted), ...spec.series.map((s) => tr.sample(s.col, n, kMaxPlotted))];
+    return [tr.sample('t', n, kMaxPlotted), ...spec.series.map((s) => seriesValues(tr, s, n, kMaxPlotted))];
   }
 
   #redraw() { for (const c of this.charts) c.u.redraw(false); }
