@@ -340,6 +340,19 @@ void describe_run(V& v, RunConfig& c) {
                   "none: the sensors' state as it is (ideal sensors); ekf: an error-state EKF on the "
                   "imu_gnss or imu_mocap sensors");
   });
+  v.object("fdi", "fault detection and isolation: the allocator learns of a lost rotor by itself", [&](V& w) {
+    w.boolean("enabled", c.fdi.enabled, "detect and isolate rotor losses (needs estimator ekf)");
+    w.number("threshold", c.fdi.threshold, Range::positive(1e4), "rad/s^2",
+             "detection threshold on the unexplained angular acceleration |r|");
+    w.number("bandwidth", c.fdi.bandwidth, Range::positive(1e4), "rad/s",
+             "of each of the residual's two first-order filters; bandwidth × dt_control < 1");
+    w.number("persistence", c.fdi.persistence, Range::closed(0, 10), "s",
+             "|r| above the threshold this long before isolating");
+    w.number("min_explained", c.fdi.min_explained, Range{0.0, 1.0, true, false}, "",
+             "share of |r|² the isolated rotor's signature must explain");
+    w.number("refine_after", c.fdi.refine_after, Range::closed(0, 10), "s",
+             "from an isolation to the refinement of its λ̂ (0: never)");
+  });
   v.object("reference", "the trajectory to track", [&](V& w) { describe_reference(w, c.reference); });
   v.object("disturbances", "wind, torque and gusts", [&](V& w) { describe_disturbances(w, c.disturbances); });
   v.list("variations", c.variations, "plant changes the controller is not told of",

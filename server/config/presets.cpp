@@ -58,6 +58,19 @@ RunConfig rotor_failure() {
   return c;
 }
 
+/// rotor_failure flown on a flight controller's sensors, the allocator not told: fault detection
+/// finds the lost rotor. Motion capture (imu_mocap), so that the estimate is as good as the truth
+/// (README: 0.14 mm) and what the flight shows is the detector's doing, not the GNSS noise's.
+RunConfig sensor_fusion() {
+  RunConfig c = rotor_failure();
+  c.scenario = "sensor_fusion";
+  c.sensors.model = sim::SensorSuiteModel::imu_mocap;
+  c.estimator.type = estimation::EstimatorType::ekf;
+  c.faults = {{30.0, 3, 0.0, false}};
+  c.fdi.enabled = true;
+  return c;
+}
+
 }  // namespace
 
 const std::vector<PresetInfo>& preset_list() {
@@ -69,6 +82,9 @@ const std::vector<PresetInfo>& preset_list() {
       {"helix", "a rising helix of radius 1 m; 60 s"},
       {"figure8", "a figure-eight at 1.5 m; 60 s"},
       {"rotor_failure", "the paper's references, rotor 3 lost at 30 s, allocator informed; 60 s"},
+      {"sensor_fusion",
+       "rotor_failure on IMU + motion capture and the EKF, the allocator not informed: fault detection finds "
+       "rotor 3; 60 s"},
   };
   return list;
 }
@@ -80,6 +96,7 @@ std::optional<RunConfig> preset(std::string_view name) {
   if (name == "helix") return helix();
   if (name == "figure8") return figure8();
   if (name == "rotor_failure") return rotor_failure();
+  if (name == "sensor_fusion") return sensor_fusion();
   return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 
 #include "control/controller_config.hpp"
 #include "estimation/estimator_config.hpp"
+#include "estimation/fdi_config.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/flight_events.hpp"
 #include "sim/plant_params.hpp"
@@ -35,6 +36,7 @@ struct RunConfig {
   sim::PlantParams plant;
   sim::SensorConfig sensors;
   estimation::EstimatorConfig estimator;
+  estimation::FdiConfig fdi;
   sim::ReferenceConfig reference;
   sim::DisturbanceConfig disturbances;
   std::vector<sim::Variation> variations;

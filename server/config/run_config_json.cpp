@@ -339,6 +339,14 @@ std::vector<FieldError> validate(const RunConfig& c) {
                                                  shortest(a.theta_f_init)});
   }
   validate_sensors(c, errors);
+  if (c.fdi.enabled && c.estimator.type != estimation::EstimatorType::ekf)
+    errors.push_back({"/fdi/enabled",
+                      "fault detection reads the IMU's rates through the estimator: it needs estimator "
+                      "type \"ekf\" (and an imu_gnss or imu_mocap sensors model), got \"none\""});
+  if (c.fdi.enabled && !(c.fdi.bandwidth * c.dt_control < 1.0))
+    errors.push_back({"/fdi/bandwidth", "bandwidth × dt_control must be < 1 (dt_control " +
+                                            shortest(c.dt_control) + " s), got " +
+                                            shortest(c.fdi.bandwidth)});
   if (c.reference.type == sim::ReferenceType::waypoints) {
     double prev = 0.0;
     for (std::size_t i = 0; i < c.reference.waypoints.size(); ++i) {

@@ -60,6 +60,16 @@ json metrics_to_json(const sim::Metrics& m) {
         {"nees_in_bounds", e.nees_in_bounds},
         {"nees_samples", e.nees_samples}};
   }
+  if (m.fdi) {
+    const sim::FdiMetrics& f = *m.fdi;
+    const auto opt = [](const auto& x) { return x ? json(*x) : json(nullptr); };
+    out["fdi"] = {{"detected_rotor", opt(f.detected_rotor)},
+                  {"detected_at", opt(f.detected_at)},
+                  {"detection_delay", opt(f.detection_delay)},
+                  {"lambda_hat", opt(f.lambda_hat)},
+                  {"detections", f.detections},
+                  {"false_alarms", f.false_alarms}};
+  }
   return out;
 }
 

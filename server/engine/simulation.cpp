@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "control/controller_factory.hpp"
@@ -58,6 +59,10 @@ Simulation::Simulation(const config::RunConfig& config)
   state_.setZero();
   for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
   events_.reserve(config_.variations.size() + config_.faults.size() + 256);
+  if (config.fdi.enabled) {
+    const control::Prior& p = config.controller.prior;  // the controller's priors, never the plant's
+    fdi_.emplace(config.fdi, allocator_.nominal_effectiveness(), sim::Vec3(p.Ix, p.Iy, p.Iz), dt_control_);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -74,6 +79,7 @@ void Simulation::apply_scheduled(double t) {
   while (next_fault_ < config_.faults.size() && config_.faults[next_fault_].t <= t) {
     const sim::Fault& f = config_.faults[next_fault_++];
     lambda_[f.rotor - 1] = f.effectiveness;
+    note_fault(t, f.effectiveness);
     if (f.known_to_allocator) allocator_.set_known_effectiveness(f.rotor - 1, f.effectiveness);
     events_.push_back({t, "fault",
                        "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
@@ -112,6 +118,7 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     fb.limited[control::idx(Axis::psi)] = alloc.limited[3];
     controller_->adapt(fb);
     last_ghat_ = out.g_hat;
+    if (fdi_) detect_faults(t, alloc.thrust);
 
     const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
     if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
@@ -218,7 +225,42 @@ sim::Metrics Simulation::metrics() const {
   if (controller_->has_estimates())
     for (std::size_t a = 0; a < control::kAxes; ++a) m.ghat[a] = last_ghat_[a];
   m.estimation = nav_.metrics();
+  if (fdi_) {
+    m.fdi = fdi_metrics_;
+    if (m.fdi->detected_rotor) m.fdi->lambda_hat = fdi_->lambda_hat()[*m.fdi->detected_rotor - 1];
+  }
   return m;
+}
+
+void Simulation::note_fault(double t, double effectiveness) {
+  if (effectiveness < 1.0 && !first_fault_t_) first_fault_t_ = t;
+}
+
+void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
+  // The estimator's bias-corrected body rate as the Euler angle rates (47) is written in.
+  const estimation::ErrorStateKf& kf = *nav_.filter();
+  const sim::Vec3 rates =
+      estimation::ErrorStateKf::euler_rates(estimation::ErrorStateKf::euler(kf.state().q), kf.rate());
+  const estimation::FdiDecision d = fdi_->step(rates, commanded, allocator_.known_effectiveness());
+  if (d.kind == estimation::FdiDecision::Kind::none) return;
+  allocator_.set_known_effectiveness(d.rotor, d.lambda_hat);
+  char buf[96];
+  if (d.kind == estimation::FdiDecision::Kind::detected) {
+    std::snprintf(buf, sizeof buf, "fault detected: rotor %d, λ̂ = %.2f at t = %.2f s", d.rotor + 1,
+                  d.lambda_hat, t);
+    events_.push_back({t, "fault_detected", buf});
+    sim::FdiMetrics& m = fdi_metrics_;
+    ++m.detections;
+    if (lambda_[d.rotor] >= 1.0) ++m.false_alarms;  // the plant's truth, which the detector never sees
+    if (!m.detected_rotor) {
+      m.detected_rotor = d.rotor + 1;
+      m.detected_at = t;
+      if (first_fault_t_) m.detection_delay = t - *first_fault_t_;
+    }
+  } else {
+    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", d.rotor + 1, d.lambda_hat, t);
+    events_.push_back({t, "fault_estimate", buf});
+  }
 }
 
 void Simulation::command_setpoint(const std::array<double, 4>& target, double blend) {
@@ -237,6 +279,7 @@ void Simulation::command_gust(const std::array<double, 3>& accel, double duratio
 
 void Simulation::command_fault(int rotor, double effectiveness, bool known_to_allocator) {
   lambda_[rotor - 1] = effectiveness;
+  note_fault(time(), effectiveness);
   if (known_to_allocator) allocator_.set_known_effectiveness(rotor - 1, effectiveness);
   events_.push_back(
       {time(), "fault", "rotor " + std::to_string(rotor) + " effectiveness " + fmt(effectiveness)});

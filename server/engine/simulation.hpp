@@ -15,6 +15,7 @@
 #include "core/run_status.hpp"
 #include "engine/navigation.hpp"
 #include "engine/telemetry.hpp"
+#include "estimation/fault_detector.hpp"
 #include "sim/disturbances.hpp"
 #include "sim/metrics.hpp"
 #include "sim/octorotor_plant.hpp"
@@ -34,7 +35,7 @@ struct RunOutcome {
 /// Something that happened in flight, with its simulation time.
 struct FlightEvent {
   double t;
-  std::string kind;    // "variation", "fault", "gust", "mass", "setpoint"
+  std::string kind;    // "variation", "fault", "gust", "mass", "setpoint", "fault_detected", "fault_estimate"
   std::string detail;  // human-readable
 };
 
@@ -62,6 +63,8 @@ class Simulation {
   double dt_control() const { return dt_control_; }
   /// The sensors and the estimator the controller flies on.
   const Navigation& navigation() const { return nav_; }
+  /// The fault detector (fdi.enabled), null otherwise.
+  const estimation::FaultDetector* fault_detector() const { return fdi_ ? &*fdi_ : nullptr; }
 
   /// Metrics so far (the wall-time fields are the caller's to fill).
   sim::Metrics metrics() const;
@@ -80,6 +83,8 @@ class Simulation {
   void record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
               const sim::ReferenceSample& ref, TelemetrySink* sink);
   bool check_divergence(double t);
+  void detect_faults(double t, const sim::Thrusts& commanded);
+  void note_fault(double t, double effectiveness);
 
   config::RunConfig config_;
   sim::OctorotorPlant plant_;
@@ -102,6 +107,9 @@ class Simulation {
   std::vector<FlightEvent> events_;
   std::array<double, control::kAxes> last_ghat_{};
   TelemetryRow row_;
+  std::optional<estimation::FaultDetector> fdi_;  // fdi.enabled
+  sim::FdiMetrics fdi_metrics_;
+  std::optional<double> first_fault_t_;  // when a rotor first lost effectiveness
 };
 
 }  // namespace octosim::engine

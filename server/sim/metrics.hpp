@@ -32,6 +32,18 @@ struct EstimationMetrics {
   long long nees_samples = 0;
 };
 
+/// What fault detection (fdi.enabled) found: its first isolation, how long after the first rotor
+/// fault it came, the detector's last λ̂ of that rotor, and how many isolations named a rotor that
+/// was healthy at the time (false alarms).
+struct FdiMetrics {
+  std::optional<int> detected_rotor;      // 1-based
+  std::optional<double> detected_at;      // [s]
+  std::optional<double> detection_delay;  // [s] from the first fault; null without one
+  std::optional<double> lambda_hat;       // the final estimate of detected_rotor's effectiveness
+  int detections = 0;                     // isolations (refinements not counted)
+  int false_alarms = 0;
+};
+
 struct Metrics {
   std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
   std::array<std::optional<double>, kMetricAxes> settling_time{}, overshoot{};
@@ -43,6 +55,7 @@ struct Metrics {
   double energy = 0.0;                          // ∫ΣF^{3/2} dt
   std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
   std::optional<EstimationMetrics> estimation;  // runs with an estimator only
+  std::optional<FdiMetrics> fdi;                // runs with fdi.enabled only
   long long steps = 0;
   double wall_time_s = 0.0;
   double cpu_time_s = 0.0;  // CPU time of the thread(s) that flew the run

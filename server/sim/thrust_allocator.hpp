@@ -41,6 +41,9 @@ class ThrustAllocator {
   AllocationResult allocate(const Vec4& u) const;
 
   const Effectiveness& effectiveness() const { return a_; }
+  /// A of (49) before any λ̂ scaling, and the λ̂ it is scaled by (what a fault detector predicts with).
+  const Effectiveness& nominal_effectiveness() const { return a_nominal_; }
+  const Thrusts& known_effectiveness() const { return lambda_; }
 
  private:
   void refresh();

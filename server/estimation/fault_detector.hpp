@@ -1,0 +1,126 @@
+#pragma once
+/// Fault detection and isolation of a rotor's effectiveness loss (`fdi`), from the angular
+/// accelerations the IMU sees against those the commanded thrusts predict.
+///
+/// What it knows: the controller's prior inertias (controller.prior, never the plant's), the
+/// mixer A of (49) as the allocator has it, the thrusts the allocator commanded (not those the
+/// rotors applied), the effectiveness λ̂ the allocator currently believes, and the estimator's
+/// bias-corrected rates as the Euler angle rates η̇ = (φ̇, θ̇, ψ̇) of (47).
+///
+/// Residual: a generalised-momentum observer on the torque channels of (47), per axis i with the
+/// prior inertia J_i, a first-order filter of the unexplained acceleration with no differentiation
+/// of the noisy rates:
+///     r1 = K (η̇ − η̇(0) − ∫ (a_pred + r1) dt),   a_pred = (B diag(λ̂) F_cmd) ./ J + c(η̇)
+/// B the roll, pitch and yaw rows of A (u4, u5, u6 of (49)), c the coupling terms of (47):
+/// c = (a4 θ̇ψ̇, a7 φ̇ψ̇, a10 φ̇θ̇) with the prior's a4 = (Iy − Iz)/Ix, a7, a10 (the drag and
+/// gyroscopic terms are ~1e-3 of these near hover and left out, as control/nominal_model.hpp does).
+/// Then r = K/(s + K) r1, a second stage at the same bandwidth: the first alone passes the gyro's
+/// white noise at K σ (≈ 0.4 rad/s² at K = 50 rad/s, 1 kHz), two stages at ≈ 0.04 rad/s², well
+/// under the smallest signature isolation needs (the yaw difference of coaxial partners below).
+/// A constant gyro bias cancels in the differences, so the bias estimate matters little here.
+///
+/// Signatures: a loss μ_k = 1 − λ_k of rotor k shows as r ≈ −μ_k s_k, where s_k is the same two
+/// filters applied to b_k F_cmd,k ./ J (b_k the column k of B): rotor k's column scaled by its
+/// commanded thrust. For the coaxial X airframe all eight are distinct: the roll and pitch signs
+/// name the arm (≈ 7.6 rad/s² each for a lost hover rotor of 1.96 N), the sign of the yaw torque
+/// κ F (κ = K_d/K_p ≈ 0.0108 m, ≈ 0.28 rad/s²) names the rotor of the pair.
+///
+/// Why the torque channels only: the thrust channel (specific force against ΣF/m) sees the paper's
+/// +50 % mass step at 60 s as a loss on every rotor, and a rotor loss is already told apart by its
+/// torques. The paper's +75 % inertia step and torque disturbances d_i = 0.1 W_i (≤ 0.1 rad/s²)
+/// perturb the residual slightly; the threshold sits far above them and far below a loss.
+///
+/// Decision (one control step at a time, nothing allocated):
+///   1. Detection: |r| > threshold for `persistence` seconds.
+///   2. Isolation: for each rotor k, the least-squares loss increment
+///      δ_k = −⟨r, s_k⟩ / |s_k|², clamped to [−μ̂_k, 1 − μ̂_k] (so that λ̂ stays in [0, 1]),
+///      leaves |r + δ_k s_k|²; the rotor leaving the least is taken if its fit explains at least
+///      `min_explained` of |r|² (a residual no single rotor explains, such as the inertia
+///      mismatch of a manoeuvre, is not a rotor fault).
+///   3. First estimate, at once: at the threshold crossing the filters are still rising (the
+///      direction of r is right, its size not yet: δ_k alone would be about half the loss). A step
+///      loss μ that began τ ago has risen to h1 = 1 − e^−x through the first stage and to
+///      h2 = 1 − e^−x (1 + x) through both (x = K τ); the ratio of the two stages' projections on
+///      s_k, h2/h1, gives x, and δ = (projection of r) / h2(x) the loss. λ̂_k ← 1 − (μ̂_k + δ) is
+///      told to the allocator at once. [Our improvement on isolating with δ_k: within 0.02 of a
+///      total loss 30 ms after it, where δ_k says 0.5.]
+///   4. Refinement: from then on a_pred uses the new λ̂, and what is left, −(μ_k − μ̂_k) s_k,
+///      settles along the same column; `refine_after` seconds later (0.15 s: 7.5 filter time
+///      constants, the memory of the time before the isolation down to 0.5 %) the least-squares
+///      fit on rotor k refines λ̂, and the filters' states are corrected as if the refined λ̂ had
+///      been predicted with all along (exact for linear filters), so r is ≈ 0 at once. Detection
+///      is held off meanwhile, then resumes: a λ̂ still wrong leaves a residual along the same
+///      column and is estimated again.
+/// A fault the allocator is told of by other means (the run's config, a live command) enters
+/// a_pred from the step it is known, as it enters the plant, and leaves no residual.
+
+#include <Eigen/Core>
+
+#include "estimation/fdi_config.hpp"
+
+namespace octosim::estimation {
+
+inline constexpr int kFdiRotors = 8;
+using Mixer = Eigen::Matrix<double, 4, kFdiRotors>;        // A of (49): u3, u4, u5, u6 rows
+using RotorVector = Eigen::Matrix<double, kFdiRotors, 1>;  // per rotor: thrusts, λ
+using Signatures = Eigen::Matrix<double, 3, kFdiRotors>;
+
+/// What a step decided: nothing, a rotor isolated, or its λ̂ refined.
+struct FdiDecision {
+  enum class Kind { none, detected, refined };
+  Kind kind = Kind::none;
+  int rotor = -1;           // 0-based
+  double lambda_hat = 1.0;  // the rotor's new effectiveness estimate
+};
+
+class FaultDetector {
+ public:
+  /// `inertia` the prior (Ix, Iy, Iz), `dt` the control period. Throws std::invalid_argument on a
+  /// non-positive inertia or dt, or a bandwidth with bandwidth · dt ≥ 1 (the discrete filters
+  /// would ring).
+  FaultDetector(const FdiConfig& config, const Mixer& mixer, const Eigen::Vector3d& inertia, double dt);
+
+  /// One control step: `rates` the Euler angle rates measured now, `commanded` the thrusts the
+  /// allocator just output for the coming period, `known_lambda` the effectiveness it used for
+  /// them. The rates are compared with what the previous step's command predicted. Does not
+  /// allocate.
+  FdiDecision step(const Eigen::Vector3d& rates, const RotorVector& commanded,
+                   const RotorVector& known_lambda);
+
+  /// The residual r [rad/s²] (roll, pitch, yaw) and its norm after the last step.
+  const Eigen::Vector3d& residual() const { return r2_; }
+  /// The filtered signatures s_k (columns) after the last step.
+  const Signatures& signatures() const { return s2_; }
+  /// The effectiveness the detector believes now.
+  const RotorVector& lambda_hat() const { return lambda_; }
+
+ private:
+  /// The best single-rotor fit of the residual; rotor −1 when none explains enough.
+  struct Fit {
+    int rotor = -1;
+    double delta = 0.0;  // increment of μ̂
+  };
+  Fit isolate() const;
+  double fit_rotor(int k, double& delta) const;
+  double rise_corrected(int k, double delta) const;
+  FdiDecision apply(FdiDecision::Kind kind, int rotor, double delta);
+
+  FdiConfig config_;
+  double dt_, k_dt_;
+  Eigen::Vector3d inertia_;
+  Eigen::Vector3d coupling_;  // a4, a7, a10 of (47) from the prior
+  Signatures b_;              // the roll, pitch, yaw rows of A, divided by the inertias
+  bool started_ = false;
+  Eigen::Vector3d prev_rates_ = Eigen::Vector3d::Zero();
+  RotorVector prev_cmd_ = RotorVector::Zero();
+  RotorVector lambda_ = RotorVector::Ones();
+  Eigen::Vector3d r1_ = Eigen::Vector3d::Zero(), r2_ = Eigen::Vector3d::Zero();
+  Signatures s1_ = Signatures::Zero(), s2_ = Signatures::Zero();
+  long long over_ = 0;        // consecutive steps above the threshold
+  long long persist_steps_;   // steps of persistence before isolating
+  long long refine_steps_;    // steps from an isolation to its refinement
+  long long refine_in_ = -1;  // steps left until the refinement; −1 when none is pending
+  int refining_ = -1;         // the rotor being refined
+};
+
+}  // namespace octosim::estimation

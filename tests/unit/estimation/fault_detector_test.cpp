@@ -1,0 +1,174 @@
+// The fault detector alone, on synthetic rates (no plant, no controller): the body rates a loss
+// produces are integrated from the same mixer (49) the detector predicts with.
+#include "estimation/fault_detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace octosim::estimation {
+namespace {
+
+constexpr double kDt = 1e-3;
+constexpr double kMass = 1.6, kG = 9.81;
+constexpr double kIx = 4.2e-2, kIy = 4.2e-2, kIz = 7.5e-2;
+constexpr double kHover = kMass * kG / 8.0;  // 1.962 N per rotor
+
+/// A of (49) for l = 0.23 m, κ = K_d / K_p of Table 2 (restated here: the estimation layer does not
+/// see sim's builder).
+Mixer mixer() {
+  const double k = std::sqrt(2.0) / 2.0 * 0.23, kappa = 3.2320e-7 / 2.9842e-5;
+  Mixer a;
+  a << 1, 1, 1, 1, 1, 1, 1, 1,                                     // u3
+      -k, -k, -k, -k, k, k, k, k,                                  // u4
+      -k, -k, k, k, k, k, -k, -k,                                  // u5
+      -kappa, kappa, kappa, -kappa, -kappa, kappa, kappa, -kappa;  // u6
+  return a;
+}
+
+/// The torque channels of (47) with the prior's inertias (times `inertia_scale` for the plant),
+/// stepped by forward Euler, a disturbance d(t) [rad/s²] and an optional gyro noise; the detector's
+/// decisions are passed to the "allocator" (its known λ̂), as the engine does.
+struct Flight {
+  FdiConfig config;
+  FaultDetector fdi{config, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt};
+  Mixer a = mixer();
+  RotorVector lambda = RotorVector::Ones();  // the true effectiveness
+  RotorVector known = RotorVector::Ones();   // what the allocator believes
+  RotorVector thrust = RotorVector::Constant(kHover);
+  double inertia_scale = 1.0;
+  double noise = 0.0;  // σ of the rate per sample [rad/s]
+  Eigen::Vector3d rates = Eigen::Vector3d::Zero();
+  std::mt19937_64 rng{7};
+  std::normal_distribution<double> n01{0.0, 1.0};
+  int detections = 0, refinements = 0;
+  int first_rotor = -1;
+  double first_t = -1.0;
+
+  /// Flies until t_end; `before(t)` may change lambda, thrust or the disturbance first.
+  template <class F>
+  void fly(double t_end, F before) {
+    for (long long k = 0; k * kDt < t_end; ++k) {
+      const double t = k * kDt;
+      Eigen::Vector3d d = Eigen::Vector3d::Zero();
+      before(t, d);
+      Eigen::Vector3d measured = rates;
+      for (int i = 0; i < 3; ++i) measured[i] += noise * n01(rng);
+      const FdiDecision out = fdi.step(measured, thrust, known);
+      if (out.kind != FdiDecision::Kind::none) {
+        known[out.rotor] = out.lambda_hat;
+        if (out.kind == FdiDecision::Kind::detected) {
+          if (++detections == 1) first_rotor = out.rotor, first_t = t;
+        } else {
+          ++refinements;
+        }
+      }
+      // (47): the true plant's accelerations over the coming period, from the applied thrusts.
+      const double ix = kIx * inertia_scale, iy = kIy * inertia_scale, iz = kIz * inertia_scale;
+      const Eigen::Vector4d u = a * lambda.cwiseProduct(thrust);
+      const Eigen::Vector3d acc((iy - iz) / ix * rates[1] * rates[2] + u[1] / ix + d[0],
+                                (iz - ix) / iy * rates[0] * rates[2] + u[2] / iy + d[1],
+                                (ix - iy) / iz * rates[0] * rates[1] + u[3] / iz + d[2]);
+      rates += acc * kDt;
+    }
+  }
+  void fly(double t_end) {
+    fly(t_end, [](double, Eigen::Vector3d&) {});
+  }
+};
+
+// The BMI088's white noise through the control period: 2.443e-4 rad/s/√Hz / √(1 ms).
+constexpr double kGyroNoise = 2.443e-4 / 0.0316227766;
+
+TEST(FaultDetectorTest, AHealthyVehicleNeverDetectsEvenWithGyroNoise) {
+  Flight f;
+  f.noise = kGyroNoise;
+  f.fly(60.0);
+  EXPECT_EQ(f.detections, 0);
+  EXPECT_LT(f.fdi.residual().norm(), 0.5);
+}
+
+TEST(FaultDetectorTest, ALostRotorIsIsolatedAndItsLossEstimatedForEachRotor) {
+  for (double lambda : {0.0, 0.5}) {
+    for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
+      Flight f;
+      f.noise = kGyroNoise;
+      f.fly(1.5, [&](double t, Eigen::Vector3d&) {
+        if (t >= 1.0) f.lambda[rotor] = lambda;
+      });
+      const std::string what = "rotor " + std::to_string(rotor + 1) + ", λ = " + std::to_string(lambda);
+      EXPECT_EQ(f.detections, 1) << what;
+      EXPECT_EQ(f.first_rotor, rotor) << what;
+      EXPECT_GT(f.first_t, 1.0) << what;
+      EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+      EXPECT_EQ(f.refinements, 1) << what;
+      EXPECT_NEAR(f.known[rotor], lambda, 0.05) << what;
+      for (int j = 0; j < kFdiRotors; ++j) {
+        if (j != rotor) {
+          EXPECT_EQ(f.known[j], 1.0) << what;
+        }
+      }
+    }
+  }
+}
+
+TEST(FaultDetectorTest, TheRefinementCorrectsTheEstimateTakenWhileTheFilterRose) {
+  Flight f;
+  f.fly(1.5, [&](double t, Eigen::Vector3d&) {
+    if (t >= 1.0) f.lambda[2] = 0.0;
+  });
+  ASSERT_EQ(f.refinements, 1);
+  EXPECT_NEAR(f.known[2], 0.0, 0.02);
+  // Once told, the prediction holds the loss: nothing is left unexplained.
+  EXPECT_LT(f.fdi.residual().norm(), 0.05);
+}
+
+TEST(FaultDetectorTest, AThrustChannelChangeDoesNotDetect) {
+  // The controller's answer to a heavier vehicle: every rotor 1.5× (the torques stay balanced).
+  Flight f;
+  f.noise = kGyroNoise;
+  f.fly(5.0, [&](double t, Eigen::Vector3d&) {
+    if (t >= 1.0) f.thrust.setConstant(1.5 * kHover);
+  });
+  EXPECT_EQ(f.detections, 0);
+}
+
+TEST(FaultDetectorTest, ThePapersTorqueDisturbanceAndInertiaStepDoNotDetect) {
+  // d_i = 0.1 W_i of (88) at its largest (≈ 0.094 rad/s²) and moving, the +75 % inertia the prior
+  // does not know, and the controller commanding roll, pitch and yaw torques of several rad/s².
+  Flight f;
+  f.noise = kGyroNoise;
+  f.inertia_scale = 1.75;
+  const Mixer a = mixer();
+  f.fly(30.0, [&](double t, Eigen::Vector3d& d) {
+    for (int i = 0; i < 3; ++i) d[i] = 0.094 * std::sin(t / 2.0 + i);
+    // u = (u3, u4, u5, u6): hover thrust and sinusoidal moments of 1.5 rad/s² × the prior inertia.
+    const Eigen::Vector4d u(kMass * kG, 1.5 * kIx * std::sin(3.0 * t), 1.5 * kIy * std::cos(2.0 * t),
+                            0.5 * kIz * std::sin(t));
+    f.thrust = a.transpose() * (a * a.transpose()).inverse() * u;
+  });
+  EXPECT_EQ(f.detections, 0);
+}
+
+TEST(FaultDetectorTest, AFaultTheAllocatorIsToldOfLeavesNoResidual) {
+  Flight f;
+  f.fly(2.0, [&](double t, Eigen::Vector3d&) {
+    if (t >= 1.0) f.lambda[4] = f.known[4] = 0.0;
+  });
+  EXPECT_EQ(f.detections, 0);
+  EXPECT_LT(f.fdi.residual().norm(), 1e-9);
+}
+
+TEST(FaultDetectorTest, ImpossibleParametersThrow) {
+  FdiConfig c;
+  EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(0.0, kIy, kIz), kDt), std::invalid_argument);
+  EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(kIx, kIy, kIz), 0.0), std::invalid_argument);
+  c.bandwidth = 2000.0;  // bandwidth × dt = 2
+  EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace octosim::estimation
