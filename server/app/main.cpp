@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "fly one run headless and print its metrics (JSON)");
   run->add_option("config", run_opts.config_path, "run config JSON file (PRODUCT.md fields)");
   run->add_option("--scenario", run_opts.scenario,
-                  "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure");
+                  "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure, sensor_fusion");
   run->add_option("--controller", run_opts.controller, "it2_adaptive, t1_adaptive, smc or pid");
   run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
   run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");

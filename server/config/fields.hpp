@@ -350,6 +350,9 @@ void describe_run(V& v, RunConfig& c) {
              "|r| above the threshold this long before isolating");
     w.number("min_explained", c.fdi.min_explained, Range{0.0, 1.0, true, false}, "",
              "share of |r|² the isolated rotor's signature must explain");
+    w.number("inertia_time", c.fdi.inertia_time, Range::positive(1e4), "s",
+             "memory of the estimate of how much of the predicted angular acceleration is missing "
+             "(an inertia the prior does not know)");
     w.number("refine_after", c.fdi.refine_after, Range::closed(0, 10), "s",
              "from an isolation to the refinement of its λ̂ (0: never)");
   });

@@ -245,6 +245,11 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
   if (d.kind == estimation::FdiDecision::Kind::none) return;
   allocator_.set_known_effectiveness(d.rotor, d.lambda_hat);
   char buf[96];
+  if (d.cleared >= 0) {  // an isolation moved to the partner: the first rotor is given back
+    allocator_.set_known_effectiveness(d.cleared, d.cleared_lambda);
+    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", d.cleared + 1, d.cleared_lambda, t);
+    events_.push_back({t, "fault_estimate", buf});
+  }
   if (d.kind == estimation::FdiDecision::Kind::detected) {
     std::snprintf(buf, sizeof buf, "fault detected: rotor %d, λ̂ = %.2f at t = %.2f s", d.rotor + 1,
                   d.lambda_hat, t);
@@ -252,7 +257,7 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
     sim::FdiMetrics& m = fdi_metrics_;
     ++m.detections;
     if (lambda_[d.rotor] >= 1.0) ++m.false_alarms;  // the plant's truth, which the detector never sees
-    if (!m.detected_rotor) {
+    if (!m.detected_rotor && lambda_[d.rotor] < 1.0) {
       m.detected_rotor = d.rotor + 1;
       m.detected_at = t;
       if (first_fault_t_) m.detection_delay = t - *first_fault_t_;

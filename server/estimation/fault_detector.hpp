@@ -71,6 +71,8 @@ struct FdiDecision {
   Kind kind = Kind::none;
   int rotor = -1;           // 0-based
   double lambda_hat = 1.0;  // the rotor's new effectiveness estimate
+  int cleared = -1;         // a rotor isolated before and found healthy instead (its partner), or −1
+  double cleared_lambda = 1.0;
 };
 
 class FaultDetector {
@@ -87,8 +89,10 @@ class FaultDetector {
   FdiDecision step(const Eigen::Vector3d& rates, const RotorVector& commanded,
                    const RotorVector& known_lambda);
 
-  /// The residual r [rad/s²] (roll, pitch, yaw) and its norm after the last step.
-  const Eigen::Vector3d& residual() const { return r2_; }
+  /// The unexplained residual e = r + γ̂ ⊙ q [rad/s²] (roll, pitch, yaw) after the last step.
+  const Eigen::Vector3d& residual() const { return e2_; }
+  /// γ̂ per axis: the share of the predicted angular acceleration the vehicle does not show.
+  const Eigen::Vector3d& inertia_ratio() const { return ratio_; }
   /// The filtered signatures s_k (columns) after the last step.
   const Signatures& signatures() const { return s2_; }
   /// The effectiveness the detector believes now.
@@ -103,7 +107,7 @@ class FaultDetector {
   Fit isolate() const;
   double fit_rotor(int k, double& delta) const;
   double rise_corrected(int k, double delta) const;
-  FdiDecision apply(FdiDecision::Kind kind, int rotor, double delta);
+  void shift(int k, double delta);
 
   FdiConfig config_;
   double dt_, k_dt_;
@@ -115,12 +119,18 @@ class FaultDetector {
   RotorVector prev_cmd_ = RotorVector::Zero();
   RotorVector lambda_ = RotorVector::Ones();
   Eigen::Vector3d r1_ = Eigen::Vector3d::Zero(), r2_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d q1_ = Eigen::Vector3d::Zero(), q2_ = Eigen::Vector3d::Zero();
   Signatures s1_ = Signatures::Zero(), s2_ = Signatures::Zero();
-  long long over_ = 0;        // consecutive steps above the threshold
-  long long persist_steps_;   // steps of persistence before isolating
-  long long refine_steps_;    // steps from an isolation to its refinement
-  long long refine_in_ = -1;  // steps left until the refinement; −1 when none is pending
-  int refining_ = -1;         // the rotor being refined
+  double forget_;
+  Eigen::Vector3d mean_qq_ = Eigen::Vector3d::Zero(), mean_rq_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ratio_ = Eigen::Vector3d::Zero();  // γ̂
+  Eigen::Vector3d e2_ = Eigen::Vector3d::Zero();
+  long long over_ = 0;          // consecutive steps above the threshold
+  long long persist_steps_;     // steps of persistence before isolating
+  long long refine_steps_;      // steps from an isolation to its refinement
+  long long refine_in_ = -1;    // steps left until the refinement; −1 when none is pending
+  int refining_ = -1;           // the rotor being refined
+  double lambda_before_ = 1.0;  // its λ̂ before the isolation
 };
 
 }  // namespace octosim::estimation

@@ -10,6 +10,7 @@ struct FdiConfig {
   double bandwidth = 50.0;     // [rad/s] of each of the residual's two first-order filters
   double persistence = 0.02;   // [s] |e| above the threshold this long before isolating
   double min_explained = 0.8;  // the share of |e|² one rotor's signature must explain
+  double inertia_time = 0.3;   // [s] memory of the inertia-ratio estimate γ̂
   double refine_after = 0.15;  // [s] from an isolation to the refinement of its λ̂; 0: never refined
 };
 

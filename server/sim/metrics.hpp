@@ -32,9 +32,9 @@ struct EstimationMetrics {
   long long nees_samples = 0;
 };
 
-/// What fault detection (fdi.enabled) found: its first isolation, how long after the first rotor
-/// fault it came, the detector's last λ̂ of that rotor, and how many isolations named a rotor that
-/// was healthy at the time (false alarms).
+/// What fault detection (fdi.enabled) found: its first isolation of a rotor that was faulty then,
+/// how long after the first rotor fault it came, the detector's last λ̂ of that rotor, how many
+/// isolations it made and how many of them named a rotor that was healthy then (false alarms).
 struct FdiMetrics {
   std::optional<int> detected_rotor;      // 1-based
   std::optional<double> detected_at;      // [s]

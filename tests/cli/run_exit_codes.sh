@@ -47,8 +47,12 @@ echo '{"scenario": "hover", "duration": 2, "controller": {"type": "pid"}}' >"$tm
 check "config file with --set" 0 $?
 jq -e '.metrics.steps == 3000' "$tmp/out.json" >/dev/null; check "--set wins over the file" 0 $?
 
+"$bin" run --scenario rotor_failure --set fdi.enabled=true >/dev/null 2>"$tmp/err"
+check "fdi without the ekf exits 2" 2 $?
+grep -q '/fdi/enabled' "$tmp/err"; check "the error names /fdi/enabled" 0 $?
+
 "$bin" scenarios >"$tmp/s.json"; check "scenarios" 0 $?
-jq -e 'map(.name) == ["hover","paper_nominal","paper","helix","figure8","rotor_failure"]' "$tmp/s.json" >/dev/null
+jq -e 'map(.name) == ["hover","paper_nominal","paper","helix","figure8","rotor_failure","sensor_fusion"]' "$tmp/s.json" >/dev/null
 check "scenario list" 0 $?
 
 exit $fail

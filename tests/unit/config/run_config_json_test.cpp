@@ -72,7 +72,7 @@ TEST(RunConfigJsonTest, ErrorsNameTheFieldAndTheReason) {
   EXPECT_EQ(only_error(json{{"name", std::string(201, 'a')}}), "/name: must be at most 200 characters");
   EXPECT_EQ(only_error(json{{"scenario", "moon"}}),
             "/scenario: must be one of \"hover\", \"paper_nominal\", \"paper\", \"helix\", \"figure8\", "
-            "\"rotor_failure\", got \"moon\"");
+            "\"rotor_failure\", \"sensor_fusion\", got \"moon\"");
   EXPECT_EQ(only_error(json{{"scenario", 5}}), "/scenario: must be a string, got 5");
   EXPECT_EQ(only_error(json::array()), "/: the run config must be a JSON object, got array");
 }

@@ -1,0 +1,132 @@
+// Fault detection and isolation in flight (fdi): rotor losses the allocator is not told of, found
+// from the IMU through the EKF, against the same flights with the allocator informed; and no
+// false alarm over the paper's whole test.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/run_report.hpp"
+#include "engine/simulation.hpp"
+#include "engine_test_util.hpp"
+
+namespace octosim::engine {
+namespace {
+
+using nlohmann::json;
+using testing::parse;
+
+/// sensor_fusion cut short: hovering at 2 m when the rotor goes at 9 s, the x step from 10 s.
+HeadlessResult fly_fault(int rotor, double lambda, bool known) {
+  return run_headless(
+      parse(
+          json{{"scenario", "sensor_fusion"},
+               {"duration", 15.0},
+               {"faults",
+                {{{"t", 9.0}, {"rotor", rotor}, {"effectiveness", lambda}, {"known_to_allocator", known}}}}}),
+      nullptr);
+}
+
+double max_position_error(const sim::Metrics& m) {
+  return std::max({m.max_abs_error[sim::kMx], m.max_abs_error[sim::kMy], m.max_abs_error[sim::kMz]});
+}
+
+void expect_isolated(int rotor, double lambda, double lambda_tol) {
+  const std::string what = "rotor " + std::to_string(rotor) + ", λ = " + std::to_string(lambda);
+  const HeadlessResult informed = fly_fault(rotor, lambda, true);
+  const HeadlessResult found = fly_fault(rotor, lambda, false);
+  ASSERT_EQ(found.outcome.status, RunStatus::completed) << what << ": " << found.outcome.reason;
+  ASSERT_TRUE(found.metrics.fdi) << what;
+  const sim::FdiMetrics& f = *found.metrics.fdi;
+  EXPECT_EQ(f.detections, 1) << what;
+  EXPECT_EQ(f.false_alarms, 0) << what;
+  ASSERT_EQ(f.detected_rotor, rotor) << what;
+  ASSERT_TRUE(f.detection_delay) << what;
+  EXPECT_GT(*f.detection_delay, 0.0) << what;
+  EXPECT_LE(*f.detection_delay, 0.25) << what;
+  EXPECT_NEAR(*f.lambda_hat, lambda, lambda_tol) << what;
+  EXPECT_LE(max_position_error(found.metrics), max_position_error(informed.metrics) + 1e-3) << what;
+  // The informed flight has nothing to find.
+  ASSERT_TRUE(informed.metrics.fdi) << what;
+  EXPECT_EQ(informed.metrics.fdi->detections, 0) << what;
+}
+
+TEST(FaultDetectionTest, EachLostRotorIsFoundWithinAQuarterSecondAndFlownAsIfTheAllocatorKnew) {
+  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.0, 0.05);
+}
+
+TEST(FaultDetectionTest, APartialLossIsEstimatedNotOnlyDetected) {
+  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.5, 0.1);
+}
+
+TEST(FaultDetectionTest, TheEventsSayWhichRotorAndItsEstimate) {
+  const HeadlessResult r =
+      run_headless(parse(json{{"scenario", "sensor_fusion"}, {"duration", 31.0}}), nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed) << r.outcome.reason;
+  ASSERT_EQ(r.events.size(), 3u);
+  EXPECT_EQ(r.events[0].kind, "fault");
+  EXPECT_EQ(r.events[1].kind, "fault_detected");
+  EXPECT_NEAR(r.events[1].t, 30.03, 0.02);
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "fault detected: rotor 3, λ̂ = 0.00 at t = %.2f s", r.events[1].t);
+  EXPECT_EQ(r.events[1].detail, expected);
+  EXPECT_EQ(r.events[2].kind, "fault_estimate");
+  EXPECT_EQ(r.events[2].detail.rfind("rotor 3: λ̂ = 0.0", 0), 0u) << r.events[2].detail;
+  const json m = metrics_to_json(r.metrics);
+  EXPECT_EQ(m["fdi"]["detected_rotor"], 3);
+  EXPECT_EQ(m["fdi"]["false_alarms"], 0);
+}
+
+TEST(FaultDetectionTest, NoFalseAlarmOverThePapersTestOnEstimatedStates) {
+  // Sensor noise, the wind and torque of (88), the +50 % mass and +75 % inertia at 60 s.
+  for (const char* model : {"imu_mocap", "imu_gnss"}) {
+    const HeadlessResult r = run_headless(parse(json{{"scenario", "paper"},
+                                                     {"sensors", {{"model", model}}},
+                                                     {"estimator", {{"type", "ekf"}}},
+                                                     {"fdi", {{"enabled", true}}}}),
+                                          nullptr);
+    ASSERT_EQ(r.outcome.status, RunStatus::completed) << model << ": " << r.outcome.reason;
+    ASSERT_TRUE(r.metrics.fdi) << model;
+    EXPECT_EQ(r.metrics.fdi->detections, 0) << model;
+    EXPECT_FALSE(r.metrics.fdi->detected_rotor) << model;
+  }
+}
+
+TEST(FaultDetectionTest, TheDetectorLearnsTheInertiaItsPriorDoesNotKnow) {
+  const config::RunConfig c = parse(json{{"scenario", "paper"},
+                                         {"duration", 70.0},
+                                         {"sensors", {{"model", "imu_gnss"}}},
+                                         {"estimator", {{"type", "ekf"}}},
+                                         {"fdi", {{"enabled", true}}}});
+  Simulation sim(c);
+  sim.advance(sim.total_steps(), nullptr);
+  ASSERT_NE(sim.fault_detector(), nullptr);
+  // γ = 1 − J_prior / J_true = 1 − 1/1.75 in roll and pitch, where the manoeuvres show it.
+  EXPECT_NEAR(sim.fault_detector()->inertia_ratio()[0], 0.43, 0.1);
+  EXPECT_NEAR(sim.fault_detector()->inertia_ratio()[1], 0.43, 0.1);
+}
+
+TEST(FaultDetectionTest, FdiOffFliesBitForBitAsWithoutTheBlock) {
+  json with = {{"scenario", "rotor_failure"}, {"duration", 35.0}, {"record_every", 50}};
+  json without = with;
+  with["fdi"] = {{"enabled", false}, {"threshold", 3.0}};
+  for (const json& extra :
+       {json::object(), json{{"sensors", {{"model", "imu_mocap"}}}, {"estimator", {{"type", "ekf"}}}}}) {
+    json a = with, b = without;
+    a.update(extra);
+    b.update(extra);
+    testing::RowCollector ra, rb;
+    const HeadlessResult x = run_headless(parse(a), &ra), y = run_headless(parse(b), &rb);
+    ASSERT_EQ(ra.rows.size(), rb.rows.size());
+    for (std::size_t i = 0; i < ra.rows.size(); ++i) {
+      ASSERT_EQ(ra.rows[i].size, rb.rows[i].size);
+      for (int k = 0; k < ra.rows[i].size; ++k) ASSERT_EQ(ra.rows[i].v[k], rb.rows[i].v[k]) << i << " " << k;
+    }
+    EXPECT_EQ(x.events.size(), y.events.size());
+    EXPECT_FALSE(x.metrics.fdi);
+    EXPECT_FALSE(metrics_to_json(x.metrics).contains("fdi"));
+  }
+}
+
+}  // namespace
+}  // namespace octosim::engine
