@@ -2299,6 +2299,60 @@
             "maxItems": 64,
             "type": "array"
           },
+          "fdi": {
+            "additionalProperties": false,
+            "description": "fault detection and isolation: the allocator learns of a lost rotor by itself",
+            "properties": {
+              "bandwidth": {
+                "default": 50.0,
+                "description": "of each of the residual's two first-order filters; bandwidth × dt_control < 1 [rad/s]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 10000.0,
+                "type": "number"
+              },
+              "enabled": {
+                "default": false,
+                "description": "detect and isolate rotor losses (needs estimator ekf)",
+                "type": "boolean"
+              },
+              "inertia_time": {
+                "default": 0.3,
+                "description": "memory of the estimate of how much of the predicted angular acceleration is missing (an inertia the prior does not know) [s]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 10000.0,
+                "type": "number"
+              },
+              "min_explained": {
+                "default": 0.8,
+                "description": "share of |e|² the isolated rotor's signature must explain",
+                "exclusiveMinimum": 0.0,
+                "maximum": 1.0,
+                "type": "number"
+              },
+              "persistence": {
+                "default": 0.02,
+                "description": "|e| above the threshold this long before isolating [s]",
+                "maximum": 10.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "refine_after": {
+                "default": 0.15,
+                "description": "from an isolation to the refinement of its λ̂ (0: never) [s]",
+                "maximum": 10.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "threshold": {
+                "default": 1.5,
+                "description": "detection threshold on the unexplained angular acceleration |e| [rad/s^2]",
+                "exclusiveMinimum": 0.0,
+                "maximum": 10000.0,
+                "type": "number"
+              }
+            },
+            "type": "object"
+          },
           "initial_state": {
             "additionalProperties": false,
             "description": "where the vehicle starts (on the ground at rest by default)",
@@ -2823,7 +2877,8 @@
               "paper",
               "helix",
               "figure8",
-              "rotor_failure"
+              "rotor_failure",
+              "sensor_fusion"
             ],
             "type": "string"
           },

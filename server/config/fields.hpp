@@ -343,13 +343,13 @@ void describe_run(V& v, RunConfig& c) {
   v.object("fdi", "fault detection and isolation: the allocator learns of a lost rotor by itself", [&](V& w) {
     w.boolean("enabled", c.fdi.enabled, "detect and isolate rotor losses (needs estimator ekf)");
     w.number("threshold", c.fdi.threshold, Range::positive(1e4), "rad/s^2",
-             "detection threshold on the unexplained angular acceleration |r|");
+             "detection threshold on the unexplained angular acceleration |e|");
     w.number("bandwidth", c.fdi.bandwidth, Range::positive(1e4), "rad/s",
              "of each of the residual's two first-order filters; bandwidth × dt_control < 1");
     w.number("persistence", c.fdi.persistence, Range::closed(0, 10), "s",
-             "|r| above the threshold this long before isolating");
+             "|e| above the threshold this long before isolating");
     w.number("min_explained", c.fdi.min_explained, Range{0.0, 1.0, true, false}, "",
-             "share of |r|² the isolated rotor's signature must explain");
+             "share of |e|² the isolated rotor's signature must explain");
     w.number("inertia_time", c.fdi.inertia_time, Range::positive(1e4), "s",
              "memory of the estimate of how much of the predicted angular acceleration is missing "
              "(an inertia the prior does not know)");
