@@ -27,30 +27,46 @@
 ///
 /// Why the torque channels only: the thrust channel (specific force against ΣF/m) sees the paper's
 /// +50 % mass step at 60 s as a loss on every rotor, and a rotor loss is already told apart by its
-/// torques. The paper's +75 % inertia step and torque disturbances d_i = 0.1 W_i (≤ 0.1 rad/s²)
-/// perturb the residual slightly; the threshold sits far above them and far below a loss.
+/// torques. The torque disturbances d_i = 0.1 W_i (≤ 0.1 rad/s²) stay far under the threshold.
+///
+/// The inertia the prior does not know: with the paper's +75 % inertia from 60 s the vehicle turns
+/// only 1/1.75 of what is predicted, r = −γ q with γ = 1 − J/J_true = 0.43 and q the predicted
+/// acceleration (B diag(λ̂) F_cmd ./ J through the same filters): the manoeuvres against the wind
+/// then leave residuals of 3-4 rad/s² along an arm's (±1, ±1) roll-pitch direction, which rotor
+/// faults would be isolated from (measured: 3 false alarms on paper with imu_mocap, 88 with
+/// imu_gnss). So γ̂ is learnt per axis, a least squares of r on −q with forgetting over
+/// `inertia_time` (0.3 s), ridge-regularised where q is too small to tell (γ̂ → 0), and held while
+/// a residual is being confirmed or refined; the detector works on e = r + γ̂ ⊙ q and takes a
+/// loss of rotor k as −(1 − γ̂) ⊙ s_k. On paper max |e| is 0.27 rad/s² before 60 s and under 0.9
+/// after (seeds 1-4, imu_gnss), against the 1.5 threshold.
 ///
 /// Decision (one control step at a time, nothing allocated):
-///   1. Detection: |r| > threshold for `persistence` seconds.
-///   2. Isolation: for each rotor k, the least-squares loss increment
-///      δ_k = −⟨r, s_k⟩ / |s_k|², clamped to [−μ̂_k, 1 − μ̂_k] (so that λ̂ stays in [0, 1]),
-///      leaves |r + δ_k s_k|²; the rotor leaving the least is taken if its fit explains at least
-///      `min_explained` of |r|² (a residual no single rotor explains, such as the inertia
-///      mismatch of a manoeuvre, is not a rotor fault).
+///   1. Detection: |e| > threshold for `persistence` seconds.
+///   2. Isolation: for each rotor k, the (ridge) least-squares loss increment
+///      δ_k = −⟨e, s'_k⟩ / (|s'_k|² + ε), s'_k = (1 − γ̂) ⊙ s_k, clamped to [−μ̂_k, 1 − μ̂_k] (λ̂
+///      stays in [0, 1]), leaves |e + δ_k s'_k|²; the rotor leaving the least is taken if its fit
+///      explains at least `min_explained` of |e|² (a residual no single rotor explains is not a
+///      rotor fault). ε, the residual's noise squared, keeps the estimate of a rotor the allocator
+///      has stopped (too little signature to say anything) where it is.
 ///   3. First estimate, at once: at the threshold crossing the filters are still rising (the
-///      direction of r is right, its size not yet: δ_k alone would be about half the loss). A step
+///      direction of e is right, its size not yet: δ_k alone would be about half the loss). A step
 ///      loss μ that began τ ago has risen to h1 = 1 − e^−x through the first stage and to
 ///      h2 = 1 − e^−x (1 + x) through both (x = K τ); the ratio of the two stages' projections on
-///      s_k, h2/h1, gives x, and δ = (projection of r) / h2(x) the loss. λ̂_k ← 1 − (μ̂_k + δ) is
+///      s'_k, h2/h1, gives x, and δ = (projection of e) / h2(x) the loss. λ̂_k ← 1 − (μ̂_k + δ) is
 ///      told to the allocator at once. [Our improvement on isolating with δ_k: within 0.02 of a
 ///      total loss 30 ms after it, where δ_k says 0.5.]
-///   4. Refinement: from then on a_pred uses the new λ̂, and what is left, −(μ_k − μ̂_k) s_k,
-///      settles along the same column; `refine_after` seconds later (0.15 s: 7.5 filter time
-///      constants, the memory of the time before the isolation down to 0.5 %) the least-squares
-///      fit on rotor k refines λ̂, and the filters' states are corrected as if the refined λ̂ had
-///      been predicted with all along (exact for linear filters), so r is ≈ 0 at once. Detection
-///      is held off meanwhile, then resumes: a λ̂ still wrong leaves a residual along the same
-///      column and is estimated again.
+///   4. Refinement: from then on the prediction uses the new λ̂, and what is left,
+///      −(μ_k − μ̂_k) s'_k, settles along the same column; `refine_after` seconds later (0.15 s:
+///      7.5 filter time constants, the memory of the time before the isolation down to 0.5 %):
+///      first the isolation is withdrawn from the filters' states (as if never told; exact for
+///      linear filters) and rotor k and its coaxial partner are fitted to that residual again:
+///      the settled filters show their yaw difference (≈ 0.28 μ rad/s²) far better than the
+///      crossing did, where noise and the yaw disturbance can pick the wrong one of the pair (seen
+///      for λ = 0.5 on paper after 60 s). If the partner explains it better the isolation moves
+///      to it (rotor k given back its λ̂); otherwise k's λ̂ is refined. Either way the states are
+///      then set as if the final λ̂ had been predicted with all along, so e is ≈ 0 at once.
+///      Detection is held off meanwhile, then resumes: a λ̂ still wrong leaves a residual along
+///      the same column and is estimated again.
 /// A fault the allocator is told of by other means (the run's config, a live command) enters
 /// a_pred from the step it is known, as it enters the plant, and leaves no residual.
 
@@ -65,7 +81,8 @@ using Mixer = Eigen::Matrix<double, 4, kFdiRotors>;        // A of (49): u3, u4,
 using RotorVector = Eigen::Matrix<double, kFdiRotors, 1>;  // per rotor: thrusts, λ
 using Signatures = Eigen::Matrix<double, 3, kFdiRotors>;
 
-/// What a step decided: nothing, a rotor isolated, or its λ̂ refined.
+/// What a step decided: nothing, a rotor isolated (or an isolation moved to its partner:
+/// `cleared`), or its λ̂ refined.
 struct FdiDecision {
   enum class Kind { none, detected, refined };
   Kind kind = Kind::none;
