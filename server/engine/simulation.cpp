@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "control/controller_factory.hpp"
 
@@ -60,6 +61,7 @@ Simulation::Simulation(const config::RunConfig& config)
   for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
   events_.reserve(config_.variations.size() + config_.faults.size() + 256);
   if (config.fdi.enabled) {
+    if (!nav_.filter()) throw std::invalid_argument("fdi needs estimator ekf (validated at parse time)");
     const control::Prior& p = config.controller.prior;  // the controller's priors, never the plant's
     fdi_.emplace(config.fdi, allocator_.nominal_effectiveness(), sim::Vec3(p.Ix, p.Iy, p.Iz), dt_control_);
   }

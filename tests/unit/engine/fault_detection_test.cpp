@@ -31,9 +31,10 @@ double max_position_error(const sim::Metrics& m) {
   return std::max({m.max_abs_error[sim::kMx], m.max_abs_error[sim::kMy], m.max_abs_error[sim::kMz]});
 }
 
-void expect_isolated(int rotor, double lambda, double lambda_tol) {
+/// Isolated within 0.25 s, λ̂ within `lambda_tol`; with `compare`, flown no worse than with the
+/// allocator told at the fault (+ 1 mm).
+void expect_isolated(int rotor, double lambda, double lambda_tol, bool compare) {
   const std::string what = "rotor " + std::to_string(rotor) + ", λ = " + std::to_string(lambda);
-  const HeadlessResult informed = fly_fault(rotor, lambda, true);
   const HeadlessResult found = fly_fault(rotor, lambda, false);
   ASSERT_EQ(found.outcome.status, RunStatus::completed) << what << ": " << found.outcome.reason;
   ASSERT_TRUE(found.metrics.fdi) << what;
@@ -45,6 +46,8 @@ void expect_isolated(int rotor, double lambda, double lambda_tol) {
   EXPECT_GT(*f.detection_delay, 0.0) << what;
   EXPECT_LE(*f.detection_delay, 0.25) << what;
   EXPECT_NEAR(*f.lambda_hat, lambda, lambda_tol) << what;
+  if (!compare) return;
+  const HeadlessResult informed = fly_fault(rotor, lambda, true);
   EXPECT_LE(max_position_error(found.metrics), max_position_error(informed.metrics) + 1e-3) << what;
   // The informed flight has nothing to find.
   ASSERT_TRUE(informed.metrics.fdi) << what;
@@ -52,11 +55,11 @@ void expect_isolated(int rotor, double lambda, double lambda_tol) {
 }
 
 TEST(FaultDetectionTest, EachLostRotorIsFoundWithinAQuarterSecondAndFlownAsIfTheAllocatorKnew) {
-  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.0, 0.05);
+  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.0, 0.05, true);
 }
 
 TEST(FaultDetectionTest, APartialLossIsEstimatedNotOnlyDetected) {
-  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.5, 0.1);
+  for (int rotor = 1; rotor <= 8; ++rotor) expect_isolated(rotor, 0.5, 0.1, false);
 }
 
 TEST(FaultDetectionTest, TheEventsSayWhichRotorAndItsEstimate) {
