@@ -4,19 +4,14 @@
 #include <string>
 
 #include "config/run_config_json.hpp"
+#include "config_test_util.hpp"
 
 namespace octosim::config {
 namespace {
 
 using nlohmann::json;
 
-/// The one error of a document, as "pointer: detail" (or "ok").
-std::string error_of(const json& doc) {
-  const ParseResult r = parse_run_config(doc);
-  if (r.ok()) return "ok";
-  EXPECT_EQ(r.errors.size(), 1u) << r.errors[0].message();
-  return r.errors[0].message();
-}
+using testing::error_of;
 
 json ekf_on(const char* model) {
   return json{{"sensors", {{"model", model}}}, {"estimator", {{"type", "ekf"}}}};
