@@ -96,7 +96,8 @@ export function stateFromEvents(events, t) {
       if (m) eff[Number(m[1]) - 1] = Number(m[2]);
     } else if (e.kind === 'fault_detected' || e.kind === 'fault_estimate') {
       const m = /rotor (\d)[,:] λ̂ = ([-+0-9.eE]+)/.exec(e.detail ?? '');
-      if (m) detected[Number(m[1]) - 1] = Number(m[2]);
+      // λ̂ = 1: an isolation moved to the rotor's coaxial partner gave this one back.
+      if (m) detected[Number(m[1]) - 1] = Number(m[2]) < 1 ? Number(m[2]) : null;
     } else if (e.kind === 'setpoint') {
       const m = /x ([-+0-9.eE]+) m, y ([-+0-9.eE]+) m, z ([-+0-9.eE]+) m/.exec(e.detail ?? '');
       if (m) target = { x: Number(m[1]), y: Number(m[2]), z: Number(m[3]) };
