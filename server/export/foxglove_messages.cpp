@@ -281,6 +281,12 @@ const std::vector<GroupDef>& group_defs() {
        "The controller's commands and, for the adaptive ones, its sliding variables, estimates and "
        "the type-reduced intervals [y_l, y_r] behind them",
        {"control", "sliding", "estimate", "estimate_interval"}},
+      {Topic::navigation,
+       "/navigation",
+       "octosim.Navigation",
+       "What the flight controller measured and estimated: the sensors' readings, the EKF's state, its "
+       "covariance diagonal and the NEES (runs with an estimator)",
+       {"measurement", "estimated_state", "covariance"}},
   };
   return defs;
 }
@@ -321,7 +327,10 @@ FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, cons
   topics_.push_back(
       {Topic::scene, "/scene", "foxglove.SceneUpdate", foxglove_schema("foxglove.SceneUpdate")});
 
-  const auto table = engine::telemetry_column_table();
+  std::vector<engine::TelemetryColumn> table(engine::telemetry_column_table().begin(),
+                                             engine::telemetry_column_table().end());
+  table.insert(table.end(), engine::navigation_column_table().begin(),
+               engine::navigation_column_table().end());
   for (const GroupDef& d : group_defs()) {
     Group g{d.topic, {i_t_}};
     ojson props = {{"t", {{"type", "number"}, {"description", "simulated time [s]"}}}};
@@ -336,6 +345,7 @@ FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, cons
           {"description", std::string(col.description) + " [" + std::string(col.unit) + "]"}};
       required.emplace_back(col.name);
     }
+    if (d.topic == Topic::navigation && g.columns.size() == 1) continue;  // a run without an estimator
     ojson schema = object(d.schema_name, props, required);
     schema["description"] = d.title;
     schema["additionalProperties"] = false;

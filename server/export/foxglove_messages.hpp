@@ -32,7 +32,20 @@
 
 namespace octosim::export_ {
 
-enum class Topic { tf, scene, state, reference, thrusts, disturbance, plant, controller, events, metrics };
+/// navigation: runs with an estimator only (the topic is left out of other runs' files and feeds).
+enum class Topic {
+  tf,
+  scene,
+  state,
+  reference,
+  thrusts,
+  disturbance,
+  plant,
+  controller,
+  events,
+  metrics,
+  navigation
+};
 
 struct TopicSpec {
   Topic topic;

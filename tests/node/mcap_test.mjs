@@ -268,6 +268,27 @@ try {
   check('run: --mcap-profile ros2 exits 2 naming the flag', refused?.status === 2 && /--mcap-profile/.test(String(refused.stderr) + String(refused.stdout)),
     `${refused?.status} ${refused?.stderr}`);
 
+  // 1b. A run on estimated states: its file has /navigation, a message a row, with the CSV's
+  // readings, estimate, covariance and NEES (imu_gnss: the GNSS velocity columns too).
+  execFileSync(octosim, ['run', '--scenario', 'hover', '--set', 'duration=2', '--set', 'sensors.model=imu_gnss',
+    '--set', 'estimator.type=ekf', '--record-every', '10', '--mcap', path.join(dir, 'nav.mcap'), '--csv', path.join(dir, 'nav.csv')]);
+  const navCsv = parseCsv(readFileSync(path.join(dir, 'nav.csv'), 'utf8'));
+  const navFile = readFileSync(path.join(dir, 'nav.mcap'));
+  const navProbe = await McapIndexedReader.Initialize({ readable: readable(navFile), decompressHandlers });
+  const navStart = (await navProbe.readMessages({ topics: ['/state'] }).next()).value.logTime - BigInt(Math.round(navCsv[0].t * 1e9));
+  const navRead = await checkFile('estimated run', navFile, { rows: navCsv.length, events: 0, startNs: navStart, csv: navCsv });
+  const navCols = Object.keys(navCsv[0]).filter((c) => /^(meas_|est_|var_|nees$)/.test(c));
+  let navCount = 0, navOff = 0;
+  for await (const m of navRead.reader.readMessages({ topics: ['/navigation'] })) {
+    const msg = JSON.parse(new TextDecoder().decode(m.data));
+    const row = navCsv[navCount++];
+    if (!row || msg.t !== row.t || navCols.some((c) => msg[c] !== row[c] && !(Number.isNaN(row[c]) && msg[c] === null))) navOff++;
+  }
+  check('estimated run: /navigation has a message a row', navCount === navCsv.length, `${navCount} vs ${navCsv.length}`);
+  check(`estimated run: /navigation's ${navCols.length} fields equal the CSV's`, navCols.length === 50 && navOff === 0, `${navOff} rows differ`);
+  const plainTopics = [...fromRun.reader.channelsById.values()].map((c) => c.topic);
+  check('a run without an estimator has no /navigation', !plainTopics.includes('/navigation'), plainTopics.join(','));
+
   // 2. The same run on a server, downloaded.
   server = await startOctosim(octosim, ['--db', path.join(dir, 'octosim.db'), '--web', path.join(root, 'web')]);
   const created = await api(server.base, 'POST', '/api/runs', { scenario: 'rotor_failure', duration: 32, record_every: 20 });
