@@ -18,7 +18,7 @@ constexpr double kRatioMin = -1.0, kRatioMax = 0.9;  // J/J_true in [0.1, 2]
 
 FaultDetector::FaultDetector(const FdiConfig& config, const Mixer& mixer, const Eigen::Vector3d& inertia,
                              double dt)
-    : config_(config), dt_(dt), k_dt_(config.bandwidth * dt), inertia_(inertia) {
+    : config_(config), dt_(dt), k_dt_(config.bandwidth * dt) {
   if (!(dt > 0.0)) throw std::invalid_argument("FaultDetector: dt must be > 0");
   if (!(inertia.minCoeff() > 0.0)) throw std::invalid_argument("FaultDetector: inertias must be > 0");
   if (!(k_dt_ > 0.0 && k_dt_ < 1.0))
@@ -47,8 +47,8 @@ FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector&
   const Eigen::Vector3d c(coupling_[0] * w[1] * w[2], coupling_[1] * w[0] * w[2], coupling_[2] * w[0] * w[1]);
   const Eigen::Vector3d torque = b_ * lambda_.cwiseProduct(prev_cmd_);
   // Momentum observer, forward Euler: r1 ← r1 + K (Δη̇ − (a_pred + r1) dt), and its second stage.
-  const double k = config_.bandwidth;
-  r1_ += k * (rates - prev_rates_ - (torque + c + r1_) * dt_);
+  const double gain = config_.bandwidth;
+  r1_ += gain * (rates - prev_rates_ - (torque + c + r1_) * dt_);
   r2_ += k_dt_ * (r1_ - r2_);
   // The same two filters on what the rotors were predicted to do, all together and each alone.
   q1_ += k_dt_ * (torque - q1_);

@@ -110,8 +110,6 @@ class FaultDetector {
   const Eigen::Vector3d& residual() const { return e2_; }
   /// γ̂ per axis: the share of the predicted angular acceleration the vehicle does not show.
   const Eigen::Vector3d& inertia_ratio() const { return ratio_; }
-  /// The filtered signatures s_k (columns) after the last step.
-  const Signatures& signatures() const { return s2_; }
   /// The effectiveness the detector believes now.
   const RotorVector& lambda_hat() const { return lambda_; }
 
@@ -128,7 +126,6 @@ class FaultDetector {
 
   FdiConfig config_;
   double dt_, k_dt_;
-  Eigen::Vector3d inertia_;
   Eigen::Vector3d coupling_;  // a4, a7, a10 of (47) from the prior
   Signatures b_;              // the roll, pitch, yaw rows of A, divided by the inertias
   bool started_ = false;
