@@ -211,19 +211,19 @@ void Simulation::record(double t, const sim::Thrusts& applied, const control::Co
   v[k++] = params_.Ix;
   v[k++] = params_.Iy;
   v[k++] = params_.Iz;
-  if (controller_->has_estimates())
+  if (controller_->has_estimates()) {
     for (std::size_t a = 0; a < control::kAxes; ++a) {
       v[k++] = out.s[a];
       v[k++] = out.f_hat[a];
       v[k++] = out.g_hat[a];
     }
-  if (controller_->has_estimates())
-    for (std::size_t a = 0; a < control::kAxes; ++a) {
+    for (std::size_t a = 0; a < control::kAxes; ++a) {  // then the intervals behind F̂ and ĝ
       v[k++] = out.f_yl[a];
       v[k++] = out.f_yr[a];
       v[k++] = out.g_yl[a];
       v[k++] = out.g_yr[a];
     }
+  }
   if (nav_.estimating()) k += nav_.write_columns(&v[k]);
   row_.size = k;
   sink->row(row_);
@@ -254,10 +254,13 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
   if (d.kind == estimation::FdiDecision::Kind::none) return;
   allocator_.set_known_effectiveness(d.rotor, d.lambda_hat);
   char buf[96];
+  auto estimate_event = [&](int rotor, double lambda_hat) {
+    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", rotor + 1, lambda_hat, t);
+    events_.push_back({t, "fault_estimate", buf});
+  };
   if (d.cleared >= 0) {  // an isolation moved to the partner: the first rotor is given back
     allocator_.set_known_effectiveness(d.cleared, d.cleared_lambda);
-    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", d.cleared + 1, d.cleared_lambda, t);
-    events_.push_back({t, "fault_estimate", buf});
+    estimate_event(d.cleared, d.cleared_lambda);
   }
   if (d.kind == estimation::FdiDecision::Kind::detected) {
     std::snprintf(buf, sizeof buf, "fault detected: rotor %d, λ̂ = %.2f at t = %.2f s", d.rotor + 1,
@@ -272,8 +275,7 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
       if (first_fault_t_) m.detection_delay = t - *first_fault_t_;
     }
   } else {
-    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", d.rotor + 1, d.lambda_hat, t);
-    events_.push_back({t, "fault_estimate", buf});
+    estimate_event(d.rotor, d.lambda_hat);
   }
 }
 
