@@ -710,7 +710,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
+        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
         "type": "object"
       },
       "NumberOrNull": {

@@ -27,7 +27,7 @@ CREATE TABLE runs (
 );
 CREATE INDEX runs_by_status ON runs (status, id);
 
--- Metrics of a finished run (PRODUCT.md "Metrics"), written with its final status.
+-- Metrics of a finished run (docs/model.md §10), written with its final status.
 CREATE TABLE metrics (
   run_id       TEXT PRIMARY KEY NOT NULL REFERENCES runs (id) ON DELETE CASCADE,
   metrics_json TEXT NOT NULL CHECK (json_valid(metrics_json))

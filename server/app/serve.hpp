@@ -1,5 +1,5 @@
 #pragma once
-/// `octosim serve`: the HTTP/WebSocket server (PRODUCT.md "Command line"). Every flag also
+/// `octosim serve`: the HTTP/WebSocket server (README, "octosim serve"). Every flag also
 /// reads an environment variable (OCTOSIM_PORT, ...); a flag wins over its variable.
 
 #include <cstdint>

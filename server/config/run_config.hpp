@@ -1,5 +1,5 @@
 #pragma once
-/// The run configuration: every field of PRODUCT.md's JSON, as typed structs. Defaults live in
+/// The run configuration: every field of docs/config-reference.md, as typed structs. Defaults live in
 /// the initializers of these structs and of the sim/control structs they hold, nowhere else.
 
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-/// The paper's controller (it2_adaptive) and its type-1 twin (t1_adaptive), MODEL_AND_CONTROL.md
+/// The paper's controller (it2_adaptive) and its type-1 twin (t1_adaptive), docs/model.md
 /// §7, §9: six AdaptiveSubsystems in a CascadeController.
 
 #include <memory>

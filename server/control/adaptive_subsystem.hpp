@@ -1,6 +1,6 @@
 #pragma once
 /// One subsystem of the paper's adaptive controller, (29)-(35), (56)-(87)
-/// (MODEL_AND_CONTROL.md §7):
+/// (docs/model.md §7):
 ///   F̂ = ½(θ_FLᵀ ξ_FL + θ_FRᵀ ξ_FR),  ĝ = ½(θ_gLᵀ ξ_gL + θ_gRᵀ ξ_gR)           (29), (30)
 ///   s = ė + c e,  u = (−c ė − F̂ + ÿ_d − η · T1FLC(s)) / ĝ                      (31), (59)
 ///   θ̇_FL = γ1 s ξ_FL,  θ̇_FR = γ2 s ξ_FR,  θ̇_gL = γ3 s ξ_gL u,  θ̇_gR = γ4 s ξ_gR u   (32)-(35)

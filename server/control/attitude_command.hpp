@@ -1,5 +1,5 @@
 #pragma once
-/// From the position loops' virtual inputs to desired roll and pitch (MODEL_AND_CONTROL.md §7).
+/// From the position loops' virtual inputs to desired roll and pitch (docs/model.md §7).
 
 namespace octosim::control {
 

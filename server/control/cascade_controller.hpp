@@ -1,6 +1,6 @@
 #pragma once
 /// The cascade of the paper's Section 5.2 (Fig. 6), around six SubsystemLaws
-/// (MODEL_AND_CONTROL.md §7):
+/// (docs/model.md §7):
 ///   z → u3;  x, y → the virtual inputs u1, u2 (g = u3/m);
 ///   (u1, u2) → tilt limit and exact inversion at the measured ψ → (φ_d, θ_d) (invert_tilt;
 ///   the paper's (76), (82) are its small-angle form) → second-order command filters, which also

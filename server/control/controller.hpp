@@ -19,7 +19,7 @@ constexpr std::size_t idx(Axis a) {
   return static_cast<std::size_t>(a);
 }
 
-/// The measured state, in the order of MODEL_AND_CONTROL.md §1:
+/// The measured state, in the order of docs/model.md §1:
 /// x, dx, y, dy, z, dz, phi, dphi, theta, dtheta, psi, dpsi. (SI units, rad.)
 struct Measurement {
   std::array<double, 12> v{};

@@ -1,5 +1,5 @@
 #pragma once
-/// Every controller parameter and its default, in one place (MODEL_AND_CONTROL.md §7, §9).
+/// Every controller parameter and its default, in one place (docs/model.md §7, §9).
 /// The JSON layer (server/config) parses into and serializes from these structs; nothing
 /// else states a default.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Cascaded PID baseline (MODEL_AND_CONTROL.md §9): position PID with gravity feed-forward gives
+/// Cascaded PID baseline (docs/model.md §9): position PID with gravity feed-forward gives
 /// the accelerations a_x, a_y, a_z; u3 = m (g + a_z) / (cφ cθ) and (u1, u2) = m (a_x, a_y) / u3
 /// are inverted exactly to φ_d, θ_d (§7); attitude PID gives angular accelerations, times the
 /// prior inertias, as u4, u5, u6. Uses only the measurement, the reference and the prior.

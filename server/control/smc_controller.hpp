@@ -1,5 +1,5 @@
 #pragma once
-/// The sliding mode baseline (smc, MODEL_AND_CONTROL.md §9): six SmcSubsystems on the prior's
+/// The sliding mode baseline (smc, docs/model.md §9): six SmcSubsystems on the prior's
 /// nominal model, in the same cascade as the adaptive controller.
 
 #include <memory>

@@ -1,5 +1,5 @@
 #pragma once
-/// Classical sliding mode control of one subsystem on the nominal model (MODEL_AND_CONTROL.md §9):
+/// Classical sliding mode control of one subsystem on the nominal model (docs/model.md §9):
 ///   s = ė + c e,  u = (−c ė − F_nom + ÿ_d − k · sw(s)) / g_nom
 /// with sw(s) = sat(s/β) (boundary layer) or sign(s) (the textbook law, which chatters), and
 /// F_nom, g_nom from nominal_terms(). No adaptation: what the nominal model misses (mass and

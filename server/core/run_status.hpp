@@ -1,5 +1,5 @@
 #pragma once
-/// core: the few names every layer shares. A run's status (PRODUCT.md, GET /api/runs/{id}) is
+/// core: the few names every layer shares. A run's status (api/openapi.yaml, GET /api/runs/{id}) is
 /// named here once and used as it is by the engine, the store, the service and the wire.
 /// Pausing is not a status: a paused run is `running` with its `paused` flag set.
 

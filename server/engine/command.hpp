@@ -1,5 +1,5 @@
 #pragma once
-/// Live commands to a running run (PRODUCT.md, WebSocket "Client → server"). Parsed and
+/// Live commands to a running run (README, "WebSocket"). Parsed and
 /// validated at the edge (engine/command_json.hpp); past it only these types.
 
 #include <array>

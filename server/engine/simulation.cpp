@@ -191,7 +191,7 @@ void Simulation::record(double t, const sim::Thrusts& applied, const control::Co
   auto& v = row_.v;
   int k = 0;
   v[k++] = t;
-  // x, y, z, dx, dy, dz, phi, theta, psi, dphi, dtheta, dpsi (PRODUCT.md order)
+  // x, y, z, dx, dy, dz, phi, theta, psi, dphi, dtheta, dpsi (the CSV order)
   for (int i : {sim::kX, sim::kY, sim::kZ, sim::kDx, sim::kDy, sim::kDz, sim::kPhi, sim::kTheta, sim::kPsi,
                 sim::kDphi, sim::kDtheta, sim::kDpsi})
     v[k++] = state_[i];

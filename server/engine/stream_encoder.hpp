@@ -2,7 +2,7 @@
 /// The stream of a live run as the engine sees it: typed messages (hello, frame, event, reply,
 /// end), the StreamEncoder that turns each into the text sent on the wire, and the viewers it
 /// goes to. The engine writes no wire format: `http::JsonStreamEncoder` (http/stream_json.hpp)
-/// writes the WebSocket JSON of PRODUCT.md.
+/// writes the WebSocket JSON the README describes.
 
 #include <cstddef>
 #include <memory>

@@ -6,7 +6,7 @@ namespace octosim::engine {
 
 namespace {
 
-// The columns of MODEL_AND_CONTROL.md's notation: (47) is ẍ = a1 ẋ + b1 u1 + W1, ...,
+// The columns of docs/model.md's notation: (47) is ẍ = a1 ẋ + b1 u1 + W1, ...,
 // φ̈ = ... + b4 u4 + d1; each subsystem of the adaptive controller is ÿ = F + g u, s = ė + c e
 // with e = y − y_d. The README's "Telemetry columns" table says the same, word for word
 // (tests/api/telemetry_columns_test.sh holds the two together).

@@ -1,5 +1,5 @@
 #pragma once
-/// The telemetry row of PRODUCT.md: its columns, and where recorded rows go.
+/// The telemetry row (README, "Telemetry columns"): its columns, and where recorded rows go.
 
 #include <array>
 #include <span>

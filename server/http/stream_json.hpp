@@ -1,5 +1,5 @@
 #pragma once
-/// The WebSocket JSON of a live run (PRODUCT.md, "Server → client"), written from the engine's
+/// The WebSocket JSON of a live run (README, "WebSocket"), written from the engine's
 /// typed messages (engine/stream_encoder.hpp):
 ///   {"type":"hello","run":{...config,"id","status","progress","t"},"columns":[...],
 ///    "history":[[...],...],"events":[{event},...]}

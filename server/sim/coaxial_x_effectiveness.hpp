@@ -1,7 +1,7 @@
 #pragma once
 /// What the coaxial X airframe can do: the mixer A of (49), u = A F, built from rotor geometry.
 ///
-/// Four arms at 45° to body X, each with a counter-rotating coaxial pair (MODEL_AND_CONTROL.md §2):
+/// Four arms at 45° to body X, each with a counter-rotating coaxial pair (docs/model.md §2):
 ///   arm 1 rotors 1,2 front-right; arm 2 rotors 3,4 rear-right; arm 3 rotors 5,6 rear-left;
 ///   arm 4 rotors 7,8 front-left. Rotors 2, 3, 6, 7 spin CW seen from above, the others CCW.
 /// Rows: u3 = ΣF (thrust), u4 = k(F5..F8 − F1..F4) (roll), u5 = k(F3..F6 − F1,F2,F7,F8) (pitch),

@@ -1,5 +1,5 @@
 #pragma once
-/// Wind, gusts and torque disturbances as functions of time (MODEL_AND_CONTROL.md §3, §4).
+/// Wind, gusts and torque disturbances as functions of time (docs/model.md §3, §4).
 ///
 /// W1..W3 by `disturbances.wind`:
 ///   none      0

@@ -1,5 +1,5 @@
 #pragma once
-/// Run metrics accumulated over every control step (PRODUCT.md "Metrics").
+/// Run metrics accumulated over every control step (docs/model.md §10).
 
 #include <array>
 #include <optional>

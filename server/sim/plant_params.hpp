@@ -1,6 +1,6 @@
 #pragma once
 /// Physical parameters of the coaxial octorotor: Table 2 of the paper and the [choice]s of
-/// MODEL_AND_CONTROL.md §3. These struct initializers are the only place the defaults live.
+/// docs/model.md §3. These struct initializers are the only place the defaults live.
 
 namespace octosim::sim {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Reference trajectories: position, velocity and acceleration of x, y, z, ψ at any t
-/// (MODEL_AND_CONTROL.md §4). Every type is C² (quintic blends, smooth envelopes), so the
+/// (docs/model.md §4). Every type is C² (quintic blends, smooth envelopes), so the
 /// controllers' ÿ_d exists everywhere.
 
 #include <array>

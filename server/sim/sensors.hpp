@@ -1,6 +1,6 @@
 #pragma once
 /// What the controller measures: the true state, or with seeded Gaussian noise, a bias and a
-/// delay (MODEL_AND_CONTROL.md §3 `sensors`). Telemetry always keeps the true state.
+/// delay (docs/model.md §3 `sensors`). Telemetry always keeps the true state.
 
 #include <array>
 #include <random>

@@ -5,7 +5,7 @@
 
 namespace octosim::sim {
 
-/// x, ẋ, y, ẏ, z, ż, φ, φ̇, θ, θ̇, ψ, ψ̇ (MODEL_AND_CONTROL.md §1), then the eight rotor
+/// x, ẋ, y, ẏ, z, ż, φ, φ̇, θ, θ̇, ψ, ψ̇ (docs/model.md §1), then the eight rotor
 /// thrusts, which are integrated only with a motor lag (plant.motor_tau > 0).
 enum StateIndex : int {
   kX = 0,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The REST contract of PRODUCT.md: every endpoint and its status codes.
+# The REST contract of api/openapi.yaml: every endpoint and its status codes.
 source "$(dirname "$0")/lib.sh"
 
 web="$TMP/web"

@@ -1,4 +1,4 @@
-// The WebSocket contract of PRODUCT.md: hello → frames → command → ack → end for a live run,
+// The WebSocket contract (README, WebSocket): hello → frames → command → ack → end for a live run,
 // hello + end for a finished one, errors for bad messages, Origin checks, and a slow viewer
 // that reads nothing: the run completes, its frames are dropped (counted in /metrics), the
 // server's memory stays bounded and other viewers keep receiving.

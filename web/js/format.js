@@ -95,7 +95,7 @@ export const kScalars = ['max_tilt', 'min_thrust', 'max_thrust', 'chattering', '
 const byAxis = (lin, ang) => ({ x: lin, y: lin, z: lin, phi: ang, theta: ang, psi: ang });
 
 /**
- * Units of the metrics (PRODUCT.md, Metrics): per metric name; the per-axis ones by axis (m for
+ * Units of the metrics (docs/model.md §10): per metric name; the per-axis ones by axis (m for
  * x, y, z; rad for φ, θ, ψ). '1' is a plain fraction (shown as % by fmtMetric), '' no unit.
  * ĝ is the adaptive estimate of the input gain, in the controller's own units: shown without.
  */

@@ -1,4 +1,4 @@
-// The controller's equations written out (MODEL_AND_CONTROL.md §6–§7: the sliding surface, the
+// The controller's equations written out (docs/model.md §6–§7: the sliding surface, the
 // estimates (29), (30), the control (31), the T1 fuzzy hitting control (8)–(13), the adaptive
 // laws (32)–(35) and their projection), typeset once with KaTeX (vendored: web/vendor/katex),
 // each with the step's numbers beside it. The numbers are the snapshot's; the factors of the laws

@@ -1,5 +1,5 @@
 // The fuzzy arithmetic the controller panel redoes in the browser, from what a snapshot carries
-// (MODEL_AND_CONTROL.md §5): the interval type-2 Gaussian sets of each footprint (to draw them),
+// (docs/model.md §5): the interval type-2 Gaussian sets of each footprint (to draw them),
 // the fuzzy basis vectors ξ at the snapshot's switch points (to show the adaptive laws (32)–(35)
 // with numbers), and the colour scales of the heat maps. The server's numbers are what the panel
 // shows and its data- attributes carry; these are only for drawing and for the laws' factors.

@@ -7,7 +7,7 @@
 // camera.up is +z. Without WebGL the view keeps its state (data-t, data-run, pose, data-failed,
 // data-target, describe(), the screen-reader summary) and says so; the rest of the page works.
 //
-// Airframe (MODEL_AND_CONTROL.md §2): arm 1 rotors 1, 2 front-right (+x, −y); arm 2 rotors 3, 4
+// Airframe (docs/model.md §2): arm 1 rotors 1, 2 front-right (+x, −y); arm 2 rotors 3, 4
 // rear-right; arm 3 rotors 5, 6 rear-left; arm 4 rotors 7, 8 front-left; 2, 3, 6, 7 spin CW seen
 // from above, the others CCW. The odd rotor of each pair is drawn on top.
 //

@@ -1,6 +1,6 @@
 #pragma once
 /// Fixed-size containers shared by the fuzzy systems and their type reducers
-/// (MODEL_AND_CONTROL.md §5). Everything has room for the controller's 7×7 grid, so a control
+/// (docs/model.md §5). Everything has room for the controller's 7×7 grid, so a control
 /// step never allocates; a system with fewer rules uses the first `size` entries.
 
 #include <array>

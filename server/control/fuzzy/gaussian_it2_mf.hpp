@@ -1,6 +1,6 @@
 #pragma once
 /// Interval type-2 Gaussian membership function, (21), with the footprints of uncertainty of
-/// MODEL_AND_CONTROL.md §5 (controller.fou, controller.fou_delta).
+/// docs/model.md §5 (controller.fou, controller.fou_delta).
 
 #include <cmath>
 #include <optional>

@@ -2,7 +2,7 @@
 /// Antecedents of the controller's zero-order TSK IT2 FLS: two inputs, seven interval type-2
 /// Gaussian sets each, a full 7×7 grid of 49 rules, product t-norm, (21)-(23).
 /// The consequents and the type reduction, (24)-(28), are kept apart (TypeReducer): F̂ and ĝ
-/// share these antecedents but not their consequents (MODEL_AND_CONTROL.md §7).
+/// share these antecedents but not their consequents (docs/model.md §7).
 
 #include <array>
 #include <cstddef>

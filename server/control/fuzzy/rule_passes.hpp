@@ -1,6 +1,6 @@
 #pragma once
 /// The branch-free passes over a subsystem's rules that the fast type reduction and the adaptive
-/// laws are made of (MODEL_AND_CONTROL.md §5, §7). Each pass reads the rules once, four at a time
+/// laws are made of (docs/model.md §5, §7). Each pass reads the rules once, four at a time
 /// (simd.hpp), and gives the same bits on either width (tested): a run's numbers do not depend
 /// on the machine it ran on.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// Type-1 fuzzy hitting control, (8)-(13) (MODEL_AND_CONTROL.md §6).
+/// Type-1 fuzzy hitting control, (8)-(13) (docs/model.md §6).
 
 #include <array>
 

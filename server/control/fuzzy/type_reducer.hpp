@@ -1,6 +1,6 @@
 #pragma once
 /// Centre-of-sets type reduction of a zero-order TSK IT2 FLS, (24)-(27)
-/// (MODEL_AND_CONTROL.md §5, controller.type_reduction).
+/// (docs/model.md §5, controller.type_reduction).
 
 #include <memory>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Seeded random inputs for the type-reduction tests: consequents and firing intervals covering
-/// the cases MODEL_AND_CONTROL.md §5 names (ties, all-equal θ, zero firing, one rule firing,
+/// the cases docs/model.md §5 names (ties, all-equal θ, zero firing, one rule firing,
 /// the paper's 0.64 ratio, inputs far from every centre, type-1, tiny weights).
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-/// Checks every type reducer's basis vector must pass (MODEL_AND_CONTROL.md §5): ξ ≥ 0, Σ ξ = 1,
+/// Checks every type reducer's basis vector must pass (docs/model.md §5): ξ ≥ 0, Σ ξ = 1,
 /// y = θᵀ ξ, and each ξ^l within the box any admissible firing vector allows.
 
 #include <gtest/gtest.h>

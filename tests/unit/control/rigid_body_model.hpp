@@ -74,7 +74,7 @@ inline AxisReference smooth_step(double t, double start, double duration, double
   return {to * p, to * dp, to * ddp};
 }
 
-/// The paper-like reference of MODEL_AND_CONTROL.md §4, shortened: z at 0 s, x at 4 s, y at 8 s,
+/// The paper-like reference of docs/model.md §4, shortened: z at 0 s, x at 4 s, y at 8 s,
 /// ψ at 12 s, each a 4 s blend.
 inline Reference step_reference(double t) {
   Reference r;

@@ -47,7 +47,7 @@ TEST(SimulationTest, SameConfigAndSeedGiveIdenticalTelemetry) {
   EXPECT_NE(a.csv, d.csv);  // the seed does reach the sensor noise
 }
 
-// (47)-(49) written again here from MODEL_AND_CONTROL.md, from a row's own columns, so the
+// (47)-(49) written again here from docs/model.md, from a row's own columns, so the
 // recorded telemetry can be checked against the equations independently of the plant's code.
 struct RowModel {
   double m, ix, iy, iz, F[8];
