@@ -36,6 +36,11 @@ find_program(CLANG_FORMAT clang-format)
 add_test(NAME lint.format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/format_test.sh ${CLANG_FORMAT}
                                   ${CMAKE_SOURCE_DIR})
 set_tests_properties(lint.format PROPERTIES LABELS lint)
+# The repository stands alone: no outside document named, every repository path that the docs,
+# the --help texts and the comments name is committed, every cited equation is in docs/model.md.
+add_test(NAME lint.repo_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lint/repo_paths_test.sh ${CMAKE_SOURCE_DIR}
+                                      $<TARGET_FILE:octosim>)
+set_tests_properties(lint.repo_paths PROPERTIES LABELS lint)
 
 # Command-line behaviour (exit codes, determinism), driven through the built binary.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -5,7 +5,9 @@
 #   - every flag of every subcommand's --help is in README.md, and every `--flag` README.md gives
 #     for a subcommand exists in its --help;
 #   - the README's two set-up command lines are there, exactly;
-#   - every docs/img/*.png the README shows is committed.
+#   - the README's example my.json runs with the README's own `octosim run my.json` line.
+# (That every path the README names, its images included, is committed is lint.repo_paths'
+# check, tests/lint/repo_paths_test.sh.)
 # Usage: tests/slow/docs_test.sh [SOURCE_TREE] [OCTOSIM_BINARY]
 set -euo pipefail
 if [ "${OCTOSIM_SLOW:-1}" = 0 ]; then
@@ -52,10 +54,20 @@ for sub in $("$bin" --help | awk '/^Subcommands:/ { on = 1; next } on && NF { pr
     || bad "octosim $sub: README gives ${unknown[*]}, which --help does not know"
 done
 
-mapfile -t imgs < <(grep -oE 'docs/img/[A-Za-z0-9_.-]+\.png' "$readme" | sort -u)
-for i in "${imgs[@]}"; do
-  git -C "$src" ls-files --error-unmatch -- "$i" >/dev/null 2>&1 && ok "$i committed" || bad "$i (shown by the README) is not committed"
-done
+# The first ```json block after the README first names `my.json`, run as the README runs it.
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+awk '/`my\.json`/ { want = 1 } want && /^```json$/ { on = 1; next } on && /^```$/ { exit } on' "$readme" >"$tmp/my.json"
+read -ra cmd < <(grep -m1 -E '^build/octosim run my\.json' "$readme" | sed 's/#.*//') || true
+if [ ! -s "$tmp/my.json" ]; then
+  bad "README shows no \`\`\`json block for my.json"
+elif [ ${#cmd[@]} -eq 0 ]; then
+  bad "README has no line 'build/octosim run my.json ...'"
+elif out=$(abs=$(realpath "$bin") && cd "$tmp" && "$abs" "${cmd[@]:1}" 2>&1 >/dev/null); then
+  ok "README's my.json runs: octosim ${cmd[*]:1}"
+else
+  bad "README's my.json fails with octosim ${cmd[*]:1}: $out"
+fi
 
 echo "docs: $pass passed, $fail failed"
 [ "$fail" = 0 ]
