@@ -39,7 +39,10 @@ collect_help() {
   fi
   printf '%s\n' "$out" >"$tmp/$name --help"
   local sub
-  for sub in $(awk '/^Subcommands:/ { on = 1; next } on && /^[^ ]/ { on = 0 } on && NF { print $1 }' <<<"$out"); do
+  # CLI11 lists a subcommand as "  name   description", or, under a command whose subcommands
+  # print their own options, as "name" alone on its line.
+  for sub in $(awk '/^Subcommands:/ { on = 1; next }
+                    on && (/^  [a-z][a-z0-9_-]*   *[^ ]/ || /^[a-z][a-z0-9_-]*$/) { print $1 }' <<<"$out"); do
     collect_help "$@" "$sub"
   done
 }
