@@ -3,9 +3,10 @@
 # binary (for the --help of every subcommand). Three checks:
 #  (a) no committed file, and no --help text, names a document kept outside the repository (the
 #      names are listed below in pieces, so that this file does not name them itself);
-#  (b) every repository path named in README.md, docs/**.md, the --help texts and the code's
-#      comments (server/ web/ tests/ scripts/ deploy/, CMakeLists.txt, Dockerfile; web/vendor/ is
-#      third-party and left out) is committed: a file, or a folder holding one;
+#  (b) every repository path named in the Markdown documents (README.md, docs/, any other *.md),
+#      the --help texts and the code's comments (server/ web/ tests/ scripts/ deploy/,
+#      CMakeLists.txt, Dockerfile) is committed: a file, or a folder holding one (web/vendor/ is
+#      third-party and left out);
 #  (c) every equation number, "(47)", that those comments or the documentation cite appears in
 #      docs/model.md (a range there, "(56)–(87)", gives every number in it).
 # A path is a token that starts with a top-level folder (server/ web/ docs/ tests/ scripts/ api/
@@ -153,8 +154,7 @@ def comments(path, text):
 CODE_ROOTS = ('server/', 'web/', 'tests/', 'scripts/', 'deploy/')
 code = [f for f in files if (f.startswith(CODE_ROOTS) and not f.startswith('web/vendor/')
                              or f in ('CMakeLists.txt', 'Dockerfile')) and texts.get(f) is not None]
-docs = [f for f in files if (f == 'README.md' or f.startswith('docs/') and f.endswith('.md'))
-        and texts.get(f) is not None]
+docs = [f for f in files if f.endswith('.md') and not f.startswith('web/vendor/') and texts.get(f) is not None]
 code_comments = {f: comments(f, texts[f]) for f in code}
 
 # (b) Repository paths.
