@@ -21,6 +21,7 @@
 set -u
 root=${1:?usage: repo_paths_test.sh SOURCE_TREE OCTOSIM_BINARY}
 bin=${2:?usage: repo_paths_test.sh SOURCE_TREE OCTOSIM_BINARY}
+case $bin in /*) ;; *) bin=$PWD/$bin ;; esac
 cd "$root" || exit 1
 command -v python3 >/dev/null || { echo "FAIL: python3 not found: scripts/install-deps.sh test"; exit 1; }
 [ -x "$bin" ] || { echo "FAIL: $bin is not an executable octosim"; exit 1; }
