@@ -111,9 +111,15 @@ else()
 endif()
 target_compile_definitions(octosim_export PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}")
 
+# Foxglove: the WebSocket protocol's messages and the per-run live feed (the MCAP export's topic
+# messages from the run's stream); nothing of http/, whose FoxgloveSession speaks it.
+octosim_layer(octosim_foxglove foxglove)
+target_link_libraries(octosim_foxglove PUBLIC octosim_service octosim_export nlohmann_json::nlohmann_json
+                      Boost::headers Threads::Threads)
+
 find_package(ZLIB REQUIRED)
 octosim_layer(octosim_http http)
-target_link_libraries(octosim_http PUBLIC octosim_service octosim_export octosim_engine octosim_store ZLIB::ZLIB
+target_link_libraries(octosim_http PUBLIC octosim_foxglove octosim_service octosim_export octosim_engine octosim_store ZLIB::ZLIB
                       Boost::headers Threads::Threads)
 target_compile_definitions(octosim_http PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW BOOST_ASIO_NO_DEPRECATED)
 

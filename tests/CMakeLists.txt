@@ -29,6 +29,7 @@ octosim_unit_tests(service octosim_service)
 octosim_unit_tests(http octosim_http)
 octosim_unit_tests(sweep octosim_sweep)
 octosim_unit_tests(export octosim_export)
+octosim_unit_tests(foxglove octosim_foxglove)
 
 # The committed .clang-format holds for every C++ file. clang-format comes with the test packages
 # (scripts/install-deps.sh test); without it the test fails, saying so.

@@ -69,9 +69,7 @@ class McapFileSink final : public engine::TelemetrySink {
     export_.row(std::span<const double>(r.v.data(), static_cast<std::size_t>(r.size)));
   }
   void finish(const engine::HeadlessResult& r) {
-    std::vector<export_::RunEvent> events;
-    for (const auto& e : r.events) events.push_back({e.t, e.kind, e.detail});
-    export_.add_events(std::move(events));
+    export_.add_events(r.events);
     export_.finish(octosim::to_string(r.outcome.status), engine::metrics_to_json(r.metrics));
     out_.flush();
     if (!out_) throw std::runtime_error("cannot write " + path_);
@@ -219,6 +217,7 @@ int cmd_run(const RunOptions& opts) {
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     info.columns = columns;
     info.plant = cfg.plant;
+    info.grid = {cfg.dt_control, cfg.record_every};
     sinks.push_back(
         (mcap = std::make_unique<McapFileSink>(opts.mcap_path, std::move(info), mcap_options)).get());
   }

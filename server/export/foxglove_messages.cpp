@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "engine/telemetry.hpp"
+#include "export/foxglove_schemas.hpp"
 #include "sim/coaxial_x_effectiveness.hpp"
 
 namespace octosim::export_ {
@@ -13,167 +14,6 @@ namespace octosim::export_ {
 namespace {
 
 using ojson = nlohmann::ordered_json;
-
-// ---- The foxglove.* JSON schemas, built from their parts ----
-
-ojson number() {
-  return {{"type", "number"}};
-}
-ojson object(const char* title, ojson properties, std::vector<std::string> required) {
-  ojson o;
-  if (title) o["title"] = title;
-  o["type"] = "object";
-  o["properties"] = std::move(properties);
-  o["required"] = std::move(required);
-  return o;
-}
-ojson array_of(ojson items) {
-  return {{"type", "array"}, {"items", std::move(items)}};
-}
-ojson time_schema() {
-  return {{"type", "object"},
-          {"title", "time"},
-          {"properties",
-           {{"sec", {{"type", "integer"}, {"minimum", 0}}},
-            {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
-}
-ojson duration_schema() {
-  return {{"type", "object"},
-          {"title", "duration"},
-          {"properties",
-           {{"sec", {{"type", "integer"}}},
-            {"nsec", {{"type", "integer"}, {"minimum", 0}, {"maximum", 999999999}}}}}};
-}
-ojson enumeration(const char* title, const std::vector<std::string>& names) {
-  ojson one_of = ojson::array();
-  for (std::size_t i = 0; i < names.size(); ++i) one_of.push_back({{"title", names[i]}, {"const", i}});
-  return {{"title", title}, {"oneOf", one_of}};
-}
-ojson xyz(const char* title) {
-  return object(title, {{"x", number()}, {"y", number()}, {"z", number()}}, {"x", "y", "z"});
-}
-ojson quaternion() {
-  return object("foxglove.Quaternion", {{"x", number()}, {"y", number()}, {"z", number()}, {"w", number()}},
-                {"x", "y", "z", "w"});
-}
-ojson color() {
-  return object("foxglove.Color", {{"r", number()}, {"g", number()}, {"b", number()}, {"a", number()}},
-                {"r", "g", "b", "a"});
-}
-ojson pose() {
-  return object("foxglove.Pose", {{"position", xyz("foxglove.Vector3")}, {"orientation", quaternion()}},
-                {"position", "orientation"});
-}
-ojson index_array() {
-  return array_of({{"type", "integer"}, {"minimum", 0}});
-}
-
-ojson frame_transforms_schema() {
-  ojson transform = object("foxglove.FrameTransform",
-                           {{"timestamp", time_schema()},
-                            {"parent_frame_id", {{"type", "string"}}},
-                            {"child_frame_id", {{"type", "string"}}},
-                            {"translation", xyz("foxglove.Vector3")},
-                            {"rotation", quaternion()}},
-                           {"timestamp", "parent_frame_id", "child_frame_id", "translation", "rotation"});
-  return object("foxglove.FrameTransforms", {{"transforms", array_of(transform)}}, {"transforms"});
-}
-
-ojson scene_update_schema() {
-  const ojson str = {{"type", "string"}};
-  const ojson boolean = {{"type", "boolean"}};
-  ojson deletion = object("foxglove.SceneEntityDeletion",
-                          {{"timestamp", time_schema()},
-                           {"type", enumeration("foxglove.SceneEntityDeletionType", {"MATCHING_ID", "ALL"})},
-                           {"id", str}},
-                          {"timestamp", "type", "id"});
-  ojson arrow = object("foxglove.ArrowPrimitive",
-                       {{"pose", pose()},
-                        {"shaft_length", number()},
-                        {"shaft_diameter", number()},
-                        {"head_length", number()},
-                        {"head_diameter", number()},
-                        {"color", color()}},
-                       {"pose", "shaft_length", "shaft_diameter", "head_length", "head_diameter", "color"});
-  auto sized = [&](const char* title) {
-    return object(title, {{"pose", pose()}, {"size", xyz("foxglove.Vector3")}, {"color", color()}},
-                  {"pose", "size", "color"});
-  };
-  ojson cylinder = object("foxglove.CylinderPrimitive",
-                          {{"pose", pose()},
-                           {"size", xyz("foxglove.Vector3")},
-                           {"bottom_scale", number()},
-                           {"top_scale", number()},
-                           {"color", color()}},
-                          {"pose", "size", "bottom_scale", "top_scale", "color"});
-  ojson line =
-      object("foxglove.LinePrimitive",
-             {{"type", enumeration("foxglove.LineType", {"LINE_STRIP", "LINE_LOOP", "LINE_LIST"})},
-              {"pose", pose()},
-              {"thickness", number()},
-              {"scale_invariant", boolean},
-              {"points", array_of(xyz("foxglove.Point3"))},
-              {"color", color()},
-              {"colors", array_of(color())},
-              {"indices", index_array()}},
-             {"type", "pose", "thickness", "scale_invariant", "points", "color", "colors", "indices"});
-  ojson triangles = object("foxglove.TriangleListPrimitive",
-                           {{"pose", pose()},
-                            {"points", array_of(xyz("foxglove.Point3"))},
-                            {"color", color()},
-                            {"colors", array_of(color())},
-                            {"indices", index_array()}},
-                           {"pose", "points", "color", "colors", "indices"});
-  ojson text = object("foxglove.TextPrimitive",
-                      {{"pose", pose()},
-                       {"billboard", boolean},
-                       {"font_size", number()},
-                       {"scale_invariant", boolean},
-                       {"color", color()},
-                       {"text", str}},
-                      {"pose", "billboard", "font_size", "scale_invariant", "color", "text"});
-  ojson model = object("foxglove.ModelPrimitive",
-                       {{"pose", pose()},
-                        {"scale", xyz("foxglove.Vector3")},
-                        {"color", color()},
-                        {"override_color", boolean},
-                        {"url", str},
-                        {"media_type", str},
-                        {"data", {{"type", "string"}, {"contentEncoding", "base64"}}}},
-                       {"pose", "scale", "color", "override_color", "url", "media_type", "data"});
-  ojson kv = object("foxglove.KeyValuePair", {{"key", str}, {"value", str}}, {"key", "value"});
-  ojson entity = object("foxglove.SceneEntity",
-                        {{"timestamp", time_schema()},
-                         {"frame_id", str},
-                         {"id", str},
-                         {"lifetime", duration_schema()},
-                         {"frame_locked", boolean},
-                         {"metadata", array_of(kv)},
-                         {"arrows", array_of(arrow)},
-                         {"cubes", array_of(sized("foxglove.CubePrimitive"))},
-                         {"spheres", array_of(sized("foxglove.SpherePrimitive"))},
-                         {"cylinders", array_of(cylinder)},
-                         {"lines", array_of(line)},
-                         {"triangles", array_of(triangles)},
-                         {"texts", array_of(text)},
-                         {"models", array_of(model)}},
-                        {"timestamp", "frame_id", "id", "lifetime", "frame_locked", "metadata", "arrows",
-                         "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"});
-  return object("foxglove.SceneUpdate", {{"deletions", array_of(deletion)}, {"entities", array_of(entity)}},
-                {"deletions", "entities"});
-}
-
-ojson log_schema() {
-  return object(
-      "foxglove.Log",
-      {{"timestamp", time_schema()},
-       {"level", enumeration("foxglove.LogLevel", {"UNKNOWN", "DEBUG", "INFO", "WARNING", "ERROR", "FATAL"})},
-       {"message", {{"type", "string"}}},
-       {"name", {{"type", "string"}}},
-       {"file", {{"type", "string"}}},
-       {"line", {{"type", "integer"}, {"minimum", 0}}}},
-      {"timestamp", "level", "message", "name", "file", "line"});
-}
 
 const std::string kWorld = "world";
 
@@ -293,16 +133,38 @@ const std::vector<GroupDef>& group_defs() {
 
 }  // namespace
 
-std::string foxglove_schema(std::string_view name) {
-  if (name == "foxglove.FrameTransforms") return frame_transforms_schema().dump();
-  if (name == "foxglove.SceneUpdate") return scene_update_schema().dump();
-  if (name == "foxglove.Log") return log_schema().dump();
-  throw std::invalid_argument("no schema " + std::string(name));
+long long RowGrid::index(double t) const {
+  return std::llround(t / (dt_control * record_every));
 }
 
+double RowGrid::last_row_t(double sim_time) const {
+  // Steps 0 .. steps-1 were flown; the row of step k is recorded when k is a multiple of
+  // record_every, at t = k · dt_control (the same product the simulation forms).
+  const long long steps = std::llround(sim_time / dt_control);
+  if (steps <= 0) return 0.0;
+  const long long step = (steps - 1) / record_every * record_every;
+  return static_cast<double>(step) * dt_control;
+}
+
+namespace {
+long long rows_per(double period, const RowGrid& g) {
+  return std::max<long long>(1, std::llround(period / (g.dt_control * g.record_every)));
+}
+}  // namespace
+
 FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, const sim::PlantParams& plant,
-                                   std::string frame_prefix)
-    : columns_(columns), plant_(plant), base_frame_(frame_prefix + "base_link"), frame_prefix_(frame_prefix) {
+                                   RowGrid grid, RowFeed feed, std::string frame_prefix)
+    : columns_(columns),
+      plant_(plant),
+      base_frame_(frame_prefix + "base_link"),
+      frame_prefix_(frame_prefix),
+      grid_(grid),
+      feed_(feed),
+      scene_rows_(rows_per(kScenePeriod, grid)),
+      path_rows_(rows_per(kPathPointPeriod, grid)),
+      last_path_n_(-path_rows_) {
+  if (!(grid.dt_control > 0) || grid.record_every < 1)
+    throw std::invalid_argument("the row grid needs dt_control > 0 and record_every >= 1");
   auto index = [&](std::string_view n) {
     const auto it = std::find(columns_.begin(), columns_.end(), n);
     if (it == columns_.end()) throw std::invalid_argument("telemetry has no column " + std::string(n));
@@ -346,14 +208,14 @@ FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, cons
       required.emplace_back(col.name);
     }
     if (d.topic == Topic::navigation && g.columns.size() == 1) continue;  // a run without an estimator
-    ojson schema = object(d.schema_name, props, required);
+    ojson schema = schema_object(d.schema_name, props, required);
     schema["description"] = d.title;
     schema["additionalProperties"] = false;
     topics_.push_back({d.topic, d.name, d.schema_name, schema.dump()});
     groups_.push_back(std::move(g));
   }
   topics_.push_back({Topic::events, "/events", "foxglove.Log", foxglove_schema("foxglove.Log")});
-  ojson metrics = object(
+  ojson metrics = schema_object(
       "octosim.Metrics",
       {{"run", {{"type", "object"}, {"description", "id, name, scenario, controller and status of the run"}}},
        {"metrics",
@@ -397,28 +259,30 @@ std::string FoxgloveMessages::transforms(std::span<const double> row, std::uint6
   return out;
 }
 
-std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t time_ns) {
-  std::string out;
-  out.reserve(4096 + 60 * (flown_.size() + reference_.size()));
-  auto entity_head = [&](const std::string& frame, const std::string& id, bool frame_locked) {
-    out += "{\"timestamp\":";
-    time_json(out, time_ns);
-    out += ",\"frame_id\":\"";
-    out += frame;
-    out += "\",\"id\":";
-    json_string(out, id);
-    out += ",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":";
-    out += frame_locked ? "true" : "false";
-    out += ",\"metadata\":[],\"arrows\":[]";
-  };
-  auto entity_tail = [&](bool spheres_cylinders_done) {
-    if (!spheres_cylinders_done) out += ",\"spheres\":[],\"cylinders\":[]";
-    out += ",\"triangles\":[],\"texts\":[],\"models\":[]}";
-  };
+namespace {
+void entity_head(std::string& out, std::uint64_t time_ns, const std::string& frame, const std::string& id,
+                 bool frame_locked) {
+  out += "{\"timestamp\":";
+  time_json(out, time_ns);
+  out += ",\"frame_id\":\"";
+  out += frame;
+  out += "\",\"id\":";
+  json_string(out, id);
+  out += ",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":";
+  out += frame_locked ? "true" : "false";
+  out += ",\"metadata\":[],\"arrows\":[]";
+}
+void entity_tail(std::string& out) {
+  out += ",\"triangles\":[],\"texts\":[],\"models\":[]}";
+}
+}  // namespace
 
+std::string FoxgloveMessages::vehicle(std::span<const double> row, std::uint64_t time_ns) const {
+  std::string out;
+  out.reserve(4096);
   out += "{\"deletions\":[],\"entities\":[";
-  // The vehicle, in base_link: a body, four arms, eight rotors coloured by thrust.
-  entity_head(base_frame_, "vehicle", true);
+  // In base_link: a body, four arms, eight rotors coloured by thrust.
+  entity_head(out, time_ns, base_frame_, "vehicle", true);
   out += ",\"cubes\":[";
   out += "{\"pose\":";
   pose_json(out, 0, 0, 0, kIdentity);
@@ -451,14 +315,20 @@ std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t t
     out += '}';
   }
   out += "],\"lines\":[]";
-  entity_tail(true);
+  entity_tail(out);
+  out += "]}";
+  return out;
+}
 
-  // The paths since the last update, in world: each update adds its piece under its own id.
+std::string FoxgloveMessages::paths(std::uint64_t time_ns, long long block) const {
+  std::string out;
+  out.reserve(512 + 60 * (flown_.size() + reference_.size()));
+  out += "{\"deletions\":[],\"entities\":[";
+  // In world: each scene row adds its piece under its own id (the block's number), so a viewer
+  // keeps the whole path and the live feed names a piece as the file does.
   auto path = [&](const char* id, const std::vector<std::array<double, 3>>& points, double r, double g,
                   double b) {
-    if (points.size() < 2) return;
-    out += ',';
-    entity_head(kWorld, std::string(id) + "/" + std::to_string(scene_count_), false);
+    entity_head(out, time_ns, kWorld, std::string(id) + "/" + std::to_string(block), false);
     out += ",\"cubes\":[],\"spheres\":[],\"cylinders\":[],\"lines\":[{\"type\":0,\"pose\":";
     pose_json(out, 0, 0, 0, kIdentity);
     out += ",\"thickness\":";
@@ -471,33 +341,46 @@ std::string FoxgloveMessages::scene(std::span<const double> row, std::uint64_t t
     out += "],\"color\":";
     rgba(out, r, g, b, 1);
     out += ",\"colors\":[],\"indices\":[]}]";
-    entity_tail(true);
+    entity_tail(out);
   };
   path("flown_path", flown_, 1.0, 0.55, 0.0);
+  out += ',';
   path("reference_path", reference_, 0.1, 0.7, 0.2);
   out += "]}";
-  ++scene_count_;
   return out;
 }
 
+bool FoxgloveMessages::starts_block(long long n, long long rows_per_block) const {
+  // live: as the file of every recorded row decides; file: the first row it has of the block.
+  if (feed_ == RowFeed::live) return n % rows_per_block == 0;
+  return prev_n_ < 0 || n / rows_per_block != prev_n_ / rows_per_block;
+}
+
 void FoxgloveMessages::row(std::span<const double> row, std::uint64_t time_ns, const Emit& emit) {
-  const double t = row[static_cast<std::size_t>(i_t_)];
+  const long long n = grid_.index(row[static_cast<std::size_t>(i_t_)]);
   const bool pose_ok = std::isfinite(row[i_x_]) && std::isfinite(row[i_y_]) && std::isfinite(row[i_z_]) &&
                        std::isfinite(row[i_phi_]) && std::isfinite(row[i_theta_]) &&
                        std::isfinite(row[i_psi_]);
-  const bool scene_due = t >= next_scene_t_;
-  if (pose_ok && t >= next_path_t_) {
-    flown_.push_back({row[i_x_], row[i_y_], row[i_z_]});
-    reference_.push_back({row[i_xd_], row[i_yd_], row[i_zd_]});
-    next_path_t_ = t + kPathPointPeriod * (1 - 1e-9);
+  const bool scene_row = starts_block(n, scene_rows_);
+  if (starts_block(n, path_rows_)) {
+    if (feed_ == RowFeed::live && n - last_path_n_ != path_rows_) piece_whole_ = false;  // one did not come
+    last_path_n_ = n;
+    if (pose_ok) {
+      flown_.push_back({row[i_x_], row[i_y_], row[i_z_]});
+      reference_.push_back({row[i_xd_], row[i_yd_], row[i_zd_]});
+    }
   }
-  if (pose_ok) emit(Topic::tf, transforms(row, time_ns, scene_due));
-  if (pose_ok && scene_due) {
-    emit(Topic::scene, scene(row, time_ns));
+  prev_n_ = n;
+  if (pose_ok) emit(Topic::tf, transforms(row, time_ns, scene_row));
+  if (pose_ok && scene_row) {
+    emit(Topic::scene, vehicle(row, time_ns));
+    // The piece's last point is this block's first path point (the one at or before this row).
+    const bool ends_here = feed_ == RowFeed::file || last_path_n_ == n / path_rows_ * path_rows_;
+    if (piece_whole_ && ends_here && flown_.size() >= 2) emit(Topic::scene, paths(time_ns, n / scene_rows_));
     // The next piece starts where this one ended, so the pieces join.
     if (!flown_.empty()) flown_.erase(flown_.begin(), flown_.end() - 1);
     if (!reference_.empty()) reference_.erase(reference_.begin(), reference_.end() - 1);
-    next_scene_t_ = t + kScenePeriod * (1 - 1e-9);
+    piece_whole_ = ends_here;
   }
   std::string out;
   for (const Group& g : groups_) {
@@ -515,7 +398,7 @@ void FoxgloveMessages::row(std::span<const double> row, std::uint64_t time_ns, c
   }
 }
 
-std::string FoxgloveMessages::event(const RunEvent& e, std::uint64_t time_ns) const {
+std::string FoxgloveMessages::event(const engine::FlightEvent& e, std::uint64_t time_ns) const {
   std::string out = "{\"timestamp\":";
   time_json(out, time_ns);
   out += ",\"level\":";

@@ -22,17 +22,11 @@ McapRunInfo run_info(const store::RunRecord& record) {
     info.plant.arm = p.value("arm", info.plant.arm);
     info.plant.thrust_max = p.value("thrust_max", info.plant.thrust_max);
   }
+  if (record.config.is_object()) {
+    info.grid.dt_control = record.config.value("dt_control", info.grid.dt_control);
+    info.grid.record_every = record.config.value("record_every", info.grid.record_every);
+  }
   return info;
-}
-
-RunEvent run_event(const store::EventRecord& event) {
-  RunEvent e;
-  e.t = event.t;
-  e.kind = event.kind;
-  e.detail = event.detail.is_string()
-                 ? event.detail.get<std::string>()
-                 : event.detail.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  return e;
 }
 
 namespace {
@@ -63,8 +57,10 @@ McapWriterOptions writer_options(const McapExportOptions& o) {
 
 McapRunExport::McapRunExport(McapRunInfo info, const McapExportOptions& options, ByteSink sink)
     : info_(std::move(info)),
+      t_from_(options.t_from),
+      t_to_(options.t_to),
       writer_(writer_options(options), std::move(sink)),
-      messages_(info_.columns, info_.plant) {
+      messages_(info_.columns, info_.plant, info_.grid) {
   for (const TopicSpec& t : messages_.topics()) {
     const auto schema = writer_.add_schema(t.schema_name, "jsonschema", t.schema);
     const auto idx = static_cast<std::size_t>(t.topic);
@@ -73,19 +69,21 @@ McapRunExport::McapRunExport(McapRunInfo info, const McapExportOptions& options,
   }
 }
 
-void McapRunExport::add_events(std::vector<RunEvent> events) {
+void McapRunExport::add_events(const std::vector<engine::FlightEvent>& events) {
   events_.erase(events_.begin(), events_.begin() + static_cast<std::ptrdiff_t>(next_event_));
   next_event_ = 0;
-  for (auto& e : events) events_.push_back(std::move(e));
+  for (const auto& e : events)
+    if (e.t >= t_from_ && e.t <= t_to_) events_.push_back(e);
   std::stable_sort(events_.begin(), events_.end(),
-                   [](const RunEvent& a, const RunEvent& b) { return a.t < b.t; });
+                   [](const engine::FlightEvent& a, const engine::FlightEvent& b) { return a.t < b.t; });
 }
 
 void McapRunExport::write_events_until(double t) {
   for (; next_event_ < events_.size() && events_[next_event_].t <= t; ++next_event_) {
-    const RunEvent& e = events_[next_event_];
+    const engine::FlightEvent& e = events_[next_event_];
     const auto ns = log_time_ns(info_.start_unix_s, e.t);
     writer_.write_message(channel_[static_cast<std::size_t>(Topic::events)], ns, ns, messages_.event(e, ns));
+    last_t_ = std::max(last_t_.value_or(e.t), e.t);
   }
 }
 
@@ -111,7 +109,8 @@ void McapRunExport::finish(const std::string& status, const nlohmann::json& metr
                            {"scenario", info_.scenario},
                            {"controller", info_.controller},
                            {"status", status}};
-  const auto ns = log_time_ns(info_.start_unix_s, last_t_);
+  const double t = last_t_.value_or(std::max(t_from_, 0.0));
+  const auto ns = log_time_ns(info_.start_unix_s, t);
   writer_.write_message(channel_[static_cast<std::size_t>(Topic::metrics)], ns, ns,
                         messages_.metrics(run, metrics));
   writer_.finish();

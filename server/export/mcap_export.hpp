@@ -8,11 +8,20 @@
 /// on the command line. publish_time is the same (the simulation publishes as it steps), and
 /// the foxglove.* messages' `timestamp` fields carry it too. So a viewer's clock shows when the
 /// run flew, and subtracting the first message's time gives the simulated time (also the `t`
-/// field of the octosim.* messages). /metrics is stamped with the last row's time.
+/// field of the octosim.* messages).
+///
+/// /metrics is the file's last message, stamped with the latest time before it: the last row's
+/// t, or a later event's (a run that diverged between two recorded rows). A slice (from, to)
+/// holds the rows and the events within [from, to] only, so its /metrics is stamped at the end
+/// of what the slice holds (its last row's t, or a later event's), never outside [from, to]; a
+/// slice with no row and no event stamps it at max(from, 0). Every log time in a file is then
+/// in order: each event before the first row at or after its t, /metrics last.
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -29,11 +38,11 @@ struct McapRunInfo {
   double start_unix_s = 0.0;         // the wall-clock start [s since the epoch]
   std::vector<std::string> columns;  // the telemetry columns, in row order
   sim::PlantParams plant;            // arm and thrust_max draw the vehicle
+  RowGrid grid;                      // dt_control and record_every: where the scene rows are
 };
 
-/// The run's start, plant and columns from its stored record.
+/// The run's start, plant, row grid and columns from its stored record.
 McapRunInfo run_info(const store::RunRecord& record);
-RunEvent run_event(const store::EventRecord& event);
 
 /// round(start_unix_s · 1e9) + round(t · 1e9) [ns] (each term 0 if negative): summed in
 /// integers, so the simulated time keeps its nanoseconds (a double of the sum would keep
@@ -44,6 +53,9 @@ struct McapExportOptions {
   McapCompression compression = McapCompression::none;
   std::size_t chunk_size = std::size_t{1} << 20;
   std::string profile;  // the Header's: "" or "foxglove" (mcap_profile_valid)
+  /// The slice of simulated time the rows given come from [s]: events outside it are left out.
+  double t_from = -std::numeric_limits<double>::infinity();
+  double t_to = std::numeric_limits<double>::infinity();
 };
 
 /// The Header profiles an export may name: "" (none) and "foxglove" (Foxglove's JSON schemas).
@@ -54,8 +66,8 @@ class McapRunExport {
   McapRunExport(McapRunInfo info, const McapExportOptions& options, ByteSink sink);
 
   /// Events (any order) to write among the rows, each before the first row at or after its t;
-  /// those left at finish() are written then.
-  void add_events(std::vector<RunEvent> events);
+  /// those left at finish() are written then. Those outside [t_from, t_to] are left out.
+  void add_events(const std::vector<engine::FlightEvent>& events);
   void row(std::span<const double> row);
   void rows(const store::TelemetryChunk& chunk);
   /// Writes the remaining events and /metrics ({"run": ..., "metrics": metrics or null}), then
@@ -69,12 +81,13 @@ class McapRunExport {
   void write_events_until(double t);
 
   McapRunInfo info_;
+  double t_from_, t_to_;
   McapWriter writer_;
   FoxgloveMessages messages_;
-  std::vector<std::uint16_t> channel_;  // by Topic
-  std::vector<RunEvent> events_;        // sorted by t, from next_event_
+  std::vector<std::uint16_t> channel_;       // by Topic
+  std::vector<engine::FlightEvent> events_;  // sorted by t, from next_event_
   std::size_t next_event_ = 0;
-  double last_t_ = 0.0;
+  std::optional<double> last_t_;  // of the last message written
   std::uint64_t rows_ = 0;
 };
 

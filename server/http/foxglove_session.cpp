@@ -89,17 +89,19 @@ void FoxgloveSession::post_going_away() {
 
 // --- The feeds' calls (their strands) ------------------------------------------------------------
 
-void FoxgloveSession::feed_open(std::shared_ptr<const FoxgloveFeedInfo> info) {
+void FoxgloveSession::feed_open(std::shared_ptr<const foxglove::FoxgloveFeedInfo> info) {
   net::post(ws_.get_executor(), [self = shared_from_this(), info = std::move(info)] { self->on_open(info); });
 }
 
-void FoxgloveSession::feed_batch(const std::string& run_id, std::shared_ptr<const FoxgloveBatch> batch) {
+void FoxgloveSession::feed_batch(const std::string& run_id,
+                                 std::shared_ptr<const foxglove::FoxgloveBatch> batch) {
   net::post(ws_.get_executor(), [self = shared_from_this(), run_id, batch = std::move(batch)] {
     self->on_batch(run_id, *batch);
   });
 }
 
-void FoxgloveSession::feed_closed(const std::string& run_id, FeedEnd why, const std::string& status) {
+void FoxgloveSession::feed_closed(const std::string& run_id, foxglove::FeedEnd why,
+                                  const std::string& status) {
   net::post(ws_.get_executor(),
             [self = shared_from_this(), run_id, why, status] { self->on_closed(run_id, why, status); });
 }
@@ -153,7 +155,7 @@ void FoxgloveSession::on_accept(beast::error_code ec) {
   do_read();
 }
 
-void FoxgloveSession::on_open(std::shared_ptr<const FoxgloveFeedInfo> info) {
+void FoxgloveSession::on_open(std::shared_ptr<const foxglove::FoxgloveFeedInfo> info) {
   if (closing_) return;
   auto it = runs_.find(info->run_id);
   if (it == runs_.end() || it->second.advertised) return;
@@ -174,19 +176,19 @@ void FoxgloveSession::on_open(std::shared_ptr<const FoxgloveFeedInfo> info) {
   send_text(fg::advertise(list));
 }
 
-void FoxgloveSession::on_closed(const std::string& run_id, FeedEnd why, const std::string& status) {
+void FoxgloveSession::on_closed(const std::string& run_id, foxglove::FeedEnd why, const std::string& status) {
   if (closing_) return;
   if (!all_runs()) {
     if (!opened_) {
-      if (why == FeedEnd::not_found) return refuse(404, "no run with this id");
-      if (why == FeedEnd::not_live)
+      if (why == foxglove::FeedEnd::not_found) return refuse(404, "no run with this id");
+      if (why == foxglove::FeedEnd::not_live)
         return refuse(409, "run " + run_id + " is not live (" + status +
                                "): open its file instead, GET /api/runs/" + run_id +
                                "/telemetry?format=mcap");
       return refuse(500, "internal error");
     }
     // The channels stay (the viewer keeps what it has); the run says how it ended.
-    if (why == FeedEnd::ended)
+    if (why == foxglove::FeedEnd::ended)
       send_status(fg::StatusLevel::info, "run " + run_id + " " + status + "; its file: GET /api/runs/" +
                                              run_id + "/telemetry?format=mcap");
     return stop_following();
@@ -242,12 +244,12 @@ void FoxgloveSession::stop_following() {
 
 // --- Messages ------------------------------------------------------------------------------------
 
-void FoxgloveSession::on_batch(const std::string& run_id, const FoxgloveBatch& batch) {
+void FoxgloveSession::on_batch(const std::string& run_id, const foxglove::FoxgloveBatch& batch) {
   if (closing_ || !opened_) return;
   auto it = runs_.find(run_id);
   if (it == runs_.end()) return;
   const auto& by_topic = it->second.channel_of_topic;
-  for (const FoxgloveMessage& m : batch.messages) {
+  for (const foxglove::FoxgloveMessage& m : batch.messages) {
     auto ch = by_topic.find(static_cast<int>(m.topic));
     if (ch == by_topic.end()) continue;
     auto c = channels_.find(ch->second);

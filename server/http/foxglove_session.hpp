@@ -20,14 +20,14 @@
 #include <set>
 #include <string>
 
-#include "http/foxglove_feed.hpp"
-#include "http/foxglove_protocol.hpp"
+#include "foxglove/foxglove_feed.hpp"
+#include "foxglove/foxglove_protocol.hpp"
 #include "http/session_shared.hpp"
 
 namespace octosim::http {
 
 class FoxgloveSession : public ClosableSession,
-                        public FoxgloveListener,
+                        public foxglove::FoxgloveListener,
                         public std::enable_shared_from_this<FoxgloveSession> {
  public:
   /// `run_id` empty: every live run. `subprotocol`: the one chosen from the client's offer.
@@ -38,9 +38,9 @@ class FoxgloveSession : public ClosableSession,
   void run(bhttp::request<bhttp::string_body> req);
   void post_going_away() override;
 
-  void feed_open(std::shared_ptr<const FoxgloveFeedInfo> info) override;
-  void feed_batch(const std::string& run_id, std::shared_ptr<const FoxgloveBatch> batch) override;
-  void feed_closed(const std::string& run_id, FeedEnd why, const std::string& status) override;
+  void feed_open(std::shared_ptr<const foxglove::FoxgloveFeedInfo> info) override;
+  void feed_batch(const std::string& run_id, std::shared_ptr<const foxglove::FoxgloveBatch> batch) override;
+  void feed_closed(const std::string& run_id, foxglove::FeedEnd why, const std::string& status) override;
 
  private:
   struct Out {
@@ -50,7 +50,7 @@ class FoxgloveSession : public ClosableSession,
     std::shared_ptr<const std::string> body;  // a MessageData's payload
   };
   struct RunChannels {
-    std::shared_ptr<FoxgloveFeed> feed;
+    std::shared_ptr<foxglove::FoxgloveFeed> feed;
     std::map<int, std::uint32_t> channel_of_topic;  // by export_::Topic
     bool advertised = false;
   };
@@ -63,9 +63,9 @@ class FoxgloveSession : public ClosableSession,
   void accept();
   void refuse(int status, std::string detail);
   void on_accept(beast::error_code ec);
-  void on_open(std::shared_ptr<const FoxgloveFeedInfo> info);
-  void on_batch(const std::string& run_id, const FoxgloveBatch& batch);
-  void on_closed(const std::string& run_id, FeedEnd why, const std::string& status);
+  void on_open(std::shared_ptr<const foxglove::FoxgloveFeedInfo> info);
+  void on_batch(const std::string& run_id, const foxglove::FoxgloveBatch& batch);
+  void on_closed(const std::string& run_id, foxglove::FeedEnd why, const std::string& status);
   void poll_runs();
   void follow(const std::string& run_id);
   void forget(const std::string& run_id, bool unadvertise_channels);

@@ -5,7 +5,7 @@
 #include <boost/asio/write.hpp>
 
 #include "engine/internals.hpp"
-#include "http/foxglove_protocol.hpp"
+#include "foxglove/foxglove_protocol.hpp"
 #include "http/foxglove_session.hpp"
 #include "http/problem.hpp"
 #include "http/stream_session.hpp"

@@ -6,7 +6,7 @@
 #include <thread>
 #include <vector>
 
-#include "http/foxglove_feed.hpp"
+#include "foxglove/foxglove_feed.hpp"
 #include "http/listener.hpp"
 #include "http/session_shared.hpp"
 #include "http/stream_session.hpp"
@@ -23,7 +23,7 @@ struct Server::Impl {
       : ioc(std::max(1, o.io_threads)),
         shared(std::make_shared<Shared>(std::move(o), api)),
         signals(ioc, SIGINT, SIGTERM) {
-    shared->foxglove = std::make_unique<FoxgloveFeeds>(ioc.get_executor(), api.service());
+    shared->foxglove = std::make_unique<foxglove::FoxgloveFeeds>(ioc.get_executor(), api.service());
   }
 
   net::io_context ioc;

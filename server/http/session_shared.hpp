@@ -14,6 +14,10 @@
 #include "http/api.hpp"
 #include "http/server.hpp"
 
+namespace octosim::foxglove {
+class FoxgloveFeeds;
+}  // namespace octosim::foxglove
+
 namespace octosim::http {
 
 namespace beast = boost::beast;
@@ -21,8 +25,6 @@ namespace bhttp = beast::http;
 namespace websocket = beast::websocket;
 namespace net = boost::asio;
 using tcp = net::ip::tcp;
-
-class FoxgloveFeeds;
 
 /// A WebSocket session the server closes with "going away" when it stops.
 class ClosableSession {
@@ -39,7 +41,7 @@ struct Shared {
   std::atomic<int> ws_slots{0};  // reserved at upgrade, released when the session goes
   std::mutex mutex;
   std::unordered_map<const void*, std::weak_ptr<ClosableSession>> streams;  // every open WebSocket
-  std::unique_ptr<FoxgloveFeeds> foxglove;  // the live runs followed by Foxglove viewers
+  std::unique_ptr<foxglove::FoxgloveFeeds> foxglove;  // the live runs followed by Foxglove viewers
 
   Shared(ServerOptions o, Api& a);
   ~Shared();

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "http/text_util.hpp"
+#include "service/run_recorder.hpp"
 
 namespace octosim::http {
 
@@ -99,9 +100,9 @@ McapTelemetryBody::McapTelemetryBody(service::RunService& service,
           options, [this](std::string_view bytes) { out_.append(bytes); }),
       status_(to_string(run.run.record.status)),
       metrics_(run.run.record.metrics.value_or(nlohmann::json())) {
-  std::vector<export_::RunEvent> events;
-  for (const auto& e : run.events) events.push_back(export_::run_event(e));
-  export_.add_events(std::move(events));
+  std::vector<engine::FlightEvent> events;
+  for (const auto& e : run.events) events.push_back(service::to_flight_event(e));
+  export_.add_events(events);
 }
 
 void McapTelemetryBody::pull(Piece piece) {

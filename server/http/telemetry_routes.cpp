@@ -66,6 +66,9 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
       tq.every = static_cast<std::size_t>(*v);
     }
     if (mcap) {
+      // The slice's events only (export/mcap_export.hpp: /metrics at the end of the slice).
+      mcap_options.t_from = tq.t_from;
+      mcap_options.t_to = tq.t_to;
       // The record and events first (start time, plant, status, metrics), then the rows.
       return ctx.service.get(id, [&service = ctx.service, id, tq, mcap_options,
                                   done](service::Outcome<service::RunDetail> run) {

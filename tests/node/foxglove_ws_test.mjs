@@ -29,6 +29,8 @@ if (!octosim || !root) {
 const require = createRequire(path.resolve(root, 'package.json'));
 const WebSocket = require('ws');
 const { FoxgloveClient } = require('@foxglove/ws-protocol');
+const { McapIndexedReader } = require('@mcap/core');
+const { decompress } = require('fzstd');
 
 const decoder = new TextDecoder();
 
@@ -62,7 +64,8 @@ function viewer(url, protocols, options = {}) {
   v.client.on('time', (t) => v.times.push(t.timestamp));
   v.client.on('message', (m) => {
     if (!v.messages.has(m.subscriptionId)) v.messages.set(m.subscriptionId, []);
-    v.messages.get(m.subscriptionId).push({ t: m.timestamp, json: JSON.parse(decoder.decode(m.data)) });
+    const text = decoder.decode(m.data);
+    v.messages.get(m.subscriptionId).push({ t: m.timestamp, json: JSON.parse(text), text });
   });
   v.client.on('error', () => {});
   return v;
@@ -217,6 +220,74 @@ try {
     // A finished run: 409 with the file's address.
     const e = await refusedWith(`${ws}/api/runs/${id}/foxglove`, [protocol]);
     check(`${label}: a finished run is refused 409`, e?.statusCode === 409 && e.body.includes('format=mcap'), `${e?.statusCode} ${e?.body}`);
+  }
+
+  // --- Finding 2 (issue 21): the live feed against the run's MCAP file, which is the reference:
+  // every message the feed sends is one the file holds at the same log time, byte for byte
+  // (/scene only at the file's scene rows, /tf's rotor transforms only where the file has them,
+  // /metrics stamped and filled as the file's). Streaming every row (stream_hz 120 > 100 rows/s),
+  // the feed sends all the file holds after its first scene row; thinned to 30 Hz, a subset.
+  async function fileMessages(id) {
+    const buf = new Uint8Array(await (await fetch(`${base}/api/runs/${id}/telemetry?format=mcap`)).arrayBuffer());
+    const reader = await McapIndexedReader.Initialize({
+      readable: { size: async () => BigInt(buf.length), read: async (o, n) => buf.subarray(Number(o), Number(o + n)) },
+      decompressHandlers: { zstd: (b, size) => decompress(b, new Uint8Array(Number(size))) },
+    });
+    const topics = new Map([...reader.channelsById].map(([cid, c]) => [cid, c.topic]));
+    const out = [];
+    for await (const m of reader.readMessages()) out.push({ topic: topics.get(m.channelId), t: m.logTime, text: decoder.decode(m.data) });
+    return out;
+  }
+  for (const [label, streamHz, everyRow] of [['every row streamed', 120, true], ['thinned to 30 Hz', 30, false]]) {
+    const droppedBefore = await metric('octosim_websocket_dropped_frames_total');
+    const r = await api('POST', '/api/runs', { scenario: 'hover', duration: 3, pace: 1, record_every: 10, stream_hz: streamHz,
+      faults: [{ t: 1.5, rotor: 3, effectiveness: 0.6 }] });
+    const id = r.json.id;
+    const v = viewer(`${ws}/api/runs/${id}/foxglove`, ['foxglove.sdk.v1']);
+    const channels = await withTimeout(v.advertised, 5000, `${label}: advertise`);
+    const topicOf = new Map(channels.map((c) => [v.client.subscribe(c.id), c.topic]));
+    await waitStatus(id, ['completed']);
+    await sleep(500);
+    const dropped = (await metric('octosim_websocket_dropped_frames_total')) - droppedBefore;
+    check(`live vs file, ${label}: no message dropped`, dropped === 0, String(dropped));
+    const file = await fileMessages(id);
+    const inFile = new Map();
+    for (const m of file) {
+      const k = `${m.topic}|${m.t}|${m.text}`;
+      inFile.set(k, (inFile.get(k) ?? 0) + 1);
+    }
+    const live = [];
+    for (const [sub, topic] of topicOf) for (const m of v.messages.get(sub) ?? []) live.push({ topic, t: m.t, text: m.text });
+    const counts = new Map();
+    let missing = 0, example = '';
+    for (const m of live) {
+      const k = `${m.topic}|${m.t}|${m.text}`;
+      const c = counts.get(m.topic) ?? { live: 0, matched: 0, file: 0 };
+      c.live++;
+      if (inFile.get(k) > 0) { inFile.set(k, inFile.get(k) - 1); c.matched++; } else { missing++; example ||= `${m.topic} at ${m.t}: ${m.text.slice(0, 160)}`; }
+      counts.set(m.topic, c);
+    }
+    // The file's messages after the feed's first scene row (the feed joined the run before it).
+    const joined = live.filter((m) => m.topic === '/scene').reduce((a, m) => (a === null || m.t < a ? m.t : a), null);
+    for (const m of file) if (joined !== null && m.t > joined) (counts.get(m.topic) ?? counts.set(m.topic, { live: 0, matched: 0, file: 0 }).get(m.topic)).file++;
+    // Per topic: live messages found in the file / sent; live and file messages after the feed's first scene row.
+    console.log(`live vs file, ${label}: ` + [...counts].map(([t, c]) =>
+      `${t} ${c.matched}/${c.live} (after ${live.filter((m) => m.topic === t && m.t > joined).length} live, ${c.file} file)`).join('; '));
+    check(`live vs file, ${label}: every live message is the file's at its log time`, live.length > 0 && missing === 0,
+      `${missing} of ${live.length} not in the file; ${example}`);
+    for (const t of ['/scene', '/tf', '/state', '/metrics']) check(`live vs file, ${label}: ${t} was sent`, (counts.get(t)?.live ?? 0) > 0);
+    const metricsLive = live.filter((m) => m.topic === '/metrics');
+    const metricsFile = file.filter((m) => m.topic === '/metrics');
+    check(`live vs file, ${label}: /metrics at the file's time, with its content`, metricsLive.length === 1 && metricsFile.length === 1 &&
+      metricsLive[0].t === metricsFile[0].t && metricsLive[0].text === metricsFile[0].text,
+      `${metricsLive[0]?.t} vs ${metricsFile[0]?.t}`);
+    if (everyRow) {
+      const short = [...counts].filter(([t, c]) => t !== '/metrics' && live.filter((m) => m.topic === t && m.t > joined).length !== c.file);
+      check(`live vs file, ${label}: after its first scene row the feed sent all the file holds`, joined !== null && short.length === 0,
+        short.map(([t, c]) => `${t}: file ${c.file}`).join('; '));
+      check(`live vs file, ${label}: the fault on /events`, live.some((m) => m.topic === '/events' && JSON.parse(m.text).name === 'fault'));
+    }
+    v.ws.close();
   }
 
   // --- refusals

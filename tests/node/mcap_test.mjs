@@ -99,6 +99,8 @@ async function checkFile(label, buf, expect) {
   let controllerIndex = 0;
   let intervalMismatch = 0;
   let firstError = '';
+  let sceneRows = 0;
+  let rotorTfs = 0;
   for await (const m of reader.readMessages()) {
     total++;
     const topic = topics.get(m.channelId);
@@ -117,7 +119,10 @@ async function checkFile(label, buf, expect) {
     }
     check(`${label}: publish_time = log_time`, m.publishTime === m.logTime);
     const prev = lastTime.get(topic);
-    if (prev !== undefined && m.logTime <= prev && topic !== '/events') decreasing++;
+    // /scene: the vehicle and then the paths at one scene row's time.
+    if (prev !== undefined && (m.logTime < prev || (m.logTime === prev && topic !== '/scene')) && topic !== '/events') decreasing++;
+    if (topic === '/scene' && msg.entities.some((x) => x.id === 'vehicle')) sceneRows++;
+    if (topic === '/tf' && msg.transforms.length === 9) rotorTfs++;
     lastTime.set(topic, m.logTime);
     if (topic === '/state') {
       // log_time = round(start · 1e9) + round(t · 1e9), summed in integers: exact.
@@ -151,6 +156,7 @@ async function checkFile(label, buf, expect) {
   check(`${label}: /events has the run's events`, (counts.get('/events') ?? 0) === expect.events, `${counts.get('/events')} vs ${expect.events}`);
   check(`${label}: /metrics once`, counts.get('/metrics') === 1);
   check(`${label}: /scene every 0.1 s`, counts.get('/scene') > 0 && counts.get('/scene') < expect.rows);
+  check(`${label}: /tf's rotor transforms with each scene row`, rotorTfs === sceneRows && sceneRows > 0, `${rotorTfs} vs ${sceneRows}`);
 
   // The summary against what was read.
   const st = reader.statistics;
@@ -220,6 +226,32 @@ async function checkFile(label, buf, expect) {
     check(`${label}: cut at ${cut} of ${buf.length} is detected`, threw);
   }
   return { reader, counts };
+}
+
+// The /events messages of a file, in log-time order: what a viewer's Log panel shows.
+async function eventsOf(buf) {
+  const reader = await McapIndexedReader.Initialize({ readable: readable(buf), decompressHandlers });
+  const start = (await reader.readMessages({ topics: ['/state'] }).next()).value;
+  const startNs = start.logTime - BigInt(Math.round(JSON.parse(new TextDecoder().decode(start.data)).t * 1e9));
+  const out = [];
+  for await (const m of reader.readMessages({ topics: ['/events'] })) {
+    const e = JSON.parse(new TextDecoder().decode(m.data));
+    out.push({ t: Number(m.logTime - startNs) / 1e9, name: e.name, level: e.level, message: e.message });
+  }
+  return out;
+}
+
+// Every message of a file in the order written (not the index's order), with its topic.
+function messagesInFileOrder(buf) {
+  const r = new McapStreamReader({ decompressHandlers });
+  r.append(buf);
+  const channels = new Map();
+  const out = [];
+  for (let rec; (rec = r.nextRecord()); ) {
+    if (rec.type === 'Channel') channels.set(rec.id, rec.topic);
+    if (rec.type === 'Message') out.push({ topic: channels.get(rec.channelId), logTime: rec.logTime, json: JSON.parse(new TextDecoder().decode(rec.data)) });
+  }
+  return out;
 }
 
 function parseCsv(text) {
@@ -315,6 +347,49 @@ try {
     check(`server${q}: as many rows as the run's`, run.telemetry_rows === 1600, `${run.telemetry_rows}`);
     check(`server${q}: compression`, got.reader.chunkIndexes.every((c) => c.compression === (q.endsWith('none') ? '' : 'zstd')));
   }
+  // Finding 1 (issue 21): the server's /events carry the event's text, as the CLI's file of the
+  // same config does (not {"detail": ...} JSON).
+  {
+    const serverFile = Buffer.from(await (await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap`)).arrayBuffer());
+    const fromServer = await eventsOf(serverFile);
+    const fromCli = await eventsOf(file);
+    const key = (e) => `${e.t.toFixed(6)}|${e.name}|${e.level}|${e.message}`;
+    console.log(`/events compared, server file vs CLI file: ${fromServer.length} vs ${fromCli.length}`);
+    check('server /events = CLI /events (time, name, level, text)', fromServer.length > 0 &&
+      JSON.stringify(fromServer.map(key)) === JSON.stringify(fromCli.map(key)),
+      `${JSON.stringify(fromServer)} vs ${JSON.stringify(fromCli)}`);
+    check('server /events text is the API\'s event detail', fromServer.every((e, i) => e.message === run.events[i]?.detail),
+      `${JSON.stringify(fromServer.map((e) => e.message))} vs ${JSON.stringify(run.events.map((e) => e.detail))}`);
+  }
+
+  // Finding 3 (issue 21): a slice holds only what lies in [from, to]; /metrics comes last,
+  // stamped at the end of what the slice holds (its last row, or a later event); log times in
+  // order as written.
+  for (const [from, to] of [[10, 20], [25, 31]]) {
+    const label = `server from=${from}&to=${to}`;
+    const buf = Buffer.from(await (await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap&from=${from}&to=${to}`)).arrayBuffer());
+    const all = messagesInFileOrder(buf);
+    const startNs = BigInt(Math.round(startedAt * 1e9));
+    const rel = (m) => Number(m.logTime - startNs) / 1e9;
+    const states = all.filter((m) => m.topic === '/state');
+    const events = all.filter((m) => m.topic === '/events');
+    const metrics = all.filter((m) => m.topic === '/metrics');
+    const want = run.events.filter((e) => e.t >= from && e.t <= to);
+    check(`${label}: rows within the slice`, states.length > 0 && states[0].json.t >= from && states.at(-1).json.t <= to,
+      `${states[0]?.json.t}..${states.at(-1)?.json.t}`);
+    check(`${label}: the events within [from, to], and only those`, events.length === want.length &&
+      events.every((m, i) => m.json.name === want[i].kind && m.json.message === want[i].detail && rel(m) >= from && rel(m) <= to),
+      `${JSON.stringify(events.map((m) => [rel(m), m.json.name]))} vs ${JSON.stringify(want.map((e) => [e.t, e.kind]))}`);
+    check(`${label}: no message outside [from, to]`, all.every((m) => rel(m) >= from - 1e-9 && rel(m) <= to + 1e-9),
+      JSON.stringify(all.filter((m) => rel(m) < from - 1e-9 || rel(m) > to + 1e-9).map((m) => [m.topic, rel(m)]).slice(0, 5)));
+    let unordered = 0;
+    for (let i = 1; i < all.length; i++) if (all[i].logTime < all[i - 1].logTime) unordered++;
+    check(`${label}: log times in order as written`, unordered === 0, `${unordered} out of order`);
+    const end = Math.max(states.at(-1)?.json.t ?? -Infinity, ...events.map(rel));
+    check(`${label}: /metrics once, last, at the end of the slice (t = ${end})`, metrics.length === 1 && all.at(-1).topic === '/metrics' &&
+      metrics[0].logTime === startNs + BigInt(Math.round(end * 1e9)), `${metrics.length} at ${metrics[0] && rel(metrics[0])}`);
+  }
+
   const foxRes = await fetch(`${server.base}/api/runs/${id}/telemetry?format=mcap&profile=foxglove`);
   const foxServer = await McapIndexedReader.Initialize({ readable: readable(Buffer.from(await foxRes.arrayBuffer())), decompressHandlers });
   check('server: profile=foxglove in the Header', foxServer.header.profile === 'foxglove', JSON.stringify(foxServer.header));

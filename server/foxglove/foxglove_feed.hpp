@@ -13,6 +13,14 @@
 ///
 /// Log times: the run's started_at (the store's, as in the MCAP export) + the row's t. A feed
 /// opened while its run is still queued asks the store again at the first frame.
+///
+/// The run's file is the reference: every message a feed sends is one its MCAP file holds, at
+/// the same log time, byte for byte (FoxgloveMessages in RowFeed::live mode, /metrics stamped as
+/// the file stamps it). The stream's frames carry the recorded rows thinned to stream_hz, so
+/// the feed sends the file's row messages for the rows that came, /scene's vehicle at the scene
+/// rows that came, and a piece of the paths only when all its rows came: with
+/// stream_hz ≥ pace / (record_every · dt_control) every row comes and the feed sends the file's
+/// messages one for one (from the scene row after it joined).
 
 #include <boost/asio/any_io_executor.hpp>
 #include <boost/asio/strand.hpp>
@@ -27,7 +35,7 @@
 #include "export/mcap_export.hpp"
 #include "service/run_service.hpp"
 
-namespace octosim::http {
+namespace octosim::foxglove {
 
 /// One topic message, encoded once for every viewer.
 struct FoxgloveMessage {
@@ -112,7 +120,8 @@ class FoxgloveFeed : public std::enable_shared_from_this<FoxgloveFeed> {
   double created_at_ = 0.0;
   std::vector<double> held_rows_;  // rows that came before the start was known (bounded)
   std::size_t n_cols_ = 0;
-  double last_t_ = 0.0;
+  export_::RowGrid grid_;
+  std::optional<double> last_event_t_;
   std::vector<std::weak_ptr<FoxgloveListener>> listeners_;
 };
 
@@ -129,4 +138,4 @@ class FoxgloveFeeds {
   std::vector<std::pair<std::string, std::weak_ptr<FoxgloveFeed>>> feeds_;  // key: prefix + id
 };
 
-}  // namespace octosim::http
+}  // namespace octosim::foxglove

@@ -1,12 +1,13 @@
-#include "http/foxglove_feed.hpp"
+#include "foxglove/foxglove_feed.hpp"
 
+#include <algorithm>
 #include <boost/asio/post.hpp>
 #include <cmath>
 #include <limits>
 
 #include "store/records.hpp"
 
-namespace octosim::http {
+namespace octosim::foxglove {
 
 namespace net = boost::asio;
 using nlohmann::json;
@@ -107,7 +108,7 @@ void FoxgloveFeed::on_record(service::Outcome<service::RunDetail> detail) {
   if (!live) return close(FeedEnd::not_live, to_string(record.status));
   const export_::McapRunInfo run = export_::run_info(record);
   try {
-    messages_.emplace(run.columns, run.plant, frame_prefix_);
+    messages_.emplace(run.columns, run.plant, run.grid, export_::RowFeed::live, frame_prefix_);
   } catch (const std::exception&) {
     return close(FeedEnd::failed, "");
   }
@@ -123,6 +124,7 @@ void FoxgloveFeed::on_record(service::Outcome<service::RunDetail> detail) {
     start_known_ = true;
   }
   info_ = std::move(info);
+  grid_ = run.grid;
   n_cols_ = run.columns.size();
   run_json_ = {{"id", record.id},
                {"name", record.name},
@@ -158,11 +160,12 @@ void FoxgloveFeed::on_stream(const std::string& text) {
   if (type == "frame") {
     if (auto it = doc.find("rows"); it != doc.end()) frame_rows(*it);
   } else if (type == "event") {
-    export_::RunEvent e;
+    // The stream's event is the engine's (http/stream_json.cpp): its detail is the event's text.
+    engine::FlightEvent e;
     e.t = doc.value("t", 0.0);
     e.kind = doc.value("kind", "");
-    const json& d = doc.contains("detail") ? doc["detail"] : json();
-    e.detail = d.is_string() ? d.get<std::string>() : d.dump(-1, ' ', false, json::error_handler_t::replace);
+    if (auto d = doc.find("detail"); d != doc.end() && d->is_string()) e.detail = d->get<std::string>();
+    last_event_t_ = std::max(last_event_t_.value_or(e.t), e.t);
     auto batch = std::make_shared<FoxgloveBatch>();
     const auto ns = info_->start_ns + export_::log_time_ns(0.0, e.t);
     batch->messages.push_back(
@@ -172,7 +175,11 @@ void FoxgloveFeed::on_stream(const std::string& text) {
     const std::string status = doc.value("status", "completed");
     run_json_["status"] = status;
     auto batch = std::make_shared<FoxgloveBatch>();
-    const auto ns = info_->start_ns + export_::log_time_ns(0.0, last_t_);
+    // Stamped as the file's (export/mcap_export.hpp): the run's last recorded row, which the
+    // frames may have thinned out, or a later event.
+    double t = grid_.last_row_t(doc.value("t", 0.0));
+    if (last_event_t_) t = std::max(t, *last_event_t_);
+    const auto ns = info_->start_ns + export_::log_time_ns(0.0, t);
     const json& metrics = doc.contains("metrics") && doc["metrics"].is_object() && !doc["metrics"].empty()
                               ? doc["metrics"]
                               : json(nullptr);
@@ -211,7 +218,6 @@ void FoxgloveFeed::emit_rows(const std::vector<double>& flat) {
   const std::size_t n = flat.size() / n_cols_;
   for (std::size_t r = 0; r < n; ++r) {
     const std::span<const double> row(flat.data() + r * n_cols_, n_cols_);
-    last_t_ = row[0];
     const std::uint64_t ns = info_->start_ns + export_::log_time_ns(0.0, row[0]);
     messages_->row(row, ns, [&](export_::Topic topic, std::string_view text) {
       batch->messages.push_back({topic, ns, std::make_shared<const std::string>(text)});
@@ -266,4 +272,4 @@ std::shared_ptr<FoxgloveFeed> FoxgloveFeeds::follow(const std::string& run_id, b
   return feed;
 }
 
-}  // namespace octosim::http
+}  // namespace octosim::foxglove

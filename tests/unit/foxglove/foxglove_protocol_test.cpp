@@ -1,10 +1,10 @@
-#include "http/foxglove_protocol.hpp"
+#include "foxglove/foxglove_protocol.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
-namespace octosim::http::foxglove {
+namespace octosim::foxglove {
 namespace {
 
 using nlohmann::json;
@@ -108,4 +108,4 @@ TEST(FoxgloveProtocol, ParsesClientMessageData) {
 }
 
 }  // namespace
-}  // namespace octosim::http::foxglove
+}  // namespace octosim::foxglove

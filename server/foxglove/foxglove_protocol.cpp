@@ -1,9 +1,9 @@
-#include "http/foxglove_protocol.hpp"
+#include "foxglove/foxglove_protocol.hpp"
 
 #include <limits>
 #include <nlohmann/json.hpp>
 
-namespace octosim::http::foxglove {
+namespace octosim::foxglove {
 
 using nlohmann::json;
 
@@ -188,4 +188,4 @@ ClientBinary parse_client_binary(std::string_view bytes) {
   return m;
 }
 
-}  // namespace octosim::http::foxglove
+}  // namespace octosim::foxglove

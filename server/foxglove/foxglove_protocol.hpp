@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-namespace octosim::http::foxglove {
+namespace octosim::foxglove {
 
 inline constexpr std::string_view kSdkSubprotocol = "foxglove.sdk.v1";
 inline constexpr std::string_view kLegacySubprotocol = "foxglove.websocket.v1";
@@ -87,4 +87,4 @@ struct ClientMessageData {
 using ClientBinary = std::variant<ClientMessageData, Unsupported, Malformed>;
 ClientBinary parse_client_binary(std::string_view bytes);
 
-}  // namespace octosim::http::foxglove
+}  // namespace octosim::foxglove
