@@ -1,7 +1,7 @@
 #pragma once
 /// Telemetry rows as JSON messages for Foxglove, Lichtblick and PlotJuggler: the topics, their
 /// JSON Schemas (message encoding "json", schema encoding "jsonschema") and the messages built
-/// from one row. Used by the MCAP export; a live Foxglove WebSocket can send the same messages.
+/// from one row. Used by the MCAP export and by the live feed (foxglove/foxglove_feed.hpp).
 ///
 /// Topics (all times are the message's log time, see mcap_export.hpp):
 ///   /tf          foxglove.FrameTransforms: world → base_link from x, y, z and the Z-Y-X Euler
@@ -15,7 +15,7 @@
 ///                octosim.* objects of the telemetry columns (t and the columns of their groups;
 ///                /controller: u1..u6 and the estimate columns the run has)
 ///   /events      foxglove.Log, one per run event (name = kind; faults are warnings; message =
-///                the event's text, as the CSV's and the API's events have it)
+///                the event's text, as the API's events and the CLI's JSON have it)
 ///   /metrics     octosim.Metrics, once at the end
 ///
 /// Scene rows, path points: recorded row n (t = n · record_every · dt_control) is a scene row
@@ -23,6 +23,7 @@
 /// one of round(kPathPointPeriod / row period): the first row of each block that the file has.
 /// So a file of every recorded row and a live feed (RowFeed::live) that gets any of them
 /// decide alike from the row's t alone, whenever the feed joined the run.
+///
 /// The foxglove.* schemas have the names and fields of foxglove's own JSON schemas
 /// (npm @foxglove/schemas; tests/node/mcap_test.mjs compares them); JSON numbers that are not
 /// finite are written as null where our own schemas allow it, and a row whose pose is not
