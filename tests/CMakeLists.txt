@@ -65,6 +65,16 @@ foreach(t ${node_tests})
   set_tests_properties(${kind}.${n} PROPERTIES LABELS ${kind} TIMEOUT 300)
 endforeach()
 
+# Conformance (Node.js): one run in every form (CSV, JSON, stream rows, MCAP from the CLI and the
+# server, the live Foxglove feed, metrics, sweep reports, errors) compared value by value. Same
+# arguments as the Node suites; each starts its own server and prints the values compared per form.
+file(GLOB conformance_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/*_test.mjs)
+foreach(t ${conformance_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME conformance.${n} COMMAND ${NODE_PROGRAM} ${t} $<TARGET_FILE:octosim> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(conformance.${n} PROPERTIES LABELS conformance TIMEOUT 300)
+endforeach()
+
 # Cluster deployment (deploy/): tests/deploy/*_test.sh (bash) and *_test.py (python3), arguments:
 # the source tree and the octosim binary. slurm_test.sh starts a real single-node Slurm cluster of
 # its own (20-30 s in all); k8s_manifest_test.py checks the Kubernetes manifest statically.

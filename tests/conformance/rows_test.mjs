@@ -1,0 +1,67 @@
+// Conformance (issue 21): every telemetry row of a run is the same in every form. Each flight
+// of scenarios.mjs is flown on a server, followed live from its first row by a dashboard stream
+// viewer and a Foxglove viewer subscribed to every topic, and flown again by `octosim run` with
+// the same config. Against the server's JSON download (the reference):
+//   - the CSV download, the CLI's --csv, the stream's rows (hello history + frames; no frame
+//     dropped), the CSV and JSON downloads between from and to;
+//   - the MCAP files from the server (whole and from/to) and from the CLI, and the live
+//     Foxglove feed: the same topics and schemas, one message a row on each row topic, each at
+//     round(t · 1e9) ns after the run's start, each field the row's column bit for bit;
+//   - /tf and /scene of the CLI's file and of the live feed against the server's file (times
+//     relative to each start, stamps too); the server's file against its documented shape
+//     (world → base_link every row, the rotors with each /scene, /scene every 0.1 s).
+// Events and metrics are events_metrics_test's; live commands live_commands_test's.
+//   node rows_test.mjs <octosim binary> <source tree>
+import { Tally, setup } from './harness.mjs';
+import { Server, downloads, flyOnCli, flyOnServer, parseCsv, readMcap, tNs } from './forms.mjs';
+import { compareRowTopics, compareRows, compareTopicSets, compareTopics } from './compare.mjs';
+import { compareSchemas, compareServerRows, serverForms } from './checks.mjs';
+import { SCENARIOS } from './scenarios.mjs';
+
+const ctx = setup('rows_test');
+const tally = new Tally('conformance.rows_test');
+
+async function flight(server, sc) {
+  const f = await flyOnServer(server, sc.config, { foxglove: sc.live !== false });
+  tally.check('server', 'the run waited in the queue while its viewers attached', f.queuedAtAttach === 'queued', f.queuedAtAttach);
+  tally.check('server', 'the run completed', f.run.status === 'completed', `${f.run.status} ${f.run.error ?? ''}`);
+  const d = await downloads(server, f.id, sc.slice);
+  const forms = await serverForms(ctx, f, d, sc);
+  const { ref, file, start } = forms;
+  const expected = Math.floor(sc.config.duration / 0.001 / sc.config.record_every + 1e-9);
+  tally.check('JSON (REST)', 'one row every record_every steps over the duration', Math.abs(ref.rows.length - expected) <= 1, `${ref.rows.length} rows, ~${expected} expected`);
+  compareServerRows(tally, f, d, forms, sc);
+
+  const cli = flyOnCli(ctx, sc.config, sc.name.replace(/\W+/g, '_'));
+  tally.check('CLI', 'octosim run exits 0', cli.status === 0, `exit ${cli.status}: ${cli.stderr}`);
+  if (cli.csv) compareRows(tally, 'CSV (CLI)', parseCsv(cli.csv), ref);
+  else tally.check('CSV (CLI)', '--csv written', false);
+  if (!cli.mcap) return tally.check('MCAP (CLI)', '--mcap written', false);
+  const c = await readMcap(ctx, cli.mcap);
+  const first = c.messages.get('/state')?.[0];
+  const cliStart = first ? first.logTime - tNs(first.json.t) : 0n;
+  compareTopicSets(tally, 'MCAP (CLI)', c.topics.keys(), file.topics.keys());
+  compareSchemas(tally, 'MCAP (CLI)', c.schemas, file.schemas);
+  compareRowTopics(tally, 'MCAP (CLI)', c.messages, ref, cliStart);
+  compareTopics(tally, 'MCAP (CLI)', c.messages, cliStart, file.messages, start, ['/tf', '/scene']);
+}
+
+let server;
+try {
+  server = await Server.start(ctx);
+  for (const sc of SCENARIOS) {
+    tally.scope = sc.name;
+    try {
+      await flight(server, sc);
+    } catch (e) {
+      tally.crash('harness', e);
+    }
+  }
+} catch (e) {
+  tally.crash('harness', e);
+} finally {
+  tally.scope = '';
+  if (server) await server.stop();
+  ctx.cleanup();
+}
+tally.finish();
