@@ -64,10 +64,13 @@ export function checkSliceSpan(tally, form, slice, start, from, to) {
   tally.check(form, `every message between from=${from} and to=${to}`, outside === 0, `${outside} outside, first ${first}`);
 }
 
-/** /tf's world → base_link of a slice against the whole file's in the window (the rotors come with the slice's own scenes). */
-export function compareSliceTf(tally, form, slice, whole, start, from, to) {
+/**
+ * /tf's world → base_link of a slice against the whole file's for the rows in the window (one
+ * /tf message a row; the rotors come with the slice's own scenes).
+ */
+export function compareSliceTf(tally, form, slice, whole, ref, start, from, to) {
   const pick = (m) => relativeStamps(m.json.transforms.find((x) => x.child_frame_id === 'base_link'), start);
-  const inWindow = (whole.messages.get('/tf') ?? []).filter((m) => m.logTime - start >= tNs(from) && m.logTime - start <= tNs(to));
+  const inWindow = (whole.messages.get('/tf') ?? []).filter((m, i) => ref.rows[i] && ref.rows[i][0] >= from && ref.rows[i][0] <= to);
   const got = slice.messages.get('/tf') ?? [];
   tally.check(form, '/tf: the whole file\'s messages in the window', got.length === inWindow.length, `${got.length} vs ${inWindow.length}`);
   for (let i = 0; i < Math.min(got.length, inWindow.length); i++) {
@@ -126,7 +129,7 @@ export function compareServerRows(tally, f, d, forms, sc) {
   compareTopicSets(tally, 'MCAP (REST, from/to)', slice.topics.keys(), file.topics.keys());
   compareRowTopics(tally, 'MCAP (REST, from/to)', slice.messages, sref, start);
   checkSliceSpan(tally, 'MCAP (REST, from/to)', slice, start, sc.slice.from, sc.slice.to);
-  compareSliceTf(tally, 'MCAP (REST, from/to)', slice, file, start, sc.slice.from, sc.slice.to);
+  compareSliceTf(tally, 'MCAP (REST, from/to)', slice, file, ref, start, sc.slice.from, sc.slice.to);
 
   if (sc.live === false) return;
   compareTopicSets(tally, 'Foxglove live', live.topics.keys(), file.topics.keys());
@@ -146,6 +149,9 @@ export function checkMetricsMessage(tally, form, list, order, lastRowT, start, r
   if (order) {
     const last = order.at(-1);
     tally.check(form, '/metrics is the last message of the file', last?.topic === '/metrics', `the last is ${last?.topic} at ${last ? last.logTime - start : '?'} ns`);
+    const later = order.filter((x) => x.logTime > m.logTime);
+    tally.check(form, 'no message after /metrics in log time', later.length === 0,
+      `${later.length} later, first ${later[0]?.topic} at ${later[0] ? later[0].logTime - start : ''} ns, /metrics at ${m.logTime - start} ns`);
   }
   for (const k of Object.keys(run)) tally.value(form, '/metrics run', k, m.json.run?.[k], run[k], `/metrics run/${k}`);
   return m.json.metrics;

@@ -27,7 +27,7 @@ const tally = new Tally('conformance.events_metrics_test');
 // 80° at about 3.2 s.
 const DIVERGED = {
   name: 'diverged (two rotors lost)',
-  config: { scenario: 'rotor_failure', duration: 6, pace: 4, record_every: 20, stream_hz: 240,
+  config: { scenario: 'rotor_failure', duration: 6, pace: 3, record_every: 40, stream_hz: 240,
     faults: [3, 4].map((rotor) => ({ t: 2, rotor, effectiveness: 0, known_to_allocator: false })) },
   slice: { from: 1, to: 3 }, events: ['fault'], diverges: true,
 };
@@ -43,6 +43,20 @@ function sweepSpec(config, ref) {
 
 function compareSweepMetrics(form, got, ref, paths) {
   for (const p of paths) tally.value(form, 'the case\'s metrics', p, got?.[p] === undefined ? metricAt(got, p) : got[p], metricAt(ref, p), p);
+}
+
+/** A CSV of one row per flight (sweep report --csv, results.csv): each metric column against the reference. */
+function compareSweepCsv(form, text, ref, paths) {
+  const [head, ...rows] = text.trim().split('\n');
+  const cols = head.split(',');
+  if (!tally.check(form, 'one row', rows.length === 1, `${rows.length} rows`)) return;
+  const cells = rows[0].split(',');
+  for (const p of paths) {
+    const i = cols.indexOf(p);
+    if (!tally.check(form, `a column ${p}`, i >= 0, head)) continue;
+    const want = metricAt(ref, p);
+    tally.value(form, 'the flight', p, cells[i] === '' ? null : Number(cells[i]), want, p);
+  }
 }
 
 async function sweeps(server, sc, config, ref, status) {
@@ -68,6 +82,8 @@ async function sweeps(server, sc, config, ref, status) {
     if (['completed', 'failed', 'cancelled'].includes(s.json?.status)) break;
     await sleep(50);
   }
+  compareSweepCsv('sweep (CLI) report --csv', octosim(ctx, ['sweep', 'report', dir, '--csv']).stdout, ref, spec.metrics);
+  compareSweepCsv('sweep (REST) results.csv', (await server.api('GET', `/api/sweeps/${id}/results.csv`)).text, ref, spec.metrics);
   const got = await server.api('GET', `/api/sweeps/${id}/cases`);
   const rows = got.json?.cases ?? got.json?.flights ?? [];
   if (tally.check('sweep (REST)', 'the sweep has one flight', rows.length === 1, got.text.slice(0, 200))) {
@@ -107,9 +123,47 @@ async function flight(server, sc) {
     tally.check('CLI', 'stderr says why it diverged', typeof f.run.error === 'string' && cli.stderr.includes(f.run.error), cli.stderr.trim());
   }
 
+  // The simulated time the run ended at: the stream's end, the CLI's t_end.
+  tally.value('stream end', 'the run', 't (the run\'s sim_time)', f.stream.end?.t, f.run.sim_time, 'end t');
+  tally.value('CLI JSON', 'the run', 't_end (the run\'s sim_time)', cli.json?.t_end, f.run.sim_time, 'end t');
+  // An event's text that quotes its time quotes the event's t (shortest round-trip text).
+  for (const e of ref) {
+    const m = /at t = ([-\d.e+]+) s/.exec(e.text ?? '');
+    if (m) tally.value('REST events', `${e.kind} at t=${e.t}`, 'the t its text quotes', Number(m[1]), e.t, 'time in the text');
+  }
+
   // --- metrics
   const metrics = f.run.metrics;
   if (!metrics) return;
+  // GET /api/runs lists it with a subset of its metrics, its status, error and event counts.
+  const listed = (await server.api('GET', '/api/runs?limit=50')).json?.runs?.find((r) => r.id === f.id);
+  if (tally.check('GET /api/runs (list)', 'the run is listed', !!listed)) {
+    tally.value('GET /api/runs (list)', 'the run', 'status', listed.status, status, 'status');
+    tally.value('GET /api/runs (list)', 'the run', 'error', listed.error, f.run.error, 'error');
+    tally.deep('GET /api/runs (list)', 'event_counts', listed.event_counts, f.run.event_counts);
+    const counts = {};
+    for (const e of ref) counts[e.kind] = (counts[e.kind] ?? 0) + 1;
+    tally.deep('GET /api/runs (list)', 'event_counts against the events', listed.event_counts, counts);
+    for (const p of metricPaths(listed.metrics ?? {}))
+      if (!isTimingKey(p.split('/').pop())) tally.value('GET /api/runs (list)', 'metrics', p, metricAt(listed.metrics, p), metricAt(metrics, p), p);
+  }
+  // GET /api/compare?ids=: each metric path → one value per run.
+  const cmp = (await server.api('GET', `/api/compare?ids=${f.id}`)).json?.metrics ?? {};
+  const paths = metricPaths(metrics).filter((p) => !isTimingKey(p.split('/').pop()));
+  for (const p of paths) tally.value('GET /api/compare', 'metrics', p, cmp[p]?.[0], metricAt(metrics, p), p);
+  tally.check('GET /api/compare', 'no metric path beyond the run\'s', Object.keys(cmp).every((p) => metricPaths(metrics).includes(p)),
+    Object.keys(cmp).filter((p) => !metricPaths(metrics).includes(p)).join(', '));
+  // octosim compare --json of the same config and controller.
+  const cfgFile = path.join(ctx.dir, `${sc.name.replace(/\W+/g, '_')}.json`); // flyOnCli's
+  const type = f.run.config.controller.type;
+  const c = octosim(ctx, ['compare', cfgFile, '--scenario', sc.config.scenario, '--controllers', type, '--json']);
+  let cj = null;
+  try { cj = JSON.parse(c.stdout)[type]; } catch { /* checked below */ }
+  tally.check('CLI compare --json', `exits ${sc.diverges ? 3 : 0}`, c.status === (sc.diverges ? 3 : 0), `exit ${c.status}: ${c.stderr.trim()}`);
+  compareMetrics(tally, 'CLI compare --json', cj?.metrics, metrics);
+  tally.value('CLI compare --json', 'the run', 'status', cj?.status, status, 'status');
+  tally.value('CLI compare --json', 'the run', 'error', cj?.error, f.run.error, 'error');
+  compareEvents(tally, 'CLI compare --json events', jsonEvents(cj?.events ?? []), ref);
   const cliRun = { name: f.run.config.name, scenario: f.run.config.scenario, controller: f.run.config.controller.type, status };
   compareMetrics(tally, 'CLI JSON metrics', cli.json?.metrics, metrics);
   compareMetrics(tally, 'CLI --metrics file', cli.metricsFile?.metrics, metrics);

@@ -162,7 +162,7 @@ export async function flyOnServer(server, config, { commands = [], foxglove = tr
   await withTimeout(stream.opened, 5000, 'stream open');
   await withTimeout(stream.helloSeen, 5000, 'stream hello');
   if (foxglove) await withTimeout(fox.advertised, 5000, 'foxglove advertise');
-  await sleep(300); // the subscriptions reach the server before the run starts
+  await sleep(500); // the subscriptions reach the server before the run starts
   const queuedAtAttach = (await server.api('GET', `/api/runs/${id}`)).json?.status;
   const replies = [];
   const pending = [...commands];

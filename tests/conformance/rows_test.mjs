@@ -10,13 +10,15 @@
 //   - /tf and /scene of the CLI's file and of the live feed against the server's file (times
 //     relative to each start, stamps too); the server's file against its documented shape
 //     (world → base_link every row, the rotors with each /scene, /scene every 0.1 s).
+// A flight at the default stream rate (the stream thinned) checks that each row the stream and
+// the live feed do carry is the stored one, message for message.
 // Events and metrics are events_metrics_test's; live commands live_commands_test's.
 //   node rows_test.mjs <octosim binary> <source tree>
-import { Tally, setup } from './harness.mjs';
+import { Tally, isTimingKey, setup } from './harness.mjs';
 import { Server, downloads, flyOnCli, flyOnServer, parseCsv, readMcap, tNs } from './forms.mjs';
-import { compareRowTopics, compareRows, compareTopicSets, compareTopics } from './compare.mjs';
+import { compareRowTopics, compareRows, compareTopicSets, compareTopics, relativeStamps } from './compare.mjs';
 import { compareSchemas, compareServerRows, serverForms } from './checks.mjs';
-import { SCENARIOS } from './scenarios.mjs';
+import { SCENARIOS, THINNED } from './scenarios.mjs';
 
 const ctx = setup('rows_test');
 const tally = new Tally('conformance.rows_test');
@@ -46,13 +48,44 @@ async function flight(server, sc) {
   compareTopics(tally, 'MCAP (CLI)', c.messages, cliStart, file.messages, start, ['/tf', '/scene']);
 }
 
+/**
+ * The thinned flight: every stream row is the stored row at its t, and every live message is the
+ * file's message on its topic at its log time (the file is the reference; the live feed sends
+ * what it holds). A /scene's content is left out: its paths are drawn from the rows the feed saw.
+ */
+async function thinned(server) {
+  const sc = THINNED;
+  const f = await flyOnServer(server, sc.config);
+  tally.check('server', 'the run completed', f.run.status === 'completed', `${f.run.status} ${f.run.error ?? ''}`);
+  const d = await downloads(server, f.id, sc.slice);
+  const forms = await serverForms(ctx, f, d, sc);
+  const { ref, file, live, start } = forms;
+  const byT = new Map(ref.rows.map((r) => [r[0], r]));
+  tally.check('WebSocket stream rows (thinned)', 'the stream carries fewer rows than recorded', f.stream.rows.length < ref.rows.length / 2, `${f.stream.rows.length} of ${ref.rows.length}`);
+  f.stream.rows.forEach((r, i) => {
+    const want = byT.get(r[0]);
+    if (!tally.check('WebSocket stream rows (thinned)', 'each row is a recorded row', !!want, `row ${i} at t=${r[0]}`)) return;
+    r.forEach((v, j) => tally.value('WebSocket stream rows (thinned)', `row ${i} (t=${r[0]})`, ref.columns[j], v, want[j]));
+  });
+  for (const [topic, list] of live.messages) {
+    const at = new Map((file.messages.get(topic) ?? []).map((m) => [m.logTime, m]));
+    list.forEach((m, i) => {
+      const where = `${topic} message ${i} (${m.logTime - start} ns after the start)`;
+      const want = at.get(m.logTime);
+      if (!tally.check('Foxglove live (thinned)', `${topic}: each message at a log time the file has on ${topic}`, !!want, where)) return;
+      if (topic === '/scene') return;
+      tally.deep('Foxglove live (thinned)', where, relativeStamps(m.json, start), relativeStamps(want.json, start), (p) => isTimingKey(p.split('/').pop()));
+    });
+  }
+}
+
 let server;
 try {
   server = await Server.start(ctx);
-  for (const sc of SCENARIOS) {
+  for (const sc of [...SCENARIOS, THINNED]) {
     tally.scope = sc.name;
     try {
-      await flight(server, sc);
+      await (sc === THINNED ? thinned(server) : flight(server, sc));
     } catch (e) {
       tally.crash('harness', e);
     }
