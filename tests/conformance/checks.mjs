@@ -120,6 +120,10 @@ export function compareServerRows(tally, f, d, forms, sc) {
   compareRows(tally, 'CSV (REST)', parseCsv(d.csv), ref);
   compareRows(tally, 'WebSocket stream rows', { columns: f.stream.hello.columns, rows: f.stream.rows }, ref);
   tally.check('WebSocket stream rows', 'the hello of a queued run has no history', f.stream.hello.history.length === 0, `${f.stream.hello.history.length} rows`);
+  // The hello's run carries the whole config, as GET /api/runs/{id} has it.
+  const hello = f.stream.hello.run ?? {};
+  tally.deep('stream hello config', 'hello.run', Object.fromEntries(Object.keys(f.run.config).map((k) => [k, hello[k]])), f.run.config);
+  tally.value('stream hello config', 'hello.run', 'id', hello.id, f.id, 'id');
   compareRows(tally, 'CSV (REST, from/to)', parseCsv(d.sliceCsv), sref);
   compareRows(tally, 'JSON (REST, from/to)', { columns: d.sliceJson.columns, rows: d.sliceJson.rows }, sref);
 

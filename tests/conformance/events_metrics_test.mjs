@@ -59,7 +59,7 @@ function compareSweepCsv(form, text, ref, paths) {
   }
 }
 
-async function sweeps(server, sc, config, ref, status) {
+async function sweeps(server, sc, config, ref, status, runConfig) {
   const spec = sweepSpec(config, ref);
   const dir = path.join(ctx.dir, `sweep-${sc.name.replace(/\W+/g, '_')}`);
   const file = `${dir}.json`;
@@ -89,6 +89,24 @@ async function sweeps(server, sc, config, ref, status) {
   if (tally.check('sweep (REST)', 'the sweep has one flight', rows.length === 1, got.text.slice(0, 200))) {
     tally.value('sweep (REST)', 'the case', 'status', rows[0].status, status, 'status');
     compareSweepMetrics('sweep (REST)', rows[0].metrics, ref, spec.metrics);
+  }
+  // The flight's run config (the fields it sets; the rest are the preset's) is the run's.
+  const one = await server.api('GET', `/api/sweeps/${id}/cases/0/0`);
+  const project = (ref, got) => (got && typeof got === 'object' && !Array.isArray(got) && ref && typeof ref === 'object'
+    ? Object.fromEntries(Object.keys(got).map((k) => [k, project(ref[k], got[k])])) : ref);
+  if (tally.check('sweep (REST)', 'GET …/cases/0/0 answers 200', one.status === 200, one.text.slice(0, 200)))
+    tally.deep('sweep (REST) flight config', 'case 0', one.json.config, project(runConfig, one.json.config));
+  // A run that has estimation or FDI metrics: a sweep of it can ask for them too.
+  const extra = metricPaths(ref).filter((p) => /^(estimation|fdi)\//.test(p));
+  if (extra.length) {
+    const f2 = `${dir}-extra.json`;
+    writeFileSync(f2, JSON.stringify({ ...spec, metrics: extra }));
+    const r = octosim(ctx, ['sweep', 'run', f2, '--out', `${dir}-extra`, '--workers', '1']);
+    tally.check('sweep (CLI)', `a spec of the run's ${extra.length} estimation and FDI metrics is accepted`, r.status === 0, `exit ${r.status}: ${r.stderr.trim().split('\n')[0]}`);
+    if (r.status === 0) {
+      const rep2 = JSON.parse(octosim(ctx, ['sweep', 'report', `${dir}-extra`, '--json']).stdout);
+      compareSweepMetrics('sweep (CLI)', rep2.cases?.[0]?.metrics, ref, extra);
+    }
   }
 }
 
@@ -184,7 +202,20 @@ async function flight(server, sc) {
     tally.check('REST metrics', 'a paced run: realtime_factor is simulated ÷ wall-clock time (the pace)',
       Math.abs(metrics.realtime_factor - sc.config.duration / wall) <= 0.1 * sc.config.duration / wall, `realtime_factor ${metrics.realtime_factor}, duration / wall ${sc.config.duration / wall}`);
   }
-  if (!sc.diverges) await sweeps(server, sc, sc.config, metrics, status);
+  if (sc.diverges) return;
+  await sweeps(server, sc, sc.config, metrics, status, f.run.config);
+  // The controller internals at a recorded step, re-flown by the server and by the CLI.
+  const at = forms.ref.rows[Math.floor(forms.ref.rows.length / 2)][0];
+  const ri = await server.api('GET', `/api/runs/${f.id}/internals?axis=x&t=${at}`);
+  const ci = octosim(ctx, ['run', cfgFile, '--internals', 'x', '--at', String(at)]);
+  let cij = null;
+  try { cij = JSON.parse(ci.stdout); } catch { /* checked below */ }
+  if (tally.check('internals (REST vs CLI)', 'GET …/internals answers 200 and octosim run --internals exits 0', ri.status === 200 && ci.status === 0,
+    `${ri.status} ${ri.text.slice(0, 120)}; exit ${ci.status} ${ci.stderr.trim()}`)) {
+    const { run: _run, ...rest } = ri.json;
+    tally.deep('internals (REST vs CLI)', `axis x at t=${at}`, cij, rest);
+    tally.value('internals (REST vs CLI)', `axis x at t=${at}`, 'Octosim-Checked-Row-T', Number(ri.headers.get('octosim-checked-row-t')), at, 'checked row');
+  }
 }
 
 let server;

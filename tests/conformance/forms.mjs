@@ -186,7 +186,7 @@ export async function flyOnServer(server, config, { commands = [], foxglove = tr
   return { id, created, run, stream, fox, replies: await Promise.all(replies), droppedBefore, droppedAfter, queuedAtAttach, unsent: pending };
 }
 
-/** The run's downloads: CSV, JSON, MCAP whole, and MCAP/CSV/JSON between from and to. */
+/** The run's downloads: CSV, JSON, MCAP whole, CSV/JSON/MCAP between from and to, JSON and MCAP with every=3. */
 export async function downloads(server, id, slice) {
   const get = async (q) => {
     const r = await server.api('GET', `/api/runs/${id}/telemetry?${q}`);
@@ -201,6 +201,8 @@ export async function downloads(server, id, slice) {
     sliceCsv: (await get(`format=csv&${q}`)).text,
     sliceJson: (await get(`format=json&${q}`)).json,
     sliceMcap: (await get(`format=mcap&${q}`)).buf,
+    everyJson: (await get('format=json&every=3')).json,
+    everyMcap: (await get('format=mcap&every=3')).buf,
   };
 }
 

@@ -33,6 +33,15 @@ async function flight(server, sc) {
   const expected = Math.floor(sc.config.duration / 0.001 / sc.config.record_every + 1e-9);
   tally.check('JSON (REST)', 'one row every record_every steps over the duration', Math.abs(ref.rows.length - expected) <= 1, `${ref.rows.length} rows, ~${expected} expected`);
   compareServerRows(tally, f, d, forms, sc);
+  // every=3: the first row and every third after it.
+  const every = { columns: ref.columns, rows: ref.rows.filter((_, i) => i % 3 === 0) };
+  compareRows(tally, 'JSON (REST, every=3)', { columns: d.everyJson.columns, rows: d.everyJson.rows }, every);
+  compareRowTopics(tally, 'MCAP (REST, every=3)', (await readMcap(ctx, d.everyMcap)).messages, every, start);
+  // The run's columns are GET /api/telemetry/columns's (the CSV order), those the run records.
+  const served = ((await server.api('GET', '/api/telemetry/columns')).json?.columns ?? []).map((c) => c.name);
+  const order = ref.columns.map((c) => served.indexOf(c));
+  tally.check('JSON (REST)', 'the columns are GET /api/telemetry/columns\' names, in its order',
+    order.every((k, i) => k >= 0 && (i === 0 || k > order[i - 1])), `not served: ${ref.columns.filter((c) => !served.includes(c))}`);
 
   const cli = flyOnCli(ctx, sc.config, sc.name.replace(/\W+/g, '_'));
   tally.check('CLI', 'octosim run exits 0', cli.status === 0, `exit ${cli.status}: ${cli.stderr}`);
