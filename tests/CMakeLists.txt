@@ -124,7 +124,8 @@ set(octosim_test_costs web.classroom_test 90 web.replay_test 60 web.dashboard_te
     stream.ws_test 9 api.crash_test 8 api.concurrency_test 8 cli.sweep_test 7 api.limits_test 7
     api.openapi_contract_test 5 api.kill_download_test 4 api.sweeps_test 40 web.sweeps_test 16 node.mcap_test 8
     node.foxglove_ws_test 20 web.internals_test 60 web.estimation_test 12 conformance.rows_test 40
-    conformance.events_metrics_test 38 conformance.live_commands_test 10 conformance.errors_test 5)
+    conformance.events_metrics_test 38 conformance.live_commands_test 10 conformance.errors_test 5
+    conformance.sweeps_test 5)
 while(octosim_test_costs)
   list(POP_FRONT octosim_test_costs name cost)
   if(TEST ${name})
