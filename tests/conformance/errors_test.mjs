@@ -119,6 +119,28 @@ try {
   }
   tally.scope = '';
 
+  // Bad sweep specs: POST /api/sweeps and `octosim sweep run` ("octosim: bad sweep spec: FILE: ...").
+  const base = { base: { scenario: 'hover', duration: 1 }, controllers: ['pid'] };
+  for (const [what, sp] of [
+    ['sweep: too many cases', { ...base, random: { n: 200000, draws: { '/plant/mass': { dist: 'uniform', min: 1.4, max: 1.6 } } } }],
+    ['sweep: an empty metrics list', { ...base, metrics: [] }],
+    ['sweep: a bad value in a case', { ...base, grid: { '/plant/mass': [1.5, -1] } }],
+    ['sweep: an unknown field', { ...base, gird: {} }]]) {
+    tally.scope = what;
+    const file = path.join(ctx.dir, `${what.replace(/\W+/g, '_')}.json`);
+    writeFileSync(file, JSON.stringify(sp));
+    const rest = await server.api('POST', '/api/sweeps', sp);
+    const cli = octosim(ctx, ['sweep', 'run', file, '--out', path.join(ctx.dir, 'never')]);
+    tally.check('REST', '400', rest.status === 400, `${rest.status} ${rest.text.slice(0, 160)}`);
+    tally.check('CLI', 'exit 2 (a bad spec)', cli.status === 2, `exit ${cli.status}`);
+    const lines = cli.stderr.trim().split('\n').map((l) => l.replace(/^octosim: bad sweep spec: /, '').replace(`${file}: `, ''));
+    tally.value('REST vs CLI', 'the errors', 'details', JSON.stringify(lines), JSON.stringify((rest.json?.errors ?? []).map((e) => (e.pointer ? `${e.pointer}: ${e.detail}` : e.detail))), 'details');
+    for (const l of lines) checkNumbers('CLI', 'stderr', l);
+    checkNumbers('REST', 'detail', rest.json?.detail);
+    if (/too many/.test(what)) tally.check('CLI', 'a count of cases is an integer', /\b200000 cases\b/.test(cli.stderr) && !/e\+/.test(cli.stderr), cli.stderr.trim());
+  }
+  tally.scope = '';
+
   // Exit codes of the README.
   const missing = octosim(ctx, ['run', path.join(ctx.dir, 'no-such.json')]);
   tally.check('CLI', 'a config file that does not exist: exit 1 (an I/O error)', missing.status === 1, `exit ${missing.status}: ${missing.stderr.trim()}`);
