@@ -175,5 +175,8 @@ export async function withTimeout(p, ms, what) {
   }
 }
 
-/** Timing figures differ from one flight to the next: left out of every comparison. */
-export const isTimingKey = (k) => /wall|cpu|realtime|elapsed|step(ping)?_time/.test(k);
+/**
+ * Timing figures differ from one flight to the next: left out of every comparison (wall and CPU
+ * time, the real-time factor, and any other `*_time_s` or rate a renaming may bring).
+ */
+export const isTimingKey = (k) => /wall|cpu|realtime|elapsed|compute|stepping|_time_s$|_per_s$/.test(k);
