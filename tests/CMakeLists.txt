@@ -71,6 +71,16 @@ foreach(t ${node_tests})
   set_tests_properties(${kind}.${n} PROPERTIES LABELS ${kind} TIMEOUT 300)
 endforeach()
 
+# Conformance (Node.js): one run in every form (CSV, JSON, stream rows, MCAP from the CLI and the
+# server, the live Foxglove feed, metrics, sweep reports, errors) compared value by value. Same
+# arguments as the Node suites; each starts its own server and prints the values compared per form.
+file(GLOB conformance_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/conformance/*_test.mjs)
+foreach(t ${conformance_tests})
+  get_filename_component(n ${t} NAME_WE)
+  add_test(NAME conformance.${n} COMMAND ${NODE_PROGRAM} ${t} $<TARGET_FILE:octosim> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(conformance.${n} PROPERTIES LABELS conformance TIMEOUT 300)
+endforeach()
+
 # Cluster deployment (deploy/): tests/deploy/*_test.sh (bash) and *_test.py (python3), arguments:
 # the source tree and the octosim binary. slurm_test.sh starts a real single-node Slurm cluster of
 # its own (20-30 s in all); k8s_manifest_test.py checks the Kubernetes manifest statically.
@@ -119,7 +129,9 @@ set(octosim_test_costs web.classroom_test 90 web.replay_test 60 web.dashboard_te
     deploy.slurm_test 25 web.commands_test 20 web.view3d_test 18 api.bad_input_test 15 api.rest_test 9
     stream.ws_test 9 api.crash_test 8 api.concurrency_test 8 cli.sweep_test 7 api.limits_test 7
     api.openapi_contract_test 5 api.kill_download_test 4 api.sweeps_test 40 web.sweeps_test 16 node.mcap_test 15
-    node.foxglove_ws_test 26 web.internals_test 60 web.estimation_test 12)
+    node.foxglove_ws_test 26 web.internals_test 60 web.estimation_test 12 conformance.rows_test 40
+    conformance.events_metrics_test 38 conformance.live_commands_test 10 conformance.errors_test 5
+    conformance.sweeps_test 5)
 while(octosim_test_costs)
   list(POP_FRONT octosim_test_costs name cost)
   if(TEST ${name})
