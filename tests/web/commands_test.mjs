@@ -1,6 +1,6 @@
-// The live commands panel (web/js/commands.js) on its own, against a real server and a live run:
+// The live commands panel (web/js/live/commands.js) on its own, against a real server and a live run:
 // a harness page (served by Playwright's router at the server's origin, so it loads the served
-// web/js/commands.js and web/css/*.css and sends each command with POST /api/runs/{id}/commands)
+// web/js/live/commands.js and web/css/*.css and sends each command with POST /api/runs/{id}/commands)
 // builds the panel in an empty div. Checked: labelled fields with units, no horizontal overflow
 // at 340 and 420 px panels and on a 390 px phone, the selects' longest option fits, the tab
 // order (pause/resume, pace, presets, then the forms), blank / non-numeric / out-of-range fields
@@ -26,7 +26,7 @@ const kHarness = `<!doctype html>
 </head><body>
 <div class="panel" id="commands"></div>
 <script type="module">
-import { Commands } from '/js/commands.js';
+import { Commands } from '/js/live/commands.js';
 const q = new URLSearchParams(location.search);
 const runId = q.get('run');
 if (q.get('w')) document.getElementById('commands').style.setProperty('--w', q.get('w') + 'px');

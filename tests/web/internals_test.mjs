@@ -278,7 +278,7 @@ await step('the footprint comparison: four runs (scaled, uncertain σ, uncertain
   }
   // The sets the panel draws are the server's: its membership() at each input's value gives the
   // server's grades, for every footprint (and T1's lower = upper).
-  const { membership } = await import(pathToFileURL(join(root, 'web', 'js', 'internals_math.js')).href);
+  const { membership } = await import(pathToFileURL(join(root, 'web', 'js', 'internals', 'math.js')).href);
   for (const [i, id] of ids.entries()) {
     const s = await internalsAt(id, 'x', 12);
     let worst = 0;

@@ -1,4 +1,4 @@
-// The Sweeps view (web/js/sweeps*.js, sweep_*.js) against a real server: the tab and its panels,
+// The Sweeps view (web/js/sweeps/) against a real server: the tab and its panels,
 // a small sweep built with the form (hover, two controllers, a random mass) and launched, its
 // progress followed over the live stream to the end (no reload), the box plots (one per
 // controller, the drawn median at the aggregates' p50), the success rates, the scatter (a point

@@ -1,8 +1,8 @@
-// The dashboard's columnar trace (web/js/telemetry.js), without a browser: rows appended keep
+// The dashboard's columnar trace (web/js/core/telemetry.js), without a browser: rows appended keep
 // their values, and the thinned columns the charts draw of a long run keep the first and the
 // newest row, stay aligned across columns, and are the column itself while short.
 //   node trace_test.mjs
-const { Trace } = await import(new URL('../../web/js/telemetry.js', import.meta.url));
+const { Trace } = await import(new URL('../../web/js/core/telemetry.js', import.meta.url));
 
 let failures = 0;
 function check(cond, what) {

@@ -1,4 +1,4 @@
-// The 3D view (web/js/view3d.js) on its own, in a container of its own inside the served page
+// The 3D view (web/js/flight/view3d/) on its own, in a container of its own inside the served page
 // (for the importmap), fed a synthetic trace: the whole path drawn and split at the playhead
 // while the trace grows and when scrubbing back; thrust arrows in the rotors' colours and the
 // saturated colour; rotor health (data-failed, labels), the target (data-target), the legend, the
@@ -13,8 +13,8 @@ const srv = await startServer();
 async function mount(page) {
   await page.goto(srv.base + '/', { waitUntil: 'load' });
   await page.evaluate(async () => {
-    const { View3D } = await import('/js/view3d.js');
-    const { Trace } = await import('/js/telemetry.js');
+    const { View3D } = await import('/js/flight/view3d/view.js');
+    const { Trace } = await import('/js/core/telemetry.js');
     const box = document.createElement('div');
     box.id = 'v3d-test';
     box.style.cssText = 'position:fixed;left:0;top:0;width:640px;height:400px;z-index:1000';
@@ -91,7 +91,7 @@ const ranges = (page) => page.evaluate(() => {
 
   await step('thrust arrows: length ∝ F/thrust_max, rotor colours, saturated colour', async () => {
     const a = await page.evaluate(async () => {
-      const { kRotorColors, kSaturatedColor } = await import('/js/palette.js');
+      const { kRotorColors, kSaturatedColor } = await import('/js/core/palette.js');
       const v = window.t3.view;
       const THREE = await import('three');
       const m = new THREE.Matrix4(), c = new THREE.Color();

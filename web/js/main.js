@@ -7,21 +7,21 @@
 // animation loop draws; data arrive on their own and only mark the views dirty; plots are redrawn
 // at most at the run's stream rate. Column positions always come from the server (hello
 // `columns` or the telemetry JSON's `columns`).
-import { api, kFinished } from './api.js';
-import { Commands } from './commands.js';
-import { Compare } from './compare.js';
-import { EventList } from './events.js';
-import { InternalsPanel } from './internals.js';
-import { RunList } from './history.js';
-import { Launcher } from './launcher.js';
-import { PanelLayout } from './layout.js';
-import { Playhead } from './playhead.js';
-import { Plots } from './plots.js';
-import { RunStream } from './stream.js';
-import { Sweeps } from './sweeps.js';
-import { ThrustBars } from './thrusts.js';
-import { Trace } from './telemetry.js';
-import { View3D } from './view3d.js';
+import { api, kFinished } from './core/api.js';
+import { Commands } from './live/commands.js';
+import { Compare } from './compare/view.js';
+import { EventList } from './flight/events.js';
+import { InternalsPanel } from './internals/panel.js';
+import { RunList } from './runs/list.js';
+import { Launcher } from './live/launcher.js';
+import { PanelLayout } from './core/layout.js';
+import { Playhead } from './core/playhead.js';
+import { Plots } from './flight/plots.js';
+import { RunStream } from './core/stream.js';
+import { Sweeps } from './sweeps/view.js';
+import { ThrustBars } from './flight/thrusts.js';
+import { Trace } from './core/telemetry.js';
+import { View3D } from './flight/view3d/view.js';
 
 const kReplayRows = 8000;   // stored rows fetched for a replay (thinned with `every` beyond)
 const kPrefsKey = 'octosim.prefs.v1';

@@ -3,8 +3,8 @@
 // a heat map of the lower firing, the upper one or the interval's width (a toggle), scaled to the
 // largest value shown. Its 49 cells carry the server's data-lower / data-upper; hovering or
 // focusing one (arrow keys move within the grid) shows its consequents θ_F, θ_g.
-import { heat, inkOn, short } from './internals_math.js';
-import { kSetNames } from './internals_sets.js';
+import { heat, inkOn, short } from './math.js';
+import { kSetNames } from './sets.js';
 
 const kModes = [['upper', 'upper f̄'], ['lower', 'lower f̲'], ['width', 'width f̄ − f̲']];
 const str = (v) => (v === null || v === undefined ? '' : String(v));

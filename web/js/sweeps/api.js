@@ -1,8 +1,8 @@
 // REST client of the sweeps (POST/GET /api/sweeps, cases, cancel, delete, the progress stream).
-// It is api.js's request(): problem+json errors become an ApiError with the server's errors
+// It is core/api.js's request(): problem+json errors become an ApiError with the server's errors
 // [{pointer, detail}], and a server started with --token gets the dashboard's bearer token on
 // every request that changes something. The progress stream is an EventSource (a GET: no token).
-import { request } from './api.js';
+import { request } from '../core/api.js';
 
 const enc = encodeURIComponent;
 

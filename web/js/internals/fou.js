@@ -3,7 +3,7 @@
 // it2_adaptive) and once with the type-1 controller (controller.type = t1_adaptive), everything
 // else as the run's config says, then opens the compare view on the four (their tracking errors,
 // thrusts and metrics overlaid).
-import { api, kFinished } from './api.js';
+import { api, kFinished } from '../core/api.js';
 
 export const kFootprintVariants = [
   { label: 'IT2 scaled', patch: { type: 'it2_adaptive', fou: 'scaled' } },

@@ -5,7 +5,7 @@
 // - replay, and a live run whose playhead was moved back (reviewing): GET /api/runs/{id}/internals
 //   ?axis=&t= at the stored row's t under the playhead, debounced while the scrubber moves, one
 //   request in flight, the newest wish wins.
-import { request } from './api.js';
+import { request } from '../core/api.js';
 
 const kDebounceMs = 120;
 

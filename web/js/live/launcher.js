@@ -2,7 +2,7 @@
 // main settings (duration, pace, plant mass and inertia, a mass/inertia variation, disturbances
 // on/off, a rotor fault, the fuzzy FOU). Only what differs from the chosen preset is sent; the
 // server validates, and each error [{pointer, detail}] is shown next to the field it names.
-import { api, ApiError } from './api.js';
+import { api, ApiError } from '../core/api.js';
 import { fillPaceSelect } from './commands.js';
 
 const close = (a, b) => Math.abs(Number(a) - Number(b)) <= 1e-12 * Math.max(1, Math.abs(Number(b)));

@@ -6,12 +6,12 @@
 // Keyboard: the runs table is ONE tab stop (roving tabindex over its rows): ↑/↓ (Home/End,
 // PageUp/PageDown) move between rows, Enter opens the run, Space ticks it for comparison. The
 // row's checkbox and button stay clickable but are not tab stops, so Tab passes the whole list.
-import { api, kFinished } from './api.js';
-import { kEventColors } from './palette.js';
+import { api, kFinished } from '../core/api.js';
+import { kEventColors } from '../core/palette.js';
 import {
   el, fmt, fmtDeg, fmtIso, fmtMetric, fmtSeconds, fmtTime, fmtUnit, kAxisNames, kMetricAxes, kPerAxis, kScalars,
   metricShownUnit, shortId,
-} from './format.js';
+} from '../core/format.js';
 
 const kPollMs = 1500;
 const kPage = 50;         // runs listed at first, and added by "show older"

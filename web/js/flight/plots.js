@@ -7,8 +7,8 @@
 // lists them and filters the kinds drawn). Columnar data straight from the Trace; the caller
 // decides when to redraw (paced, decoupled from arrival).
 import uPlot from 'uplot';
-import { kMinus } from './format.js';
-import { kAxisColors, kAxisSymbols, kEventColors, kRotorColors, kSaturatedColor } from './palette.js';
+import { kMinus } from '../core/format.js';
+import { kAxisColors, kAxisSymbols, kEventColors, kRotorColors, kSaturatedColor } from '../core/palette.js';
 
 const kMaxPlotted = 20000;  // points per series a chart draws
 const kAxes = ['x', 'y', 'z', 'phi', 'theta', 'psi'];

@@ -3,14 +3,14 @@
 // errors (x, y, z, ψ) and thrusts overlaid on a common time grid, their metrics side by side with
 // units (GET /api/compare?ids=a,b,...), and what differs between them: the config fields (as JSON
 // Pointer paths) whose values differ, and each run's events side by side. For adaptive runs, the
-// type-reduced intervals of F̂ and ĝ of one axis overlaid (compare_bands.js).
+// type-reduced intervals of F̂ and ĝ of one axis overlaid (bands.js).
 import uPlot from 'uplot';
-import { api } from './api.js';
-import { bandSection } from './compare_bands.js';
-import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, metricShownUnit, shortId } from './format.js';
-import { eventsTable, kPhysicalKinds, kindName, ownOrInner, runLabel } from './history.js';
-import { fitAxisSize, rangeAtLeast, tickValues } from './plots.js';
-import { Trace, wrapAngle } from './telemetry.js';
+import { api } from '../core/api.js';
+import { bandSection } from './bands.js';
+import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, metricShownUnit, shortId } from '../core/format.js';
+import { eventsTable, kPhysicalKinds, kindName, ownOrInner, runLabel } from '../runs/list.js';
+import { fitAxisSize, rangeAtLeast, tickValues } from '../flight/plots.js';
+import { Trace, wrapAngle } from '../core/telemetry.js';
 
 const kRunColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
 const kGrid = 1500;       // points of the common time grid

@@ -3,7 +3,7 @@
 // its current range. Outlined cells are the rules whose upper firing enters the type reduction at
 // this step (y_l: those below the switch point k_l in the ascending order of θ_L; y_r: those from
 // k_r on in the order of θ_R): the Karnik–Mendel switch points made visible.
-import { diverging, heat, inkOn, short } from './internals_math.js';
+import { diverging, heat, inkOn, short } from './math.js';
 
 const str = (v) => (v === null || v === undefined ? '' : String(v));
 

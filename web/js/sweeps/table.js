@@ -2,11 +2,11 @@
 // GET /api/sweeps/{id}/cases, sorted by the server (a click on the case or a metric column's
 // header sorts by it, a second click reverses), filtered by controller and status, a page at a
 // time. Each row's "fly" button flies that flight again as an ordinary run, with full telemetry.
-import { fillPaceSelect } from './commands.js';
-import { el, fmt, fmtInt, fmtMetric, fmtSeconds } from './format.js';
-import { metricTitle } from './sweep_charts.js';
-import { paramTitle, paramUnit } from './sweep_form.js';
-import { sweepApi } from './sweeps_api.js';
+import { fillPaceSelect } from '../live/commands.js';
+import { el, fmt, fmtInt, fmtMetric, fmtSeconds } from '../core/format.js';
+import { metricTitle } from './charts.js';
+import { paramTitle, paramUnit } from './form.js';
+import { sweepApi } from './api.js';
 
 const kStatuses = ['completed', 'diverged', 'crashed'];
 

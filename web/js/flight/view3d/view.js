@@ -17,7 +17,7 @@
 // preallocated buffers that grow by doubling (SplitPath says how they are uploaded).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
-import { kAxisColors, kEventColors, kRotorColors, kSaturatedColor } from './palette.js';
+import { kAxisColors, kEventColors, kRotorColors, kSaturatedColor } from '../../core/palette.js';
 
 const kArmAngle = [-Math.PI / 4, -3 * Math.PI / 4, 3 * Math.PI / 4, Math.PI / 4];
 const kSpin = [+1, -1, -1, +1, +1, -1, -1, +1];  // +1: CCW seen from above (positive about +z)
@@ -61,7 +61,7 @@ function linkStylesheet() {
   if (typeof document === 'undefined' || document.querySelector('link[href$="view3d.css"]')) return;
   const link = document.createElement('link');
   link.rel = 'stylesheet';
-  link.href = new URL('../css/view3d.css', import.meta.url).href;
+  link.href = new URL('../../../css/view3d.css', import.meta.url).href;
   document.head.appendChild(link);
 }
 

@@ -5,8 +5,8 @@
 // (γ s, the largest component of ξ) are computed here from it (ξ from the firing intervals at the
 // switch points, internals_math.basisAt), and y_l, y_r recomputed from ξ are shown as a check.
 import katex from 'katex';
-import { basisAt, short } from './internals_math.js';
-import { kSetNames } from './internals_sets.js';
+import { basisAt, short } from './math.js';
+import { kSetNames } from './sets.js';
 
 const kLaws = [
   ['s', '', String.raw`s = \dot e + c\,e`],

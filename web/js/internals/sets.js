@@ -3,7 +3,7 @@
 // the snapshot's fou, centres and σ), the input's current value as a moving marker, and its
 // grades in each set. The marker (data-testid mf-marker-<input>) carries the server's numbers:
 // data-value, data-lower-<k>, data-upper-<k> (String(number), full precision) and data-t.
-import { sampleSets, setsRange, short } from './internals_math.js';
+import { sampleSets, setsRange, short } from './math.js';
 
 export const kSetNames = ['NB', 'NM', 'NS', 'ZE', 'PS', 'PM', 'PB'];
 const kSetColors = ['#2b6cb0', '#3182ce', '#38a169', '#4a5568', '#d69e2e', '#dd6b20', '#c53030'];

@@ -3,7 +3,7 @@
 // degraded rotor is outlined and its label says so; a rotor that fault detection isolated carries
 // a badge with its estimated effectiveness λ̂ (data-detected). Bar colours are the rotors' colours
 // everywhere.
-import { kRotorColors } from './palette.js';
+import { kRotorColors } from '../core/palette.js';
 
 const kHeadroom = 1.15;  // the bar's full height is this × thrust_max, so the limit line shows
 

@@ -5,8 +5,8 @@
 // a metric against a varied parameter, one colour per controller. Each mark carries its values as
 // data attributes, each chart its value-to-pixel scale (data-domain / data-range), so what is
 // drawn can be checked against the API; each chart also has a text alternative.
-import { el, fmt, fmtInt, fmtMetric, kMinus, metricShownUnit, metricUnit } from './format.js';
-import { paramTitle, paramUnit } from './sweep_form.js';
+import { el, fmt, fmtInt, fmtMetric, kMinus, metricShownUnit, metricUnit } from '../core/format.js';
+import { paramTitle, paramUnit } from './form.js';
 
 export const kControllerColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
 export const controllerColor = (i) => kControllerColors[i % kControllerColors.length];

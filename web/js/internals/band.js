@@ -6,8 +6,8 @@
 // shown as numbers with its switch points; the one of F̂ is data-testid tr-interval (data-yl,
 // data-yr, data-t: the server's numbers), the one of ĝ tr-interval-g.
 import uPlot from 'uplot';
-import { axesFor, rangeAtLeast } from './plots.js';
-import { short } from './internals_math.js';
+import { axesFor, rangeAtLeast } from '../flight/plots.js';
+import { short } from './math.js';
 
 const kMaxPoints = 4000;
 const kMaxRows = 600;   // telemetry rows drawn for the crisp value (the charts are a few hundred px wide)

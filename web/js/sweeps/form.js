@@ -4,9 +4,9 @@
 // text area. Launch posts the text area's spec (so a spec pasted there, even a broken one, is what
 // the server judges) to POST /api/sweeps; a 400's errors [{pointer, detail}] are listed under the
 // spec, each naming its JSON Pointer, and the form field a pointer names is marked.
-import { ApiError } from './api.js';
-import { el } from './format.js';
-import { sweepApi } from './sweeps_api.js';
+import { ApiError } from '../core/api.js';
+import { el } from '../core/format.js';
+import { sweepApi } from './api.js';
 
 /** Fields commonly varied: pointer, label, unit, a default range. */
 export const kCommonFields = [

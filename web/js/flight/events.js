@@ -2,7 +2,7 @@
 // pace): a list in time order with a chip per kind that filters both the list and the marks on
 // the plots (pace changes are off by default: they would mark every plot), and a click on an
 // event puts the playhead at its time.
-import { kEventColors } from './palette.js';
+import { kEventColors } from '../core/palette.js';
 
 const kOffByDefault = ['pace'];
 

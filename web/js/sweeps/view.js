@@ -1,18 +1,18 @@
 // The Sweeps view: its panels live in the page's panel grid (data-views="sweeps"), so they are
 // arranged, resized and kept like the other views' panels. This module wires them:
-//   sweep-builder   the form and spec (sweep_form.js) → POST /api/sweeps
+//   sweep-builder   the form and spec (form.js) → POST /api/sweeps
 //   sweep-list      GET /api/sweeps (polled while the view is shown): select, cancel, delete, CSV
 //   sweep-progress  the selected sweep's progress, live from GET /api/sweeps/{id}/progress (SSE)
-//   sweep-boxplot, sweep-success, sweep-paired, sweep-scatter   its results (sweep_charts.js),
+//   sweep-boxplot, sweep-success, sweep-paired, sweep-scatter   its results (charts.js),
 //                   from GET /api/sweeps/{id} and every case (GET /api/sweeps/{id}/cases pages)
-//   sweep-cases     the case table (sweep_table.js); "fly" flies a case again as a run
+//   sweep-cases     the case table (table.js); "fly" flies a case again as a run
 // Results are read when a sweep is selected and again when its progress stream ends.
-import { api } from './api.js';
-import { el, fmt, fmtInt, fmtIso, fmtTime, shortId } from './format.js';
-import { boxPlot, metricTitle, pairedTable, scatter, successRates, successRule } from './sweep_charts.js';
-import { SweepForm } from './sweep_form.js';
-import { CaseTable } from './sweep_table.js';
-import { allCases, kSweepFinished, sweepApi } from './sweeps_api.js';
+import { api } from '../core/api.js';
+import { el, fmt, fmtInt, fmtIso, fmtTime, shortId } from '../core/format.js';
+import { boxPlot, metricTitle, pairedTable, scatter, successRates, successRule } from './charts.js';
+import { SweepForm } from './form.js';
+import { CaseTable } from './table.js';
+import { allCases, kSweepFinished, sweepApi } from './api.js';
 
 const kPollMs = 2000;
 const kScatterCap = 20000;   // flights read for the scatter at most

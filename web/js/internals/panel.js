@@ -1,20 +1,20 @@
 // The controller panel (data-testid internals): one subsystem's interval type-2 fuzzy systems at
 // work. Pick an axis (internals-axis); live, the run's stream sends that axis's internals (≤ 10
 // Hz) while the panel is on screen; in a replay, the panel asks GET /api/runs/{id}/internals at
-// the playhead's stored row. Shown: each input's sets with its marker (internals_sets.js), the
-// rule grid's firing (internals_grid.js), the type-reduced intervals over time (internals_band.js),
-// the consequents θ (internals_theta.js), the laws with numbers (internals_laws.js) and a button
-// flying the scenario with each footprint (internals_fou.js). Snapshots only mark the panel dirty;
+// the playhead's stored row. Shown: each input's sets with its marker (sets.js), the
+// rule grid's firing (grid.js), the type-reduced intervals over time (band.js),
+// the consequents θ (theta.js), the laws with numbers (laws.js) and a button
+// flying the scenario with each footprint (fou.js). Snapshots only mark the panel dirty;
 // it draws in the page's animation frame (frame()), like every other view.
-import { kAxisSymbols } from './palette.js';
-import { BandCharts } from './internals_band.js';
-import { FootprintCompare } from './internals_fou.js';
-import { RuleGrid } from './internals_grid.js';
-import { LawsView } from './internals_laws.js';
-import { short } from './internals_math.js';
-import { SetsView } from './internals_sets.js';
-import { InternalsSource } from './internals_source.js';
-import { ThetaImages } from './internals_theta.js';
+import { kAxisSymbols } from '../core/palette.js';
+import { BandCharts } from './band.js';
+import { FootprintCompare } from './fou.js';
+import { RuleGrid } from './grid.js';
+import { LawsView } from './laws.js';
+import { short } from './math.js';
+import { SetsView } from './sets.js';
+import { InternalsSource } from './source.js';
+import { ThetaImages } from './theta.js';
 
 const kAxes = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
 const kFuzzy = new Set(['it2_adaptive', 't1_adaptive']);
