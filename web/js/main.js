@@ -1,117 +1,32 @@
-// The dashboard's wiring: api.js (REST), stream.js (a run's WebSocket), launcher.js (the form),
-// history.js (run list and details), layout.js (the panels), view3d.js (three.js), plots.js
-// (uPlot), thrusts.js (bars), commands.js (live commands), playhead.js (the one playhead),
-// events.js (the events list), compare.js (runs side by side), sweeps.js (the Sweeps view's
-// panels), internals.js (the controller's insides). Views: Live (a run flying, with commands), Replay (a finished run from stored
-// telemetry), Compare, Sweeps (build, follow and read sweeps; fly one of their cases). One
-// animation loop draws; data arrive on their own and only mark the views dirty; plots are redrawn
-// at most at the run's stream rate. Column positions always come from the server (hello
-// `columns` or the telemetry JSON's `columns`).
+// The dashboard's wiring: the views (Live: a run flying, with commands; Replay: a finished run
+// from stored telemetry; Compare; Sweeps: build, follow and read sweeps, fly one of their cases)
+// over one shared core (web/js/README.md names the folders). The panels of the run shown
+// (flight/: 3D view, plots, thrusts, events; internals/: the controller's insides) serve Live and
+// Replay alike; the run list (runs/) opens runs in either. One animation loop draws; data arrive
+// on their own and only mark the views dirty; plots are redrawn at most at the run's stream rate.
+// Column positions always come from the server (hello `columns` or the telemetry JSON's `columns`).
 import { api, kFinished } from './core/api.js';
-import { Commands } from './live/commands.js';
-import { Compare } from './compare/view.js';
-import { EventList } from './flight/events.js';
-import { InternalsPanel } from './internals/panel.js';
-import { RunList } from './runs/list.js';
-import { Launcher } from './live/launcher.js';
+import { FrameStats } from './core/frame_stats.js';
 import { PanelLayout } from './core/layout.js';
 import { Playhead } from './core/playhead.js';
-import { Plots } from './flight/plots.js';
+import { loadPrefs, savePrefs } from './core/prefs.js';
+import { StatusLine } from './core/status.js';
 import { RunStream } from './core/stream.js';
-import { Sweeps } from './sweeps/view.js';
-import { ThrustBars } from './flight/thrusts.js';
 import { Trace } from './core/telemetry.js';
+import { Compare } from './compare/view.js';
+import { EventList } from './flight/events.js';
+import { Plots } from './flight/plots.js';
+import { stateFromEvents } from './flight/state.js';
+import { ThrustBars } from './flight/thrusts.js';
 import { View3D } from './flight/view3d/view.js';
+import { InternalsPanel } from './internals/panel.js';
+import { Commands } from './live/commands.js';
+import { Launcher } from './live/launcher.js';
+import { loadReplay, replayTrace } from './replay/load.js';
+import { RunList } from './runs/list.js';
+import { Sweeps } from './sweeps/view.js';
 
-const kReplayRows = 8000;   // stored rows fetched for a replay (thinned with `every` beyond)
-const kPrefsKey = 'octosim.prefs.v1';
 const $ = (sel) => document.querySelector(sel);
-
-/** The status line: the connection, the last message, WebGL availability. */
-class StatusLine {
-  constructor(node) {
-    this.node = node;
-    this.run = '';
-    this.conn = '';
-    this.msg = '';
-    this.level = '';
-    this.gl = '';
-  }
-  set(part, text, level) {
-    this[part] = text;
-    if (part === 'msg') this.level = level ?? '';
-    this.render();
-  }
-  render() {
-    const parts = [this.run, this.conn, this.msg, this.gl].filter(Boolean);
-    this.node.textContent = parts.join(' · ') || 'ready';
-    const bad = this.level === 'bad' || /lost|reconnecting|unreachable/.test(this.conn);
-    this.node.className = `status${bad ? ' bad' : this.level === 'warn' ? ' warn' : ''}`;
-    this.node.dataset.conn = this.conn;
-  }
-}
-
-/** Main-thread time per frame, from the Performance API (read by the tests). */
-class FrameStats {
-  constructor() { this.reset(); }
-  reset() {
-    this.work = [];       // per animation frame: tick work including uPlot's deferred draw [ms]
-    this.intervals = [];  // between animation frames [ms]
-    this.messages = 0;    // time in WebSocket message handlers since reset [ms]
-    this.last = 0;
-    this.t0 = performance.now();
-  }
-  frame(start) {
-    if (this.last) this.intervals.push(start - this.last);
-    this.last = start;
-    // uPlot draws in a microtask queued by setData; one queued after it sees the draw done.
-    queueMicrotask(() => this.work.push(performance.now() - start));
-    if (this.work.length > 20000) this.reset();
-  }
-  summary() {
-    const q = (a, p) => { if (!a.length) return 0; const s = [...a].sort((x, y) => x - y); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
-    const mean = (a) => (a.length ? a.reduce((x, y) => x + y, 0) / a.length : 0);
-    const span = performance.now() - this.t0;
-    return { frames: this.work.length, spanMs: span, workMeanMs: mean(this.work), workP95Ms: q(this.work, 0.95),
-      workMaxMs: Math.max(0, ...this.work), intervalMeanMs: mean(this.intervals), intervalP95Ms: q(this.intervals, 0.95),
-      messageMsPerFrame: this.work.length ? this.messages / this.work.length : 0 };
-  }
-}
-
-/**
- * What the events say about a time t: each rotor's effectiveness (faults, scheduled or
- * commanded), what fault detection concluded of each (λ̂, null where it found nothing) and the
- * last "move to" target. Event details are the server's text ("rotor 3 effectiveness 0
- * (allocator informed)", "fault detected: rotor 3, λ̂ = 0.02 at t = 30.11 s", "rotor 3: λ̂ = 0.50
- * at t = 30.20 s", "x 1 m, y 1 m, z 2 m, psi 0 rad over 2 s").
- */
-export function stateFromEvents(events, t) {
-  const eff = [1, 1, 1, 1, 1, 1, 1, 1];
-  const detected = [null, null, null, null, null, null, null, null];
-  let target = null;
-  for (const e of events) {
-    if (!(e.t <= t + 1e-9)) continue;
-    if (e.kind === 'fault') {
-      const m = /rotor (\d) effectiveness ([-+0-9.eE]+)/.exec(e.detail ?? '');
-      if (m) eff[Number(m[1]) - 1] = Number(m[2]);
-    } else if (e.kind === 'fault_detected' || e.kind === 'fault_estimate') {
-      const m = /rotor (\d)[,:] λ̂ = ([-+0-9.eE]+)/.exec(e.detail ?? '');
-      // λ̂ = 1: an isolation moved to the rotor's coaxial partner gave this one back.
-      if (m) detected[Number(m[1]) - 1] = Number(m[2]) < 1 ? Number(m[2]) : null;
-    } else if (e.kind === 'setpoint') {
-      const m = /x ([-+0-9.eE]+) m, y ([-+0-9.eE]+) m, z ([-+0-9.eE]+) m/.exec(e.detail ?? '');
-      if (m) target = { x: Number(m[1]), y: Number(m[2]), z: Number(m[3]) };
-    }
-  }
-  return { eff, detected, target };
-}
-
-function loadPrefs() {
-  try { return JSON.parse(localStorage.getItem(kPrefsKey) ?? '{}') ?? {}; } catch { return {}; }
-}
-function savePrefs(p) {
-  try { localStorage.setItem(kPrefsKey, JSON.stringify(p)); } catch { /* not kept */ }
-}
 
 class App {
   constructor() {
@@ -495,20 +410,13 @@ class App {
     this.status.set('conn', '');
     let run, tel;
     try {
-      run = await api.run(id);
-      for (let k = 0; k < 10 && !kFinished.has(run.status); k++) {
-        await new Promise((r) => setTimeout(r, 200));
-        run = await api.run(id);
-      }
-      const every = Math.max(1, Math.ceil((run.telemetry_rows ?? 0) / kReplayRows));
-      tel = await api.telemetry(id, { every });
+      ({ run, tel } = await loadReplay(id));
     } catch (e) {
       if (seq === this.seq) this.status.set('run', `run ${id}: cannot load (${e.message})`);
       return;
     }
     if (seq !== this.seq) return;
-    const trace = new Trace(tel.columns, tel.rows.length);
-    trace.append(tel.rows);
+    const trace = replayTrace(tel);
     this.summary = { name: run.name ?? run.config?.name ?? '', scenario: run.scenario, controller: run.controller, status: run.status, paused: false };
     this.#useTrace(id, trace, run.config, run.events);
     this.status.set('run', `replay of ${trace.length} stored rows`);

@@ -5,8 +5,8 @@
 // estimate. Runs without estimates (smc, pid) or recorded before the interval columns are named
 // and left out.
 import uPlot from 'uplot';
+import { fitAxisSize, rangeAtLeast, tickValues } from '../core/axes.js';
 import { el, fmt } from '../core/format.js';
-import { fitAxisSize, rangeAtLeast, tickValues } from '../flight/plots.js';
 
 export const kBandAxes = [['x', 'x'], ['y', 'y'], ['z', 'z'], ['phi', 'φ'], ['theta', 'θ'], ['psi', 'ψ']];
 const kUnits = {

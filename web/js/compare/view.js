@@ -6,11 +6,12 @@
 // type-reduced intervals of F̂ and ĝ of one axis overlaid (bands.js).
 import uPlot from 'uplot';
 import { api } from '../core/api.js';
-import { bandSection } from './bands.js';
+import { fitAxisSize, rangeAtLeast, tickValues } from '../core/axes.js';
 import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, metricShownUnit, shortId } from '../core/format.js';
-import { eventsTable, kPhysicalKinds, kindName, ownOrInner, runLabel } from '../runs/list.js';
-import { fitAxisSize, rangeAtLeast, tickValues } from '../flight/plots.js';
 import { Trace, wrapAngle } from '../core/telemetry.js';
+import { eventsTable, kPhysicalKinds, kindName } from '../runs/events.js';
+import { ownOrInner, runLabel } from '../runs/list.js';
+import { bandSection } from './bands.js';
 
 const kRunColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
 const kGrid = 1500;       // points of the common time grid

@@ -6,7 +6,7 @@
 // shown as numbers with its switch points; the one of F̂ is data-testid tr-interval (data-yl,
 // data-yr, data-t: the server's numbers), the one of ĝ tr-interval-g.
 import uPlot from 'uplot';
-import { axesFor, rangeAtLeast } from '../flight/plots.js';
+import { axesFor, rangeAtLeast } from '../core/axes.js';
 import { short } from './math.js';
 
 const kMaxPoints = 4000;

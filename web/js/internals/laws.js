@@ -3,7 +3,7 @@
 // laws (32)–(35) and their projection), typeset once with KaTeX (vendored: web/vendor/katex),
 // each with the step's numbers beside it. The numbers are the snapshot's; the factors of the laws
 // (γ s, the largest component of ξ) are computed here from it (ξ from the firing intervals at the
-// switch points, internals_math.basisAt), and y_l, y_r recomputed from ξ are shown as a check.
+// switch points, math.js basisAt), and y_l, y_r recomputed from ξ are shown as a check.
 import katex from 'katex';
 import { basisAt, short } from './math.js';
 import { kSetNames } from './sets.js';

@@ -4,12 +4,7 @@
 // (server/engine/command_json.cpp, parse_command): a blank, non-numeric or out-of-range field is
 // never sent; it is marked (class invalid, aria-invalid) with the allowed range next to it. A
 // refusal from the server marks the field its JSON Pointer names, else shows in cmd-result.
-export const kPaces = [[0.25, '0.25×'], [0.5, '0.5×'], [1, '1× (real time)'], [2, '2×'], [4, '4×'], [10, '10×'], [0, 'as fast as possible']];
-
-export function fillPaceSelect(select, value) {
-  select.replaceChildren(...kPaces.map(([v, label]) => new Option(label, String(v))));
-  select.value = String(value);
-}
+import { fillPaceSelect } from '../core/pace.js';
 
 // The server's ranges (server/engine/command_json.cpp):
 //   gust      accel: 3 numbers, each |a_i| <= 100 m/s²; duration in [0.001, 600] s

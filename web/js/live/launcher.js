@@ -3,7 +3,7 @@
 // on/off, a rotor fault, the fuzzy FOU). Only what differs from the chosen preset is sent; the
 // server validates, and each error [{pointer, detail}] is shown next to the field it names.
 import { api, ApiError } from '../core/api.js';
-import { fillPaceSelect } from './commands.js';
+import { fillPaceSelect } from '../core/pace.js';
 
 const close = (a, b) => Math.abs(Number(a) - Number(b)) <= 1e-12 * Math.max(1, Math.abs(Number(b)));
 

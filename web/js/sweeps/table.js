@@ -2,7 +2,7 @@
 // GET /api/sweeps/{id}/cases, sorted by the server (a click on the case or a metric column's
 // header sorts by it, a second click reverses), filtered by controller and status, a page at a
 // time. Each row's "fly" button flies that flight again as an ordinary run, with full telemetry.
-import { fillPaceSelect } from '../live/commands.js';
+import { fillPaceSelect } from '../core/pace.js';
 import { el, fmt, fmtInt, fmtMetric, fmtSeconds } from '../core/format.js';
 import { metricTitle } from './charts.js';
 import { paramTitle, paramUnit } from './form.js';

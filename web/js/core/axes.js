@@ -1,0 +1,69 @@
+// The uPlot axes every chart of the dashboard shares (the run's plots, the comparison, the
+// controller panel's bands): tick labels with a real minus sign, a y margin sized to its widest
+// label, a y range never too narrow for uPlot to tick.
+import uPlot from 'uplot';
+import { kMinus } from './format.js';
+
+/** Decimals that show a tick increment exactly (0.0005 → 4, 2.5 → 1, 10 → 0). */
+function tickDecimals(incr) {
+  for (let d = 0; d < 15; d++) {
+    const s = incr * 10 ** d;
+    if (Math.abs(s - Math.round(s)) < 1e-6 * Math.max(1, Math.abs(s))) return d;
+  }
+  return 15;
+}
+
+/** Tick labels with the increment's decimals and a real minus sign ("−0.0005", never "−0"). */
+export function tickValues(u, splits, axisIdx, space, incr) {
+  const d = tickDecimals(incr);
+  return splits.map((v) => {
+    if (v === null || v === undefined) return '';
+    const s = Math.abs(v).toFixed(d);
+    return Number(s) === 0 ? '0' : v < 0 ? kMinus + s : s;
+  });
+}
+
+/**
+ * The y axis's width from its widest tick label, measured with the canvas's own font (so
+ * "−0.0005" is never clipped; a fixed 50 px cut the minus sign off), plus the tick and the gap.
+ * uPlot calls it again while sizes change; the third call settles.
+ */
+export function fitAxisSize(u, values, axisIdx, cycleNum) {
+  const axis = u.axes[axisIdx];
+  if (cycleNum > 1) return axis._size;
+  const base = (axis.ticks?.show === false ? 0 : axis.ticks?.size ?? 10) + (axis.gap ?? 5) + 4;
+  if (!values?.length) return base + 36;
+  const [font, px, css] = axis.font;
+  u.ctx.save();
+  u.ctx.font = font;
+  let w = 0;
+  for (const v of values) if (v) w = Math.max(w, u.ctx.measureText(String(v)).width);
+  u.ctx.restore();
+  return Math.ceil(base + (w * css) / px);
+}
+
+/**
+ * A y range at least minSpan wide: uPlot finds no axis increment for a span like 1e-20 (a state
+ * that is zero but for rounding), and would throw while drawing.
+ */
+export function rangeAtLeast(minSpan) {
+  return (u, min, max) => {
+    if (!Number.isFinite(min) || !Number.isFinite(max)) return [-minSpan, minSpan];
+    if (max - min < minSpan) {
+      const c = (min + max) / 2;
+      min = c - minSpan / 2;
+      max = c + minSpan / 2;
+    }
+    return uPlot.rangeNum(min, max, 0.1, true);
+  };
+}
+
+/** Axis options shared by the run plots and the comparison. */
+export function axesFor(unit, px = 12) {
+  const font = `${px}px system-ui, "DejaVu Sans", sans-serif`;
+  const labelFont = `bold ${font}`;
+  return [
+    { label: 't [s]', labelSize: px + 4, size: px + 16, font, labelFont, values: tickValues },
+    { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, font, labelFont, values: tickValues },
+  ];
+}
