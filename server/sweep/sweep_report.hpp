@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "sweep/sweep_plan.hpp"
 #include "sweep/sweep_repository.hpp"
-#include "sweep/sweep_spec.hpp"
 #include "sweep/sweep_stats.hpp"
 
 namespace octosim::sweep {

@@ -22,8 +22,8 @@
 
 #include "store/records.hpp"
 #include "store/store_writer.hpp"
+#include "sweep/sweep_plan.hpp"
 #include "sweep/sweep_repository.hpp"
-#include "sweep/sweep_spec.hpp"
 
 namespace octosim::sweep {
 

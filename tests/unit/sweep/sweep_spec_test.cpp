@@ -1,5 +1,3 @@
-#include "sweep/sweep_spec.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 #include <set>
 
 #include "sweep/counter_rng.hpp"
+#include "sweep/sweep_plan.hpp"
 
 namespace octosim::sweep {
 namespace {
