@@ -3641,6 +3641,7 @@
         ],
         "properties": {
           "aggregates": {
+            "description": "absent with ?aggregates=false",
             "properties": {
               "controllers": {
                 "items": {
@@ -3698,10 +3699,7 @@
                 "type": "array"
               }
             },
-            "type": [
-              "object",
-              "null"
-            ]
+            "type": "object"
           },
           "controllers": {
             "description": "labels; a flight's controller_index indexes this",
@@ -3728,8 +3726,7 @@
           "spec",
           "controllers",
           "metrics",
-          "params",
-          "aggregates"
+          "params"
         ],
         "type": "object"
       },
@@ -3785,7 +3782,7 @@
             "type": "integer"
           },
           "elapsed_s": {
-            "description": "[s] while running",
+            "description": "[s] while running, since this flying began; once over, finished_at - started_at, which span the flying only: a resumed sweep's include the pause, a sweep merged or imported from files runs from the earliest start to the latest finish of the files that brought its flights, and an import that adds no flight changes neither (0 when unknown)",
             "minimum": 0,
             "type": "number"
           },
@@ -3815,7 +3812,7 @@
             "type": "integer"
           },
           "rate_flights_per_s": {
-            "description": "flights per second, while running [1/s]",
+            "description": "flights per second [1/s]: while running, of this flying; once over, flights recorded / elapsed_s",
             "minimum": 0,
             "type": "number"
           },
@@ -4928,6 +4925,7 @@
               }
             }
           },
+          "description": "a spec of up to 4 MiB (other JSON bodies: 64 KiB)",
           "required": true
         },
         "responses": {
@@ -4948,7 +4946,14 @@
             "$ref": "#/components/responses/Problem"
           },
           "413": {
-            "$ref": "#/components/responses/Problem"
+            "content": {
+              "application/problem+json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Problem"
+                }
+              }
+            },
+            "description": "the spec is larger than 4 MiB (type urn:octosim:problem:body-too-large)"
           },
           "415": {
             "$ref": "#/components/responses/Problem"
@@ -5188,11 +5193,11 @@
             }
           },
           {
+            "description": "one controller's flights: its label (as in the sweep's controllers, e.g. pid or pid#2) or its index (0, 1, ...)",
             "in": "query",
             "name": "controller",
             "schema": {
-              "minimum": 0,
-              "type": "integer"
+              "type": "string"
             }
           },
           {
@@ -5312,13 +5317,12 @@
           }
         },
         {
-          "description": "its index in the sweep's controllers",
+          "description": "its label in the sweep's controllers (percent-encoded: pid%232) or its index",
           "in": "path",
           "name": "controller",
           "required": true,
           "schema": {
-            "minimum": 0,
-            "type": "integer"
+            "type": "string"
           }
         }
       ]

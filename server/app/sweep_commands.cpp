@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include <thread>
 
 #include "app/commands.hpp"
+#include "config/run_config_json.hpp"
 #include "store/database.hpp"
 #include "store/store_writer.hpp"
 #include "sweep/sweep_merge.hpp"
@@ -226,19 +228,37 @@ int cmd_sweep_run(const SweepOptions& o) {
     StopSignals signals;
     summary = sweep::run_sweep(*plan, record.id, writer, ro);
   }
+  // The summary's counts are the sweep's (this shard's): every flight recorded, whenever it was
+  // flown; `this_invocation` is what this process flew.
+  sweep::FlightCounts totals;
+  try {
+    totals = writer
+                 .submit([&](store::RunRepository& r) {
+                   return sweep::SweepRepository(r.database()).count_outcomes(record.id);
+                 })
+                 .get();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "octosim: %s: %s\n", path.c_str(), e.what());
+    return kExitFailure;
+  }
   writer.close();
   if (tty) std::fprintf(stderr, "\n");
   const sweep::SweepProgress& p = summary.progress;
+  const std::int64_t flown = p.flights_done - p.flights_resumed;
+  const double elapsed_ms = std::round(p.elapsed_s * 1000.0);  // to the millisecond: the last line's
   std::fprintf(
       stderr,
-      "octosim: sweep %s%s: %lld of %lld cases, %lld flights flown (%lld completed, %lld diverged, %lld "
-      "crashed), %lld already recorded, in %.1f s: %s (%s)\n",
+      "octosim: sweep %s%s: %lld of %lld cases, %lld of %lld flights recorded (%lld completed, %lld "
+      "diverged, %lld crashed; %lld successes); this invocation flew %lld in %s s, %lld were "
+      "recorded already: %s (%s)\n",
       plan->hash().c_str(),
       sharded ? (", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count)).c_str() : "",
       static_cast<long long>(p.cases_done), static_cast<long long>(p.cases_total),
-      static_cast<long long>(p.flights_done - p.flights_resumed), static_cast<long long>(p.completed),
-      static_cast<long long>(p.diverged), static_cast<long long>(p.crashed),
-      static_cast<long long>(p.flights_resumed), p.elapsed_s, path.c_str(), to_string(summary.status));
+      static_cast<long long>(totals.recorded()), static_cast<long long>(p.flights_total),
+      static_cast<long long>(totals.completed), static_cast<long long>(totals.diverged),
+      static_cast<long long>(totals.crashed), static_cast<long long>(totals.successes),
+      static_cast<long long>(flown), config::shortest(elapsed_ms / 1000.0).c_str(),
+      static_cast<long long>(p.flights_resumed), path.c_str(), to_string(summary.status));
   json out = {{"sweep", record.id},
               {"spec_hash", plan->hash()},
               {"db", path.string()},
@@ -246,13 +266,21 @@ int cmd_sweep_run(const SweepOptions& o) {
               {"status", to_string(summary.status)},
               {"cases", p.cases_total},
               {"flights", p.flights_total},
-              {"flights_recorded", p.flights_done},
-              {"flights_resumed", p.flights_resumed},
-              {"completed", p.completed},
-              {"diverged", p.diverged},
-              {"crashed", p.crashed},
-              {"successes", p.successes},
-              {"elapsed_s", p.elapsed_s}};
+              {"cases_done", p.cases_done},
+              {"flights_recorded", totals.recorded()},
+              {"completed", totals.completed},
+              {"diverged", totals.diverged},
+              {"crashed", totals.crashed},
+              {"successes", totals.successes},
+              {"this_invocation",
+               {{"flights_already_recorded", p.flights_resumed},
+                {"flights_flown", flown},
+                {"completed", p.completed},
+                {"diverged", p.diverged},
+                {"crashed", p.crashed},
+                {"successes", p.successes},
+                {"elapsed_s", p.elapsed_s},
+                {"rate_flights_per_s", p.rate}}}};
   std::cout << out.dump() << "\n";
   if (summary.status == RunStatus::cancelled) {
     const int sig = g_signal.load();
@@ -263,9 +291,9 @@ int cmd_sweep_run(const SweepOptions& o) {
     std::fprintf(stderr, "octosim: %s\n", summary.error.c_str());
     return kExitFailure;
   }
-  if (p.crashed > 0) {
+  if (totals.crashed > 0) {
     std::fprintf(stderr, "octosim: %lld flights could not be flown (status crashed; see report --csv)\n",
-                 static_cast<long long>(p.crashed));
+                 static_cast<long long>(totals.crashed));
     return kExitCrashed;
   }
   return kExitOk;
@@ -291,17 +319,13 @@ int cmd_sweep_merge(const SweepOptions& o) {
     std::fprintf(stderr, "octosim: bad argument: nothing to merge\n");
     return kExitBadConfig;
   }
-  const fs::path dir = o.merge_out;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const fs::path path = dir / "sweep.db";
-  store::Database db = store::Database::open(path, store::find_migrations_dir());
+  const fs::path path = fs::path(o.merge_out) / "sweep.db";
   sweep::MergeResult r;
   try {
     sweep::MergeOptions mo;
     mo.version = OCTOSIM_VERSION;
     mo.git_commit = OCTOSIM_GIT_COMMIT;
-    r = sweep::merge_sweeps(db, files, mo);
+    r = sweep::merge_into_file(path, files, mo, store::find_migrations_dir());
   } catch (const sweep::SpecMismatch& e) {
     std::fprintf(stderr, "octosim: cannot merge: %s\n", e.what());
     return kExitBadConfig;

@@ -1,5 +1,6 @@
 #include "http/http_session.hpp"
 
+#include <algorithm>
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/write.hpp>
@@ -15,6 +16,15 @@
 namespace octosim::http {
 
 namespace {
+/// A request's body limit: a sweep file (POST /api/sweeps/import) and a sweep spec (POST
+/// /api/sweeps) have their own, larger than the rest's.
+std::size_t body_limit_for(const ServerOptions& o, bhttp::verb method, std::string_view path) {
+  if (method == bhttp::verb::post && path == "/api/sweeps/import")
+    return std::max(o.body_limit, o.import_body_limit);
+  if (method == bhttp::verb::post && path == "/api/sweeps") return std::max(o.body_limit, o.sweep_body_limit);
+  return o.body_limit;
+}
+
 std::string client_key(const tcp::socket& s) {
   beast::error_code ec;
   const auto ep = s.remote_endpoint(ec);
@@ -43,7 +53,9 @@ void HttpSession::do_read() {
   parser_.emplace();
   // Until the target is known, the largest limit: Beast checks a Content-Length against it as
   // soon as the header is parsed. on_header sets the target's own.
-  parser_->body_limit(std::max(shared_->options.body_limit, shared_->options.import_body_limit));
+  const auto& o = shared_->options;
+  body_limit_ = std::max({o.body_limit, o.import_body_limit, o.sweep_body_limit});
+  parser_->body_limit(body_limit_);
   parser_->header_limit(static_cast<std::uint32_t>(shared_->options.header_limit));
   stream_.expires_after(first_request_ ? shared_->options.read_timeout : shared_->options.idle_timeout);
   first_request_ = false;
@@ -55,10 +67,7 @@ void HttpSession::do_read() {
 void HttpSession::on_header(beast::error_code ec, std::size_t n) {
   if (ec) return on_read(ec, n);
   const auto target = parser_->get().target();
-  const bool import = parser_->get().method() == bhttp::verb::post &&
-                      target.substr(0, target.find('?')) == "/api/sweeps/import";
-  body_limit_ = import ? std::max(shared_->options.body_limit, shared_->options.import_body_limit)
-                       : shared_->options.body_limit;
+  body_limit_ = body_limit_for(shared_->options, parser_->get().method(), target.substr(0, target.find('?')));
   parser_->body_limit(body_limit_);  // a chunked body is held to it as it comes
   if (parser_->content_length() && *parser_->content_length() > body_limit_)
     return on_read(bhttp::error::body_limit, 0);
@@ -82,7 +91,9 @@ void HttpSession::on_header(beast::error_code ec, std::size_t n) {
 void HttpSession::on_read(beast::error_code ec, std::size_t) {
   if (ec == bhttp::error::end_of_stream) return do_close();
   if (ec == bhttp::error::body_limit)
-    return reply_error(413, "the body is larger than " + std::to_string(body_limit_) + " bytes");
+    return reply_error(
+        413, "the body is larger than " + std::to_string(body_limit_) + " bytes, this request's limit",
+        "body-too-large");
   if (ec == bhttp::error::header_limit)
     return reply_error(431, "the request headers are larger than " +
                                 std::to_string(shared_->options.header_limit) + " bytes");
@@ -126,12 +137,12 @@ void HttpSession::respond(std::uint64_t seq, Response r) {
   write(std::move(r));
 }
 
-void HttpSession::reply_error(int status, std::string detail) {
+void HttpSession::reply_error(int status, std::string detail, std::string slug) {
   keep_alive_ = false;
   head_ = false;
   drain_ = true;
   answered_ = true;
-  Response r = problem(status, std::move(detail));
+  Response r = problem(status, std::move(detail), std::move(slug));
   r.close = true;
   write(std::move(r));
 }

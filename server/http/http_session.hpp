@@ -27,7 +27,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void on_read(beast::error_code ec, std::size_t);
   std::size_t body_limit_ = 0;  // of the request being read
   void respond(std::uint64_t seq, Response r);
-  void reply_error(int status, std::string detail);
+  void reply_error(int status, std::string detail, std::string slug = "");
   template <class Res>
   void common_headers(Res& res, const Response& r);
   void write(Response r);

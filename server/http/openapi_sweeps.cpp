@@ -30,8 +30,8 @@ constexpr const char* kSweeps = R"json({
         "fraction": {"type": "number", "minimum": 0, "maximum": 1},
         "cases_done": {"type": "integer", "minimum": 0}, "cases_total": {"type": "integer", "minimum": 0},
         "completed": {"type": "integer", "minimum": 0}, "diverged": {"type": "integer", "minimum": 0}, "crashed": {"type": "integer", "minimum": 0},
-        "rate_flights_per_s": {"type": "number", "minimum": 0, "description": "flights per second, while running [1/s]"},
-        "elapsed_s": {"type": "number", "minimum": 0, "description": "[s] while running"},
+        "rate_flights_per_s": {"type": "number", "minimum": 0, "description": "flights per second [1/s]: while running, of this flying; once over, flights recorded / elapsed_s"},
+        "elapsed_s": {"type": "number", "minimum": 0, "description": "[s] while running, since this flying began; once over, finished_at - started_at, which span the flying only: a resumed sweep's include the pause, a sweep merged or imported from files runs from the earliest start to the latest finish of the files that brought its flights, and an import that adds no flight changes neither (0 when unknown)"},
         "eta_s": {"type": ["number", "null"], "description": "time left at the current rate [s], while running"},
         "queue_position": {"type": "integer", "minimum": 0, "description": "while queued: 1 is next; else 0"}
       }
@@ -60,12 +60,12 @@ constexpr const char* kSweeps = R"json({
     },
     "Sweep": {
       "allOf": [{"$ref": "#/components/schemas/SweepSummary"}],
-      "type": "object", "required": ["spec", "controllers", "metrics", "params", "aggregates"],
+      "type": "object", "required": ["spec", "controllers", "metrics", "params"],
       "properties": {
         "controllers": {"type": "array", "items": {"type": "string"}, "description": "labels; a flight's controller_index indexes this"},
         "metrics": {"type": "array", "items": {"type": "string"}}, "params": {"type": "array", "items": {"type": "string"}, "description": "the pointers a case sets"},
         "aggregates": {
-          "type": ["object", "null"],
+          "type": "object", "description": "absent with ?aggregates=false",
           "properties": {
             "controllers": {"type": "array", "items": {"type": "object", "required": ["label", "flights", "success_rate", "success_ci95", "metrics"],
               "properties": {"label": {"type": "string"}, "flights": {"type": "integer"}, "completed": {"type": "integer"}, "diverged": {"type": "integer"}, "crashed": {"type": "integer"}, "successes": {"type": "integer"},
@@ -91,10 +91,10 @@ constexpr const char* kSweeps = R"json({
     "/api/sweeps": {
       "post": {
         "operationId": "createSweep", "summary": "queue a sweep (validated whole first)", "security": [{}, {"bearer": []}],
-        "requestBody": {"required": true, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/SweepSpec"}}}},
+        "requestBody": {"required": true, "description": "a spec of up to 4 MiB (other JSON bodies: 64 KiB)", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/SweepSpec"}}}},
         "responses": {
           "202": {"description": "queued", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/SweepSummary"}}}},
-          "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"}, "413": {"$ref": "#/components/responses/Problem"},
+          "400": {"$ref": "#/components/responses/Problem"}, "401": {"$ref": "#/components/responses/Problem"}, "413": {"description": "the spec is larger than 4 MiB (type urn:octosim:problem:body-too-large)", "content": {"application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}},
           "415": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}, "503": {"$ref": "#/components/responses/Problem"}
         }
       },
@@ -143,7 +143,7 @@ constexpr const char* kSweeps = R"json({
         "parameters": [
           {"name": "sort", "in": "query", "schema": {"type": "string"}, "description": "case (default) or one of the sweep's metrics; undefined values last"},
           {"name": "order", "in": "query", "schema": {"type": "string", "enum": ["asc", "desc"]}},
-          {"name": "controller", "in": "query", "schema": {"type": "integer", "minimum": 0}},
+          {"name": "controller", "in": "query", "schema": {"type": "string"}, "description": "one controller's flights: its label (as in the sweep's controllers, e.g. pid or pid#2) or its index (0, 1, ...)"},
           {"name": "status", "in": "query", "schema": {"type": "string", "enum": ["completed", "diverged", "crashed"]}},
           {"name": "limit", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000}},
           {"name": "offset", "in": "query", "schema": {"type": "integer", "minimum": 0}}
@@ -154,7 +154,7 @@ constexpr const char* kSweeps = R"json({
     "/api/sweeps/{id}/cases/{case}/{controller}": {
       "parameters": [{"$ref": "#/components/parameters/SweepId"},
         {"name": "case", "in": "path", "required": true, "schema": {"type": "integer", "minimum": 0}},
-        {"name": "controller", "in": "path", "required": true, "schema": {"type": "integer", "minimum": 0}, "description": "its index in the sweep's controllers"}],
+        {"name": "controller", "in": "path", "required": true, "schema": {"type": "string"}, "description": "its label in the sweep's controllers (percent-encoded: pid%232) or its index"}],
       "get": {
         "operationId": "getSweepFlight", "summary": "one flight with its run config", "security": [],
         "responses": {"200": {"description": "the flight", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Flight"}}}}, "404": {"$ref": "#/components/responses/Problem"}, "431": {"$ref": "#/components/responses/HeadersTooLarge"}}

@@ -20,6 +20,7 @@ struct ServerOptions {
   int io_threads = 2;
   std::size_t body_limit = 64 * 1024;
   std::size_t import_body_limit = std::size_t{512} << 20;  // POST /api/sweeps/import: a sweep file
+  std::size_t sweep_body_limit = std::size_t{4} << 20;     // POST /api/sweeps: a sweep spec
   std::size_t header_limit = 16 * 1024;
   std::chrono::seconds read_timeout{30};     // a request (headers and body) must arrive within
   std::chrono::seconds idle_timeout{60};     // keep-alive connections idle this long are closed

@@ -58,7 +58,7 @@ json sweep_detail_json(const service::SweepDetail& d) {
   j["status"] = octosim::to_string(d.sweep.progress.status);
   j["progress"] = sweep_progress_json(d.sweep.progress);
   if (d.plan) j = plan_parts(*d.plan, std::move(j));
-  j["aggregates"] = d.aggregates && d.plan ? sweep::to_json(*d.aggregates, *d.plan) : json(nullptr);
+  if (d.aggregates && d.plan) j["aggregates"] = sweep::to_json(*d.aggregates, *d.plan);  // unless left out
   j["links"] = sweep_links(d.sweep.record.id);
   return j;
 }

@@ -16,7 +16,7 @@ nlohmann::json sweep_progress_json(const service::SweepProgressView& p);
 /// A sweep in a list: the stored record without its spec, its progress, links.
 nlohmann::json sweep_summary_json(const service::SweepView& v);
 /// A sweep whole: the record with its normalised spec, progress, controllers (labels),
-/// metrics, params (the pointers a case sets), aggregates when read, links.
+/// metrics, params (the pointers a case sets), aggregates unless they were left out, links.
 nlohmann::json sweep_detail_json(const service::SweepDetail& d);
 /// {total, offset, cases: [flight...]}; a flight is its case, controller (index and label),
 /// params, status, success, sim_time, metrics {path: value|null}, error, run_id.

@@ -25,11 +25,19 @@ Response no_such_sweep() {
   return problem(404, "no sweep with this id", "sweep-not-found");
 }
 
+/// The service's refusal as HTTP. A query parameter it refuses (a metric or a controller the
+/// sweep does not have) is answered as the routes' own parameter errors are.
+Response sweep_problem(const service::Problem& p) {
+  if (p.code == "invalid-parameter" && !p.fields.empty())
+    return bad_param(p.fields.front().pointer, p.fields.front().detail);
+  return problem_response(p);
+}
+
 void create_sweep(service::SweepService& sweeps, const Request& req, Done done) {
   json doc;
   if (auto err = parse_body(req, doc)) return done(std::move(*err));
   sweeps.create(std::move(doc), [done](service::Outcome<service::CreatedSweep> c) {
-    if (!c.ok()) return done(problem_response(c.problem()));
+    if (!c.ok()) return done(sweep_problem(c.problem()));
     const std::string& id = c.value().sweep.record.id;
     json body = sweep_summary_json(c.value().sweep);
     body["spec"] = c.value().sweep.record.spec;
@@ -46,7 +54,7 @@ void import_sweep(service::SweepService& sweeps, const Request& req, Done done) 
     return done(problem(415, "send the sweep file as application/vnd.sqlite3 (or application/octet-stream)",
                         "unsupported-media-type"));
   sweeps.import(req.body, [done](service::Outcome<service::ImportedSweep> r) {
-    if (!r.ok()) return done(problem_response(r.problem()));
+    if (!r.ok()) return done(sweep_problem(r.problem()));
     json links = json::array();
     for (const auto& id : r.value().ids) links.push_back(sweep_links(id));
     Response res = json_response(
@@ -77,7 +85,7 @@ void get_sweep(service::SweepService& sweeps, const std::string& id, const Reque
   }
   sweeps.get(id, with_aggregates, std::move(worst_by), worst_n,
              [done](service::Outcome<service::SweepDetail> d) {
-               if (!d.ok()) return done(problem_response(d.problem()));
+               if (!d.ok()) return done(sweep_problem(d.problem()));
                done(json_response(200, sweep_detail_json(d.value())));
              });
 }
@@ -94,12 +102,8 @@ void list_cases(service::SweepService& sweeps, const std::string& id, const Requ
     else if (*o != "asc")
       return done(bad_param("order", "must be asc or desc"));
   }
-  if (auto c = query_value(*q, "controller"); c && !c->empty()) {
-    auto v = parse_int(*c);
-    if (!v || *v < 0 || *v >= static_cast<std::int64_t>(sweep::kMaxControllers))
-      return done(bad_param("controller", "must be a controller's index (0, 1, ...)"));
-    fq.controller = static_cast<int>(*v);
-  }
+  std::string controller;  // a label or an index, resolved against the sweep's controllers
+  if (auto c = query_value(*q, "controller")) controller = *c;
   if (auto s = query_value(*q, "status"); s && !s->empty()) {
     fq.status = sweep::parse_flight_status(*s);
     if (!fq.status) return done(bad_param("status", "must be completed, diverged or crashed"));
@@ -115,27 +119,28 @@ void list_cases(service::SweepService& sweeps, const std::string& id, const Requ
     fq.offset = *v;
   }
   const std::int64_t offset = fq.offset;
-  sweeps.flights(id, fq, std::move(sort), [offset, done](service::Outcome<service::FlightPageView> page) {
-    if (!page.ok()) return done(problem_response(page.problem()));
-    done(json_response(200, flight_page_json(page.value(), offset)));
-  });
+  sweeps.flights(id, fq, std::move(sort), std::move(controller),
+                 [offset, done](service::Outcome<service::FlightPageView> page) {
+                   if (!page.ok()) return done(sweep_problem(page.problem()));
+                   done(json_response(200, flight_page_json(page.value(), offset)));
+                 });
 }
 
 void get_case(service::SweepService& sweeps, const std::string& id, const RouteParams& p, Done done) {
   auto k = parse_int(p["case"]);
-  auto c = parse_int(p["controller"]);
   if (!k || *k < 0) return done(problem(404, "a case is a number >= 0", "flight-not-found"));
-  if (!c || *c < 0 || *c >= static_cast<std::int64_t>(sweep::kMaxControllers))
-    return done(problem(404, "a controller is its index in the sweep's controllers", "flight-not-found"));
-  sweeps.flight(id, *k, static_cast<int>(*c), [done](service::Outcome<service::FlightView> f) {
-    if (!f.ok()) return done(problem_response(f.problem()));
+  auto controller = percent_decode(p["controller"], false);  // a label may hold "#": "pid%231"
+  if (!controller)
+    return done(problem(404, "malformed percent-escape in the controller", "flight-not-found"));
+  sweeps.flight(id, *k, std::move(*controller), [done](service::Outcome<service::FlightView> f) {
+    if (!f.ok()) return done(sweep_problem(f.problem()));
     done(json_response(200, flight_json(f.value())));
   });
 }
 
 void results_csv(service::SweepService& sweeps, const std::string& id, Done done) {
   sweeps.open_csv(id, [&sweeps, id, done](service::Outcome<std::shared_ptr<service::SweepCsvPull>> o) {
-    if (!o.ok()) return done(problem_response(o.problem()));
+    if (!o.ok()) return done(sweep_problem(o.problem()));
     Response r;
     r.content_type = "text/csv; charset=utf-8";
     r.set_header("Content-Disposition", "attachment; filename=\"sweep-" + id + ".csv\"");
@@ -147,7 +152,7 @@ void results_csv(service::SweepService& sweeps, const std::string& id, Done done
 void progress_stream(service::SweepService& sweeps, const std::string& id, Done done) {
   // Looked up first, so an unknown id is a plain 404 rather than an empty stream.
   sweeps.progress(id, [&sweeps, id, done](service::Outcome<service::SweepProgressView> p) {
-    if (!p.ok()) return done(problem_response(p.problem()));
+    if (!p.ok()) return done(sweep_problem(p.problem()));
     Response r;
     r.content_type = "text/event-stream";
     r.set_header("Cache-Control", "no-store");
@@ -158,14 +163,14 @@ void progress_stream(service::SweepService& sweeps, const std::string& id, Done 
 
 void cancel_sweep(service::SweepService& sweeps, const std::string& id, Done done) {
   sweeps.cancel(id, [id, done](service::Outcome<RunStatus> was) {
-    if (!was.ok()) return done(problem_response(was.problem()));
+    if (!was.ok()) return done(sweep_problem(was.problem()));
     done(json_response(202, {{"id", id}, {"was", octosim::to_string(was.value())}, {"status", "cancelled"}}));
   });
 }
 
 void delete_sweep(service::SweepService& sweeps, const std::string& id, Done done) {
   sweeps.remove(id, [done](service::Outcome<bool> r) {
-    if (!r.ok()) return done(problem_response(r.problem()));
+    if (!r.ok()) return done(sweep_problem(r.problem()));
     Response res;
     res.status = 204;
     res.content_type.clear();
@@ -191,7 +196,7 @@ void add_sweep_routes(Router& router, service::SweepService& sweeps) {
   });
   router.add("GET", "/api/sweeps", [&sweeps](const Request&, const RouteParams&, Done done) {
     sweeps.list([done](service::Outcome<std::vector<service::SweepView>> l) {
-      if (!l.ok()) return done(problem_response(l.problem()));
+      if (!l.ok()) return done(sweep_problem(l.problem()));
       json out = json::array();
       for (const auto& v : l.value()) out.push_back(sweep_summary_json(v));
       done(json_response(200, {{"sweeps", std::move(out)}}));

@@ -46,11 +46,19 @@ std::optional<int> metric_index(const sweep::SweepPlan& plan, const std::string&
   return static_cast<int>(it - m.begin());
 }
 
+/// A query parameter the sweep refuses: its name in fields[0].pointer, why in its detail.
+Problem bad_parameter(const std::string& param, const std::string& why) {
+  return invalid("invalid-parameter", param + ": " + why, {{param, why}});
+}
+
 Problem unknown_metric(const std::string& param, const sweep::SweepPlan& plan) {
-  return invalid(
-      "invalid-parameter",
-      param + ": must be one of the sweep's metrics: " + nlohmann::json(plan.spec().metrics).dump(),
-      {{param, "not one of the sweep's metrics"}});
+  return bad_parameter(param,
+                       "must be one of the sweep's metrics: " + nlohmann::json(plan.spec().metrics).dump());
+}
+
+Problem unknown_controller(const sweep::SweepPlan& plan, const std::string& given) {
+  return bad_parameter("controller", "must be one of the sweep's controllers, by name or index: " +
+                                         plan.controller_list() + "; got \"" + given.substr(0, 40) + "\"");
 }
 
 }  // namespace
@@ -194,28 +202,9 @@ struct SweepService::Impl {
           if (queue[i].id == rec.id) queue_position = static_cast<int>(i) + 1;
       }
     }
-    SweepProgressView v;
+    SweepProgressView v = stored_progress(repo, rec, cases && !live);
     v.status = flying ? RunStatus::running : queue_position > 0 ? RunStatus::queued : rec.status;
     v.queue_position = queue_position;
-    v.flights_total = rec.shard_flights;
-    v.flights_done = rec.flights_recorded;
-    v.cases_total = rec.n_cases;
-    const int n_ctrl = rec.n_cases > 0 ? static_cast<int>(rec.n_flights / rec.n_cases) : 1;
-    if (rec.flights_recorded >= rec.shard_flights)
-      v.cases_done = rec.n_cases;  // all there: no need to count
-    else if (cases && rec.shard_count == 1 && !live)
-      v.cases_done =
-          rec.n_cases - static_cast<std::int64_t>(repo.incomplete_cases(rec.id, rec.n_cases, n_ctrl).size());
-    for (const auto& [status, n] : repo.count_by_status(rec.id)) {
-      if (status == sweep::FlightStatus::completed) v.completed = n;
-      if (status == sweep::FlightStatus::diverged) v.diverged = n;
-      if (status == sweep::FlightStatus::crashed) v.crashed = n;
-    }
-    if (rec.started_at && rec.finished_at && *rec.finished_at > *rec.started_at) {
-      // A finished sweep's pace, from its stored times (a resumed one's include the pause).
-      v.elapsed_s = *rec.finished_at - *rec.started_at;
-      v.rate = static_cast<double>(v.flights_done) / v.elapsed_s;
-    }
     if (live) {
       v.flights_done = std::max(v.flights_done, live->flights_done);
       v.cases_done = std::max(v.cases_done, live->cases_done);
@@ -381,13 +370,18 @@ void SweepService::progress(std::string id, Reply<SweepProgressView> reply) {
 }
 
 void SweepService::flights(std::string id, sweep::FlightQuery query, std::string sort_by,
-                           Reply<FlightPageView> reply) {
-  impl_->answer(std::move(reply), [this, id = std::move(id), query, sort_by = std::move(sort_by)]() mutable {
+                           std::string controller, Reply<FlightPageView> reply) {
+  impl_->answer(std::move(reply), [this, id = std::move(id), query, sort_by = std::move(sort_by),
+                                   controller = std::move(controller)]() mutable {
     return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<FlightPageView> {
       auto rec = repo.get_sweep(id);
       if (!rec) return sweep_not_found();
       FlightPageView v;
       v.plan = impl_->plan_of(*rec);
+      if (!controller.empty()) {
+        query.controller = v.plan->controller_index(controller);
+        if (!query.controller) return unknown_controller(*v.plan, controller);
+      }
       if (!sort_by.empty()) {
         auto m = metric_index(*v.plan, sort_by);
         if (!m) return unknown_metric("sort", *v.plan);
@@ -399,25 +393,35 @@ void SweepService::flights(std::string id, sweep::FlightQuery query, std::string
   });
 }
 
-void SweepService::flight(std::string id, std::int64_t case_index, int controller, Reply<FlightView> reply) {
-  impl_->answer(std::move(reply), [this, id = std::move(id), case_index, controller]() {
-    return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<FlightView> {
-      auto rec = repo.get_sweep(id);
-      if (!rec) return sweep_not_found();
-      FlightView v;
-      v.plan = impl_->plan_of(*rec);
-      auto f = repo.get_flight(id, case_index, controller, v.plan->spec().metrics);
-      if (!f)
-        return Problem{Refusal::not_found,
-                       "flight-not-found",
-                       "case " + std::to_string(case_index) + " has no recorded flight of controller " +
-                           std::to_string(controller),
-                       {},
-                       0};
-      v.flight = std::move(*f);
-      return v;
-    });
-  });
+void SweepService::flight(std::string id, std::int64_t case_index, std::string controller,
+                          Reply<FlightView> reply) {
+  impl_->answer(
+      std::move(reply), [this, id = std::move(id), case_index, controller = std::move(controller)]() {
+        return impl_->read([&](sweep::SweepRepository& repo) -> Outcome<FlightView> {
+          auto rec = repo.get_sweep(id);
+          if (!rec) return sweep_not_found();
+          FlightView v;
+          v.plan = impl_->plan_of(*rec);
+          const std::optional<int> c = v.plan->controller_index(controller);
+          if (!c)
+            return Problem{Refusal::not_found,
+                           "flight-not-found",
+                           "the sweep's controllers are " + v.plan->controller_list() + "; got \"" +
+                               controller.substr(0, 40) + "\"",
+                           {},
+                           0};
+          auto f = repo.get_flight(id, case_index, *c, v.plan->spec().metrics);
+          if (!f)
+            return Problem{Refusal::not_found,
+                           "flight-not-found",
+                           "case " + std::to_string(case_index) + " has no recorded flight of controller " +
+                               v.plan->controller_label(*c) + " (" + std::to_string(*c) + ")",
+                           {},
+                           0};
+          v.flight = std::move(*f);
+          return v;
+        });
+      });
 }
 
 void SweepService::cancel(std::string id, Reply<RunStatus> reply) {

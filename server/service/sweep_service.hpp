@@ -27,6 +27,7 @@
 
 #include "engine/run_manager.hpp"
 #include "service/outcome.hpp"
+#include "service/sweep_progress.hpp"
 #include "store/store.hpp"
 #include "sweep/sweep_report.hpp"
 #include "sweep/sweep_runner.hpp"
@@ -42,18 +43,6 @@ struct SweepServiceOptions {
   std::string git_commit = "unknown";
   std::filesystem::path import_dir;      // where an imported file is written first; empty: the temp dir
   std::filesystem::path migrations_dir;  // the store's; empty: store::find_migrations_dir()
-};
-
-/// A sweep's progress: of a live one from the runner, of a stored one from its flights.
-struct SweepProgressView {
-  RunStatus status = RunStatus::queued;
-  std::int64_t flights_total = 0, flights_done = 0;
-  std::int64_t cases_total = 0, cases_done = 0;
-  std::int64_t completed = 0, diverged = 0, crashed = 0;
-  double rate = 0.0;            // flights per second, while running
-  std::optional<double> eta_s;  // while running, once a rate is known
-  double elapsed_s = 0.0;       // while running
-  int queue_position = 0;       // while queued: 1 = next
 };
 
 struct SweepView {
@@ -117,14 +106,19 @@ class SweepService {
   void create(nlohmann::json spec, Reply<CreatedSweep> reply);
   void list(Reply<std::vector<SweepView>> reply);
   /// With its aggregates when asked: the worst flights ranked by metric `worst_by` (one of the
-  /// sweep's metrics; empty: its first), `worst_n` of them.
+  /// sweep's metrics; empty: its first; else an "invalid-parameter" Problem), `worst_n` of them.
   void get(std::string id, bool with_aggregates, std::string worst_by, std::size_t worst_n,
            Reply<SweepDetail> reply);
   /// The progress alone: cheap (no flight read for a live sweep).
   void progress(std::string id, Reply<SweepProgressView> reply);
-  /// A page of flights, sorted by metric `sort_by` (one of the sweep's metrics; empty: by case).
-  void flights(std::string id, sweep::FlightQuery query, std::string sort_by, Reply<FlightPageView> reply);
-  void flight(std::string id, std::int64_t case_index, int controller, Reply<FlightView> reply);
+  /// A page of flights, sorted by metric `sort_by` (one of the sweep's metrics; empty: by case),
+  /// of one controller when `controller` names one (its label or its index; empty: every one).
+  /// A parameter refused is Problem code "invalid-parameter" with the parameter's name as its
+  /// field's pointer.
+  void flights(std::string id, sweep::FlightQuery query, std::string sort_by, std::string controller,
+               Reply<FlightPageView> reply);
+  /// Flight (case, controller), the controller by label or index.
+  void flight(std::string id, std::int64_t case_index, std::string controller, Reply<FlightView> reply);
   /// The status it had (queued or running); conflict when it is over.
   void cancel(std::string id, Reply<RunStatus> reply);
   /// Conflict while it is queued or running (cancel it first).

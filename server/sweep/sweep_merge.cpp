@@ -1,5 +1,7 @@
 #include "sweep/sweep_merge.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <set>
 
@@ -73,14 +75,17 @@ MergeResult merge_sweeps(store::Database& out, const std::vector<fs::path>& inpu
     if (!has_sweeps(out)) continue;
     Statement s = out.prepare(
         "SELECT s.id, s.spec_hash, s.shard_index, s.shard_count, s.spec_json, s.name, "
-        "(SELECT COUNT(*) FROM src.sweep_flights f WHERE f.sweep_id = s.id) FROM src.sweeps s ORDER BY s.id");
+        "(SELECT COUNT(*) FROM src.sweep_flights f WHERE f.sweep_id = s.id), s.started_at, s.finished_at "
+        "FROM src.sweeps s ORDER BY s.id");
     while (s.step()) {
       MergeSource m{in,
                     s.column_text(0),
                     s.column_text(1),
                     static_cast<int>(s.column_int(2)),
                     static_cast<int>(s.column_int(3)),
-                    s.column_int(6)};
+                    s.column_int(6),
+                    s.column_double_or_null(7),
+                    s.column_double_or_null(8)};
       if (!result.sources.empty() && m.spec_hash != result.sources.front().spec_hash)
         throw SpecMismatch("different specs: " + result.sources.front().path.string() + " holds spec " +
                            result.sources.front().spec_hash + ", " + in.string() + " holds spec " +
@@ -106,6 +111,7 @@ MergeResult merge_sweeps(store::Database& out, const std::vector<fs::path>& inpu
 
   // The output's sweep: the whole of it, shard 0 of 1.
   std::optional<SweepRecord> target = repo.find_sweep(result.spec_hash, 0, 1);
+  const bool created = !target;
   {
     Attached src(out, result.sources.front().path);
     Statement s = out.prepare("SELECT n_cases, n_flights FROM src.sweeps WHERE id = ?1");
@@ -133,7 +139,7 @@ MergeResult merge_sweeps(store::Database& out, const std::vector<fs::path>& inpu
   const std::int64_t before = repo.count_flights(result.sweep_id);
 
   // Second pass: each input's flights not yet in the output, with the runs they keep.
-  for (const MergeSource& m : result.sources) {
+  for (MergeSource& m : result.sources) {
     if (m.sweep_id == result.sweep_id && canonical_or_absolute(m.path) == out_path) continue;
     Attached src(out, m.path);
     store::Transaction tx(out);
@@ -177,6 +183,7 @@ MergeResult merge_sweeps(store::Database& out, const std::vector<fs::path>& inpu
           "f.metrics_json, f.error FROM src.sweep_flights f WHERE f.sweep_id = ?1 "
           "ORDER BY f.case_index, f.controller_index");
       s.bind(1, m.sweep_id).bind(2, result.sweep_id).run();
+      m.flights_added = out.changes();
     }
     {
       Statement s = out.prepare(
@@ -193,13 +200,61 @@ MergeResult merge_sweeps(store::Database& out, const std::vector<fs::path>& inpu
   result.flights_added = result.flights_recorded - before;
   const int n_ctrl = result.n_cases > 0 ? static_cast<int>(result.n_flights / result.n_cases) : 1;
   result.missing_cases = repo.incomplete_cases(result.sweep_id, result.n_cases, n_ctrl);
+  if (!created && result.flights_added == 0) return result;  // nothing new: not its status, not its times
+
+  std::optional<double> started = target->started_at, finished = target->finished_at;
+  bool brought_finish = false;
+  for (const MergeSource& m : result.sources) {
+    if (m.flights_added == 0) continue;
+    if (m.started_at && (!started || *m.started_at < *started)) started = m.started_at;
+    if (m.finished_at && (!finished || *m.finished_at > *finished)) finished = m.finished_at;
+    brought_finish = brought_finish || m.finished_at.has_value();
+  }
   repo.set_status(result.sweep_id,
                   result.missing_cases.empty() ? RunStatus::completed : RunStatus::interrupted,
                   result.missing_cases.empty()
                       ? std::nullopt
                       : std::optional<std::string>(std::to_string(result.missing_cases.size()) + " of " +
-                                                   std::to_string(result.n_cases) + " cases missing"));
+                                                   std::to_string(result.n_cases) + " cases missing"),
+                  Timing::keep);
+  // Without a finish among the flights brought, set_status's (the merge's time) stands.
+  if (!brought_finish) finished = repo.get_sweep(result.sweep_id)->finished_at;
+  repo.set_times(result.sweep_id, started, finished);
   return result;
+}
+
+MergeResult merge_into_file(const fs::path& out_path, const std::vector<fs::path>& inputs,
+                            const MergeOptions& options, const fs::path& migrations_dir) {
+  std::error_code ec;
+  if (fs::exists(out_path, ec)) {
+    store::Database db = store::Database::open(out_path, migrations_dir);
+    return merge_sweeps(db, inputs, options);
+  }
+  const fs::path dir = out_path.has_parent_path() ? out_path.parent_path() : fs::path(".");
+  fs::path made;  // the outermost folder that Database::open will create
+  for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    made = p;
+    if (p == p.parent_path()) break;
+  }
+  // Not a name sweep_files() picks up, so a merge of the same folder does not read it.
+  const fs::path temp = dir / ("." + out_path.filename().string() + ".merging-" + std::to_string(::getpid()));
+  try {
+    MergeResult r;
+    {
+      store::Database db = store::Database::open(temp, migrations_dir);
+      r = merge_sweeps(db, inputs, options);
+    }  // closed: its write-ahead log is in the file now
+    fs::rename(temp, out_path);
+    return r;
+  } catch (...) {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"}) fs::remove(temp.string() + suffix, ec);
+    if (!made.empty())
+      for (fs::path p = dir;; p = p.parent_path()) {
+        fs::remove(p, ec);  // only if empty: it holds nothing but what this call made
+        if (p == made || p == p.parent_path()) break;
+      }
+    throw;
+  }
 }
 
 }  // namespace octosim::sweep

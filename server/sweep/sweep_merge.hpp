@@ -4,9 +4,19 @@
 /// into the output's sweep of the same spec (shard 0 of 1), with the runs of its kept telemetry.
 /// Merging again, or merging overlapping inputs, changes nothing. Inputs of different specs are
 /// refused before anything is written.
+///
+/// Times. The merged sweep's started_at and finished_at span the flights it holds: the earliest
+/// start and the latest finish of the input sweeps that brought it flights (with the merged
+/// sweep's own, when it had some already), so its elapsed time and rate are those of the flying,
+/// not of the merging: shards flown side by side give the wall time of the whole, shards flown
+/// one after the other include the time between them. A merge that adds no flight changes
+/// neither its times nor its status. An input sweep that never finished (its process was killed)
+/// counts with its start only; when no input that brought flights has a finish, the merge's time
+/// stands for it.
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +40,8 @@ struct MergeSource {
   int shard_index = 0;
   int shard_count = 1;
   std::int64_t flights = 0;
+  std::optional<double> started_at, finished_at;
+  std::int64_t flights_added = 0;  // new in the output
 };
 
 struct MergeResult {
@@ -61,5 +73,13 @@ struct MergeOptions {
 /// input holds a sweep, store::StoreError on I/O.
 MergeResult merge_sweeps(store::Database& out, const std::vector<std::filesystem::path>& inputs,
                          const MergeOptions& options);
+
+/// merge_sweeps into the database file `out_path` (its folder created if missing), leaving
+/// nothing behind when it throws: a new file is written under a temporary name beside it and
+/// renamed once the merge is done (a folder it created is removed again); an existing file is
+/// written only after every input has been checked against it.
+MergeResult merge_into_file(const std::filesystem::path& out_path,
+                            const std::vector<std::filesystem::path>& inputs, const MergeOptions& options,
+                            const std::filesystem::path& migrations_dir);
 
 }  // namespace octosim::sweep

@@ -147,12 +147,25 @@ std::optional<SweepRecord> SweepRepository::find_sweep(const std::string& spec_h
   return read_sweep(s);
 }
 
-bool SweepRepository::set_status(const std::string& id, RunStatus status, std::optional<std::string> error) {
+bool SweepRepository::set_status(const std::string& id, RunStatus status, std::optional<std::string> error,
+                                 Timing timing) {
   Statement s = db_.prepare(
-      "UPDATE sweeps SET status = ?2, error = ?3, "
-      "started_at = CASE WHEN ?2 = 'running' THEN COALESCE(started_at, ?4) ELSE started_at END, "
-      "finished_at = CASE WHEN ?2 IN ('queued', 'running') THEN NULL ELSE ?4 END WHERE id = ?1");
+      timing == Timing::now
+          ? "UPDATE sweeps SET status = ?2, error = ?3, "
+            "started_at = CASE WHEN ?2 = 'running' THEN COALESCE(started_at, ?4) ELSE started_at END, "
+            "finished_at = CASE WHEN ?2 IN ('queued', 'running') THEN NULL ELSE ?4 END WHERE id = ?1"
+          : "UPDATE sweeps SET status = ?2, error = ?3, "
+            "finished_at = CASE WHEN ?2 IN ('queued', 'running') THEN finished_at ELSE COALESCE(finished_at, "
+            "?4) "
+            "END WHERE id = ?1");
   s.bind(1, id).bind(2, octosim::to_string(status)).bind(3, error).bind(4, clock_()).run();
+  return db_.changes() == 1;
+}
+
+bool SweepRepository::set_times(const std::string& id, std::optional<double> started_at,
+                                std::optional<double> finished_at) {
+  Statement s = db_.prepare("UPDATE sweeps SET started_at = ?2, finished_at = ?3 WHERE id = ?1");
+  s.bind(1, id).bind(2, started_at).bind(3, finished_at).run();
   return db_.changes() == 1;
 }
 
@@ -258,6 +271,22 @@ std::map<FlightStatus, std::int64_t> SweepRepository::count_by_status(const std:
   s.bind(1, sweep_id);
   while (s.step())
     if (auto st = parse_flight_status(s.column_text(0))) out[*st] = s.column_int(1);
+  return out;
+}
+
+FlightCounts SweepRepository::count_outcomes(const std::string& sweep_id) {
+  FlightCounts out;
+  Statement s = db_.prepare(
+      "SELECT status, COUNT(*), SUM(success) FROM sweep_flights WHERE sweep_id = ?1 GROUP BY status");
+  s.bind(1, sweep_id);
+  while (s.step()) {
+    const auto st = parse_flight_status(s.column_text(0));
+    if (!st) continue;
+    (*st == FlightStatus::completed  ? out.completed
+     : *st == FlightStatus::diverged ? out.diverged
+                                     : out.crashed) += s.column_int(1);
+    out.successes += s.column_int(2);
+  }
   return out;
 }
 

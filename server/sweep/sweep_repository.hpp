@@ -63,6 +63,21 @@ struct FlightRecord {
   std::optional<std::string> error;
 };
 
+/// A sweep's recorded flights by outcome.
+struct FlightCounts {
+  std::int64_t completed = 0, diverged = 0, crashed = 0;
+  std::int64_t successes = 0;  // of the completed
+  std::int64_t recorded() const { return completed + diverged + crashed; }
+};
+
+/// What set_status does to a sweep's times. A sweep's elapsed time is finished_at − started_at,
+/// so only flying moves them: a run that finds every flight recorded, and a merge or an import
+/// that adds none, leave them as they were.
+enum class Timing {
+  now,   // started_at set when it first runs; finished_at now when final, cleared when it runs again
+  keep,  // neither moves; a final sweep that has no finished_at yet (its process was killed) gets now
+};
+
 struct FlightQuery {
   /// Sort by this metric (its index in the spec's metrics), undefined values last, then by
   /// case and controller; nullopt: by case, then controller.
@@ -99,7 +114,10 @@ class SweepRepository {
   std::optional<SweepRecord> find_sweep(const std::string& spec_hash, int shard_index, int shard_count);
   /// Sets the status and the error (none: cleared); started_at when it first becomes running,
   /// finished_at when it becomes final (cleared when it runs again). False: no such sweep.
-  bool set_status(const std::string& id, RunStatus status, std::optional<std::string> error = std::nullopt);
+  bool set_status(const std::string& id, RunStatus status, std::optional<std::string> error = std::nullopt,
+                  Timing timing = Timing::now);
+  /// Sets started_at and finished_at as given (a merge: the span of the flights it brought).
+  bool set_times(const std::string& id, std::optional<double> started_at, std::optional<double> finished_at);
   /// Deletes a sweep, its flights, their metric values and the runs of their kept telemetry.
   bool delete_sweep(const std::string& id);
 
@@ -115,6 +133,7 @@ class SweepRepository {
   std::vector<std::int64_t> recorded_flights(const std::string& sweep_id, int n_controllers);
   std::int64_t count_flights(const std::string& sweep_id);
   std::map<FlightStatus, std::int64_t> count_by_status(const std::string& sweep_id);
+  FlightCounts count_outcomes(const std::string& sweep_id);
   /// Every flight by case then controller, read in one statement (one snapshot); the record
   /// passed to `fn` is reused between calls.
   void for_each_flight(const std::string& sweep_id, const std::vector<std::string>& metric_names,

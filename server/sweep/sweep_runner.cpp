@@ -185,15 +185,19 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
   const std::int64_t n_shard_cases = shard_cases(plan.n_cases(), shard);
   const std::int64_t total = n_shard_cases * n_ctrl;
 
-  // What is already recorded (a rerun resumes), this shard's flights only.
-  std::vector<std::int64_t> recorded = writer
-                                           .submit([&](store::RunRepository& r) {
-                                             SweepRepository repo(r.database());
-                                             repo.set_status(sweep_id, RunStatus::running);
-                                             return repo.recorded_flights(sweep_id, n_ctrl);
-                                           })
-                                           .get();
-  std::erase_if(recorded, [&](std::int64_t id) { return (id / n_ctrl) % shard.count != shard.index; });
+  // What is already recorded (a rerun resumes), this shard's flights only. With nothing left to
+  // fly the sweep does not run again: its times stay those of the flights it has.
+  std::vector<std::int64_t> recorded =
+      writer
+          .submit([&](store::RunRepository& r) {
+            SweepRepository repo(r.database());
+            std::vector<std::int64_t> ids = repo.recorded_flights(sweep_id, n_ctrl);
+            std::erase_if(ids, [&](std::int64_t id) { return (id / n_ctrl) % shard.count != shard.index; });
+            if (static_cast<std::int64_t>(ids.size()) < total) repo.set_status(sweep_id, RunStatus::running);
+            return ids;
+          })
+          .get();
+  const bool nothing_left = static_cast<std::int64_t>(recorded.size()) >= total;
 
   std::mutex mutex;
   std::condition_variable changed;
@@ -408,7 +412,8 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
       summary.error.empty() ? std::nullopt : std::optional<std::string>(summary.error);
   writer
       .submit([&](store::RunRepository& r) {
-        SweepRepository(r.database()).set_status(sweep_id, final_status, error);
+        SweepRepository(r.database())
+            .set_status(sweep_id, final_status, error, nothing_left ? Timing::keep : Timing::now);
         return true;
       })
       .get();

@@ -5,7 +5,8 @@
 # byte-identical to `octosim sweep report --csv` of the same spec flown by the command line; an
 # interactive run launched during a large sweep gets the workers within a couple of flights;
 # cancel, delete, the queue, import of a sweep file (idempotent), and a stopped or killed server
-# resuming its sweep to the same results.
+# resuming its sweep to the same results; a spec's own body limit; controllers by name; every
+# refused query parameter named; times that move only when flights do.
 source "$(dirname "$0")/lib.sh"
 
 start_server --max-sweep-cases 500 --run-rate 0
@@ -37,7 +38,9 @@ spec='{"name": "api test", "base": {"scenario": "hover", "duration": 2},
  "grid": {"/plant/mass": [1.4, 1.8]},
  "random": {"n": 4, "seed": 11, "draws": {"/plant/Ix": {"dist": "uniform", "min": 0.03, "max": 0.06},
    "/initial_state/z": {"dist": "normal", "mean": 0.5, "sd": 0.2, "min": 0}}},
- "metrics": ["rmse/z", "max_abs_error/z", "max_tilt", "effort"]}'
+ "metrics": ["rmse/z", "max_abs_error/z", "max_tilt", "effort"], "max_cases": 500}'
+# max_cases as given: the server's cap (500) would otherwise be this spec's, and its hash not the
+# command line's, which the import of the command line's file below needs.
 echo "$spec" >"$TMP/spec.json"
 post_json /api/sweeps "$spec"
 expect 202 "POST /api/sweeps"
@@ -62,9 +65,23 @@ check "completed with aggregates per controller and paired" jq -e '.status == "c
     and (.metrics["rmse/z"] | .n == 8 and .p25 <= .p50 and .p50 <= .p75 and .min <= .p5 and .p95 <= .max))
   and (.aggregates.paired | length) == 1' "$TMP/body"
 req GET "/api/sweeps/$sid?aggregates=false"
-check "aggregates=false leaves them out" jq -e '.aggregates == null and .progress.flights_done == 16' "$TMP/body"
+check "aggregates=false leaves them out (no member at all)" jq -e '(has("aggregates") | not) and .progress.flights_done == 16' "$TMP/body"
 req GET "/api/sweeps/$sid?worst_by=nope"
 expect_problem 400 "worst_by must be a metric"
+
+# Every query parameter a sweep route refuses is named in the problem's errors, as the run
+# routes name theirs (issue 21, findings 10 and 11).
+for q in "?worst_by=nope worst_by" "?worst_n=x worst_n" "?aggregates=maybe aggregates" \
+  "/cases?sort=nope sort" "/cases?order=up order" "/cases?status=exploded status" "/cases?limit=0 limit" \
+  "/cases?offset=-1 offset" "/cases?controller=smc controller" "/cases?controller=7 controller"; do
+  set -- $q
+  req GET "/api/sweeps/$sid$1"
+  expect_problem 400 "$1"
+  check "$1: the problem names $2 ($(head -c 300 "$TMP/body"))" jq -e --arg p "$2" \
+    '(.errors | length) == 1 and (.errors[0] | tostring | contains($p)) and (.detail | contains($p))' "$TMP/body"
+done
+req GET "/api/sweeps/$sid/cases?controller=smc"
+check "an unknown controller: the sweep's are listed, by name and index" jq -e '.detail | contains("it2_adaptive (0), pid (1)")' "$TMP/body"
 
 # Cases: paged, sorted by a metric as the values say, filtered by controller.
 req GET "/api/sweeps/$sid/cases?limit=5&offset=0"
@@ -76,6 +93,12 @@ expect 200 "cases sorted by effort"
 check "sorted descending by effort" jq -e '[.cases[].metrics.effort] as $v | ($v|length) == 16 and $v == ($v|sort|reverse)' "$TMP/body"
 req GET "/api/sweeps/$sid/cases?controller=1&limit=1000"
 check "controller filter" jq -e '.total == 8 and all(.cases[]; .controller == "pid")' "$TMP/body"
+req GET "/api/sweeps/$sid/cases?controller=pid&limit=1000"
+expect 200 "a controller by its name"
+check "controller=pid: its 8 flights" jq -e '.total == 8 and all(.cases[]; .controller == "pid" and .controller_index == 1)' "$TMP/body"
+req GET "/api/sweeps/$sid/cases/5/pid"
+expect 200 "one flight, its controller by name"
+check "case 5 of pid" jq -e '.case == 5 and .controller_index == 1' "$TMP/body"
 req GET "/api/sweeps/$sid/cases?sort=nope"
 expect_problem 400 "sort by an unknown metric"
 check "the sweep's metrics are listed" jq -e '.detail | test("rmse/z")' "$TMP/body"
@@ -111,6 +134,42 @@ cp "$TMP/body" "$TMP/server.csv"
 "$OCTOSIM" sweep report "$TMP/cli" --csv >"$TMP/cli.csv"
 check "CSV has 17 lines" [ "$(wc -l <"$TMP/server.csv")" -eq 17 ]
 check "server CSV == octosim sweep report --csv" cmp -s "$TMP/server.csv" "$TMP/cli.csv"
+
+# The same spec's file imported into the server that flew it: nothing added, and the sweep's
+# times, elapsed time and rate stay those of its flying, however often (issue 21, finding 7).
+pace() { req GET "/api/sweeps/$sid?aggregates=false"; jq -c '[.status, .started_at, .finished_at, .progress.elapsed_s, .progress.rate_flights_per_s]' "$TMP/body"; }
+pace_before=$(pace)
+check "a finished sweep has a pace ($pace_before)" jq -e '.progress.elapsed_s > 0 and .progress.rate_flights_per_s > 0' "$TMP/body"
+for i in 1 2; do
+  sleep 0.2
+  req POST /api/sweeps/import -H 'Content-Type: application/vnd.sqlite3' --data-binary "@$TMP/cli/sweep.db"
+  expect 201 "import the command line's file of the same spec ($i)"
+  check "it is the server's own sweep, nothing added" jq -e --arg id "$sid" '.ids == [$id] and .flights_added == 0' "$TMP/body"
+done
+check "its times and pace did not move ($pace_before, now $(pace))" [ "$(pace)" = "$pace_before" ]
+
+# A spec has its own body limit, 4 MiB: one of 1.8 MB (100000 choices) flies; a larger body is a
+# 413 of our own problem type; the run body's limit stays 64 KiB (issue 21, finding 9).
+jq -nc '{name: "a long list of masses", base: {scenario: "hover", duration: 0.5}, controllers: ["pid"],
+  random: {n: 2, seed: 1, draws: {"/plant/mass": {dist: "choice", values: [range(0; 100000) | 1.4 + . * 1e-6]}}}}' >"$TMP/longspec.json"
+check "the spec is over 1 MB ($(wc -c <"$TMP/longspec.json") bytes)" [ "$(wc -c <"$TMP/longspec.json")" -gt 1000000 ]
+req POST /api/sweeps -H 'Content-Type: application/json' --data-binary "@$TMP/longspec.json"
+expect 202 "POST a 1.8 MB spec"
+long_id=$(jqb .id)
+for _ in $(seq 1 300); do
+  req GET "/api/sweeps/$long_id?aggregates=false"
+  [ "$(jqb .status)" = completed ] && break
+  sleep 0.1
+done
+check "the long spec flew" jq -e '.status == "completed" and .flights_recorded == 2' "$TMP/body"
+head -c $((4 * 1024 * 1024 + 1)) /dev/zero | tr '\0' ' ' >"$TMP/huge.json"
+req POST /api/sweeps -H 'Content-Type: application/json' --data-binary "@$TMP/huge.json"
+expect_problem 413 "a spec over 4 MiB"
+check "413 has our problem type and names the limit" jq -e '.type == "urn:octosim:problem:body-too-large" and (.detail | contains("4194304 bytes"))' "$TMP/body"
+head -c 70000 /dev/zero | tr '\0' ' ' >"$TMP/70k.json"
+req POST /api/runs -H 'Content-Type: application/json' --data-binary "@$TMP/70k.json"
+expect_problem 413 "a run body over 64 KiB"
+check "the run body's 413, typed" jq -e '.type == "urn:octosim:problem:body-too-large" and (.detail | contains("65536 bytes"))' "$TMP/body"
 
 # --- cancel, delete, 404s
 req POST "/api/sweeps/$sid/cancel"
@@ -204,11 +263,18 @@ req POST /api/sweeps/import -H 'Content-Type: application/vnd.sqlite3' --data-bi
 expect 201 "import a sweep file"
 check "one sweep, 60 flights added" jq -e '(.ids|length) == 1 and .flights_added == 60' "$TMP/body"
 imp=$(jqb '.ids[0]')
+span=$(sqlite3 "file:$TMP/bigcli/sweep.db?mode=ro" 'SELECT finished_at - started_at FROM sweeps')
+req GET "/api/sweeps/$imp?aggregates=false"
+check "the imported sweep's elapsed time is its flying's ($span s), not the import's" jq -e --argjson s "$span" \
+  '(.progress.elapsed_s - $s | fabs) < 1e-6 and (.progress.rate_flights_per_s - 60 / $s | fabs) < 1e-6' "$TMP/body"
+imp_pace=$(jq -c '[.started_at, .finished_at, .progress.elapsed_s]' "$TMP/body")
 req GET "/api/sweeps/$imp/results.csv"
 check "the imported sweep's CSV is the file's" cmp -s "$TMP/body" "$TMP/bigcli.csv"
 req POST /api/sweeps/import -H 'Content-Type: application/vnd.sqlite3' --data-binary "@$TMP/bigcli/sweep.db"
 expect 201 "import again"
 check "idempotent: nothing added, the same sweep" jq -e --arg id "$imp" '.flights_added == 0 and .ids == [$id]' "$TMP/body"
+req GET "/api/sweeps/$imp?aggregates=false"
+check "imported again: its times stay" [ "$(jq -c '[.started_at, .finished_at, .progress.elapsed_s]' "$TMP/body")" = "$imp_pace" ]
 head -c 4096 /dev/urandom >"$TMP/junk.db"
 req POST /api/sweeps/import -H 'Content-Type: application/vnd.sqlite3' --data-binary "@$TMP/junk.db"
 expect_problem 400 "import junk"

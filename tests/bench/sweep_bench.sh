@@ -24,11 +24,11 @@ measure() {  # label, command...: prints "label wall_s user_s sys_s max_rss_kb",
   echo "$label $(cat t.txt)"
 }
 echo "== flights per second, 40 flights of paper (20 s)"
-# The runner's own time (.elapsed_s: flying and storing) leaves out the process's fixed cost
+# The runner's own time (.this_invocation.elapsed_s: flying and storing) leaves out the process's fixed cost
 # (start, validation, creating the database: ~0.1 s, most of it fdatasync).
 for w in 1 2; do
   read -r _ wall user sys rss < <(measure "w$w" "$bin" sweep run paper.json --out "w$w" --workers "$w")
-  run=$(jq .elapsed_s "w$w.out")
+  run=$(jq .this_invocation.elapsed_s "w$w.out")
   flown=$(sqlite3 "w$w/sweep.db" "SELECT SUM(json_extract(metrics_json, '$.\"wall_time_s\"')) FROM sweep_flights")
   cpu=$(sqlite3 "w$w/sweep.db" "SELECT SUM(json_extract(metrics_json, '$.\"cpu_time_s\"')) FROM sweep_flights")
   printf 'workers %d: process %5.2f s wall, %5.2f s CPU, peak RSS %d kB; runner %5.2f s: %5.2f flights/s; the flights alone %5.2f s wall, %5.2f s CPU\n' \

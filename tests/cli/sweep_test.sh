@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # octosim sweep run | merge | report: a sweep flown whole and as 3 shards gives byte-identical
 # per-case results once merged; merging is idempotent; a missing shard is named; shards of
-# different specs are refused; bad specs, bad shards and unknown env indices exit 2 naming the
-# problem; a crashed flight exits 4; a shard killed with kill -9 completes when rerun.
+# different specs are refused, leaving nothing behind; bad specs, bad shards and unknown env
+# indices exit 2 naming the problem; a crashed flight exits 4; a shard killed with kill -9
+# completes when rerun; the summary gives the sweep's totals; times move only when flights do.
 set -u
 bin=$(realpath "$1")
 tmp=$(mktemp -d)
@@ -12,8 +13,10 @@ fail=0
 check() {  # name expected-code actual-code
   if [ "$2" != "$3" ]; then echo "FAIL $1: exit $3, expected $2"; fail=1; else echo "ok   $1"; fi
 }
-js() {  # file jq-filter: true when the file is JSON (not empty) and the filter holds
-  [ -s "$1" ] && jq -e "$2" "$1" >/dev/null
+js() {  # file [jq options...] jq-filter: true when the file is JSON (not empty) and the filter holds
+  local f=$1
+  shift
+  [ -s "$f" ] && jq -e "$@" "$f" >/dev/null
 }
 same() {  # file file: both non-empty and byte-identical
   [ -s "$1" ] && [ -s "$2" ] && cmp -s "$1" "$2"
@@ -39,6 +42,25 @@ check "unsharded sweep" 0 $?
 js whole.json '.flights == 24 and .flights_recorded == 24 and .cases == 12 and .status == "completed"'
 check "summary on stdout" 0 $?
 [ "$(wc -l <err)" = 1 ] && grep -q 'sweep .*: 12 of 12 cases' err; check "quiet when stderr is not a terminal: one line" 0 $?
+# Run again with nothing left to fly: the summary still gives the sweep's totals, what this
+# invocation flew apart, and the sweep's times do not move (issue 21, findings 8 and 7).
+times() { sqlite3 "file:$1?mode=ro" "SELECT started_at || ' ' || finished_at FROM sweeps WHERE shard_count = 1"; }
+t_whole=$(times whole/sweep.db)
+sleep 0.05
+"$bin" sweep run spec.json --out whole --workers 2 >again.json 2>err
+check "run again, nothing left" 0 $?
+js again.json --argjson first "$(cat whole.json)" '.flights_recorded == 24 and .cases_done == 12
+  and .completed == $first.completed and .diverged == $first.diverged and .crashed == $first.crashed
+  and .successes == $first.successes and .completed + .diverged + .crashed == 24 and .completed > 0
+  and .this_invocation.flights_flown == 0 and .this_invocation.flights_already_recorded == 24
+  and .this_invocation.completed == 0 and .this_invocation.successes == 0'
+check "the summary counts the sweep's flights, and this invocation's apart ($(jq -c '{completed, successes, this_invocation}' again.json))" 0 $?
+js whole.json '.this_invocation.flights_flown == 24 and .this_invocation.completed == .completed
+  and .this_invocation.successes == .successes and .this_invocation.elapsed_s > 0'
+check "the first run flew them all" 0 $?
+grep -q '24 of 24 flights recorded' err && grep -q 'this invocation flew 0 in' err
+check "the last line says both" 0 $?
+[ "$(times whole/sweep.db)" = "$t_whole" ]; check "nothing flown: the sweep's times stay ($t_whole)" 0 $?
 "$bin" sweep report whole --csv >whole.csv; check "report --csv" 0 $?
 [ "$(wc -l <whole.csv)" = 25 ]; check "one row per case and controller" 0 $?
 [ "$(head -1 whole.csv)" = 'case,controller,/disturbances/wind_accel,/plant/mass,/initial_state/z,/plant/Ix,status,success,rmse/z,max_abs_error/z,max_tilt,effort,error' ]
@@ -53,7 +75,14 @@ ls shards/shard-0-of-3.db shards/shard-1-of-3.db shards/shard-2-of-3.db >/dev/nu
 js merge.json '.flights_added == 24 and .missing_cases == 0'; check "merge summary" 0 $?
 "$bin" sweep report merged --csv >merged.csv
 same whole.csv merged.csv; check "merged shards: report --csv byte-identical to the unsharded sweep" 0 $?
+t_merged=$(times merged/sweep.db)
+first_start=$(for i in 0 1 2; do sqlite3 "file:shards/shard-$i-of-3.db?mode=ro" 'SELECT started_at FROM sweeps'; done | sort -g | head -1)
+last_finish=$(for i in 0 1 2; do sqlite3 "file:shards/shard-$i-of-3.db?mode=ro" 'SELECT finished_at FROM sweeps'; done | sort -g | tail -1)
+[ "$t_merged" = "$first_start $last_finish" ]
+check "the merged sweep spans its shards' flying ($t_merged; shards $first_start to $last_finish)" 0 $?
+sleep 0.05
 "$bin" sweep merge shards whole --out merged >merge2.json 2>/dev/null; check "merge again, with an overlapping sweep" 0 $?
+[ "$(times merged/sweep.db)" = "$t_merged" ]; check "a merge that adds nothing moves no time" 0 $?
 js merge2.json '.flights_added == 0 and .flights_recorded == 24'; check "merging twice adds nothing" 0 $?
 "$bin" sweep report merged --csv >merged2.csv; same merged2.csv whole.csv; check "still byte-identical" 0 $?
 
@@ -85,6 +114,13 @@ h1=$(jq -r .spec_hash whole.json)
 h2=$("$bin" sweep run other.json --out other --shard 1/3 2>/dev/null | jq -r .spec_hash)
 "$bin" sweep merge mixed --out mixedout >/dev/null 2>err; check "different specs refused" 2 $?
 grep -q "$h1" err && grep -q "$h2" err; check "names both spec hashes" 0 $?
+[ ! -e mixedout ]; check "a refused merge leaves nothing behind (issue 21, finding 14)" 0 $?
+mkdir mixedout2
+"$bin" sweep merge mixed --out mixedout2 >/dev/null 2>&1; check "refused into an existing folder" 2 $?
+[ -z "$(ls -A mixedout2)" ]; check "which stays empty" 0 $?
+"$bin" sweep merge mixed shards --out merged >/dev/null 2>&1; check "refused into an existing sweep.db" 2 $?
+[ "$(times merged/sweep.db)" = "$t_merged" ] && "$bin" sweep report merged --csv | cmp -s - whole.csv
+check "which is as it was" 0 $?
 "$bin" sweep run other.json --out whole >/dev/null 2>err; check "another spec into a used DIR refused" 2 $?
 
 # Bad input: exit 2 before anything flies, naming the place in the spec.
@@ -101,6 +137,13 @@ jq '.random.draws["/plant/Ix"].min = 0.07' spec.json >bad.json
 grep -q '/random/draws/~1plant~1Ix/min: must be <= max' err; check "names min" 0 $?
 jq '.max_cases = 5' spec.json >bad.json
 "$bin" sweep run bad.json >/dev/null 2>err; check "more cases than max_cases exits 2" 2 $?
+jq '.random.n = 200000' spec.json >bad.json
+"$bin" sweep run bad.json >/dev/null 2>err; check "200000 draws exit 2" 2 $?
+grep -q '/random/n: the sweep has 800000 cases (grid 4 x random 200000), more than max_cases (100000)' err && ! grep -q 'e+' err
+check "counts are whole numbers: $(head -1 err)" 0 $?
+jq '.grid["/plant/mass"] = []' spec.json >bad.json
+"$bin" sweep run bad.json >/dev/null 2>err; check "an empty grid axis exits 2" 2 $?
+grep -q 'must be a non-empty list of values, got an empty array' err; check "says what it got: $(head -1 err)" 0 $?
 "$bin" sweep run spec.json --case-cap 10 >/dev/null 2>err; check "more cases than the hard cap exits 2" 2 $?
 grep -q 'more than max_cases (10)' err; check "says so" 0 $?
 echo '{"base": ' >bad.json
@@ -154,8 +197,10 @@ done
 { kill -9 "$pid" && wait "$pid"; } 2>/dev/null
 check "shard killed with kill -9 (after $recorded flights were recorded)" 137 $?
 "$bin" sweep run long.json --out long --shard 1/3 --workers 2 >rerun.json 2>/dev/null; check "rerun of the killed shard" 0 $?
-js rerun.json '.flights_resumed > 0 and .flights_resumed < 26 and .flights_recorded == 26'
-check "the rerun resumed ($(jq -c '{flights_resumed, flights_recorded}' rerun.json))" 0 $?
+js rerun.json '.this_invocation.flights_already_recorded > 0 and .this_invocation.flights_already_recorded < 26
+  and .this_invocation.flights_flown == 26 - .this_invocation.flights_already_recorded and .flights_recorded == 26
+  and .completed + .diverged + .crashed == 26'
+check "the rerun resumed ($(jq -c '{flights_recorded, this_invocation}' rerun.json))" 0 $?
 "$bin" sweep run long.json --out longref --shard 1/3 --workers 2 >/dev/null 2>&1
 "$bin" sweep report long/shard-1-of-3.db --csv >long.csv && "$bin" sweep report longref/shard-1-of-3.db --csv >longref.csv \
   && same long.csv longref.csv

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <sstream>
 #include <thread>
 
 #include "service/run_recorder.hpp"
 #include "sweep/sweep_repository.hpp"
+#include "unit/sweep/sweep_test_util.hpp"
 
 namespace octosim::service {
 namespace {
@@ -147,12 +149,12 @@ TEST_F(SweepServiceTest, ASweepFliesToCompletedOnTheEnginesWorkers) {
   // A page sorted by a metric is in its order; an unknown metric is refused by name.
   sweep::FlightQuery q;
   q.limit = 1000;
-  auto page = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "effort", cb); });
+  auto page = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "effort", "", cb); });
   ASSERT_TRUE(page.ok());
   ASSERT_EQ(page.value().page.flights.size(), 24u);
   for (std::size_t i = 1; i < 24; ++i)
     EXPECT_LE(*page.value().page.flights[i - 1].metrics[1], *page.value().page.flights[i].metrics[1]);
-  auto bad = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "nope", cb); });
+  auto bad = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "nope", "", cb); });
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.problem().kind, Refusal::invalid);
   EXPECT_NE(bad.problem().detail.find("effort"), std::string::npos);
@@ -160,6 +162,58 @@ TEST_F(SweepServiceTest, ASweepFliesToCompletedOnTheEnginesWorkers) {
   // The CSV, read a piece at a time, has every flight once, in order.
   const std::string text = csv(id);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 25);
+}
+
+TEST_F(SweepServiceTest, AControllerIsNamedByItsLabelOrItsIndex) {
+  const std::string id = create(small_spec());
+  wait_done(id);
+  sweep::FlightQuery q;
+  q.limit = 1000;
+  for (const char* name : {"pid", "1"}) {
+    auto page = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "", name, cb); });
+    ASSERT_TRUE(page.ok()) << page.problem().detail;
+    EXPECT_EQ(page.value().page.total, 12) << name;
+    for (const auto& f : page.value().page.flights) EXPECT_EQ(f.controller_index, 1) << name;
+    auto one = wait<FlightView>([&](auto cb) { sweeps_->flight(id, 3, name, cb); });
+    ASSERT_TRUE(one.ok()) << one.problem().detail;
+    EXPECT_EQ(one.value().flight.controller_index, 1);
+  }
+  for (const char* bad : {"smc", "2", "pid#1"}) {
+    auto page = wait<FlightPageView>([&](auto cb) { sweeps_->flights(id, q, "", bad, cb); });
+    ASSERT_FALSE(page.ok()) << bad;
+    EXPECT_EQ(page.problem().code, "invalid-parameter");
+    ASSERT_EQ(page.problem().fields.size(), 1u);
+    EXPECT_EQ(page.problem().fields[0].pointer, "controller");
+    EXPECT_NE(page.problem().detail.find("it2_adaptive (0), pid (1)"), std::string::npos)
+        << page.problem().detail;
+    auto one = wait<FlightView>([&](auto cb) { sweeps_->flight(id, 3, bad, cb); });
+    ASSERT_FALSE(one.ok());
+    EXPECT_EQ(one.problem().kind, Refusal::not_found);
+  }
+}
+
+TEST_F(SweepServiceTest, AnImportThatAddsNoFlightLeavesTheSweepsTimesAndPace) {
+  json spec = small_spec();
+  spec["max_cases"] = 1000;  // as this server's cap makes it: the same spec, the same hash
+  const std::string id = create(spec);
+  const SweepProgressView flown = wait_done(id);
+  ASSERT_GT(flown.elapsed_s, 0.0);
+  ASSERT_GT(flown.rate, 0.0);
+  // The same spec flown by the command line, then imported (twice) into the server that flew it.
+  sweep::testing::fly(dir_ / "cli.db", sweep::testing::plan_of(spec));
+  std::ifstream in(dir_ / "cli.db", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::this_thread::sleep_for(50ms);
+  for (int i = 0; i < 2; ++i) {
+    auto imported = wait<ImportedSweep>([&](auto cb) { sweeps_->import(bytes, cb); });
+    ASSERT_TRUE(imported.ok()) << imported.problem().detail;
+    EXPECT_EQ(imported.value().ids, std::vector<std::string>{id});
+    EXPECT_EQ(imported.value().flights_added, 0);
+  }
+  const SweepProgressView after = progress(id);
+  EXPECT_EQ(after.status, RunStatus::completed);
+  EXPECT_EQ(after.elapsed_s, flown.elapsed_s);
+  EXPECT_EQ(after.rate, flown.rate);
 }
 
 TEST_F(SweepServiceTest, ACsvReadInPiecesNeverSplitsACase) {

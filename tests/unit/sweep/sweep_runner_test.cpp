@@ -11,50 +11,18 @@
 #include "sweep/sweep_merge.hpp"
 #include "sweep/sweep_report.hpp"
 #include "unit/store/store_test_util.hpp"
+#include "unit/sweep/sweep_test_util.hpp"
 
 namespace octosim::sweep {
 namespace {
 
 using nlohmann::json;
 using store::testing::TempDir;
-
-/// 2 × 2 grid × 3 draws × 2 controllers = 24 flights of a 0.3 s hover.
-json small_spec() {
-  return json{{"base", {{"scenario", "hover"}, {"duration", 0.3}}},
-              {"controllers", {"it2_adaptive", "pid"}},
-              {"grid", {{"/plant/mass", {1.4, 1.8}}, {"/plant/Ix", {0.035, 0.05}}}},
-              {"random",
-               {{"n", 3},
-                {"seed", 9},
-                {"draws", {{"/plant/Iz", {{"dist", "uniform"}, {"min", 0.06}, {"max", 0.09}}}}}}},
-              {"metrics", {"rmse/z", "max_abs_error/z", "effort", "settling_time/x"}}};
-}
-
-const MergeOptions kMerge{"test", "abc", true};
-
-SweepPlan plan_of(const json& doc) {
-  PlanResult r = load_sweep(doc);
-  if (!r.ok()) throw std::runtime_error(r.errors.front().message());
-  return std::move(*r.plan);
-}
-
-/// A sweep database file: the sweep of `plan` and `shard`, flown by run_sweep with `options`.
-struct Flown {
-  std::string sweep_id;
-  RunSummary summary;
-};
-Flown fly(const std::filesystem::path& path, const SweepPlan& plan, RunnerOptions options = {}) {
-  store::Database db = store::Database::open(path, store::source_migrations_dir());
-  std::string id;
-  {
-    SweepRepository repo(db);
-    id = open_sweep(repo, plan, options.shard, "test", "abc").id;
-  }
-  store::StoreWriter writer(std::move(db));
-  Flown f{id, run_sweep(plan, id, writer, options)};
-  writer.close();
-  return f;
-}
+using testing::Flown;
+using testing::fly;
+using testing::kMerge;
+using testing::plan_of;
+using testing::small_spec;
 
 std::string csv_of(const std::filesystem::path& path) {
   store::Database db = store::Database::open_reader(path);
