@@ -54,7 +54,8 @@ js again.json --argjson first "$(cat whole.json)" '.flights_recorded == 24 and .
   and .successes == $first.successes and .completed + .diverged + .crashed == 24 and .completed > 0
   and .this_invocation.flights_flown == 0 and .this_invocation.flights_already_recorded == 24
   and .this_invocation.completed == 0 and .this_invocation.successes == 0'
-check "the summary counts the sweep's flights, and this invocation's apart ($(jq -c '{completed, successes, this_invocation}' again.json))" 0 $?
+rc=$?  # before the description's $(...) sets $?
+check "the summary counts the sweep's flights, and this invocation's apart ($(jq -c '{completed, successes, this_invocation}' again.json))" 0 $rc
 js whole.json '.this_invocation.flights_flown == 24 and .this_invocation.completed == .completed
   and .this_invocation.successes == .successes and .this_invocation.elapsed_s > 0'
 check "the first run flew them all" 0 $?
@@ -140,10 +141,12 @@ jq '.max_cases = 5' spec.json >bad.json
 jq '.random.n = 200000' spec.json >bad.json
 "$bin" sweep run bad.json >/dev/null 2>err; check "200000 draws exit 2" 2 $?
 grep -q '/random/n: the sweep has 800000 cases (grid 4 x random 200000), more than max_cases (100000)' err && ! grep -q 'e+' err
-check "counts are whole numbers: $(head -1 err)" 0 $?
+rc=$?  # before the description's $(...) sets $?
+check "counts are whole numbers: $(head -1 err)" 0 $rc
 jq '.grid["/plant/mass"] = []' spec.json >bad.json
 "$bin" sweep run bad.json >/dev/null 2>err; check "an empty grid axis exits 2" 2 $?
-grep -q 'must be a non-empty list of values, got an empty array' err; check "says what it got: $(head -1 err)" 0 $?
+grep -q 'must be a non-empty list of values, got an empty array' err; rc=$?
+check "says what it got: $(head -1 err)" 0 $rc
 "$bin" sweep run spec.json --case-cap 10 >/dev/null 2>err; check "more cases than the hard cap exits 2" 2 $?
 grep -q 'more than max_cases (10)' err; check "says so" 0 $?
 echo '{"base": ' >bad.json
@@ -200,7 +203,8 @@ check "shard killed with kill -9 (after $recorded flights were recorded)" 137 $?
 js rerun.json '.this_invocation.flights_already_recorded > 0 and .this_invocation.flights_already_recorded < 26
   and .this_invocation.flights_flown == 26 - .this_invocation.flights_already_recorded and .flights_recorded == 26
   and .completed + .diverged + .crashed == 26'
-check "the rerun resumed ($(jq -c '{flights_recorded, this_invocation}' rerun.json))" 0 $?
+rc=$?  # before the description's $(...) sets $?
+check "the rerun resumed ($(jq -c '{flights_recorded, this_invocation}' rerun.json))" 0 $rc
 "$bin" sweep run long.json --out longref --shard 1/3 --workers 2 >/dev/null 2>&1
 "$bin" sweep report long/shard-1-of-3.db --csv >long.csv && "$bin" sweep report longref/shard-1-of-3.db --csv >longref.csv \
   && same long.csv longref.csv
