@@ -148,13 +148,13 @@ for i in 1 2; do
 done
 check "its times and pace did not move ($pace_before, now $(pace))" [ "$(pace)" = "$pace_before" ]
 
-# A spec has its own body limit, 4 MiB: one of 1.8 MB (100000 choices) flies; a larger body is a
+# A spec has its own body limit, 4 MiB: one of 1.3 MB (100000 choices) flies; a larger body is a
 # 413 of our own problem type; the run body's limit stays 64 KiB (issue 21, finding 9).
 jq -nc '{name: "a long list of masses", base: {scenario: "hover", duration: 0.5}, controllers: ["pid"],
   random: {n: 2, seed: 1, draws: {"/plant/mass": {dist: "choice", values: [range(0; 100000) | 1.4 + . * 1e-6]}}}}' >"$TMP/longspec.json"
 check "the spec is over 1 MB ($(wc -c <"$TMP/longspec.json") bytes)" [ "$(wc -c <"$TMP/longspec.json")" -gt 1000000 ]
 req POST /api/sweeps -H 'Content-Type: application/json' --data-binary "@$TMP/longspec.json"
-expect 202 "POST a 1.8 MB spec"
+expect 202 "POST a 1.3 MB spec"
 long_id=$(jqb .id)
 for _ in $(seq 1 300); do
   req GET "/api/sweeps/$long_id?aggregates=false"
