@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <boost/asio/post.hpp>
 #include <cmath>
-#include <cstdio>
 
+#include "config/run_config_json.hpp"
 #include "engine/internals.hpp"
 #include "engine/run_report.hpp"
 #include "engine/telemetry.hpp"
@@ -71,6 +71,7 @@ void LiveRun::begin() {
   if (finished_) return;
   if (cancel_requested_.load()) return finish(RunStatus::cancelled, "cancelled");
   if (context_.stopping.load()) return finish(RunStatus::interrupted, "the server stopped");
+  started_ = Clock::now();
   try {
     sim_ = std::make_unique<Simulation>(config_);
   } catch (const std::exception& e) {
@@ -206,9 +207,7 @@ void LiveRun::finish(RunStatus status, const std::string& reason) {
   RunEnd end{status, reason, std::nullopt, 0.0};
   if (sim_) {
     sim::Metrics m = sim_->metrics();
-    m.wall_time_s = compute_seconds_;
-    m.cpu_time_s = cpu_seconds_;
-    m.realtime_factor = compute_seconds_ > 0 ? sim_->time() / compute_seconds_ : 0.0;
+    set_timings(m, sim_->time(), seconds_since(started_, Clock::now()), compute_seconds_, cpu_seconds_);
     end.metrics = m;
     end.sim_time = sim_->time();
     fanout_.flush_frame(Clock::now());
@@ -249,9 +248,7 @@ void LiveRun::apply(const Command& cmd, const std::function<void(const CommandRe
           pace_ = c.value;
           fanout_.set_pace(c.value);
           resume = !paused_;
-          char buf[64];
-          std::snprintf(buf, sizeof buf, "pace %g", c.value);
-          sim.note_event("pace", buf);
+          sim.note_event("pace", "pace " + config::shortest(c.value));
         } else if constexpr (std::is_same_v<T, GustCommand>) {
           sim.command_gust(c.accel, c.duration);
         } else if constexpr (std::is_same_v<T, FaultCommand>) {

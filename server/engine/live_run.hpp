@@ -99,6 +99,9 @@ class LiveRun : public std::enable_shared_from_this<LiveRun> {
   ChunkRows chunk_;
   std::vector<double> store_rows_;
   std::size_t events_seen_ = 0;
+  // The timing metrics (sim/metrics.hpp): from the moment the run got its slot to its end (the
+  // wall clock, pacing sleeps and pauses included), and inside its chunks only.
+  Clock::time_point started_{};
   double compute_seconds_ = 0.0;  // wall time inside chunks
   double cpu_seconds_ = 0.0;      // this run's share of its workers' CPU time
   long long steps_per_chunk_ = 500;

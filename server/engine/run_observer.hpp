@@ -19,7 +19,7 @@ class RunObserver {
   virtual void on_event(const std::string& id, const FlightEvent& e) = 0;
   virtual void on_progress(const std::string& id, double progress, double sim_time) = 0;
   /// Rows recorded since the last on_rows come with the end, so they commit together. The
-  /// metrics carry wall_time_s, cpu_time_s and realtime_factor (the run's share of its workers).
+  /// metrics carry the timing figures (sim/metrics.hpp) of the run, not of its workers.
   virtual void on_finished(const std::string& id, const RunEnd& end, std::vector<double> final_rows,
                            int n_cols) = 0;
 };

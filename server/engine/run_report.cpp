@@ -44,6 +44,7 @@ json metrics_to_json(const sim::Metrics& m) {
            {"ghat", ghat},
            {"steps", m.steps},
            {"wall_time_s", m.wall_time_s},
+           {"compute_time_s", m.compute_time_s},
            {"cpu_time_s", m.cpu_time_s},
            {"realtime_factor", m.realtime_factor}};
   if (m.estimation) {
@@ -79,21 +80,34 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+void set_timings(sim::Metrics& m, double sim_time, double wall_s, double compute_s, double cpu_s) {
+  m.wall_time_s = wall_s;
+  m.compute_time_s = compute_s;
+  m.cpu_time_s = cpu_s;
+  m.realtime_factor = wall_s > 0 ? sim_time / wall_s : 0.0;
+}
+
+std::optional<std::string> run_error(const std::string& reason) {
+  if (reason.empty()) return std::nullopt;
+  return reason;
+}
+
 HeadlessResult run_headless(const config::RunConfig& config, TelemetrySink* sink,
                             const std::atomic<bool>* cancel) {
-  const auto start = std::chrono::steady_clock::now();
-  const double cpu0 = thread_cpu_seconds();
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   Simulation sim(config);
+  const auto stepping = Clock::now();  // building the flight is wall time, not stepping
+  const double cpu0 = thread_cpu_seconds();
   if (!cancel) {
     sim.advance(sim.total_steps(), sink);
   } else {
     while (!sim.finished() && !cancel->load(std::memory_order_relaxed)) sim.advance(kCancelCheckSteps, sink);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto end = Clock::now();
   HeadlessResult r{sim.outcome(), sim.metrics(), sim.events()};
-  r.metrics.wall_time_s = wall;
-  r.metrics.cpu_time_s = thread_cpu_seconds() - cpu0;
-  r.metrics.realtime_factor = wall > 0 ? sim.time() / wall : 0.0;
+  set_timings(r.metrics, sim.time(), std::chrono::duration<double>(end - start).count(),
+              std::chrono::duration<double>(end - stepping).count(), thread_cpu_seconds() - cpu0);
   return r;
 }
 

@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 
 #include "engine/simulation.hpp"
@@ -12,8 +13,16 @@ namespace octosim::engine {
 
 nlohmann::json metrics_to_json(const sim::Metrics& m);
 
+/// Fills the timing figures of `m` (sim/metrics.hpp), the one place realtime_factor is derived,
+/// for the command line, the server and sweeps alike.
+void set_timings(sim::Metrics& m, double sim_time, double wall_s, double compute_s, double cpu_s);
+
+/// The `error` of a finished run, as the CLI's JSON, the server and sweeps report it: why it
+/// ended other than completed (the engine's reason), none when it has no reason.
+std::optional<std::string> run_error(const std::string& reason);
+
 /// Runs a whole config headless (as fast as possible), streaming rows to `sink` (may be null),
-/// and fills the wall-time metrics. With `cancel`, it is read every kCancelCheckSteps control
+/// and fills the timing figures. With `cancel`, it is read every kCancelCheckSteps control
 /// steps and, once true, the flight stops there: its outcome is then still `running`.
 struct HeadlessResult {
   RunOutcome outcome;

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "config/run_config_json.hpp"
 #include "control/controller_factory.hpp"
 
 namespace octosim::engine {
@@ -33,10 +34,9 @@ std::vector<T> sorted_by_time(std::vector<T> v) {
   return v;
 }
 
+// Event texts quote numbers as error messages do: the shortest text that reads back exactly.
 std::string fmt(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%g", x);
-  return buf;
+  return config::shortest(x);
 }
 
 }  // namespace

@@ -107,7 +107,12 @@ json run_detail_json(const service::RunDetail& d) {
                   {"started_at", optional_json(r.started_at)},
                   {"finished_at", optional_json(r.finished_at)},
                   {"wall_s", nullptr}};
-  if (r.started_at && r.finished_at) timings["wall_s"] = *r.finished_at - *r.started_at;
+  // One figure, one value: a run that flew has its wall clock in its metrics (measured by the
+  // engine, sim/metrics.hpp), which the store's two timestamps only approach.
+  if (r.metrics && r.metrics->contains("wall_time_s"))
+    timings["wall_s"] = (*r.metrics)["wall_time_s"];
+  else if (r.started_at && r.finished_at)
+    timings["wall_s"] = *r.finished_at - *r.started_at;
   out["timings"] = timings;
   overlay_live(out, d.run);
   json events = json::array();

@@ -57,9 +57,13 @@ struct Metrics {
   std::optional<EstimationMetrics> estimation;  // runs with an estimator only
   std::optional<FdiMetrics> fdi;                // runs with fdi.enabled only
   long long steps = 0;
-  double wall_time_s = 0.0;
-  double cpu_time_s = 0.0;  // CPU time of the thread(s) that flew the run
-  double realtime_factor = 0.0;
+  // The timing figures, filled by whoever flew the run (engine/), each under one name in every
+  // output. A paced or paused run spends most of its wall time waiting: the wall clock and the
+  // stepping time differ, and both are worth knowing.
+  double wall_time_s = 0.0;      // wall clock [s] from the flight's start to its end, waits included
+  double compute_time_s = 0.0;   // wall clock [s] spent stepping it (≤ wall_time_s)
+  double cpu_time_s = 0.0;       // CPU time [s] the thread(s) stepping it consumed meanwhile
+  double realtime_factor = 0.0;  // simulated time ÷ wall_time_s (about the pace of a paced run)
 };
 
 /// Everything one control step contributes.

@@ -9,7 +9,7 @@ config() {  # i → a config: scenarios, controllers and seeds differ between ru
   printf '{"scenario":"%s","controller":{"type":"%s"},"duration":%s,"seed":%s,"record_every":5,"sensors":{"noise_std":{"z":0.002}}}' \
     "${scen[$((i % 4))]}" "${ctrl[$((i / 2 % 4))]}" "$((6 + i))" "$i"
 }
-metrics_of() { req GET "/api/runs/$1"; jq -c '.metrics | del(.wall_time_s, .cpu_time_s, .realtime_factor)' "$TMP/body"; }
+metrics_of() { req GET "/api/runs/$1"; jq -c '.metrics | del(.wall_time_s, .compute_time_s, .cpu_time_s, .realtime_factor)' "$TMP/body"; }
 
 start_server --workers 2
 declare -a together alone

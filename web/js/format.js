@@ -90,7 +90,7 @@ export const kMetricAxes = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
 export const kAxisNames = { x: 'x', y: 'y', z: 'z', phi: 'φ', theta: 'θ', psi: 'ψ' };
 export const kPerAxis = ['rmse', 'iae', 'ise', 'itae', 'max_abs_error', 'settling_time', 'overshoot', 'ghat'];
 export const kScalars = ['max_tilt', 'min_thrust', 'max_thrust', 'chattering', 'saturation_fraction', 'effort',
-  'energy', 'steps', 'wall_time_s', 'cpu_time_s', 'realtime_factor'];
+  'energy', 'steps', 'wall_time_s', 'compute_time_s', 'cpu_time_s', 'realtime_factor'];
 
 const byAxis = (lin, ang) => ({ x: lin, y: lin, z: lin, phi: ang, theta: ang, psi: ang });
 
@@ -117,6 +117,7 @@ export const kMetricUnits = {
   energy: 'N¹·⁵·s',
   steps: '',
   wall_time_s: 's',
+  compute_time_s: 's',
   cpu_time_s: 's',
   realtime_factor: '×',
 };

@@ -133,7 +133,8 @@ TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
     })) << id;
     ASSERT_TRUE(got.metrics) << id;
     json m = metrics_to_json(*got.metrics), r = metrics_to_json(ref.metrics);
-    for (const char* wall : {"wall_time_s", "cpu_time_s", "realtime_factor"}) m.erase(wall), r.erase(wall);
+    for (const char* wall : {"wall_time_s", "compute_time_s", "cpu_time_s", "realtime_factor"})
+      m.erase(wall), r.erase(wall);
     EXPECT_EQ(m, r) << id;
   }
 }
@@ -179,6 +180,29 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   EXPECT_GT(frames, 5);
   EXPECT_EQ(events, 1);
   EXPECT_EQ(encoder.ends.load(), 1);  // one end, serialized once
+}
+
+TEST(RunManagerTest, APacedRunsWallTimeIsItsWallClockAndItsSteppingIsTimedApart) {
+  Recorder rec;
+  TestEncoder encoder;
+  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  const config::RunConfig c =
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 2.0}, {"pace", 4.0}});
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(mgr.submit("p", c), SubmitResult::accepted);
+  ASSERT_TRUE(rec.wait_finished("p"));
+  const double outside = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::lock_guard l(rec.mu);
+  ASSERT_TRUE(rec.runs["p"].metrics);
+  const sim::Metrics& m = *rec.runs["p"].metrics;
+  // 2 s at 4x real time take 0.5 s of wall clock, nearly all of it asleep between steps.
+  EXPECT_GE(m.wall_time_s, 0.45);
+  EXPECT_LE(m.wall_time_s, outside);
+  EXPECT_GT(m.compute_time_s, 0.0);
+  EXPECT_LT(m.compute_time_s, 0.5 * m.wall_time_s);
+  EXPECT_GT(m.cpu_time_s, 0.0);
+  EXPECT_DOUBLE_EQ(m.realtime_factor, 2.0 / m.wall_time_s);
+  EXPECT_LE(m.realtime_factor, 4.4);
 }
 
 TEST(RunManagerTest, InternalsGoOnlyToTheViewersWhoAskAtRecordedStepsAtMostTenHz) {
