@@ -1,12 +1,13 @@
 #include "app/commands.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "config/presets.hpp"
 #include "config/run_config_json.hpp"
@@ -27,12 +28,31 @@ struct BadConfig {
   std::string message;
 };
 
+/// A file that cannot be read or written is an I/O failure (exit 1, through main): the message
+/// names the path and the system's reason, read from errno right after the failing call.
+std::runtime_error io_error(const std::string& path, const char* what, int err) {
+  return std::runtime_error(path + ": cannot " + what + ": " + std::strerror(err));
+}
+
+std::string read_text_file(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw io_error(path, "read", errno);
+  std::string text;
+  char buf[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const int err = std::ferror(f) ? errno : 0;  // a folder opens, then fails to read (EISDIR)
+  std::fclose(f);
+  if (err) throw io_error(path, "read", err);
+  return text;
+}
+
 /// Buffers CSV rows and writes them in large blocks.
 class CsvFileSink final : public engine::TelemetrySink {
  public:
   CsvFileSink(const std::string& path, const std::vector<std::string>& columns)
       : out_(path, std::ios::binary) {
-    if (!out_) throw std::runtime_error("cannot write " + path);
+    if (!out_) throw io_error(path, "write", errno);
     buf_ = engine::csv_header(columns);
     buf_.reserve(kFlushAt + 4096);
   }
@@ -63,7 +83,7 @@ class McapFileSink final : public engine::TelemetrySink {
                   out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
                 }),
         path_(path) {
-    if (!out_) throw std::runtime_error("cannot write " + path);
+    if (!out_) throw io_error(path, "write", errno);
   }
   void row(const engine::TelemetryRow& r) override {
     export_.row(std::span<const double>(r.v.data(), static_cast<std::size_t>(r.size)));
@@ -74,7 +94,7 @@ class McapFileSink final : public engine::TelemetrySink {
     export_.add_events(std::move(events));
     export_.finish(octosim::to_string(r.outcome.status), engine::metrics_to_json(r.metrics));
     out_.flush();
-    if (!out_) throw std::runtime_error("cannot write " + path_);
+    if (!out_) throw io_error(path_, "write", errno);
   }
 
  private:
@@ -98,11 +118,7 @@ class TeeSink final : public engine::TelemetrySink {
 json load_document(const RunOptions& o) {
   json doc = json::object();
   if (!o.config_path.empty()) {
-    std::ifstream in(o.config_path);
-    if (!in) throw BadConfig{o.config_path + ": cannot read the file"};
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (auto err = config::parse_json_text(ss.str(), 32, doc))
+    if (auto err = config::parse_json_text(read_text_file(o.config_path), 32, doc))
       throw BadConfig{o.config_path + ": " + err->detail};
     if (!doc.is_object()) throw BadConfig{o.config_path + ": the run config must be a JSON object"};
   }
@@ -135,14 +151,19 @@ int bad_config(const BadConfig& e) {
 json result_json(const config::RunConfig& cfg, const engine::HeadlessResult& r) {
   json events = json::array();
   for (const auto& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"detail", e.detail}});
-  json out = {{"scenario", cfg.scenario},
-              {"controller", config::to_json(cfg)["controller"]["type"]},
-              {"status", octosim::to_string(r.outcome.status)},
-              {"t_end", r.outcome.t},
-              {"metrics", engine::metrics_to_json(r.metrics)},
-              {"events", events}};
-  if (!r.outcome.reason.empty()) out["reason"] = r.outcome.reason;
-  return out;
+  const std::optional<std::string> error = engine::run_error(r.outcome.reason);
+  return {{"scenario", cfg.scenario},
+          {"controller", config::to_json(cfg)["controller"]["type"]},
+          {"status", octosim::to_string(r.outcome.status)},
+          {"t_end", r.outcome.t},
+          {"error", error ? json(*error) : json(nullptr)},
+          {"metrics", engine::metrics_to_json(r.metrics)},
+          {"events", events}};
+}
+
+/// "diverged at t = 2.08 s: tilt exceeded 80 deg", for stderr.
+std::string outcome_line(const engine::RunOutcome& o) {
+  return std::string(octosim::to_string(o.status)) + " at t = " + config::shortest(o.t) + " s: " + o.reason;
 }
 
 /// `run --internals AXIS --at T`: flies to the control step at T and prints that step's
@@ -166,12 +187,12 @@ int run_internals(const RunOptions& opts, const config::RunConfig& cfg) {
   }
   const long long total = std::llround(cfg.duration / cfg.dt_control);
   if (!(t >= 0.0 && t <= cfg.duration + 0.5 * cfg.dt_control) || total < 1)
-    return bad_config({"--at: must be in [0, " + std::to_string(cfg.duration) + "], the run's duration"});
+    return bad_config({"--at: must be in [0, " + config::shortest(cfg.duration) +
+                       "] s, the run's duration, got " + opts.internals_at});
   const long long step = std::min(engine::step_at(cfg, t), total - 1);
   const engine::Reflight r = engine::fly_to_step(cfg, step, *axis);
   if (!r.reached) {
-    std::fprintf(stderr, "octosim: %s at t = %.3f s, before --at: %s\n", octosim::to_string(r.outcome.status),
-                 r.outcome.t, r.outcome.reason.c_str());
+    std::fprintf(stderr, "octosim: before --at, %s\n", outcome_line(r.outcome).c_str());
     return kExitDiverged;
   }
   if (!r.has_snapshot) throw std::runtime_error("the controller shows no internals");
@@ -229,11 +250,13 @@ int cmd_run(const RunOptions& opts) {
   std::cout << out.dump(2) << "\n";
   if (!opts.metrics_path.empty()) {
     std::ofstream m(opts.metrics_path);
-    if (!m) throw std::runtime_error("cannot write " + opts.metrics_path);
+    if (!m) throw io_error(opts.metrics_path, "write", errno);
     m << out.dump(2) << "\n";
+    m.flush();
+    if (!m) throw io_error(opts.metrics_path, "write", errno);
   }
   if (r.outcome.status == RunStatus::diverged) {
-    std::fprintf(stderr, "octosim: diverged at t = %.3f s: %s\n", r.outcome.t, r.outcome.reason.c_str());
+    std::fprintf(stderr, "octosim: %s\n", outcome_line(r.outcome).c_str());
     return kExitDiverged;
   }
   return kExitOk;
@@ -254,13 +277,21 @@ int cmd_compare(const CompareOptions& opts) {
     return bad_config(e);
   }
   for (const auto& cfg : configs) results.emplace_back(cfg, engine::run_headless(cfg, nullptr));
+  // Exit 3 as `run` does, once the comparison is out: every diverged run named on stderr.
+  int code = kExitOk;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const engine::RunOutcome& o = results[i].second.outcome;
+    if (o.status != RunStatus::diverged) continue;
+    std::fprintf(stderr, "octosim: %s %s\n", opts.controllers[i].c_str(), outcome_line(o).c_str());
+    code = kExitDiverged;
+  }
 
   if (opts.json) {
     json out = json::object();
     for (std::size_t i = 0; i < results.size(); ++i)
       out[opts.controllers[i]] = result_json(results[i].first, results[i].second);
     std::cout << out.dump(2) << "\n";
-    return kExitOk;
+    return code;
   }
   struct Row {
     const char* label;
@@ -294,9 +325,8 @@ int cmd_compare(const CompareOptions& opts) {
   }
   for (std::size_t i = 0; i < results.size(); ++i)
     if (!results[i].second.outcome.reason.empty())
-      std::printf("%s: %s at t = %.3f s\n", opts.controllers[i].c_str(),
-                  results[i].second.outcome.reason.c_str(), results[i].second.outcome.t);
-  return kExitOk;
+      std::printf("%s: %s\n", opts.controllers[i].c_str(), outcome_line(results[i].second.outcome).c_str());
+  return code;
 }
 
 int cmd_scenarios() {

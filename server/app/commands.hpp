@@ -1,6 +1,7 @@
 #pragma once
-/// The command-line subcommands. Exit codes: 0 completed, 3 diverged, 2 bad config or
-/// arguments (one line on stderr naming the field), 1 any other failure.
+/// The command-line subcommands. Exit codes: 0 completed, 3 diverged (compare: any of its runs),
+/// 2 bad config, arguments or environment (one line on stderr naming the field, flag or
+/// variable), 1 any other failure (a file that cannot be read or written among them).
 
 #include <optional>
 #include <string>

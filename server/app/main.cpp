@@ -9,6 +9,7 @@
 #include "app/commands.hpp"
 #include "app/serve.hpp"
 #include "app/sweep_commands.hpp"
+#include "control/fuzzy/simd.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"octosim: a coaxial octorotor flown by an interval type-2 fuzzy adaptive controller"};
@@ -17,20 +18,23 @@ int main(int argc, char** argv) {
 
   octosim::app::RunOptions run_opts;
   auto* run = app.add_subcommand("run", "fly one run headless and print its metrics (JSON)");
-  run->add_option("config", run_opts.config_path, "run config JSON file (PRODUCT.md fields)");
+  run->add_option("config", run_opts.config_path, "run config JSON file (fields: docs/config-reference.md)");
   run->add_option("--scenario", run_opts.scenario,
                   "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure, sensor_fusion");
   run->add_option("--controller", run_opts.controller, "it2_adaptive, t1_adaptive, smc or pid");
   run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
   run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");
   run->add_option("--metrics", run_opts.metrics_path, "also write the metrics JSON to this file");
-  run->add_option(
+  auto* mcap = run->add_option(
       "--mcap", run_opts.mcap_path,
       "write the recorded telemetry, events and metrics as MCAP (Foxglove, Lichtblick, PlotJuggler)");
+  // Without --mcap there is no file for these to shape: an error, not a flag silently ignored.
   run->add_option("--mcap-compression", run_opts.mcap_compression,
-                  "chunk compression of --mcap: zstd (the default when built with libzstd) or none");
+                  "chunk compression of --mcap: zstd (the default when built with libzstd) or none")
+      ->needs(mcap);
   run->add_option("--mcap-profile", run_opts.mcap_profile,
-                  "the MCAP Header's profile: empty (the default) or foxglove");
+                  "the MCAP Header's profile: empty (the default) or foxglove")
+      ->needs(mcap);
   run->add_option("--record-every", run_opts.record_every, "keep one telemetry row every N control steps");
   run->add_option("--internals", run_opts.internals_axis,
                   "print the controller internals of this axis (x, y, z, phi, theta, psi) at --at, as JSON");
@@ -39,7 +43,8 @@ int main(int argc, char** argv) {
 
   octosim::app::CompareOptions cmp_opts;
   auto* cmp = app.add_subcommand("compare", "fly one scenario with several controllers and compare metrics");
-  cmp->add_option("config", cmp_opts.run.config_path, "run config JSON file");
+  cmp->add_option("config", cmp_opts.run.config_path,
+                  "run config JSON file (fields: docs/config-reference.md)");
   cmp->add_option("--scenario", cmp_opts.run.scenario, "preset name")->required();
   cmp->add_option("--controllers", cmp_opts.controllers, "comma-separated controller types")
       ->required()
@@ -63,6 +68,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // A width the kernels do not know would be read as `best`: refuse it before anything flies.
+  if (*run || *cmp || *sweep || *serve)
+    if (const auto e = octosim::control::simd::environment_error()) {
+      std::fprintf(stderr, "octosim: %s\n", e->c_str());
+      return octosim::app::kExitBadConfig;
+    }
   try {
     if (*run) return octosim::app::cmd_run(run_opts);
     if (*cmp) return octosim::app::cmd_compare(cmp_opts);

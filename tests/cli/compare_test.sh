@@ -22,6 +22,29 @@ check "compare agrees with run" "$a" "$b"
 "$bin" compare --scenario hover --controllers pid,smc >"$tmp/table.txt"
 check "table exits 0" 0 $?
 grep -q '^rmse x \[m\]' "$tmp/table.txt"; check "table has rmse rows with units" 0 $?
+# A diverged run makes compare exit 3 once the comparison is out, naming the run and why.
+tilt=(--set initial_state.z=5 --set initial_state.phi=1.45)
+"$bin" compare --scenario hover --controllers pid,smc "${tilt[@]}" --json >"$tmp/d.json" 2>"$tmp/err"
+check "every run diverged: --json exits 3" 3 $?
+jq -e '[.[] | .status == "diverged" and .error == "tilt exceeded 80 deg"] == [true, true]' "$tmp/d.json" >/dev/null
+check "each result carries its error" 0 $?
+for c in pid smc; do
+  t=$(jq -r ".$c.t_end" "$tmp/d.json")
+  grep -qxF "octosim: $c diverged at t = $t s: tilt exceeded 80 deg" "$tmp/err"
+  check "stderr names $c, when and why" 0 $?
+done
+"$bin" compare --scenario hover --controllers pid,smc "${tilt[@]}" >"$tmp/table.txt" 2>"$tmp/err"
+check "every run diverged: the table exits 3" 3 $?
+grep -q '^pid: diverged at t = .* s: tilt exceeded 80 deg$' "$tmp/table.txt"; check "the table names pid and why" 0 $?
+[ "$(grep -c 'diverged at t' "$tmp/err")" = 2 ]; check "stderr names both" 0 $?
+# One diverged among completed ones is enough: rolling at 8 rad/s from 1 rad, pid recovers and
+# smc does not.
+"$bin" compare --scenario hover --controllers pid,smc --set initial_state.z=5 --set initial_state.phi=1 \
+  --set initial_state.dphi=8 --set duration=3 --json >"$tmp/m.json" 2>"$tmp/err"
+check "one of two diverged: exit 3" 3 $?
+check "pid completed, smc diverged" "completed diverged" "$(jq -r '[.pid.status, .smc.status] | join(" ")' "$tmp/m.json")"
+check "stderr names smc only" "1 0" "$(grep -c '^octosim: smc diverged at t = ' "$tmp/err") $(grep -c pid "$tmp/err")"
+
 "$bin" compare --scenario hover --controllers pid,lqr >/dev/null 2>"$tmp/err"
 check "unknown controller exits 2" 2 $?
 grep -q '/controller/type' "$tmp/err"; check "names /controller/type" 0 $?

@@ -48,6 +48,8 @@ grep -q -- '--internals' "$tmp/err"; check "names --internals" 0 $?
 "$bin" run --scenario paper --internals x --at 500 >/dev/null 2>"$tmp/err"
 check "t past the end exits 2" 2 $?
 grep -q -- '--at' "$tmp/err"; check "names --at" 0 $?
+grep -qF -- "--at: must be in [0, 120] s, the run's duration, got 500" "$tmp/err"
+check "the duration as its shortest text, with its unit" 0 $?
 "$bin" run --scenario paper --internals x --at -1 >/dev/null 2>"$tmp/err"
 check "negative t exits 2" 2 $?
 "$bin" run --scenario paper --internals x --at soon >/dev/null 2>"$tmp/err"

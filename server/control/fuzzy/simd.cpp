@@ -21,4 +21,14 @@ bool has_avx2() {
 #endif
 }
 
+std::optional<std::string> width_choice_error(const char* value) {
+  if (!value || *value == '\0' || std::strcmp(value, "best") == 0 || std::strcmp(value, "portable") == 0)
+    return std::nullopt;
+  return std::string("OCTOSIM_SIMD: must be best or portable (or unset), got \"") + value + "\"";
+}
+
+std::optional<std::string> environment_error() {
+  return width_choice_error(std::getenv("OCTOSIM_SIMD"));
+}
+
 }  // namespace octosim::control::simd

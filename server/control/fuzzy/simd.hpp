@@ -5,6 +5,8 @@
 /// combines lanes in one fixed order, so both widths give the same bits.
 
 #include <cstring>
+#include <optional>
+#include <string>
 
 #pragma GCC diagnostic push
 // These vectors never cross a call that is not inlined, so the ABI GCC warns about (how a
@@ -19,6 +21,14 @@ enum class Width { best, portable };
 /// The CPU has AVX2 (x86-64 only; false elsewhere), and the environment does not ask for the
 /// portable path (OCTOSIM_SIMD=portable).
 bool has_avx2();
+
+/// Why `value`, read from OCTOSIM_SIMD, is not a width this build knows (unset or empty,
+/// `best`, `portable`): the message names the variable and the values allowed. The kernels
+/// cannot fail mid-flight, so they read an unknown value as `best`; the program that reads the
+/// environment asks this first and refuses to fly (this layer neither prints nor exits).
+std::optional<std::string> width_choice_error(const char* value);
+/// width_choice_error of the process's OCTOSIM_SIMD.
+std::optional<std::string> environment_error();
 
 using D2 = double __attribute__((vector_size(16)));
 using D4 = double __attribute__((vector_size(32)));
