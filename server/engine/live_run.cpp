@@ -207,9 +207,9 @@ void LiveRun::finish(RunStatus status, const std::string& reason) {
   RunEnd end{status, reason, std::nullopt, 0.0};
   if (sim_) {
     sim::Metrics m = sim_->metrics();
-    set_timings(m, sim_->time(), seconds_since(started_, Clock::now()), compute_seconds_, cpu_seconds_);
+    set_timings(m, sim_->end_time(), seconds_since(started_, Clock::now()), compute_seconds_, cpu_seconds_);
     end.metrics = m;
-    end.sim_time = sim_->time();
+    end.sim_time = sim_->end_time();
     fanout_.flush_frame(Clock::now());
   }
   fanout_.finish(end);

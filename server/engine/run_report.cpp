@@ -106,7 +106,7 @@ HeadlessResult run_headless(const config::RunConfig& config, TelemetrySink* sink
   }
   const auto end = Clock::now();
   HeadlessResult r{sim.outcome(), sim.metrics(), sim.events()};
-  set_timings(r.metrics, sim.time(), std::chrono::duration<double>(end - start).count(),
+  set_timings(r.metrics, sim.end_time(), std::chrono::duration<double>(end - start).count(),
               std::chrono::duration<double>(end - stepping).count(), thread_cpu_seconds() - cpu0);
   return r;
 }

@@ -139,7 +139,11 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
       const double ts = t + i * dt_plant_;
       disturbances_.advance_to(ts);
       state_ = plant_.step(ts, dt_plant_, state_, alloc.thrust, lambda_, params_, disturbances_);
-      if (check_divergence(ts + dt_plant_)) break;
+      // The last substep ends on the control grid, as the server's step count reads it: the same
+      // double whichever output reports the end.
+      const double t_after =
+          i + 1 == substeps_ ? static_cast<double>(step_ + 1) * dt_control_ : ts + dt_plant_;
+      if (check_divergence(t_after)) break;
     }
     ++step_;
   }
@@ -253,19 +257,19 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
   const estimation::FdiDecision d = fdi_->step(rates, commanded, allocator_.known_effectiveness());
   if (d.kind == estimation::FdiDecision::Kind::none) return;
   allocator_.set_known_effectiveness(d.rotor, d.lambda_hat);
-  char buf[96];
   auto estimate_event = [&](int rotor, double lambda_hat) {
-    std::snprintf(buf, sizeof buf, "rotor %d: λ̂ = %.2f at t = %.2f s", rotor + 1, lambda_hat, t);
-    events_.push_back({t, "fault_estimate", buf});
+    events_.push_back(
+        {t, "fault_estimate",
+         "rotor " + std::to_string(rotor + 1) + ": λ̂ = " + fmt(lambda_hat) + " at t = " + fmt(t) + " s"});
   };
   if (d.cleared >= 0) {  // an isolation moved to the partner: the first rotor is given back
     allocator_.set_known_effectiveness(d.cleared, d.cleared_lambda);
     estimate_event(d.cleared, d.cleared_lambda);
   }
   if (d.kind == estimation::FdiDecision::Kind::detected) {
-    std::snprintf(buf, sizeof buf, "fault detected: rotor %d, λ̂ = %.2f at t = %.2f s", d.rotor + 1,
-                  d.lambda_hat, t);
-    events_.push_back({t, "fault_detected", buf});
+    events_.push_back({t, "fault_detected",
+                       "fault detected: rotor " + std::to_string(d.rotor + 1) + ", λ̂ = " + fmt(d.lambda_hat) +
+                           " at t = " + fmt(t) + " s"});
     sim::FdiMetrics& m = fdi_metrics_;
     ++m.detections;
     if (lambda_[d.rotor] >= 1.0) ++m.false_alarms;  // the plant's truth, which the detector never sees

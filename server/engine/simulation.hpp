@@ -51,6 +51,9 @@ class Simulation {
   bool finished() const { return outcome_.status != RunStatus::running; }
   const RunOutcome& outcome() const { return outcome_; }
   double time() const { return static_cast<double>(step_) * dt_control_; }
+  /// Where the flight stopped: the plant step that diverged, else time(). Every output that
+  /// reports a run's end (the CLI's t_end, the server's sim_time, the stream's end) reads this.
+  double end_time() const { return finished() ? outcome_.t : time(); }
   long long step_index() const { return step_; }
   long long total_steps() const { return total_steps_; }
   bool has_estimates() const { return controller_->has_estimates(); }

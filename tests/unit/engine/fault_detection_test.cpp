@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "config/run_config_json.hpp"
 #include "engine/run_report.hpp"
 #include "engine/simulation.hpp"
 #include "engine_test_util.hpp"
@@ -70,11 +71,22 @@ TEST(FaultDetectionTest, TheEventsSayWhichRotorAndItsEstimate) {
   EXPECT_EQ(r.events[0].kind, "fault");
   EXPECT_EQ(r.events[1].kind, "fault_detected");
   EXPECT_NEAR(r.events[1].t, 30.03, 0.02);
-  char expected[96];
-  std::snprintf(expected, sizeof expected, "fault detected: rotor 3, λ̂ = 0.00 at t = %.2f s", r.events[1].t);
-  EXPECT_EQ(r.events[1].detail, expected);
+  // The texts quote the estimate and the event's own t as the shortest text that reads back
+  // exactly (never rounded to two places: "30.03" for t = 30.032 disagreed with the event's t).
+  const auto quoted = [](const std::string& text, const std::string& prefix, double t) {
+    EXPECT_EQ(text.rfind(prefix, 0), 0u) << text;
+    const std::string tail = " at t = " + config::shortest(t) + " s";
+    ASSERT_GE(text.size(), prefix.size() + tail.size()) << text;
+    EXPECT_EQ(text.substr(text.size() - tail.size()), tail) << text;
+    const double lambda_hat =
+        std::stod(text.substr(prefix.size(), text.size() - prefix.size() - tail.size()));
+    EXPECT_LT(lambda_hat, 0.01) << text;
+    EXPECT_EQ(config::shortest(lambda_hat),
+              text.substr(prefix.size(), text.size() - prefix.size() - tail.size()));
+  };
+  quoted(r.events[1].detail, "fault detected: rotor 3, λ̂ = ", r.events[1].t);
   EXPECT_EQ(r.events[2].kind, "fault_estimate");
-  EXPECT_EQ(r.events[2].detail.rfind("rotor 3: λ̂ = 0.0", 0), 0u) << r.events[2].detail;
+  quoted(r.events[2].detail, "rotor 3: λ̂ = ", r.events[2].t);
   const json m = metrics_to_json(r.metrics);
   EXPECT_EQ(m["fdi"]["detected_rotor"], 3);
   EXPECT_EQ(m["fdi"]["false_alarms"], 0);
