@@ -756,7 +756,7 @@
         "type": "object"
       },
       "Quantiles": {
-        "description": "over the flights whose value is defined; null for what n does not define",
+        "description": "over the flights whose value is defined; null for what n does not define. In a sweep's aggregates, missing counts the completed flights whose run report lacks the metric or holds null (fdi/* without fdi.enabled, estimation/* without an estimator, settling_time without a step)",
         "properties": {
           "max": {
             "type": [
@@ -775,6 +775,10 @@
               "number",
               "null"
             ]
+          },
+          "missing": {
+            "minimum": 0,
+            "type": "integer"
           },
           "n": {
             "type": "integer"

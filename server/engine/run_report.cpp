@@ -74,6 +74,30 @@ json metrics_to_json(const sim::Metrics& m) {
   return out;
 }
 
+namespace {
+void collect_metric_paths(const json& j, const std::string& prefix, std::vector<std::string>& out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string p = prefix.empty() ? it.key() : prefix + "/" + it.key();
+    if (it->is_object())
+      collect_metric_paths(*it, p, out);
+    else if (it->is_number() || it->is_null())
+      out.push_back(p);
+  }
+}
+}  // namespace
+
+const std::vector<std::string>& metric_paths() {
+  static const std::vector<std::string> paths = [] {
+    sim::Metrics full;
+    full.estimation.emplace();
+    full.fdi.emplace();
+    std::vector<std::string> out;
+    collect_metric_paths(metrics_to_json(full), "", out);
+    return out;
+  }();
+  return paths;
+}
+
 double thread_cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);

@@ -5,6 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/simulation.hpp"
 #include "sim/metrics.hpp"
@@ -12,6 +13,13 @@
 namespace octosim::engine {
 
 nlohmann::json metrics_to_json(const sim::Metrics& m);
+
+/// Every metric a run report can hold, as paths with `/` between the levels ("rmse/x",
+/// "estimation/nees_mean", "fdi/detections"): the scalar leaves of metrics_to_json with each
+/// optional block present, so the list is the report's own and cannot fall behind it. A run
+/// holds a block's metrics only when it has the block (estimation with an estimator, fdi with
+/// fdi.enabled), and an optional value (settling_time/x, fdi/detected_at) may be null.
+const std::vector<std::string>& metric_paths();
 
 /// Fills the timing figures of `m` (sim/metrics.hpp), the one place realtime_factor is derived,
 /// for the command line, the server and sweeps alike.

@@ -55,8 +55,8 @@ constexpr const char* kSweeps = R"json({
     },
     "Quantiles": {
       "type": "object", "required": ["n", "mean", "sd", "min", "p5", "p25", "p50", "p75", "p95", "max"],
-      "description": "over the flights whose value is defined; null for what n does not define",
-      "properties": {"n": {"type": "integer"}, "mean": {"type": ["number", "null"]}, "sd": {"type": ["number", "null"]}, "min": {"type": ["number", "null"]}, "p5": {"type": ["number", "null"]}, "p25": {"type": ["number", "null"]}, "p50": {"type": ["number", "null"]}, "p75": {"type": ["number", "null"]}, "p95": {"type": ["number", "null"]}, "max": {"type": ["number", "null"]}}
+      "description": "over the flights whose value is defined; null for what n does not define. In a sweep's aggregates, missing counts the completed flights whose run report lacks the metric or holds null (fdi/* without fdi.enabled, estimation/* without an estimator, settling_time without a step)",
+      "properties": {"n": {"type": "integer"}, "missing": {"type": "integer", "minimum": 0}, "mean": {"type": ["number", "null"]}, "sd": {"type": ["number", "null"]}, "min": {"type": ["number", "null"]}, "p5": {"type": ["number", "null"]}, "p25": {"type": ["number", "null"]}, "p50": {"type": ["number", "null"]}, "p75": {"type": ["number", "null"]}, "p95": {"type": ["number", "null"]}, "max": {"type": ["number", "null"]}}
     },
     "Sweep": {
       "allOf": [{"$ref": "#/components/schemas/SweepSummary"}],

@@ -62,13 +62,6 @@ void csv_field(std::string& out, std::string_view v) {
   out += '"';
 }
 
-std::string fmt(double x) {
-  if (std::isnan(x)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", x);
-  return buf;
-}
-
 std::string percent(double x) {
   if (std::isnan(x)) return "-";
   char buf[32];
@@ -82,6 +75,30 @@ std::string pad(std::string s, std::size_t w, bool left = false) {
 }
 
 }  // namespace
+
+std::string table_number(double x) {
+  if (std::isnan(x)) return "-";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  if (x == 0) return "0";
+  char buf[64];
+  const double mag = std::fabs(x);
+  if (mag < 1e-4 || mag >= 1e9) {  // beyond a table's ordinary magnitudes only
+    std::snprintf(buf, sizeof buf, "%.3e", x);
+    return buf;
+  }
+  // 4 significant digits: as many decimals as the magnitude leaves (none from 1000 up, so
+  // 123456 reads 123456), with the trailing zeros of the decimals dropped.
+  const int exponent = static_cast<int>(std::floor(std::log10(mag)));
+  const int decimals = std::max(0, kTableDigits - 1 - exponent);
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string out = buf;
+  if (out.find('.') != std::string::npos) {
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.') out.pop_back();
+  }
+  if (out == "-0") out = "0";
+  return out;
+}
 
 SweepPlan stored_plan(const SweepRecord& sweep) {
   SweepLimits limits;
@@ -107,8 +124,10 @@ SweepAggregates aggregate_sweep(SweepRepository& repo, const SweepRecord& sweep,
   out.metrics = names;
   out.worst_metric = std::clamp(options.worst_metric, 0, static_cast<int>(n_metrics) - 1);
   out.controllers.resize(n_ctrl);
-  for (std::size_t c = 0; c < n_ctrl; ++c)
+  for (std::size_t c = 0; c < n_ctrl; ++c) {
     out.controllers[c].label = plan.controller_label(static_cast<int>(c));
+    out.controllers[c].missing.assign(n_metrics, 0);
+  }
 
   // values[c][m]: controller c's completed values of metric m; pair_values[p][m]: (a, b) lists.
   std::vector<std::vector<std::vector<double>>> values(n_ctrl, std::vector<std::vector<double>>(n_metrics));
@@ -149,8 +168,12 @@ SweepAggregates aggregate_sweep(SweepRepository& repo, const SweepRecord& sweep,
     switch (f.status) {
       case FlightStatus::completed:
         ++agg.completed;
-        for (std::size_t m = 0; m < n_metrics; ++m)
-          if (f.metrics[m]) values[c][m].push_back(*f.metrics[m]);
+        for (std::size_t m = 0; m < n_metrics; ++m) {
+          if (f.metrics[m])
+            values[c][m].push_back(*f.metrics[m]);
+          else
+            ++agg.missing[m];
+        }
         in_case[c] = f.metrics;
         break;
       case FlightStatus::diverged:
@@ -213,7 +236,11 @@ json to_json(const SweepAggregates& a, const SweepPlan& plan) {
   json controllers = json::array();
   for (const auto& c : a.controllers) {
     json metrics = json::object();
-    for (std::size_t m = 0; m < a.metrics.size(); ++m) metrics[a.metrics[m]] = summary_json(c.metrics[m]);
+    for (std::size_t m = 0; m < a.metrics.size(); ++m) {
+      json summary = summary_json(c.metrics[m]);
+      summary["missing"] = m < c.missing.size() ? c.missing[m] : 0;
+      metrics[a.metrics[m]] = std::move(summary);
+    }
     controllers.push_back({{"label", c.label},
                            {"flights", c.flights},
                            {"completed", c.completed},
@@ -304,9 +331,13 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
     for (std::size_t m = 0; m < a.metrics.size(); ++m) {
       const Summary& s = c.metrics[m];
       out += "  " + pad(a.metrics[m], w, true) + pad(std::to_string(s.n), 7);
-      for (double v : {s.mean, s.sd, s.min, s.p5, s.p50, s.p95, s.max}) out += pad(fmt(v), 12);
+      for (double v : {s.mean, s.sd, s.min, s.p5, s.p50, s.p95, s.max}) out += pad(table_number(v), 12);
       out += "\n";
     }
+    for (std::size_t m = 0; m < a.metrics.size() && m < c.missing.size(); ++m)
+      if (c.missing[m] > 0)
+        out += "  " + a.metrics[m] + ": missing from " + std::to_string(c.missing[m]) + " of " +
+               std::to_string(c.completed) + " completed flights (not in their run report, or null there)\n";
   }
   for (const auto& p : a.pairs) {
     out += "\npaired differences " + plan.controller_label(p.a) + " - " + plan.controller_label(p.b) +
@@ -314,8 +345,8 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
     out += "  " + pad("metric", w, true) + pad("n", 7) + pad("mean", 12) + pad("sd", 12) + "  95 % CI\n";
     for (std::size_t m = 0; m < a.metrics.size(); ++m) {
       const PairedDifference& d = p.metrics[m];
-      out += "  " + pad(a.metrics[m], w, true) + pad(std::to_string(d.n), 7) + pad(fmt(d.mean), 12) +
-             pad(fmt(d.sd), 12) + "  [" + fmt(d.ci.lo) + ", " + fmt(d.ci.hi) + "]";
+      out += "  " + pad(a.metrics[m], w, true) + pad(std::to_string(d.n), 7) + pad(table_number(d.mean), 12) +
+             pad(table_number(d.sd), 12) + "  [" + table_number(d.ci.lo) + ", " + table_number(d.ci.hi) + "]";
       if (d.n >= 2 && (d.ci.lo > 0 || d.ci.hi < 0))
         out += d.mean < 0 ? "  " + plan.controller_label(p.a) + " lower"
                           : "  " + plan.controller_label(p.b) + " lower";
@@ -327,7 +358,7 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
     for (const auto& f : a.worst) {
       out += "  case " + pad(std::to_string(f.case_index), 6) + "  " +
              pad(plan.controller_label(f.controller_index), 14, true) + pad(to_string(f.status), 10, true) +
-             " " + pad(f.value ? fmt(*f.value) : "-", 10) + "  " + f.params.dump();
+             " " + pad(f.value ? table_number(*f.value) : "-", 10) + "  " + f.params.dump();
       if (f.error) out += "  (" + *f.error + ")";
       out += "\n";
     }

@@ -33,6 +33,10 @@ struct ControllerAggregate {
   double success_rate = 0.0;
   Interval success_ci{0.0, 0.0};  // Wilson 95 %
   std::vector<Summary> metrics;   // in the spec's metric order
+  // Per metric, the completed flights whose run report lacks it (fdi/* without fdi.enabled,
+  // estimation/* without an estimator) or holds null (settling_time/x without a step): left out
+  // of its summary and counted here, so an absent metric reads as absent, not as few flights.
+  std::vector<std::int64_t> missing;
 };
 
 /// Controller a's values minus controller b's (a < b), per metric.
@@ -78,6 +82,12 @@ SweepPlan stored_plan(const SweepRecord& sweep);
 nlohmann::json to_json(const SweepRecord& sweep);
 nlohmann::json to_json(const SweepAggregates& aggregates, const SweepPlan& plan);
 nlohmann::json to_json(const FlightRecord& flight, const SweepPlan& plan);
+
+/// A number as the text report's tables show it, for people: kTableDigits significant digits
+/// in fixed notation for magnitudes in [1e-4, 1e9) (123456 reads 123456, 0.00123456 reads
+/// 0.001235), exponent notation beyond them only; "-" for NaN. The CSV and JSON keep every digit.
+inline constexpr int kTableDigits = 4;
+std::string table_number(double x);
 
 /// The text summary of `octosim sweep report`.
 std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const SweepAggregates& aggregates);

@@ -9,16 +9,6 @@ using nlohmann::json;
 
 namespace {
 
-void collect_metric_paths(const json& j, const std::string& prefix, std::vector<std::string>& out) {
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    const std::string p = prefix.empty() ? it.key() : prefix + "/" + it.key();
-    if (it->is_object())
-      collect_metric_paths(*it, p, out);
-    else if (it->is_number() || it->is_null())
-      out.push_back(p);
-  }
-}
-
 json distribution_json(const Distribution& d) {
   json o = {{"dist", dist_name(d.dist)}};
   switch (d.dist) {
@@ -79,12 +69,7 @@ SuccessRule default_success() {
 }
 
 const std::vector<std::string>& known_metrics() {
-  static const std::vector<std::string> m = [] {
-    std::vector<std::string> out;
-    collect_metric_paths(engine::metrics_to_json(sim::Metrics{}), "", out);
-    return out;
-  }();
-  return m;
+  return engine::metric_paths();
 }
 
 std::optional<double> metric_value(const json& metrics, std::string_view path) {

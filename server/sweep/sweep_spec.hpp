@@ -121,8 +121,9 @@ struct SweepSpec {
 const std::vector<std::string>& default_metrics();
 /// x, y and z within 0.1 m after 5 s.
 SuccessRule default_success();
-/// Every metric path a flight has: the numeric leaves of the metrics JSON ("rmse/x", "max_tilt",
-/// "settling_time/z", ...), in that JSON's order.
+/// Every metric path a flight's run report can hold (engine::metric_paths: "rmse/x",
+/// "settling_time/z", "estimation/nees_mean", "fdi/detections", ...), in that JSON's order. A
+/// flight without the block (fdi/* without fdi.enabled) records the metric as missing.
 const std::vector<std::string>& known_metrics();
 /// The value of metric `path` in a metrics JSON object (engine::metrics_to_json); nullopt for a
 /// null (an undefined settling time) or a missing one.

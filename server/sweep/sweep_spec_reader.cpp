@@ -309,8 +309,10 @@ class SpecReader {
       }
       const std::string name = m.get<std::string>();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
-        error(where, "unknown metric, " + got(m) +
-                         " (a metric of octosim run: rmse/x, max_abs_error/z, max_tilt, chattering, ...)");
+        error(where,
+              "unknown metric, " + got(m) +
+                  " (a metric of octosim run: rmse/x, max_abs_error/z, max_tilt, estimation/nees_mean, "
+                  "fdi/detections, ...)");
         continue;
       }
       if (std::find(s.metrics.begin(), s.metrics.end(), name) != s.metrics.end()) {
