@@ -76,7 +76,7 @@ void RunRecorder::on_finished(const std::string& id, const engine::RunEnd& end,
                               std::vector<double> final_rows, int n_cols) {
   store::RunFinish finish;
   finish.status = is_finished(end.status) ? end.status : RunStatus::interrupted;
-  if (!end.reason.empty()) finish.reason = end.reason;
+  finish.reason = engine::run_error(end.reason);
   if (end.metrics) finish.metrics = engine::metrics_to_json(*end.metrics);
   finish.sim_time = end.sim_time;
   {

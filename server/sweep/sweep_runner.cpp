@@ -62,7 +62,7 @@ std::optional<FlownFlight> fly_flight(const SweepPlan& plan, std::int64_t k, int
     if (r.outcome.status == RunStatus::running) return std::nullopt;  // cancelled
     f.status = r.outcome.status == RunStatus::completed ? FlightStatus::completed : FlightStatus::diverged;
     f.sim_time = r.outcome.t;
-    if (!r.outcome.reason.empty()) f.error = r.outcome.reason;
+    f.error = engine::run_error(r.outcome.reason);
     const json metrics = engine::metrics_to_json(r.metrics);
     for (std::size_t i = 0; i < plan.spec().metrics.size(); ++i)
       f.metrics[i] = metric_value(metrics, plan.spec().metrics[i]);
@@ -82,7 +82,7 @@ std::optional<FlownFlight> fly_flight(const SweepPlan& plan, std::int64_t k, int
       for (const auto& e : r.events)
         kept.events.push_back({e.t, e.kind, json::object({{"detail", e.detail}})});
       kept.finish.status = r.outcome.status;
-      if (!r.outcome.reason.empty()) kept.finish.reason = r.outcome.reason;
+      kept.finish.reason = f.error;
       kept.finish.metrics = metrics;
       kept.finish.sim_time = r.outcome.t;
       out.kept = std::move(kept);
