@@ -34,6 +34,8 @@ std::runtime_error io_error(const std::string& path, const char* what, int err) 
   return std::runtime_error(path + ": cannot " + what + ": " + std::strerror(err));
 }
 
+}  // namespace
+
 std::string read_text_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw io_error(path, "read", errno);
@@ -46,6 +48,8 @@ std::string read_text_file(const std::string& path) {
   if (err) throw io_error(path, "read", err);
   return text;
 }
+
+namespace {
 
 /// Buffers CSV rows and writes them in large blocks.
 class CsvFileSink final : public engine::TelemetrySink {

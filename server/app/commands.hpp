@@ -35,6 +35,10 @@ struct CompareOptions {
   bool json = false;
 };
 
+/// The whole file as text. A file that cannot be read throws std::runtime_error
+/// "PATH: cannot read: <the system's reason>", an I/O failure (exit 1 through main).
+std::string read_text_file(const std::string& path);
+
 int cmd_run(const RunOptions& opts);
 int cmd_compare(const CompareOptions& opts);
 int cmd_scenarios();

@@ -4,16 +4,16 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "app/commands.hpp"
@@ -78,12 +78,13 @@ class StopSignals {
   struct sigaction old_term_ {};
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BadInput{{path + ": cannot read the file"}};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+/// Why `path` cannot be read as a file or folder (the system's reason), empty when it can be.
+std::string unreadable_reason(const fs::path& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) return ec.message();
+  if (!fs::exists(st)) return std::strerror(ENOENT);
+  return "";
 }
 
 int bad_input(const BadInput& e) {
@@ -165,7 +166,7 @@ void draw_progress(const sweep::SweepProgress& p, int n_controllers) {
 sweep::PlanResult load_spec(const SweepOptions& o) {
   sweep::SweepLimits limits;
   limits.hard_max_cases = o.case_cap;
-  sweep::PlanResult r = sweep::load_sweep_text(read_text(o.spec_path), limits);
+  sweep::PlanResult r = sweep::load_sweep_text(read_text_file(o.spec_path), limits);
   if (!r.ok()) {
     BadInput bad;
     for (const auto& e : r.errors) bad.lines.push_back("bad sweep spec: " + o.spec_path + ": " + e.message());
@@ -308,16 +309,25 @@ std::string case_list(const std::vector<std::int64_t>& cases, std::size_t max_sh
 }
 
 int cmd_sweep_merge(const SweepOptions& o) {
+  // An input that is not there is an I/O failure (exit 1), as a file `run` cannot read is, and
+  // so is finding nothing to merge: nothing is merged then.
   std::vector<fs::path> files;
+  bool unreadable = false;
   for (const auto& in : o.inputs) {
+    if (const std::string why = unreadable_reason(in); !why.empty()) {
+      std::fprintf(stderr, "octosim: %s: cannot read: %s\n", in.c_str(), why.c_str());
+      unreadable = true;
+      continue;
+    }
     auto found = sweep::sweep_files(in);
     if (found.empty())
       std::fprintf(stderr, "octosim: %s: no sweep databases (sweep.db, shard-*-of-*.db)\n", in.c_str());
     files.insert(files.end(), found.begin(), found.end());
   }
+  if (unreadable) return kExitFailure;
   if (files.empty()) {
-    std::fprintf(stderr, "octosim: bad argument: nothing to merge\n");
-    return kExitBadConfig;
+    std::fprintf(stderr, "octosim: nothing to merge: no sweep database in the folders or files given\n");
+    return kExitFailure;
   }
   const fs::path path = fs::path(o.merge_out) / "sweep.db";
   sweep::MergeResult r;
@@ -381,11 +391,11 @@ int cmd_sweep_report(const SweepOptions& o) {
   fs::path path = o.report_dir;
   std::error_code ec;
   if (fs::is_directory(path, ec)) path /= "sweep.db";
-  if (!fs::is_regular_file(path, ec)) {
+  if (const std::string why = unreadable_reason(path); !why.empty()) {
     std::fprintf(
-        stderr, "octosim: bad argument: %s: no such sweep database%s\n", path.c_str(),
+        stderr, "octosim: %s: cannot read: %s%s\n", path.c_str(), why.c_str(),
         fs::is_directory(o.report_dir, ec) ? " (merge shards first: octosim sweep merge DIR --out DIR)" : "");
-    return kExitBadConfig;
+    return kExitFailure;
   }
   store::Database db = store::Database::open_reader(path);
   sweep::SweepRepository repo(db);

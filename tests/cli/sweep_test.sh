@@ -2,7 +2,9 @@
 # octosim sweep run | merge | report: a sweep flown whole and as 3 shards gives byte-identical
 # per-case results once merged; merging is idempotent; a missing shard is named; shards of
 # different specs are refused, leaving nothing behind; bad specs, bad shards and unknown env
-# indices exit 2 naming the problem; a crashed flight exits 4; a shard killed with kill -9
+# indices exit 2 naming the problem; a file that is not there exits 1 naming it (spec, report,
+# merge); the table has no exponents; estimation and fdi metrics aggregate, a flight lacking
+# one has it missing; a crashed flight exits 4; a shard killed with kill -9
 # completes when rerun; the summary gives the sweep's totals; times move only when flights do.
 set -u
 bin=$(realpath "$1")
@@ -97,8 +99,44 @@ js report.json '(.cases | length) == 24 and (.aggregates.controllers | length) =
 check "json: aggregates and cases" 0 $?
 "$bin" sweep report merged --json --csv >/dev/null 2>&1; check "--json and --csv exclude each other" 2 $?
 "$bin" sweep report merged --worst rmse/q >/dev/null 2>&1; check "--worst of an unknown metric" 2 $?
-"$bin" sweep report shards >/dev/null 2>err; check "report of a folder without sweep.db" 2 $?
-grep -q 'merge' err; check "says to merge first" 0 $?
+# A database that is not there is an I/O failure (exit 1) naming the path and the system's reason.
+"$bin" sweep report shards >/dev/null 2>err; check "report of a folder without sweep.db exits 1" 1 $?
+grep -q 'shards/sweep.db: cannot read: No such file or directory' err && grep -q 'merge' err
+check "names the file, the reason, and says to merge first" 0 $?
+"$bin" sweep report nowhere.db >/dev/null 2>err; check "report of a missing file exits 1" 1 $?
+grep -q '^octosim: nowhere.db: cannot read: No such file or directory$' err; rc=$?
+check "names it: $(head -1 err)" 0 $rc
+"$bin" sweep merge nowhere shards --out gone >/dev/null 2>err; check "merge of a missing input exits 1" 1 $?
+grep -q '^octosim: nowhere: cannot read: No such file or directory$' err && [ ! -e gone ]
+check "names it, and merges nothing" 0 $?
+mkdir empty
+"$bin" sweep merge empty --out gone >/dev/null 2>err; check "merge with no shard found exits 1" 1 $?
+grep -q '^octosim: empty: no sweep databases' err && [ ! -e gone ]; check "names the folder, writes nothing" 0 $?
+
+# The table is for people: no exponents at ordinary magnitudes (12 s: some 12000 steps).
+jq '.base.duration = 12 | .controllers = ["pid"] | del(.random) | .grid = {"/plant/mass": [1.5]}
+    | .metrics = ["steps", "effort"]' spec.json >big.json
+"$bin" sweep run big.json --out big >/dev/null 2>&1; check "a 12 s sweep" 0 $?
+"$bin" sweep report big >big.txt && steps=$("$bin" sweep report big --json | jq '.aggregates.controllers[0].metrics.steps.p50')
+grep -Eq "^  steps +1 +$steps " big.txt && [ "$steps" -ge 10000 ] && ! grep -q 'e+' big.txt
+rc=$?  # before the description's $(...) sets $?
+check "report: $steps steps read $steps, no e+: $(grep '^  steps' big.txt)" 0 $rc
+
+# The estimation and fdi metrics of octosim run are a sweep's too; a flight without fdi lacks
+# its metrics: they are recorded as missing (null) and the report counts and names them.
+cat >fdi.json <<'EOF'
+{"base": {"scenario": "sensor_fusion", "duration": 1.5}, "controllers": ["it2_adaptive"],
+ "grid": {"/fdi/enabled": [false, true]},
+ "metrics": ["fdi/detections", "fdi/false_alarms", "estimation/nees_mean", "estimation/position_rmse/x"]}
+EOF
+"$bin" sweep run fdi.json --out fdi >/dev/null 2>err; check "a sensor_fusion sweep of estimation and fdi metrics" 0 $?
+"$bin" sweep report fdi --json >fdi.out
+js fdi.out '.aggregates.controllers[0].metrics as $m | $m["fdi/detections"].n == 1 and $m["fdi/detections"].missing == 1
+  and $m["estimation/nees_mean"].n == 2 and $m["estimation/nees_mean"].missing == 0
+  and (.cases[0].metrics["fdi/detections"] == null) and (.cases[1].metrics["fdi/detections"] | type) == "number"'
+check "aggregated; the flight without fdi has it missing" 0 $?
+"$bin" sweep report fdi | grep -q 'fdi/detections: missing from 1 of 2 completed flights'
+check "the text report names the missing metric" 0 $?
 
 # A missing shard is named, and the merge exits 5.
 mkdir partial && cp shards/shard-0-of-3.db shards/shard-2-of-3.db partial/
@@ -151,7 +189,13 @@ check "says what it got: $(head -1 err)" 0 $rc
 grep -q 'more than max_cases (10)' err; check "says so" 0 $?
 echo '{"base": ' >bad.json
 "$bin" sweep run bad.json >/dev/null 2>&1; check "invalid JSON exits 2" 2 $?
-"$bin" sweep run missing.json >/dev/null 2>&1; check "missing spec file exits 2" 2 $?
+"$bin" sweep run missing.json >/dev/null 2>err; check "missing spec file exits 1 (I/O)" 1 $?
+grep -q '^octosim: missing.json: cannot read: No such file or directory$' err; rc=$?
+check "names it with the reason: $(head -1 err)" 0 $rc
+mkdir specdir
+"$bin" sweep run specdir >/dev/null 2>err; check "a folder as the spec exits 1" 1 $?
+grep -q '^octosim: specdir: cannot read: Is a directory$' err; rc=$?
+check "says why: $(head -1 err)" 0 $rc
 
 # Shards: out of range, malformed, from the environment.
 "$bin" sweep run spec.json --out s --shard 3/3 >/dev/null 2>err; check "shard 3/3 exits 2" 2 $?
