@@ -15,7 +15,7 @@ option(OCTOSIM_BENCH "Build the Google Benchmark programs" ON)
 option(OCTOSIM_TESTS "Build the tests" ON)
 
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
@@ -50,6 +50,8 @@ if(NOT OCTOSIM_GIT_COMMIT)
   set(OCTOSIM_GIT_COMMIT "unknown")
 endif()
 
+include(cmake/octosim_pch.cmake)
+
 # One library per layer, sources picked up from its folder.
 function(octosim_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/${dir}/*.cpp
@@ -60,6 +62,7 @@ function(octosim_layer name dir)
   endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
+  octosim_pch(${name} layer)
 endfunction()
 
 octosim_layer(octosim_core core)

@@ -9,6 +9,9 @@ shift || true
 jobs=${OCTOSIM_JOBS:-$(nproc)}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 export CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+# A build with precompiled headers (OCTOSIM_PCH) is cached only with these: ccache then takes the
+# PCH's own hash for the macros it defines and leaves __DATE__/__TIME__ (which nothing uses) alone.
+export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros}
 # The compiler runs in the C locale whatever the caller's (ccache keys its results on LANG and
 # LC_*, which only change the language of the messages): a build in the Docker image, which sets
 # no LANG, then finds what a build on the host compiled (tests/slow/docker_steps_test.sh).

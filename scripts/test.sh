@@ -39,19 +39,23 @@ wait_slow() {  # waits for the slow suites (once) and prints their output
 trap 'rc=$?; [ -z "$slow_rc" ] && wait_slow; exit $rc' EXIT
 
 unit_targets="unit_core unit_sim unit_control unit_estimation unit_config unit_engine unit_store unit_service unit_http unit_sweep unit_export"
-# -O1: about half the compile time of -O2 with both sanitizers on (their checks are inserted all
-# the same; AddressSanitizer's own advice is -O1 or higher).
+# The sanitizer builds are the longest stages of this script. -O1: about half the compile time of
+# -O2 with both sanitizers on (their checks are inserted all the same; AddressSanitizer's own
+# advice is -O1 or higher). -g1: line tables only, all a sanitizer report prints (file:line of
+# every frame), without the variable locations that cost a large part of the -g build.
+# OCTOSIM_PCH: the heavy headers parsed once per build (cmake/octosim_pch.cmake).
 echo "== sanitizer build (ASan + UBSan; the unit test programs)"
 OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS=$unit_targets \
-  "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g -DNDEBUG"
+  "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
 echo "== sanitizer unit tests"
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs" -L unit)
 
 echo "== thread-sanitizer build (engine, run service)"
 OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
-  "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF
+  "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=ON \
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
 echo "== thread-sanitizer engine and run-service tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --output-on-failure -j "$jobs" -R '^(engine|service)\.' -E 'PaperTargets')

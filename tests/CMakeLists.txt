@@ -13,6 +13,7 @@ function(octosim_unit_tests layer lib)
     add_executable(unit_${layer} ${srcs})
     target_link_libraries(unit_${layer} PRIVATE ${lib} GTest::gtest_main)
     target_include_directories(unit_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    octosim_pch(unit_${layer} test)
     gtest_discover_tests(unit_${layer} TEST_PREFIX "${layer}." DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS unit)
   endif()
