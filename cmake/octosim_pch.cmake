@@ -9,9 +9,10 @@
 # changing it. Boost.Asio and Beast stay out: http/ defines macros that configure them
 # (BOOST_ASIO_NO_DEPRECATED), the layers below it do not, and few files include them.
 #
-# The release build takes no PCH: ccache keys its files on their own text, so another tree of
-# the same commit (tests/slow/docker_steps_test.sh, fresh_clone_test.sh) hits what it compiled,
-# and a file that forgets an #include still fails to build there.
+# The release build takes no PCH: a file that forgets an #include still fails to build there, and
+# another tree (tests/slow/docker_steps_test.sh, fresh_clone_test.sh) hits in ccache what the
+# release build compiled file by file, even where one header differs, where a PCH would miss as
+# a whole.
 option(OCTOSIM_PCH "Precompile the heavy headers of the layer libraries and unit test programs" OFF)
 
 set(octosim_pch_headers <algorithm> <array> <atomic> <chrono> <cmath> <cstddef> <cstdint> <cstdio>

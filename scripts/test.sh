@@ -12,14 +12,28 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh" test
 export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
 jobs=${OCTOSIM_JOBS:-$(nproc)}
+# Each stage's wall time is printed when the next one starts (the budget is 30 min on a fresh
+# 2-core machine with an empty ccache; CI allows 90).
+t0=$(date +%s)
+stage_t=$t0
+stage_name=""
+stage() {  # stage TITLE
+  local now
+  now=$(date +%s)
+  [ -n "$stage_name" ] && echo "== ($stage_name: $((now - stage_t)) s)"
+  stage_name=$1
+  stage_t=$now
+  [ -n "$1" ] && echo "== $1"
+  return 0
+}
 
 if [ -f "$root/package-lock.json" ]; then
-  echo "== npm packages (from package-lock.json)"
+  stage "npm packages (from package-lock.json)"
   (cd "$root" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
-echo "== release build"
+stage "release build"
 "$root/scripts/build.sh" "$root/build"
-echo "== release tests (all but the slow suites)"
+stage "release tests (all but the slow suites)"
 (cd "$root/build" && ctest --output-on-failure -j "$jobs" -LE '^slow$')
 
 echo "== slow suites (in the background, one at a time; output below when they end)"
@@ -31,7 +45,7 @@ wait_slow() {  # waits for the slow suites (once) and prints their output
   [ -n "$slow_rc" ] && return 0
   slow_rc=0
   wait "$slow_pid" || slow_rc=$?
-  echo "== slow suites (exit $slow_rc)"
+  echo "== slow suites (exit $slow_rc, ended $(($(date +%s) - t0)) s after the start)"
   cat "$slow_log"
   rm -f "$slow_log"
 }
@@ -44,21 +58,24 @@ unit_targets="unit_core unit_sim unit_control unit_estimation unit_config unit_e
 # advice is -O1 or higher). -g1: line tables only, all a sanitizer report prints (file:line of
 # every frame), without the variable locations that cost a large part of the -g build.
 # OCTOSIM_PCH: the heavy headers parsed once per build (cmake/octosim_pch.cmake).
-echo "== sanitizer build (ASan + UBSan; the unit test programs)"
+stage "sanitizer build (ASan + UBSan; the unit test programs)"
 OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS=$unit_targets \
   "$root/scripts/build.sh" "$root/build-asan" -DOCTOSIM_SANITIZE=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=ON \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-echo "== sanitizer unit tests"
+stage "sanitizer unit tests"
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs" -L unit)
 
-echo "== thread-sanitizer build (engine, run service)"
+stage "thread-sanitizer build (engine, run service)"
 OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
   "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=ON \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
-echo "== thread-sanitizer engine and run-service tests"
+stage "thread-sanitizer engine and run-service tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
   ctest --output-on-failure -j "$jobs" -R '^(engine|service)\.' -E 'PaperTargets')
+stage "waiting for the slow suites"
 
 wait_slow
+stage ""
+echo "== all stages: $(($(date +%s) - t0)) s"
 exit "$slow_rc"
