@@ -31,6 +31,11 @@ endif()
 if(OCTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # Layers compiled at -O0 here. A file of http/ that includes Boost.Beast took 112 s of CPU at
+  # -O1 under both sanitizers and 44 s at -O0, which checks as much (every access stays
+  # instrumented); the release build still compiles http/ optimised, with the warnings that
+  # need the optimiser.
+  set(octosim_unoptimized_layers octosim_http)
 endif()
 if(OCTOSIM_TSAN)
   # GCC warns that TSan cannot see the fences inside Asio; it still sees the atomics around them.
@@ -62,7 +67,12 @@ function(octosim_layer name dir)
   endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
-  octosim_pch(${name} layer)
+  if(name IN_LIST octosim_unoptimized_layers)
+    target_compile_options(${name} PRIVATE -O0)
+    octosim_pch(${name} own)  # a PCH made at -O1 does not fit -O0 (__OPTIMIZE__)
+  else()
+    octosim_pch(${name} layer)
+  endif()
 endfunction()
 
 octosim_layer(octosim_core core)

@@ -30,12 +30,15 @@ function(octosim_pch_donor name)
   target_precompile_headers(${name} PRIVATE ${octosim_pch_headers} ${arg_HEADERS})
 endfunction()
 
-# octosim_pch(TARGET layer|test): TARGET reuses the PCH of its kind (made on first use).
+# octosim_pch(TARGET layer|test|own): TARGET reuses the PCH of its kind (made on first use), or
+# makes one of its own with its own flags (a target compiled with another -O).
 function(octosim_pch target kind)
   if(NOT OCTOSIM_PCH)
     return()
   endif()
-  if(kind STREQUAL "test")
+  if(kind STREQUAL "own")
+    target_precompile_headers(${target} PRIVATE ${octosim_pch_headers})
+  elseif(kind STREQUAL "test")
     if(NOT TARGET octosim_pch_tests)
       octosim_pch_donor(octosim_pch_tests LIBS GTest::gtest HEADERS <gtest/gtest.h>)
     endif()
