@@ -4,9 +4,11 @@
 # made, one for the layer libraries and one for the unit test programs (GoogleTest's macros stay
 # out of the libraries), each by a target of its own that every library or test program reuses:
 # one made per target cost more than it saved (a PCH with Beast took 15 s of CPU to make and
-# 340 MB to load). Reuse needs the same flags everywhere; GCC refuses a PCH that does not fit
-# them (-Winvalid-pch, an error under -Werror), so a mismatch stops the build rather than
-# changing it. Boost.Asio and Beast stay out: http/ defines macros that configure them
+# 340 MB to load). Reuse needs the same flags everywhere: GCC refuses a PCH that does not fit a
+# file's flags or macros (a layer defining a macro that configures json, say) and reads the
+# headers themselves instead, so the build stays the same, only slower, and -Winvalid-pch says
+# so in the log (a warning, not an error: a layer added later cannot break the sanitizer builds
+# this way). Boost.Asio and Beast stay out: http/ defines macros that configure them
 # (BOOST_ASIO_NO_DEPRECATED), the layers below it do not, and few files include them.
 #
 # The release build takes no PCH: a file that forgets an #include still fails to build there, and
@@ -36,6 +38,11 @@ function(octosim_pch target kind)
   if(NOT OCTOSIM_PCH)
     return()
   endif()
+  target_compile_options(${target} PRIVATE -Wno-error=invalid-pch)
+  # Where a PCH is refused, its headers are read from their folders: every target can find them.
+  foreach(lib Eigen3::Eigen nlohmann_json::nlohmann_json)
+    target_include_directories(${target} SYSTEM PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+  endforeach()
   if(kind STREQUAL "own")
     target_precompile_headers(${target} PRIVATE ${octosim_pch_headers})
   elseif(kind STREQUAL "test")
