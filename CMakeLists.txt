@@ -31,10 +31,10 @@ endif()
 if(OCTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  # Layers compiled at -O0 here. A file of http/ that includes Boost.Beast took 112 s of CPU at
-  # -O1 under both sanitizers and 44 s at -O0, which checks as much (every access stays
-  # instrumented); the release build still compiles http/ optimised, with the warnings that
-  # need the optimiser.
+  # The layers this build compiles at -O0: a file of http/ that includes Boost.Beast took 112 s
+  # of CPU at -O1 with both sanitizers and 44 s at -O0, which checks as much (every access stays
+  # instrumented), and http/'s unit tests run for seconds either way. The release build still
+  # compiles http/ optimised, with the warnings that need the optimiser.
   set(octosim_unoptimized_layers octosim_http)
 endif()
 if(OCTOSIM_TSAN)
