@@ -31,8 +31,8 @@ endif()
 if(OCTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
-  # The layers this build compiles at -O0: a file of http/ that includes Boost.Beast took 112 s
-  # of CPU at -O1 with both sanitizers and 44 s at -O0, which checks as much (every access stays
+  # The layers this build compiles at -O0: server/http/http_session.cpp (Boost.Beast) took 92 s
+  # of CPU at -O1 with both sanitizers and 42 s at -O0, which checks as much (every access stays
   # instrumented), and http/'s unit tests run for seconds either way. The release build still
   # compiles http/ optimised, with the warnings that need the optimiser.
   set(octosim_unoptimized_layers octosim_http)
