@@ -15,7 +15,7 @@ option(OCTOSIM_BENCH "Build the Google Benchmark programs" ON)
 option(OCTOSIM_TESTS "Build the tests" ON)
 
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
 
@@ -31,6 +31,11 @@ endif()
 if(OCTOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # The layers this build compiles at -O0: server/http/http_session.cpp (Boost.Beast) took 92 s
+  # of CPU at -O1 with both sanitizers and 42 s at -O0, which checks as much (every access stays
+  # instrumented), and http/'s unit tests run for seconds either way. The release build still
+  # compiles http/ optimised, with the warnings that need the optimiser.
+  set(octosim_unoptimized_layers octosim_http)
 endif()
 if(OCTOSIM_TSAN)
   # GCC warns that TSan cannot see the fences inside Asio; it still sees the atomics around them.
@@ -50,6 +55,8 @@ if(NOT OCTOSIM_GIT_COMMIT)
   set(OCTOSIM_GIT_COMMIT "unknown")
 endif()
 
+include(cmake/octosim_pch.cmake)
+
 # One library per layer, sources picked up from its folder.
 function(octosim_layer name dir)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/server/${dir}/*.cpp
@@ -60,6 +67,12 @@ function(octosim_layer name dir)
   endif()
   add_library(${name} STATIC ${srcs})
   target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR}/server)
+  if(name IN_LIST octosim_unoptimized_layers)
+    target_compile_options(${name} PRIVATE -O0)
+    octosim_pch(${name} own)  # the shared PCH, made at -O1, does not fit -O0 (__OPTIMIZE__)
+  else()
+    octosim_pch(${name} layer)
+  endif()
 endfunction()
 
 octosim_layer(octosim_core core)
