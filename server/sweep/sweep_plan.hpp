@@ -56,7 +56,7 @@ class SweepPlan {
   /// The controller a client names, by its label ("pid", "pid#2") or its index ("1"); nullopt
   /// for neither.
   std::optional<int> controller_index(std::string_view label_or_index) const;
-  /// "it2_adaptive (0), pid (1)": every controller with its index, for a message.
+  /// Every controller followed by its index in parentheses ("it2_adaptive, index 0" …), for a message.
   std::string controller_list() const;
   /// The pointers a case sets, as the CSV's columns: the grid's, then the draws', each sorted.
   const std::vector<std::string>& param_pointers() const { return param_pointers_; }

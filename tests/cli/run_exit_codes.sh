@@ -34,7 +34,7 @@ grep -q '/scenario' "$tmp/err"; check "names /scenario" 0 $?
 grep -q '/plant/typo: unknown field' "$tmp/err"; check "names the unknown field" 0 $?
 echo '{"duration": ' >"$tmp/bad.json"
 "$bin" run "$tmp/bad.json" >/dev/null 2>"$tmp/err"; check "invalid JSON file exits 2" 2 $?
-# A file that cannot be read is an I/O failure (1), named with the system's reason.
+# A file that cannot be read is an I/O failure (exit 1), named with the system's reason.
 "$bin" run "$tmp/missing.json" >/dev/null 2>"$tmp/err"; check "missing file exits 1" 1 $?
 grep -qF "$tmp/missing.json: cannot read: No such file or directory" "$tmp/err"; check "names the path and the reason" 0 $?
 "$bin" run "$tmp" >/dev/null 2>"$tmp/err"; check "a folder as the config exits 1" 1 $?

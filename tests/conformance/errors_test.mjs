@@ -6,8 +6,8 @@
 //     stderr, "octosim: bad config: <detail>"); the two details must be the same text and name
 //     the same pointers. The CLI may put the file's name before a document-level error;
 //   - --set overrides and --scenario against the same fields POSTed;
-//   - exit codes: a missing config file (1), `octosim compare` when every run diverged (3,
-//     naming them), a flag that does nothing without its partner (2), a bad OCTOSIM_SIMD (2);
+//   - exit codes: a missing config file (exit 1), `octosim compare` when every run diverged (exit 3,
+//     naming them), a flag that does nothing without its partner (exit 2), a bad OCTOSIM_SIMD (exit 2);
 //   - query parameters: each 400 names its parameter in its errors (the `parameter` field of
 //     FieldError, or its pointer);
 //   - numbers in every message in their shortest round-trip text (no 120.000000, 2e+05, ...).
