@@ -288,20 +288,44 @@
       },
       "FieldError": {
         "additionalProperties": false,
+        "description": "one bad input: a field of the request body (pointer) or a query parameter (parameter), never both",
+        "oneOf": [
+          {
+            "not": {
+              "required": [
+                "parameter"
+              ]
+            },
+            "required": [
+              "pointer"
+            ]
+          },
+          {
+            "not": {
+              "required": [
+                "pointer"
+              ]
+            },
+            "required": [
+              "parameter"
+            ]
+          }
+        ],
         "properties": {
           "detail": {
+            "description": "why, without the name: what is wanted and what was given",
             "type": "string"
           },
           "parameter": {
+            "description": "the query parameter's name, as in the request (limit, cursor, format, ...)",
             "type": "string"
           },
           "pointer": {
-            "description": "RFC 6901 JSON Pointer; empty for the whole document",
+            "description": "RFC 6901 JSON Pointer into the request body (or the WebSocket message); empty for the whole document",
             "type": "string"
           }
         },
         "required": [
-          "pointer",
           "detail"
         ],
         "type": "object"
@@ -710,7 +734,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
+        "description": "the run's metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
         "type": "object"
       },
       "NumberOrNull": {
@@ -4104,7 +4128,7 @@
     }
   },
   "info": {
-    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field as a JSON Pointer. With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
+    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field of a body as a JSON Pointer, or [{parameter, detail}] naming a bad query parameter (problem type urn:octosim:problem:bad-parameter). With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
     "summary": "A coaxial octorotor flown by an interval type-2 fuzzy adaptive controller, simulated on a server.",
     "title": "octosim",
     "version": "0.1.0"

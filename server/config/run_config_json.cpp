@@ -395,25 +395,6 @@ ParseResult parse_run_config(const json& doc) {
   return result;
 }
 
-std::optional<FieldError> parse_json_text(std::string_view text, int max_depth, json& out) {
-  struct TooDeep {};
-  try {
-    // The callback sees every value's depth while parsing, so a deep document is refused
-    // before it is built (nothing recursive ever walks it).
-    out = json::parse(text.begin(), text.end(), [max_depth](int depth, json::parse_event_t, json&) {
-      if (depth > max_depth) throw TooDeep{};
-      return true;
-    });
-  } catch (const TooDeep&) {
-    return FieldError{"", "JSON nesting deeper than " + std::to_string(max_depth)};
-  } catch (const json::parse_error& e) {
-    return FieldError{"", "invalid JSON at byte " + std::to_string(e.byte)};
-  } catch (const json::exception&) {  // e.g. out_of_range for 1e400
-    return FieldError{"", "invalid JSON: a number is out of range"};
-  }
-  return std::nullopt;
-}
-
 ParseResult parse_run_config_text(std::string_view text, int max_depth) {
   ParseResult result;
   json doc;
@@ -440,7 +421,10 @@ std::optional<FieldError> apply_override(json& doc, std::string_view assignment)
   const std::string_view path = assignment.substr(0, eq);
   const std::string_view text = assignment.substr(eq + 1);
   json value;
-  if (parse_json_text(text, 32, value)) value = std::string(text);
+  std::optional<FieldError> value_error = parse_json_text(text, 32, value);
+  // JSON with a repeated key is a mistake in JSON, not a string: named below, under the path.
+  const bool duplicate = value_error && !value_error->pointer.empty();
+  if (value_error && !duplicate) value = std::string(text);
   json* node = &doc;
   std::string pointer;
   std::size_t start = 0;
@@ -453,6 +437,7 @@ std::optional<FieldError> apply_override(json& doc, std::string_view assignment)
     if (!node->is_object()) return FieldError{pointer, "--set path goes through a non-object"};
     pointer += "/" + escape_pointer_token(key);
     if (dot == std::string_view::npos) {
+      if (duplicate) return FieldError{pointer + value_error->pointer, value_error->detail};
       (*node)[key] = std::move(value);
       return std::nullopt;
     }

@@ -7,16 +7,26 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "config/run_config.hpp"
 
 namespace octosim::config {
 
+/// What is wrong and where: a field of a JSON document (by JSON Pointer) or, at the HTTP edge,
+/// a query parameter (by name; the pointer is then unused, since a parameter is not in a document).
 struct FieldError {
-  std::string pointer;  // RFC 6901, "" for the whole document
-  std::string detail;   // "must be > 0, got -1"
-  std::string message() const { return (pointer.empty() ? std::string("/") : pointer) + ": " + detail; }
+  std::string pointer;         // RFC 6901, "" for the whole document
+  std::string detail;          // "must be > 0, got -1"
+  std::string parameter = {};  // a query parameter's name ("limit"), or "" for a field of a document
+  static FieldError of_parameter(std::string name, std::string detail) {
+    return FieldError{"", std::move(detail), std::move(name)};
+  }
+  std::string message() const {
+    if (!parameter.empty()) return "query parameter " + parameter + ": " + detail;
+    return (pointer.empty() ? std::string("/") : pointer) + ": " + detail;
+  }
 };
 
 struct ParseResult {
@@ -33,7 +43,9 @@ std::string escape_pointer_token(std::string_view key);
 
 /// Parses a JSON object (the whole run config).
 ParseResult parse_run_config(const nlohmann::json& doc);
-/// Parses JSON text, refusing nesting deeper than max_depth; an error has pointer "".
+/// Parses JSON text from outside (every request body, WebSocket message, config file and --set
+/// value goes through here), refusing nesting deeper than max_depth and a key repeated in one
+/// object ({"pointer": "/plant/mass", "detail": "duplicate key"}); a syntax error has pointer "".
 std::optional<FieldError> parse_json_text(std::string_view text, int max_depth, nlohmann::json& out);
 
 /// Parses JSON text; a syntax error is reported with pointer "" and the byte offset.

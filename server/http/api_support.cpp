@@ -30,9 +30,35 @@ Response json_response(int status, const json& body) {
   return r;
 }
 
-Response bad_param(const std::string& name, const std::string& why) {
-  return problem(400, "query parameter " + name + ": " + why, "bad-parameter",
-                 {config::FieldError{"", name + ": " + why}});
+Response query_problem(const std::string& name, const std::string& why) {
+  const auto e = config::FieldError::of_parameter(name, why);
+  return problem(400, e.message(), "bad-parameter", {e});
+}
+
+std::string quote_input(std::string_view given) {
+  constexpr std::size_t kMax = 64;
+  std::string out;
+  append_json_string(out, given.substr(0, kMax));
+  if (given.size() > kMax) out.insert(out.size() - 1, "\u2026");
+  return out;
+}
+
+Response query_escape_problem(std::string_view raw_query) {
+  std::size_t start = 0;
+  while (start <= raw_query.size()) {
+    std::size_t amp = raw_query.find('&', start);
+    if (amp == std::string_view::npos) amp = raw_query.size();
+    const std::string_view part = raw_query.substr(start, amp - start);
+    const auto eq = part.find('=');
+    const std::string_view key = part.substr(0, eq);
+    if (!percent_decode(key, true))
+      return query_problem(std::string(key), "the name has a malformed percent-escape (%XX, XX hexadecimal)");
+    if (eq != std::string_view::npos && !percent_decode(part.substr(eq + 1), true))
+      return query_problem(*percent_decode(key, true),
+                           "the value has a malformed percent-escape (%XX, XX hexadecimal) or a %00");
+    start = amp + 1;
+  }
+  return query_problem("", "malformed percent-escape");
 }
 
 Response problem_response(const service::Problem& p) {
@@ -63,26 +89,22 @@ Response problem_response(const service::Problem& p) {
 
 std::optional<Response> parse_body(const Request& req, json& doc) {
   std::string_view body = req.body;
+  const bool json_media = media_is_json(req.header("content-type"));
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    if (req.has_header("content-type") && !media_is_json(req.header("content-type")))
+    if (req.has_header("content-type") && !json_media)
       return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
-    doc = json::object();
-    return std::nullopt;
+    // An empty body is a mistake more often than a wish for every default (a client that lost
+    // its payload); {} says the latter.
+    const std::string d = "the request body is empty: send a JSON object ({} takes every default)";
+    return problem(400, d, "empty-body", {config::FieldError{"", d}});
   }
-  if (!media_is_json(req.header("content-type")))
+  if (!json_media)
     return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
   if (json_nesting_depth(body, kMaxJsonDepth) > kMaxJsonDepth)
     return problem(400, "JSON nesting deeper than " + std::to_string(kMaxJsonDepth), "invalid-json",
                    {config::FieldError{"", "JSON nesting deeper than " + std::to_string(kMaxJsonDepth)}});
-  try {
-    doc = json::parse(body.begin(), body.end());
-  } catch (const json::parse_error& e) {
-    const std::string d = "invalid JSON at byte " + std::to_string(e.byte);
-    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
-  } catch (const json::exception&) {
-    const std::string d = "invalid JSON: a number is out of range";
-    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
-  }
+  if (auto err = config::parse_json_text(body, kMaxJsonDepth, doc))
+    return problem(400, err->pointer.empty() ? err->detail : err->message(), "invalid-json", {*err});
   return std::nullopt;
 }
 

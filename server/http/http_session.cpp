@@ -5,6 +5,7 @@
 #include <boost/asio/write.hpp>
 
 #include "engine/internals.hpp"
+#include "http/api_support.hpp"
 #include "http/foxglove_protocol.hpp"
 #include "http/foxglove_session.hpp"
 #include "http/problem.hpp"
@@ -259,11 +260,13 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
   head_ = false;
   version_ = msg.version();
   Request req = to_request(msg);
-  auto refuse = [&](int status, std::string detail) {
+  auto refuse_with = [&](Response r) {
     answered_ = true;
-    Response r = problem(status, std::move(detail), "websocket");
     r.close = true;
     write(std::move(r));
+  };
+  auto refuse = [&](int status, std::string detail) {
+    refuse_with(problem(status, std::move(detail), "websocket"));
   };
   // /api/runs/{id}/stream (the dashboard's), /api/runs/{id}/foxglove and /api/foxglove
   constexpr std::string_view kPrefix = "/api/runs/", kStream = "/stream", kFoxglove = "/foxglove";
@@ -300,16 +303,19 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
   }
   bool may_command = api.authorized(req);
   std::optional<control::Axis> internals;
-  if (auto q = parse_query(req.query)) {
-    for (const auto& [k, v] : *q) {
-      if (k == "token" && !api.options().token.empty() && v == api.options().token) may_command = true;
-      if (k == "internals" && !foxglove &&
-          !v.empty()) {  // ?internals=x: that axis's internals from the start
-        internals = engine::axis_from_name(v);
-        if (!internals) {
-          shared_->ws_slots.fetch_sub(1);
-          return refuse(400, "query parameter internals: must be one of x, y, z, phi, theta, psi");
-        }
+  const auto q = parse_query(req.query);
+  if (!q) {
+    shared_->ws_slots.fetch_sub(1);
+    return refuse_with(query_escape_problem(req.query));
+  }
+  for (const auto& [k, v] : *q) {
+    if (k == "token" && !api.options().token.empty() && v == api.options().token) may_command = true;
+    if (k == "internals" && !foxglove && !v.empty()) {  // ?internals=x: that axis's internals from the start
+      internals = engine::axis_from_name(v);
+      if (!internals) {
+        shared_->ws_slots.fetch_sub(1);
+        return refuse_with(
+            query_problem("internals", "must be one of x, y, z, phi, theta, psi, got " + quote_input(v)));
       }
     }
   }

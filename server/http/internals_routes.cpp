@@ -18,15 +18,18 @@ void add_internals_routes(Router& router, ApiContext& ctx) {
     const std::string& id = p["id"];
     if (!store::is_valid_run_id(id)) return done(problem(404, "no run with this id", "run-not-found"));
     auto q = parse_query(req.query);
-    if (!q) return done(bad_param("query", "malformed percent-escape"));
+    if (!q) return done(query_escape_problem(req.query));
     const auto axis_text = query_value(*q, "axis");
-    if (!axis_text) return done(bad_param("axis", "is required: one of x, y, z, phi, theta, psi"));
+    if (!axis_text) return done(query_problem("axis", "is required: one of x, y, z, phi, theta, psi"));
     const auto axis = engine::axis_from_name(*axis_text);
-    if (!axis) return done(bad_param("axis", "must be one of x, y, z, phi, theta, psi"));
+    if (!axis)
+      return done(
+          query_problem("axis", "must be one of x, y, z, phi, theta, psi, got " + quote_input(*axis_text)));
     const auto t_text = query_value(*q, "t");
-    if (!t_text) return done(bad_param("t", "is required: the simulated time [s]"));
+    if (!t_text) return done(query_problem("t", "is required: the simulated time [s]"));
     const auto t = parse_double(*t_text);
-    if (!t) return done(bad_param("t", "must be a number of simulated seconds"));
+    if (!t)
+      return done(query_problem("t", "must be a number of simulated seconds, got " + quote_input(*t_text)));
     ctx.service.internals(id, *axis, *t, [done, id](service::Outcome<service::RunInternals> r) {
       if (!r.ok()) return done(problem_response(r.problem()));
       nlohmann::json body = engine::internals_to_json(r.value().snapshot);

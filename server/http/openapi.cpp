@@ -15,7 +15,7 @@ constexpr const char* kSkeleton = R"json({
   "info": {
     "title": "octosim",
     "summary": "A coaxial octorotor flown by an interval type-2 fuzzy adaptive controller, simulated on a server.",
-    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field as a JSON Pointer. With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
+    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field of a body as a JSON Pointer, or [{parameter, detail}] naming a bad query parameter (problem type urn:octosim:problem:bad-parameter). With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
     "version": "0"
   },
   "servers": [{"url": "/"}],
@@ -37,8 +37,14 @@ constexpr const char* kSkeleton = R"json({
       "RunId": {"type": "string", "pattern": "^[0-9a-hjkmnp-tv-z]{16}$", "description": "16 characters of lowercase Crockford base32, time-sortable"},
       "Status": {"type": "string", "enum": ["queued", "running", "completed", "diverged", "cancelled", "failed", "interrupted"]},
       "FieldError": {
-        "type": "object", "additionalProperties": false, "required": ["pointer", "detail"],
-        "properties": {"pointer": {"type": "string", "description": "RFC 6901 JSON Pointer; empty for the whole document"}, "detail": {"type": "string"}, "parameter": {"type": "string"}}
+        "type": "object", "additionalProperties": false, "required": ["detail"],
+        "description": "one bad input: a field of the request body (pointer) or a query parameter (parameter), never both",
+        "oneOf": [{"required": ["pointer"], "not": {"required": ["parameter"]}}, {"required": ["parameter"], "not": {"required": ["pointer"]}}],
+        "properties": {
+          "pointer": {"type": "string", "description": "RFC 6901 JSON Pointer into the request body (or the WebSocket message); empty for the whole document"},
+          "parameter": {"type": "string", "description": "the query parameter's name, as in the request (limit, cursor, format, ...)"},
+          "detail": {"type": "string", "description": "why, without the name: what is wanted and what was given"}
+        }
       },
       "Problem": {
         "type": "object", "required": ["type", "title", "status", "detail"],
@@ -48,7 +54,7 @@ constexpr const char* kSkeleton = R"json({
           "id": {"type": "string", "description": "the command id, for a refused command"}
         }
       },
-      "Metrics": {"type": "object", "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor"},
+      "Metrics": {"type": "object", "description": "the run's metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor"},
       "Links": {
         "type": "object", "additionalProperties": false,
         "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}

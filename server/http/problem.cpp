@@ -65,7 +65,12 @@ Response problem(int status, std::string detail, std::string slug,
                       {"detail", std::move(detail)}};
   if (!errors.empty()) {
     nlohmann::json list = nlohmann::json::array();
-    for (const auto& e : errors) list.push_back({{"pointer", e.pointer}, {"detail", e.detail}});
+    for (const auto& e : errors) {
+      if (e.parameter.empty())
+        list.push_back({{"pointer", e.pointer}, {"detail", e.detail}});
+      else
+        list.push_back({{"parameter", e.parameter}, {"detail", e.detail}});
+    }
     p["errors"] = std::move(list);
   }
   Response r;

@@ -1,6 +1,7 @@
 #pragma once
 /// RFC 9457 problem details: every error response of the server is application/problem+json
-/// with type, title, status, detail and, for bad fields, errors: [{pointer, detail}].
+/// with type, title, status, detail and, for bad input, errors: [{pointer, detail}] for a field
+/// of the body (a JSON Pointer) or [{parameter, detail}] for a query parameter (its name).
 
 #include <string>
 #include <vector>

@@ -57,22 +57,25 @@ void create_run(ApiContext& ctx, const Request& req, Done done) {
 
 void list_runs(ApiContext& ctx, const Request& req, Done done) {
   auto q = parse_query(req.query);
-  if (!q) return done(bad_param("query", "malformed percent-escape"));
+  if (!q) return done(query_escape_problem(req.query));
   store::ListQuery lq;
   if (auto s = query_value(*q, "status"); s && !s->empty()) {
     lq.status = parse_run_status(*s);
     if (!lq.status)
-      return done(bad_param(
-          "status", "must be one of queued, running, completed, diverged, cancelled, failed, interrupted"));
+      return done(query_problem(
+          "status",
+          "must be one of queued, running, completed, diverged, cancelled, failed, interrupted, got " +
+              quote_input(*s)));
   }
   if (auto l = query_value(*q, "limit")) {
     auto v = parse_int(*l);
-    if (!v || *v < 1 || *v > 1000) return done(bad_param("limit", "must be an integer in [1, 1000]"));
+    if (!v || *v < 1 || *v > 1000)
+      return done(query_problem("limit", "must be an integer in [1, 1000], got " + quote_input(*l)));
     lq.limit = static_cast<int>(*v);
   }
   if (auto c = query_value(*q, "cursor")) {
     if (!c->empty() && !store::is_valid_run_id(*c))
-      return done(bad_param("cursor", "is not a cursor of this server"));
+      return done(query_problem("cursor", "is not a cursor of this server, got " + quote_input(*c)));
     lq.cursor = *c;
   }
   // A finished run's entry never changes: it is written once and kept (bounded in bytes), and
@@ -171,9 +174,9 @@ void send_command(ApiContext& ctx, const std::string& id, const Request& req, Do
 
 void compare_runs(ApiContext& ctx, const Request& req, Done done) {
   auto q = parse_query(req.query);
-  if (!q) return done(bad_param("query", "malformed percent-escape"));
+  if (!q) return done(query_escape_problem(req.query));
   const auto ids_text = query_value(*q, "ids");
-  if (!ids_text || ids_text->empty()) return done(bad_param("ids", "give run ids, comma-separated"));
+  if (!ids_text || ids_text->empty()) return done(query_problem("ids", "give run ids, comma-separated"));
   std::vector<std::string> ids;
   std::size_t start = 0;
   while (start <= ids_text->size()) {
@@ -183,9 +186,10 @@ void compare_runs(ApiContext& ctx, const Request& req, Done done) {
     if (!one.empty()) ids.push_back(std::move(one));
     start = comma + 1;
   }
-  if (ids.empty()) return done(bad_param("ids", "give run ids, comma-separated"));
+  if (ids.empty()) return done(query_problem("ids", "give run ids, comma-separated"));
   if (ids.size() > kMaxCompareIds)
-    return done(bad_param("ids", "at most " + std::to_string(kMaxCompareIds) + " runs"));
+    return done(query_problem(
+        "ids", "at most " + std::to_string(kMaxCompareIds) + " runs, got " + std::to_string(ids.size())));
   ctx.service.compare(ids, [ids, done](service::Outcome<std::vector<store::RunRecord>> runs) {
     if (!runs.ok()) return done(problem_response(runs.problem()));
     done(json_response(200, compare_json(ids, runs.value())));

@@ -18,7 +18,7 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
     const std::string& id = p["id"];
     if (!store::is_valid_run_id(id)) return done(problem(404, "no run with this id", "run-not-found"));
     auto q = parse_query(req.query);
-    if (!q) return done(bad_param("query", "malformed percent-escape"));
+    if (!q) return done(query_escape_problem(req.query));
     TelemetryFormat format = TelemetryFormat::json;
     bool mcap = false;
     if (auto f = query_value(*q, "format")) {
@@ -27,42 +27,49 @@ void add_telemetry_routes(Router& router, ApiContext& ctx) {
       else if (*f == "mcap")
         mcap = true;
       else if (*f != "json")
-        return done(bad_param("format", "must be csv, json or mcap"));
+        return done(query_problem("format", "must be csv, json or mcap, got " + quote_input(*f)));
     }
     export_::McapCompression compression = export_::default_compression();
     if (auto c = query_value(*q, "compression")) {
-      if (!mcap) return done(bad_param("compression", "only with format=mcap"));
+      if (!mcap) return done(query_problem("compression", "only with format=mcap"));
       if (*c == "none")
         compression = export_::McapCompression::none;
       else if (*c == "zstd" && export_::zstd_available())
         compression = export_::McapCompression::zstd;
       else
-        return done(bad_param("compression", export_::zstd_available()
-                                                 ? "must be zstd or none"
-                                                 : "must be none (this build has no zstd)"));
+        return done(query_problem(
+            "compression", (export_::zstd_available() ? "must be zstd or none, got "
+                                                      : "must be none (this build has no zstd), got ") +
+                               quote_input(*c)));
     }
     export_::McapExportOptions mcap_options;
     mcap_options.compression = compression;
     if (auto p = query_value(*q, "profile")) {
-      if (!mcap) return done(bad_param("profile", "only with format=mcap"));
-      if (!export_::mcap_profile_valid(*p)) return done(bad_param("profile", "must be foxglove or empty"));
+      if (!mcap) return done(query_problem("profile", "only with format=mcap"));
+      if (!export_::mcap_profile_valid(*p))
+        return done(query_problem("profile", "must be foxglove or empty, got " + quote_input(*p)));
       mcap_options.profile = std::string(*p);
     }
     store::TelemetryQuery tq;
     if (auto f = query_value(*q, "from")) {
       auto v = parse_double(*f);
-      if (!v) return done(bad_param("from", "must be a number of simulated seconds"));
+      if (!v)
+        return done(query_problem("from", "must be a number of simulated seconds, got " + quote_input(*f)));
       tq.t_from = *v;
     }
     if (auto t = query_value(*q, "to")) {
       auto v = parse_double(*t);
-      if (!v) return done(bad_param("to", "must be a number of simulated seconds"));
+      if (!v)
+        return done(query_problem("to", "must be a number of simulated seconds, got " + quote_input(*t)));
       tq.t_to = *v;
     }
-    if (tq.t_from > tq.t_to) return done(bad_param("to", "must be >= from"));
+    if (tq.t_from > tq.t_to)
+      return done(query_problem("to", "must be >= from (" + config::shortest(tq.t_from) + " s), got " +
+                                          config::shortest(tq.t_to) + " s"));
     if (auto e = query_value(*q, "every")) {
       auto v = parse_int(*e);
-      if (!v || *v < 1 || *v > 1000000) return done(bad_param("every", "must be an integer in [1, 1000000]"));
+      if (!v || *v < 1 || *v > 1000000)
+        return done(query_problem("every", "must be an integer in [1, 1000000], got " + quote_input(*e)));
       tq.every = static_cast<std::size_t>(*v);
     }
     if (mcap) {

@@ -157,7 +157,7 @@ void RunService::list(store::ListQuery query, Reply<RunPage> reply) {
       return reply(Problem{Refusal::invalid,
                            "bad-parameter",
                            "query parameter cursor: is not a cursor of this server",
-                           {config::FieldError{"", "cursor: is not a cursor of this server"}},
+                           {config::FieldError::of_parameter("cursor", "is not a cursor of this server")},
                            0});
     } catch (const std::exception& e) {
       return reply(internal(e));
@@ -339,7 +339,7 @@ Problem bad_t(const std::string& why) {
   return {Refusal::invalid,
           "bad-parameter",
           "query parameter t: " + why,
-          {config::FieldError{"", "t: " + why}},
+          {config::FieldError::of_parameter("t", why)},
           0};
 }
 

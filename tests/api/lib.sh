@@ -107,7 +107,7 @@ expect_problem() {
   esac
   CHECKS=$((CHECKS + 1))
   if ! jq -e --argjson s "$1" '.status == $s and (.type|type) == "string" and (.title|type) == "string"
-        and (.detail|type) == "string" and ((.errors // []) | all(has("pointer") and has("detail")))' \
+        and (.detail|type) == "string" and ((.errors // []) | all((has("pointer") or has("parameter")) and has("detail")))' \
       "$TMP/body" >/dev/null 2>&1; then
     fail "$2: not a problem document: $(head -c 400 "$TMP/body")"
   fi
