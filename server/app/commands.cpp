@@ -103,7 +103,7 @@ json load_document(const RunOptions& o) {
     std::stringstream ss;
     ss << in.rdbuf();
     if (auto err = config::parse_json_text(ss.str(), 32, doc))
-      throw BadConfig{o.config_path + ": " + err->detail};
+      throw BadConfig{o.config_path + ": " + (err->pointer.empty() ? err->detail : err->message())};
     if (!doc.is_object()) throw BadConfig{o.config_path + ": the run config must be a JSON object"};
   }
   if (!o.scenario.empty()) doc["scenario"] = o.scenario;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "config/run_config_json.hpp"
 #include "engine/command_json.hpp"
 #include "engine/internals.hpp"
 #include "http/problem.hpp"
@@ -195,13 +196,8 @@ void StreamSession::handle_message(const std::string& text) {
   if (!ws_.got_text()) return send_error(json(nullptr), "messages must be JSON text");
   if (json_nesting_depth(text, 32) > 32) return send_error(json(nullptr), "JSON nesting deeper than 32");
   json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return send_error(json(nullptr), "invalid JSON at byte " + std::to_string(e.byte));
-  } catch (const json::exception&) {
-    return send_error(json(nullptr), "invalid JSON: a number is out of range");
-  }
+  if (auto err = config::parse_json_text(text, 32, doc))
+    return send_error(json(nullptr), err->pointer.empty() ? err->detail : err->message());
   json id = nullptr;
   if (doc.is_object())
     if (auto it = doc.find("id"); it != doc.end() && (it->is_string() || it->is_number())) id = *it;

@@ -105,6 +105,85 @@ expect_problem 400 "cursor too long"
 req GET "/api/compare?ids=$(printf 'a,%.0s' $(seq 1 30))"
 expect_problem 400 "too many compare ids"
 
+# Every bad query parameter is named by a "parameter" member, never an empty pointer (issue 21
+# finding 11). bad_query PATH NAME WHAT: a 400 bad-parameter whose one error names NAME, whose
+# detail starts "query parameter NAME:" and, unless WHAT is "-", says what was given.
+bad_query() {
+  req GET "$1"
+  expect_problem 400 "GET $1"
+  check "GET $1: names the parameter $2" jq -e --arg p "$2" '.type == "urn:octosim:problem:bad-parameter"
+    and (.errors | length == 1 and .[0].parameter == $p and (.[0] | has("pointer") | not))
+    and (.detail | startswith("query parameter " + $p + ": "))' "$TMP/body"
+  if [ "$3" != "-" ]; then
+    check "GET $1: says what was given ($3)" jq -e --arg w "$3" '.errors[0].detail | contains($w)' "$TMP/body"
+  fi
+}
+post_json /api/runs '{"scenario":"hover","duration":1}'
+expect 201 "a short run for the query checks"
+done_id=$(jqb .id)
+wait_status "$done_id" completed
+bad_query "/api/runs?status=%zz" status -
+bad_query "/api/runs?%zz=1" %zz -
+bad_query "/api/runs?status=flying" status '"flying"'
+bad_query "/api/runs?limit=0" limit '"0"'
+bad_query "/api/runs?limit=99999999999999999999" limit -
+bad_query "/api/runs?cursor=$(printf 'z%.0s' $(seq 1 100))" cursor -
+bad_query "/api/compare" ids -
+bad_query "/api/compare?ids=$(printf 'a,%.0s' $(seq 1 30))" ids "got 30"
+bad_query "/api/runs/$done_id/telemetry?format=xml" format '"xml"'
+bad_query "/api/runs/$done_id/telemetry?compression=none" compression -
+bad_query "/api/runs/$done_id/telemetry?format=mcap&compression=lz4" compression '"lz4"'
+bad_query "/api/runs/$done_id/telemetry?profile=foxglove" profile -
+bad_query "/api/runs/$done_id/telemetry?format=mcap&profile=ros" profile '"ros"'
+bad_query "/api/runs/$done_id/telemetry?from=soon" from '"soon"'
+bad_query "/api/runs/$done_id/telemetry?to=later" to '"later"'
+bad_query "/api/runs/$done_id/telemetry?from=20&to=10" to "got 10 s"
+bad_query "/api/runs/$done_id/telemetry?every=0" every '"0"'
+bad_query "/api/runs/$done_id/telemetry?from=1&to=%0" to -
+bad_query "/api/runs/$done_id/internals?t=0.5" axis -
+bad_query "/api/runs/$done_id/internals?axis=w&t=0.5" axis '"w"'
+bad_query "/api/runs/$done_id/internals?axis=x" t -
+bad_query "/api/runs/$done_id/internals?axis=x&t=noon" t '"noon"'
+bad_query "/api/runs/$done_id/internals?axis=x&t=1000" t -
+req GET "/api/runs/$done_id/stream?internals=sideways" -H 'Connection: Upgrade' -H 'Upgrade: websocket' \
+  -H 'Sec-WebSocket-Version: 13' -H 'Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ=='
+expect_problem 400 "stream ?internals=sideways"
+check "stream ?internals=sideways names the parameter" jq -e '.errors[0].parameter == "internals"' "$TMP/body"
+
+# An empty body is not a request for every default ({} is), and a key given twice is an
+# error naming it, not "the last one wins" (issue 21 finding 12).
+req GET "/api/runs?limit=1000"
+runs_before=$(jqb '.runs | length')
+for ct in "Content-Type: application/json" "Content-Type:"; do
+  req POST /api/runs -H "$ct" --data-binary ''
+  expect_problem 400 "empty body ($ct)"
+  check "empty body ($ct): says so and how to take the defaults" jq -e '.type == "urn:octosim:problem:empty-body"
+    and (.detail | test("empty") and contains("{} takes every default"))' "$TMP/body"
+done
+post_json /api/runs '   '
+expect_problem 400 "a body of blanks"
+req GET "/api/runs?limit=1000"
+check "an empty body created no run" jq -e --argjson n "$runs_before" '.runs | length == $n' "$TMP/body"
+bad_config "a duplicate key" '{"plant":{"mass":1.5,"mass":2}}' "/plant/mass"
+check "the duplicate's detail" jq -e '.detail == "/plant/mass: duplicate key" and .errors[0].detail == "duplicate key"' "$TMP/body"
+bad_config "a duplicate top-level key" '{"duration":5,"duration":6}' "/duration"
+bad_config "a duplicate key in an array's object" '{"faults":[{"t":1,"rotor":2},{"t":2,"rotor":3,"rotor":4}]}' "/faults/1/rotor"
+bad_config "a duplicate key that differs only in escapes" '{"name":"a","n\u0061me":"b"}' "/name"
+post_json /api/runs '{}'
+expect 201 "{} still takes every default"
+check "{} is the default scenario" jq -e '.config.scenario == "paper_nominal" and .config.duration == 120' "$TMP/body"
+req POST "/api/runs/$(jqb .id)/cancel"
+# the command line: a config file and a --set value with a repeated key exit 2 naming it
+printf '{"plant": {"mass": 1.5, "mass": 2}}' >"$TMP/dup.json"
+rc=0
+"$OCTOSIM" run "$TMP/dup.json" >"$TMP/cli.out" 2>"$TMP/cli.err" || rc=$?
+check "run with a duplicate key in the file exits 2 (got $rc)" [ "$rc" -eq 2 ]
+check "run names the duplicate key" grep -q 'dup.json: /plant/mass: duplicate key' "$TMP/cli.err"
+rc=0
+"$OCTOSIM" run --set 'plant={"mass":1.5,"mass":2}' >"$TMP/cli.out" 2>"$TMP/cli.err" || rc=$?
+check "run --set with a duplicate key exits 2 (got $rc)" [ "$rc" -eq 2 ]
+check "run --set names the duplicate key" grep -q '/plant/mass: duplicate key' "$TMP/cli.err"
+
 # commands to a live run
 post_json /api/runs '{"scenario":"hover","duration":20,"pace":1}'
 expect 201 "a live run"
@@ -116,6 +195,27 @@ for body in '{' '[]' '{"command":5}' '{"command":"setpoint","x":"far"}' '{"comma
   post_json "/api/runs/$live/commands" "$body"
   expect_problem 400 "command $body"
 done
+req POST "/api/runs/$live/commands" -H 'Content-Type: application/json' --data-binary ''
+expect_problem 400 "an empty command"
+check "an empty command: empty-body" jq -e '.type == "urn:octosim:problem:empty-body"' "$TMP/body"
+post_json "/api/runs/$live/commands" '{"command":"setpoint","x":1,"x":2}'
+expect_problem 400 "a command with a duplicate key"
+check "a command's duplicate key named" jq -e '.errors[0].pointer == "/x" and .errors[0].detail == "duplicate key"' "$TMP/body"
+# the same over the WebSocket: the error message names the key
+node --input-type=module -e "
+import { createRequire } from 'node:module';
+const WebSocket = createRequire('$ROOT/package.json')('ws');
+const ws = new WebSocket('ws://127.0.0.1:$PORT/api/runs/$live/stream');
+const out = [];
+setTimeout(() => { process.stdout.write(JSON.stringify(out)); process.exit(0); }, 10000);
+ws.on('message', (d) => {
+  const m = JSON.parse(d.toString());
+  if (m.type === 'hello') ws.send('{\"type\":\"command\",\"id\":\"d\",\"command\":\"pause\",\"command\":\"resume\"}');
+  if (m.type === 'error') { out.push(m); process.stdout.write(JSON.stringify(out)); process.exit(0); }
+});
+" >"$TMP/ws.json"
+check "a WebSocket command with a duplicate key: an error naming it" \
+  jq -e 'length == 1 and .[0].detail == "/command: duplicate key"' "$TMP/ws.json"
 req POST "/api/runs/$live/cancel"
 expect 202 "cancel the live run"
 
