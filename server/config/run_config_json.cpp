@@ -13,9 +13,19 @@ namespace octosim::config {
 using nlohmann::json;
 
 std::string shortest(double x) {
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::scientific);
+  const std::string sci(buf, r.ptr);
+  if (!std::isfinite(x)) return sci;
+  const auto e = sci.find('e');
+  const int exponent = std::stoi(sci.substr(e + 1));
+  // Plain digits wherever a reader takes them in at a glance (200000, not 2e+05; 0.0001, not
+  // 1e-04), an exponent only for the very large and small, and never a padded one (1e-7, 1e21).
+  if (exponent >= -5 && exponent <= 15) {
+    r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed);
+    return std::string(buf, r.ptr);
+  }
+  return sci.substr(0, e) + "e" + std::to_string(exponent);
 }
 
 std::string escape_pointer_token(std::string_view key) {
@@ -31,7 +41,39 @@ std::string escape_pointer_token(std::string_view key) {
   return out;
 }
 
+std::string describe_json(const json& j) {
+  switch (j.type()) {
+    case json::value_t::string: {
+      std::string s = j.get<std::string>();
+      if (s.size() > 40) s = s.substr(0, 40) + "\u2026";
+      return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+    case json::value_t::number_integer:
+      return std::to_string(j.get<std::int64_t>());
+    case json::value_t::number_unsigned:
+      return std::to_string(j.get<std::uint64_t>());
+    case json::value_t::number_float:
+      return shortest(j.get<double>());
+    case json::value_t::boolean:
+      return j.get<bool>() ? "true" : "false";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::array:
+      if (j.empty()) return "an empty array";
+      return "an array of " + std::to_string(j.size()) + (j.size() == 1 ? " item" : " items");
+    case json::value_t::object:
+      if (j.empty()) return "an empty object";
+      return "an object of " + std::to_string(j.size()) + (j.size() == 1 ? " field" : " fields");
+    default:
+      return j.type_name();
+  }
+}
+
 namespace {
+
+std::string got(const json& j) {
+  return "got " + describe_json(j);
+}
 
 std::string describe_range(const Range& r) {
   const bool lo = std::isfinite(r.lo), hi = std::isfinite(r.hi);
@@ -49,14 +91,13 @@ bool in_range(const Range& r, double x) {
   return true;
 }
 
-std::string got(const json& j) {
-  if (j.is_string()) {
-    std::string s = j.get<std::string>();
-    if (s.size() > 40) s = s.substr(0, 40) + "...";
-    return "got \"" + s + "\"";
-  }
-  if (j.is_number()) return "got " + shortest(j.get<double>());
-  return std::string("got ") + j.type_name();
+// " kg" after a number, or nothing when a field's unit is not one unit (per element of an
+// array: "m, m, m, rad"; in the axis's own units: "axis accel"; dimensionless: "").
+std::string unit_suffix(std::string_view unit) {
+  if (unit.empty() || unit.find(',') != std::string_view::npos || unit.starts_with("axis") ||
+      unit.find(" or ") != std::string_view::npos || unit.find("\u00d7") != std::string_view::npos)
+    return "";
+  return " " + std::string(unit);
 }
 
 /// Reads the fields of one JSON object into a struct, recording errors by JSON Pointer.
@@ -76,12 +117,13 @@ class JsonReader {
     }
   }
 
-  void number(const char* key, double& x, const Range& r, const char*, const char*) {
+  void number(const char* key, double& x, const Range& r, const char* unit, const char*) {
     const json* j = find(key);
     if (!j) return;
     if (!j->is_number()) return error(key, "must be a number, " + got(*j));
     const double v = j->get<double>();
-    if (!in_range(r, v)) return error(key, describe_range(r) + ", got " + shortest(v));
+    const std::string u = unit_suffix(unit);
+    if (!in_range(r, v)) return error(key, describe_range(r) + u + ", got " + shortest(v) + u);
     x = v;
   }
 
@@ -126,7 +168,9 @@ class JsonReader {
     if (!j) return;
     if (!j->is_string()) return error(key, "must be a string, " + got(*j));
     const auto& s = j->get_ref<const std::string&>();
-    if (s.size() > max_len) return error(key, "must be at most " + std::to_string(max_len) + " characters");
+    if (s.size() > max_len)
+      return error(key, "must be at most " + std::to_string(max_len) + " bytes (UTF-8), got " +
+                            std::to_string(s.size()) + " bytes");
     x = s;
   }
 
@@ -148,12 +192,12 @@ class JsonReader {
   }
 
   template <std::size_t N>
-  void numbers(const char* key, std::array<double, N>& x, const Range& r, const char*, const char*) {
+  void numbers(const char* key, std::array<double, N>& x, const Range& r, const char* unit, const char*) {
     const json* j = find(key);
     if (!j) return;
     if (!j->is_array() || j->size() != N)
-      return error(key, "must be an array of " + std::to_string(N) + " numbers, " +
-                            (j->is_array() ? "got " + std::to_string(j->size()) + " items" : got(*j)));
+      return error(key, "must be an array of " + std::to_string(N) + " numbers, " + got(*j));
+    const std::string u = unit_suffix(unit);
     std::array<double, N> v{};
     bool ok = true;
     for (std::size_t i = 0; i < N; ++i) {
@@ -163,7 +207,7 @@ class JsonReader {
         errors_.push_back({p, "must be a number, " + got(e)});
         ok = false;
       } else if (!in_range(r, e.get<double>())) {
-        errors_.push_back({p, describe_range(r) + ", got " + shortest(e.get<double>())});
+        errors_.push_back({p, describe_range(r) + u + ", got " + shortest(e.get<double>()) + u});
         ok = false;
       } else {
         v[i] = e.get<double>();
@@ -188,8 +232,7 @@ class JsonReader {
     if (!j) return;
     if (!j->is_array()) return error(key, "must be an array, " + got(*j));
     if (j->size() > kMaxListItems)
-      return error(key, "must have at most " + std::to_string(kMaxListItems) + " items, got " +
-                            std::to_string(j->size()));
+      return error(key, "must have at most " + std::to_string(kMaxListItems) + " items, " + got(*j));
     std::vector<T> out;
     for (std::size_t i = 0; i < j->size(); ++i) {
       const json& e = (*j)[i];
@@ -315,14 +358,15 @@ std::vector<FieldError> validate(const RunConfig& c) {
   const double ratio = c.dt_control / c.dt_plant;
   if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
     errors.push_back({"/dt_control", "must be a whole multiple of dt_plant (" + shortest(c.dt_plant) +
-                                         "), got " + shortest(c.dt_control)});
+                                         " s), got " + shortest(c.dt_control) + " s"});
   if (c.dt_control > c.duration)
-    errors.push_back(
-        {"/dt_control", "must be <= duration (" + shortest(c.duration) + "), got " + shortest(c.dt_control)});
+    errors.push_back({"/dt_control", "must be <= duration (" + shortest(c.duration) + " s), got " +
+                                         shortest(c.dt_control) + " s"});
   constexpr double kMaxPlantSteps = 1e8;
   if (c.duration / c.dt_plant > kMaxPlantSteps)
-    errors.push_back({"/duration", "duration / dt_plant must be <= 1e8 plant steps, got " +
-                                       shortest(c.duration / c.dt_plant)});
+    errors.push_back({"/duration", "duration / dt_plant must be <= " + shortest(kMaxPlantSteps) +
+                                       " plant steps, got " + shortest(c.duration / c.dt_plant) + " (" +
+                                       shortest(c.duration) + " s / " + shortest(c.dt_plant) + " s)"});
   for (std::size_t i = 0; i < control::kAxes; ++i) {
     const auto& a = c.controller.adaptive.axes[i];
     const std::string p = std::string("/controller/") + control::kAxisNames[i];
@@ -345,8 +389,8 @@ std::vector<FieldError> validate(const RunConfig& c) {
                       "type \"ekf\" (and an imu_gnss or imu_mocap sensors model), got \"none\""});
   if (c.fdi.enabled && !(c.fdi.bandwidth * c.dt_control < 1.0))
     errors.push_back({"/fdi/bandwidth", "bandwidth × dt_control must be < 1 (dt_control " +
-                                            shortest(c.dt_control) + " s), got " +
-                                            shortest(c.fdi.bandwidth)});
+                                            shortest(c.dt_control) + " s), got " + shortest(c.fdi.bandwidth) +
+                                            " rad/s"});
   if (c.reference.type == sim::ReferenceType::waypoints) {
     double prev = 0.0;
     for (std::size_t i = 0; i < c.reference.waypoints.size(); ++i) {
@@ -354,7 +398,7 @@ std::vector<FieldError> validate(const RunConfig& c) {
       if (!(t > prev))
         errors.push_back(
             {"/reference/waypoints/" + std::to_string(i) + "/t",
-             "must be after the previous waypoint (" + shortest(prev) + " s), got " + shortest(t)});
+             "must be after the previous waypoint (" + shortest(prev) + " s), got " + shortest(t) + " s"});
       prev = std::max(prev, t);
     }
   }

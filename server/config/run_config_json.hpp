@@ -35,8 +35,14 @@ struct ParseResult {
   bool ok() const { return config.has_value(); }
 };
 
-/// The shortest text that reads back as exactly x (std::to_chars), as error messages quote numbers.
+/// The shortest text that reads back as exactly x, as every message quotes a number: plain
+/// digits for 1e-5 <= |x| < 1e16 (200000, 0.0001), else an unpadded exponent (1e-7, 1e21).
 std::string shortest(double x);
+
+/// What a JSON value is, for "got ..." in a message: a string quoted (cut after 40 bytes), a
+/// number as written, true/false/null, "an empty array", "an array of 3 items", "an object of 2
+/// fields".
+std::string describe_json(const nlohmann::json& j);
 
 /// A key as one JSON Pointer token (RFC 6901: "~" → "~0", "/" → "~1").
 std::string escape_pointer_token(std::string_view key);

@@ -49,7 +49,7 @@ bad_config "seed negative" '{"seed":-1}' "/seed"
 # out of range
 bad_config "negative duration" '{"duration":-1}' "/duration"
 bad_config "negative mass" '{"plant":{"mass":-1}}' "/plant/mass"
-check "the detail says why" jq -e '.errors[0].detail | test("must be in \\(0, 1000\\], got -1")' "$TMP/body"
+check "the detail says why" jq -e '.errors[0].detail | test("must be in \\(0, 1000\\] kg, got -1 kg$")' "$TMP/body"
 bad_config "dt_plant too large" '{"dt_plant":1}' "/dt_plant"
 bad_config "record_every 0" '{"record_every":0}' "/record_every"
 bad_config "stream_hz too high" '{"stream_hz":1000}' "/stream_hz"

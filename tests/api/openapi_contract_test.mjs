@@ -86,6 +86,21 @@ try {
   const problem = await post({ duration: -1 });
   const problemBody = await problem.json();
   check(schemaOf('Problem')(problemBody), `a 400 matches Problem: ${JSON.stringify(schemaOf('Problem').errors)}`);
+  // A query parameter's problem names it by "parameter", never by an empty pointer, and matches
+  // the schema's FieldError (one of pointer or parameter); so does a body's repeated key.
+  for (const [what, path] of [['limit', '/api/runs?limit=0'], ['format', `/api/runs/${id}/telemetry?format=xml`],
+    ['axis', `/api/runs/${id}/internals?axis=w&t=1`]]) {
+    const body = await (await fetch(`${base}${path}`)).json();
+    check(schemaOf('Problem')(body), `${path}: matches Problem: ${JSON.stringify(schemaOf('Problem').errors)}`);
+    check(body.errors?.length === 1 && body.errors[0].parameter === what && !('pointer' in body.errors[0]),
+      `${path}: names the parameter ${what}: ${JSON.stringify(body.errors)}`);
+  }
+  check(!schemaOf('Problem')({ type: 'x', title: 't', status: 400, detail: 'd', errors: [{ pointer: '', parameter: 'p', detail: 'd' }] }),
+    'FieldError with both pointer and parameter is refused by the schema');
+  const dup = await fetch(`${base}/api/runs`, { method: 'POST', headers: { 'content-type': 'application/json' }, body: '{"duration":1,"duration":2}' });
+  const dupBody = await dup.json();
+  check(dup.status === 400 && schemaOf('Problem')(dupBody) && dupBody.errors?.[0]?.pointer === '/duration',
+    `a repeated key is a 400 naming /duration: ${dup.status} ${JSON.stringify(dupBody)}`);
   await fetch(`${base}/api/runs/${liveId}/cancel`, { method: 'POST' });
 
   // 3. The bad-input corpus, generated from the run-config schema.

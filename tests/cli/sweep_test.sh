@@ -90,7 +90,7 @@ grep -q "$h1" err && grep -q "$h2" err; check "names both spec hashes" 0 $?
 # Bad input: exit 2 before anything flies, naming the place in the spec.
 jq '.grid["/plant/mass"] = [1.4, 1.8, -1]' spec.json >bad.json
 "$bin" sweep run bad.json --out bad >/dev/null 2>err; check "bad value exits 2" 2 $?
-grep -q '/grid/~1plant~1mass/2: case 6, controller 0 (it2_adaptive): /plant/mass: must be in (0, 1000], got -1' err
+grep -q '/grid/~1plant~1mass/2: case 6, controller 0 (it2_adaptive): /plant/mass: must be in (0, 1000] kg, got -1 kg' err
 check "names the pointer, the case and the field" 0 $?
 [ ! -e bad ]; check "nothing written" 0 $?
 jq '.grid["/plant/mas"] = [1]' spec.json >bad.json

@@ -40,7 +40,7 @@ TEST(FdiConfigTest, FdiNeedsTheEkf) {
 TEST(FdiConfigTest, BadParametersNameTheirField) {
   json d = fdi_on();
   d["fdi"]["threshold"] = -1;
-  EXPECT_EQ(error_of(d), "/fdi/threshold: must be in (0, 10000], got -1");
+  EXPECT_EQ(error_of(d), "/fdi/threshold: must be in (0, 10000] rad/s^2, got -1 rad/s^2");
   d = fdi_on();
   d["fdi"]["bandwidth"] = 0;
   EXPECT_EQ(error_of(d).substr(0, 16), "/fdi/bandwidth: ");

@@ -1,6 +1,7 @@
 // config::parse_json_text: the one parser of JSON text from outside (issue 21 finding 12).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "config/run_config_json.hpp"
@@ -92,6 +93,49 @@ TEST(JsonTextTest, AQueryParameterErrorNamesTheParameter) {
   EXPECT_EQ(e.parameter, "limit");
   EXPECT_EQ(e.pointer, "");
   EXPECT_EQ(e.message(), "query parameter limit: must be an integer in [1, 1000], got \"x\"");
+}
+
+// Messages quote numbers one way (issue 21 finding 16): plain digits, no padded exponent.
+TEST(JsonTextTest, ShortestPrintsPlainDigitsAndReadsBackExactly) {
+  EXPECT_EQ(shortest(200000), "200000");
+  EXPECT_EQ(shortest(120), "120");
+  EXPECT_EQ(shortest(2.08), "2.08");
+  EXPECT_EQ(shortest(-1e-4), "-0.0001");
+  EXPECT_EQ(shortest(1e-5), "0.00001");
+  EXPECT_EQ(shortest(1.5e-7), "1.5e-7");
+  EXPECT_EQ(shortest(9007199254740991.0), "9007199254740991");
+  EXPECT_EQ(shortest(1e21), "1e21");
+  EXPECT_EQ(shortest(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(shortest(0), "0");
+  for (double x : {1.0 / 3, 6.02214076e23, 5e-324, -2.5e-300, 123456.789, 1e15 + 0.5}) {
+    const std::string s = shortest(x);
+    EXPECT_EQ(std::strtod(s.c_str(), nullptr), x) << s;
+    EXPECT_EQ(s.find("e+"), std::string::npos) << s;
+    EXPECT_EQ(s.find("e-0"), std::string::npos) << s;
+  }
+}
+
+TEST(JsonTextTest, DescribeJsonSaysPreciselyWhatWasGiven) {
+  EXPECT_EQ(describe_json(json::array()), "an empty array");
+  EXPECT_EQ(describe_json(json{1}), "an array of 1 item");
+  EXPECT_EQ(describe_json(json{1, 2, 3}), "an array of 3 items");
+  EXPECT_EQ(describe_json(json::object()), "an empty object");
+  EXPECT_EQ(describe_json(json{{"a", 1}, {"b", 2}}), "an object of 2 fields");
+  EXPECT_EQ(describe_json(nullptr), "null");
+  EXPECT_EQ(describe_json(false), "false");
+  EXPECT_EQ(describe_json(-3), "-3");
+  EXPECT_EQ(describe_json(2e5), "200000");
+  EXPECT_EQ(describe_json("a\"b"), "\"a\\\"b\"");
+  EXPECT_EQ(describe_json(std::string(50, 'x')), "\"" + std::string(40, 'x') + "\u2026\"");
+}
+
+TEST(JsonTextTest, RangeErrorsCarryTheFieldsUnit) {
+  const ParseResult r = parse_run_config(json{{"plant", {{"mass", -1}}}});
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_EQ(r.errors[0].message(), "/plant/mass: must be in (0, 1000] kg, got -1 kg");
+  const ParseResult list = parse_run_config(json{{"faults", json::array({json::array()})}});
+  ASSERT_EQ(list.errors.size(), 1u);
+  EXPECT_EQ(list.errors[0].message(), "/faults/0: must be an object, got an empty array");
 }
 
 }  // namespace

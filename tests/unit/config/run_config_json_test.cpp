@@ -53,8 +53,8 @@ TEST(RunConfigJsonTest, EveryPresetRoundTripsThroughItsNormalisedJson) {
 }
 
 TEST(RunConfigJsonTest, ErrorsNameTheFieldAndTheReason) {
-  EXPECT_EQ(only_error(json{{"plant", {{"mass", -1}}}}), "/plant/mass: must be in (0, 1000], got -1");
-  EXPECT_EQ(only_error(json{{"duration", 0}}), "/duration: must be in (0, 3600], got 0");
+  EXPECT_EQ(only_error(json{{"plant", {{"mass", -1}}}}), "/plant/mass: must be in (0, 1000] kg, got -1 kg");
+  EXPECT_EQ(only_error(json{{"duration", 0}}), "/duration: must be in (0, 3600] s, got 0 s");
   EXPECT_EQ(only_error(json{{"duration", "long"}}), "/duration: must be a number, got \"long\"");
   EXPECT_EQ(only_error(json{{"plant", {{"mas", 1.0}}}}), "/plant/mas: unknown field");
   EXPECT_EQ(only_error(json{{"bogus", 1}}), "/bogus: unknown field");
@@ -65,32 +65,34 @@ TEST(RunConfigJsonTest, ErrorsNameTheFieldAndTheReason) {
       only_error(json{{"controller", {{"type", "lqr"}}}}),
       "/controller/type: must be one of \"it2_adaptive\", \"t1_adaptive\", \"smc\", \"pid\", got \"lqr\"");
   EXPECT_EQ(only_error(json{{"record_every", 2.5}}), "/record_every: must be an integer, got 2.5");
-  EXPECT_EQ(only_error(json{{"record_every", 0}}), "/record_every: must be in [1, 1e+06], got 0");
+  EXPECT_EQ(only_error(json{{"record_every", 0}}), "/record_every: must be in [1, 1000000], got 0");
   EXPECT_EQ(only_error(json{{"seed", -3}}), "/seed: must be in [0, 9007199254740991], got -3");
   EXPECT_EQ(only_error(json{{"controller", {{"cold_start", 1}}}}),
             "/controller/cold_start: must be true or false, got 1");
-  EXPECT_EQ(only_error(json{{"name", std::string(201, 'a')}}), "/name: must be at most 200 characters");
+  EXPECT_EQ(only_error(json{{"name", std::string(201, 'a')}}),
+            "/name: must be at most 200 bytes (UTF-8), got 201 bytes");
   EXPECT_EQ(only_error(json{{"scenario", "moon"}}),
             "/scenario: must be one of \"hover\", \"paper_nominal\", \"paper\", \"helix\", \"figure8\", "
             "\"rotor_failure\", \"sensor_fusion\", got \"moon\"");
   EXPECT_EQ(only_error(json{{"scenario", 5}}), "/scenario: must be a string, got 5");
-  EXPECT_EQ(only_error(json::array()), "/: the run config must be a JSON object, got array");
+  EXPECT_EQ(only_error(json::array()), "/: the run config must be a JSON object, got an empty array");
 }
 
 TEST(RunConfigJsonTest, ArrayAndListErrorsPointIntoTheArray) {
   EXPECT_EQ(only_error(json{{"controller", {{"x", {{"gamma", {1, 2, 3}}}}}}}),
-            "/controller/x/gamma: must be an array of 4 numbers, got 3 items");
+            "/controller/x/gamma: must be an array of 4 numbers, got an array of 3 items");
   EXPECT_EQ(only_error(json{{"controller", {{"x", {{"gamma", {1, 2, -3, 4}}}}}}}),
-            "/controller/x/gamma/2: must be in [0, 1e+09], got -3");
+            "/controller/x/gamma/2: must be in [0, 1000000000], got -3");
   EXPECT_EQ(only_error(json{{"faults", {{{"t", 1.0}, {"rotor", 9}}}}}),
             "/faults/0/rotor: must be in [1, 8], got 9");
   EXPECT_EQ(only_error(json{{"faults", {{{"t", 1.0}, {"rotr", 2}}}}}), "/faults/0/rotr: unknown field");
   EXPECT_EQ(only_error(json{{"faults", {1}}}), "/faults/0: must be an object, got 1");
   EXPECT_EQ(only_error(json{{"disturbances", {{"gusts", {{{"duration", 0}}}}}}}),
-            "/disturbances/gusts/0/duration: must be in (0, 3600], got 0");
+            "/disturbances/gusts/0/duration: must be in (0, 3600] s, got 0 s");
   json many = json::array();
   for (int i = 0; i < 65; ++i) many.push_back({{"t", 1.0}});
-  EXPECT_EQ(only_error(json{{"variations", many}}), "/variations: must have at most 64 items, got 65");
+  EXPECT_EQ(only_error(json{{"variations", many}}),
+            "/variations: must have at most 64 items, got an array of 65 items");
 }
 
 TEST(RunConfigJsonTest, ReferenceFieldsDependOnItsType) {
@@ -106,16 +108,17 @@ TEST(RunConfigJsonTest, ReferenceFieldsDependOnItsType) {
 
 TEST(RunConfigJsonTest, CrossFieldChecks) {
   EXPECT_EQ(only_error(json{{"dt_control", 0.0015}}),
-            "/dt_control: must be a whole multiple of dt_plant (0.001), got 0.0015");
+            "/dt_control: must be a whole multiple of dt_plant (0.001 s), got 0.0015 s");
   EXPECT_EQ(only_error(json{{"duration", 0.01}, {"dt_control", 0.1}, {"dt_plant", 0.01}}),
-            "/dt_control: must be <= duration (0.01), got 0.1");
+            "/dt_control: must be <= duration (0.01 s), got 0.1 s");
   EXPECT_EQ(only_error(json{{"controller", {{"z", {{"theta_g_bounds", {2, 1}}}}}}}),
             "/controller/z/theta_g_bounds: lower bound must be < upper bound, got [2, 1]");
   EXPECT_EQ(
       only_error(json{{"reference", {{"type", "waypoints"}, {"waypoints", {{{"t", 5.0}}, {{"t", 4.0}}}}}}}),
-      "/reference/waypoints/1/t: must be after the previous waypoint (5 s), got 4");
-  EXPECT_EQ(only_error(json{{"dt_plant", 1e-5}, {"dt_control", 1e-5}, {"duration", 3600}}),
-            "/duration: duration / dt_plant must be <= 1e8 plant steps, got 3.6e+08");
+      "/reference/waypoints/1/t: must be after the previous waypoint (5 s), got 4 s");
+  EXPECT_EQ(
+      only_error(json{{"dt_plant", 1e-5}, {"dt_control", 1e-5}, {"duration", 3600}}),
+      "/duration: duration / dt_plant must be <= 100000000 plant steps, got 360000000 (3600 s / 0.00001 s)");
   const ParseResult ok = parse_run_config(json{{"dt_plant", 0.0005}, {"dt_control", 0.002}});
   ASSERT_TRUE(ok.ok());
   EXPECT_EQ(ok.config->plant_steps_per_control(), 4);
@@ -205,18 +208,19 @@ TEST(RunConfigJsonTest, DrydenErrorsNameThePointer) {
   EXPECT_EQ(only_error(json{{"disturbances", {{"wind", "gale"}}}}),
             "/disturbances/wind: must be one of \"none\", \"paper\", \"constant\", \"dryden\", got \"gale\"");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"altitude", 2}}}}}}),
-            "/disturbances/dryden/altitude: must be in [3.048, 304.8], got 2");
+            "/disturbances/dryden/altitude: must be in [3.048, 304.8] m, got 2 m");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"altitude", 400}}}}}}),
-            "/disturbances/dryden/altitude: must be in [3.048, 304.8], got 400");
+            "/disturbances/dryden/altitude: must be in [3.048, 304.8] m, got 400 m");
   EXPECT_EQ(
       only_error(json{{"disturbances", {{"dryden", {{"intensity", "extreme"}}}}}}),
       "/disturbances/dryden/intensity: must be one of \"light\", \"moderate\", \"severe\", got \"extreme\"");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"w20", -1}}}}}}),
-            "/disturbances/dryden/w20: must be in [0, 50], got -1");
+            "/disturbances/dryden/w20: must be in [0, 50] m/s, got -1 m/s");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"drag", -0.1}}}}}}),
-            "/disturbances/dryden/drag: must be in [0, 100], got -0.1");
-  EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"direction", 7}}}}}}),
-            "/disturbances/dryden/direction: must be in [-6.283185307179586, 6.283185307179586], got 7");
+            "/disturbances/dryden/drag: must be in [0, 100] kg/s, got -0.1 kg/s");
+  EXPECT_EQ(
+      only_error(json{{"disturbances", {{"dryden", {{"direction", 7}}}}}}),
+      "/disturbances/dryden/direction: must be in [-6.283185307179586, 6.283185307179586] rad, got 7 rad");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"mean_wind", "yes"}}}}}}),
             "/disturbances/dryden/mean_wind: must be true or false, got \"yes\"");
   EXPECT_EQ(only_error(json{{"disturbances", {{"dryden", {{"sigma", 1}}}}}}),

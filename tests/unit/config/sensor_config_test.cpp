@@ -63,7 +63,9 @@ TEST(SensorConfigTest, RatesAndLatenciesMustBeWholeControlPeriods) {
 TEST(SensorConfigTest, NegativeNoiseIsRefused) {
   json d = ekf_on("imu_mocap");
   d["sensors"]["imu"] = {{"gyro_noise_density", -1e-4}};
-  EXPECT_EQ(error_of(d), "/sensors/imu/gyro_noise_density: must be in [0, 1000], got -1e-04");
+  EXPECT_EQ(
+      error_of(d),
+      "/sensors/imu/gyro_noise_density: must be in [0, 1000] rad/s/sqrt(Hz), got -0.0001 rad/s/sqrt(Hz)");
   d["sensors"]["imu"] = json::object();
   d["sensors"]["mocap"] = {{"position_std", -0.001}};
   EXPECT_EQ(error_of(d).substr(0, 29), "/sensors/mocap/position_std: ");

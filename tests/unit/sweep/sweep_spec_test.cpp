@@ -336,13 +336,14 @@ TEST(SweepSpecBadInputTest, AValueTheFieldRejectsNamesTheCaseAndTheValue) {
   PlanResult r = load_sweep(doc);
   ASSERT_EQ(r.errors.size(), 1u);  // once, not once per case and controller
   EXPECT_EQ(r.errors[0].pointer, "/grid/~1plant~1mass/2");
-  EXPECT_EQ(r.errors[0].detail, "case 2, controller 0 (pid): /plant/mass: must be in (0, 1000], got -1");
+  EXPECT_EQ(r.errors[0].detail,
+            "case 2, controller 0 (pid): /plant/mass: must be in (0, 1000] kg, got -1 kg");
   // Through a draw: the draw's pointer.
   doc.erase("grid");
   doc["random"] = {{"n", 3}, {"draws", {{"/plant/mass", {{"dist", "uniform"}, {"min", -2}, {"max", -1}}}}}};
   const FieldError d = first_error(doc);
   EXPECT_EQ(d.pointer, "/random/draws/~1plant~1mass");
-  EXPECT_NE(d.detail.find("case 0, controller 0 (pid): /plant/mass: must be in (0, 1000], got -1."),
+  EXPECT_NE(d.detail.find("case 0, controller 0 (pid): /plant/mass: must be in (0, 1000] kg, got -1."),
             std::string::npos)
       << d.detail;
   // A value of the wrong type.
@@ -459,7 +460,7 @@ TEST(SweepSpecBadInputTest, ErrorsInBaseAndControllersPointThere) {
   doc["base"]["plant"] = {{"mass", -1}};
   FieldError e = first_error(doc);
   EXPECT_EQ(e.pointer, "/base/plant/mass");
-  EXPECT_EQ(e.detail, "controller 0: /plant/mass: must be in (0, 1000], got -1");
+  EXPECT_EQ(e.detail, "controller 0: /plant/mass: must be in (0, 1000] kg, got -1 kg");
   doc = minimal();
   doc["controllers"] = {"pid", "pdi"};
   EXPECT_EQ(first_error(doc).pointer, "/controllers/1");
