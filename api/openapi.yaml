@@ -734,7 +734,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "the run's metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
+        "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
         "type": "object"
       },
       "NumberOrNull": {

@@ -166,7 +166,8 @@ int run_internals(const RunOptions& opts, const config::RunConfig& cfg) {
   }
   const long long total = std::llround(cfg.duration / cfg.dt_control);
   if (!(t >= 0.0 && t <= cfg.duration + 0.5 * cfg.dt_control) || total < 1)
-    return bad_config({"--at: must be in [0, " + std::to_string(cfg.duration) + "], the run's duration"});
+    return bad_config({"--at: must be in [0, " + config::shortest(cfg.duration) +
+                       "] s, the run's duration, got " + opts.internals_at});
   const long long step = std::min(engine::step_at(cfg, t), total - 1);
   const engine::Reflight r = engine::fly_to_step(cfg, step, *axis);
   if (!r.reached) {

@@ -1,6 +1,6 @@
 #pragma once
-/// The run configuration: every field of a run's JSON config (docs/config-reference.md), as typed structs.
-/// Defaults live in the initializers of these structs and of the sim/control structs they hold, nowhere else.
+/// The run configuration: every field of PRODUCT.md's JSON, as typed structs. Defaults live in
+/// the initializers of these structs and of the sim/control structs they hold, nowhere else.
 
 #include <array>
 #include <cstdint>

@@ -10,22 +10,13 @@
 #include <vector>
 
 #include "http/http_types.hpp"
+#include "http/problem.hpp"
 #include "service/outcome.hpp"
 
 namespace octosim::http {
 
 Response json_response(int status, const nlohmann::json& body);
-/// The 400 for a bad query parameter, every route's: type urn:octosim:problem:bad-parameter,
-/// detail "query parameter <name>: <why>", errors [{"parameter": name, "detail": why}].
-/// `why` says what is wanted and, where it helps, what was given ("must be an integer in
-/// [1, 1000], got \"x\"").
-Response query_problem(const std::string& name, const std::string& why);
-/// The same for a query string whose percent-escapes do not decode: names the first parameter
-/// (by its raw key) with a malformed escape. Call when parse_query(raw_query) gave nullopt.
-Response query_escape_problem(std::string_view raw_query);
-/// A value the client gave, for a message: a JSON string literal, cut after 64 bytes ("…").
-std::string quote_input(std::string_view given);
-/// The older name of query_problem.
+/// The older name of query_problem (http/problem.hpp).
 inline Response bad_param(const std::string& name, const std::string& why) {
   return query_problem(name, why);
 }

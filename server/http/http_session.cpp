@@ -5,7 +5,6 @@
 #include <boost/asio/write.hpp>
 
 #include "engine/internals.hpp"
-#include "http/api_support.hpp"
 #include "http/foxglove_protocol.hpp"
 #include "http/foxglove_session.hpp"
 #include "http/problem.hpp"

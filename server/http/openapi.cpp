@@ -54,7 +54,7 @@ constexpr const char* kSkeleton = R"json({
           "id": {"type": "string", "description": "the command id, for a refused command"}
         }
       },
-      "Metrics": {"type": "object", "description": "the run's metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor"},
+      "Metrics": {"type": "object", "description": "PRODUCT.md Metrics: rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor"},
       "Links": {
         "type": "object", "additionalProperties": false,
         "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}

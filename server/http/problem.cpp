@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "http/text_util.hpp"
+
 namespace octosim::http {
 
 const char* status_title(int status) {
@@ -79,6 +81,37 @@ Response problem(int status, std::string detail, std::string slug,
   // Invalid UTF-8 from a client (echoed in a detail) is replaced, never a throw.
   r.body = p.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
+}
+
+Response query_problem(const std::string& name, const std::string& why) {
+  const auto e = config::FieldError::of_parameter(name, why);
+  return problem(400, e.message(), "bad-parameter", {e});
+}
+
+std::string quote_input(std::string_view given) {
+  constexpr std::size_t kMax = 64;
+  std::string out;
+  append_json_string(out, given.substr(0, kMax));
+  if (given.size() > kMax) out.insert(out.size() - 1, "\u2026");
+  return out;
+}
+
+Response query_escape_problem(std::string_view raw_query) {
+  std::size_t start = 0;
+  while (start <= raw_query.size()) {
+    std::size_t amp = raw_query.find('&', start);
+    if (amp == std::string_view::npos) amp = raw_query.size();
+    const std::string_view part = raw_query.substr(start, amp - start);
+    const auto eq = part.find('=');
+    const std::string_view key = part.substr(0, eq);
+    if (!percent_decode(key, true))
+      return query_problem(std::string(key), "the name has a malformed percent-escape (%XX, XX hexadecimal)");
+    if (eq != std::string_view::npos && !percent_decode(part.substr(eq + 1), true))
+      return query_problem(*percent_decode(key, true),
+                           "the value has a malformed percent-escape (%XX, XX hexadecimal) or a %00");
+    start = amp + 1;
+  }
+  return query_problem("", "malformed percent-escape");
 }
 
 }  // namespace octosim::http

@@ -348,9 +348,7 @@ Problem not_reproduced(const std::string& why) {
 }
 
 std::string seconds(double t) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.17g s", t);
-  return buf;
+  return config::shortest(t) + " s";
 }
 
 }  // namespace

@@ -145,6 +145,19 @@ bad_query "/api/runs/$done_id/internals?axis=w&t=0.5" axis '"w"'
 bad_query "/api/runs/$done_id/internals?axis=x" t -
 bad_query "/api/runs/$done_id/internals?axis=x&t=noon" t '"noon"'
 bad_query "/api/runs/$done_id/internals?axis=x&t=1000" t -
+# numbers in messages: shortest round-trip with the unit, never %.17g or %f (finding 16)
+post_json /api/runs '{"scenario":"hover","duration":2.08}'
+short_id=$(jqb .id)
+wait_status "$short_id" completed
+bad_query "/api/runs/$short_id/internals?axis=x&t=1000" t "must be in [0, 2.08 s]"
+rc=0
+"$OCTOSIM" run --scenario hover --set duration=120 --internals x --at 500 >"$TMP/cli.out" 2>"$TMP/cli.err" || rc=$?
+check "run --at beyond the run exits 2 (got $rc)" [ "$rc" -eq 2 ]
+check "run --at beyond the run: the duration as 120 s" grep -q -- '--at: must be in \[0, 120\] s' "$TMP/cli.err"
+bad_config "a list given as an empty array where an object is wanted" '{"faults":[[]]}' "/faults/0"
+check "the detail says an empty array was given" jq -e '.errors[0].detail == "must be an object, got an empty array"' "$TMP/body"
+bad_config "a duration of 200000 s" '{"duration":200000}' "/duration"
+check "200000 printed as such, with its unit" jq -e '.errors[0].detail == "must be in (0, 3600] s, got 200000 s"' "$TMP/body"
 req GET "/api/runs/$done_id/stream?internals=sideways" -H 'Connection: Upgrade' -H 'Upgrade: websocket' \
   -H 'Sec-WebSocket-Version: 13' -H 'Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ=='
 expect_problem 400 "stream ?internals=sideways"
