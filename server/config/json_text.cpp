@@ -56,6 +56,10 @@ class OpenContainers {
 }  // namespace
 
 std::optional<FieldError> parse_json_text(std::string_view text, int max_depth, json& out) {
+  // Said as such, not as a syntax error at byte 1: an empty body or file is a payload lost on the
+  // way more often than a wish for every default, which {} says.
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return FieldError{"", "the JSON text is empty: send a JSON object ({} takes every default)"};
   OpenContainers open;
   try {
     // The callback sees every value's depth while parsing, so a deep document is refused

@@ -62,10 +62,8 @@ std::optional<Response> parse_body(const Request& req, json& doc) {
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     if (req.has_header("content-type") && !json_media)
       return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
-    // An empty body is a mistake more often than a wish for every default (a client that lost
-    // its payload); {} says the latter.
-    const std::string d = "the request body is empty: send a JSON object ({} takes every default)";
-    return problem(400, d, "empty-body", {config::FieldError{"", d}});
+    const auto err = config::parse_json_text(body, kMaxJsonDepth, doc).value();  // as for a file
+    return problem(400, err.detail, "empty-body", {err});
   }
   if (!json_media)
     return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");

@@ -186,6 +186,13 @@ post_json /api/runs '{}'
 expect 201 "{} still takes every default"
 check "{} is the default scenario" jq -e '.config.scenario == "paper_nominal" and .config.duration == 120' "$TMP/body"
 req POST "/api/runs/$(jqb .id)/cancel"
+# the command line: an empty config file is refused with the same words as an empty body
+: >"$TMP/empty.json"
+rc=0
+"$OCTOSIM" run "$TMP/empty.json" >"$TMP/cli.out" 2>"$TMP/cli.err" || rc=$?
+check "run with an empty file exits 2 (got $rc)" [ "$rc" -eq 2 ]
+post_json /api/runs ''
+check "an empty file and an empty body: the same detail" grep -qF -- "$(jqb .detail)" "$TMP/cli.err"
 # the command line: a config file and a --set value with a repeated key exit 2 naming it
 printf '{"plant": {"mass": 1.5, "mass": 2}}' >"$TMP/dup.json"
 rc=0

@@ -71,6 +71,16 @@ TEST(JsonTextTest, SyntaxDepthAndRangeStillReported) {
   EXPECT_EQ(doc, 42);
 }
 
+TEST(JsonTextTest, EmptyTextSaysSoAndHowToTakeTheDefaults) {
+  for (const std::string_view text : {"", " \n\t "}) {
+    json doc;
+    const auto err = parse(text, doc);
+    ASSERT_TRUE(err);
+    EXPECT_EQ(err->pointer, "");
+    EXPECT_EQ(err->detail, "the JSON text is empty: send a JSON object ({} takes every default)");
+  }
+}
+
 TEST(JsonTextTest, RunConfigTextRefusesDuplicates) {
   const ParseResult r = parse_run_config_text(R"({"plant": {"mass": 1.5, "mass": 2}})");
   ASSERT_FALSE(r.ok());
