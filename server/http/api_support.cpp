@@ -30,11 +30,6 @@ Response json_response(int status, const json& body) {
   return r;
 }
 
-Response bad_param(const std::string& name, const std::string& why) {
-  return problem(400, "query parameter " + name + ": " + why, "bad-parameter",
-                 {config::FieldError{"", name + ": " + why}});
-}
-
 Response problem_response(const service::Problem& p) {
   using service::Refusal;
   int status = 500;
@@ -63,26 +58,20 @@ Response problem_response(const service::Problem& p) {
 
 std::optional<Response> parse_body(const Request& req, json& doc) {
   std::string_view body = req.body;
+  const bool json_media = media_is_json(req.header("content-type"));
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    if (req.has_header("content-type") && !media_is_json(req.header("content-type")))
+    if (req.has_header("content-type") && !json_media)
       return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
-    doc = json::object();
-    return std::nullopt;
+    const auto err = config::parse_json_text(body, kMaxJsonDepth, doc).value();  // as for a file
+    return problem(400, err.detail, "empty-body", {err});
   }
-  if (!media_is_json(req.header("content-type")))
+  if (!json_media)
     return problem(415, "send the body as Content-Type: application/json", "unsupported-media-type");
   if (json_nesting_depth(body, kMaxJsonDepth) > kMaxJsonDepth)
     return problem(400, "JSON nesting deeper than " + std::to_string(kMaxJsonDepth), "invalid-json",
                    {config::FieldError{"", "JSON nesting deeper than " + std::to_string(kMaxJsonDepth)}});
-  try {
-    doc = json::parse(body.begin(), body.end());
-  } catch (const json::parse_error& e) {
-    const std::string d = "invalid JSON at byte " + std::to_string(e.byte);
-    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
-  } catch (const json::exception&) {
-    const std::string d = "invalid JSON: a number is out of range";
-    return problem(400, d, "invalid-json", {config::FieldError{"", d}});
-  }
+  if (auto err = config::parse_json_text(body, kMaxJsonDepth, doc))
+    return problem(400, err->pointer.empty() ? err->detail : err->message(), "invalid-json", {*err});
   return std::nullopt;
 }
 
