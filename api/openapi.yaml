@@ -734,7 +734,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s, cpu_time_s, realtime_factor",
+        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi",
         "type": "object"
       },
       "NumberOrNull": {
