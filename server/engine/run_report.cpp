@@ -78,10 +78,14 @@ namespace {
 void collect_metric_paths(const json& j, const std::string& prefix, std::vector<std::string>& out) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string p = prefix.empty() ? it.key() : prefix + "/" + it.key();
-    if (it->is_object())
+    if (it->is_object()) {
       collect_metric_paths(*it, p, out);
-    else if (it->is_number() || it->is_null())
+    } else if (it->is_array()) {  // a fixed-size figure ([lo, hi] bounds): each number by index
+      for (std::size_t i = 0; i < it->size(); ++i)
+        if ((*it)[i].is_number() || (*it)[i].is_null()) out.push_back(p + "/" + std::to_string(i));
+    } else if (it->is_number() || it->is_null()) {
       out.push_back(p);
+    }
   }
 }
 }  // namespace

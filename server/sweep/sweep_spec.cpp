@@ -1,5 +1,8 @@
 #include "sweep/sweep_spec.hpp"
 
+#include <charconv>
+#include <system_error>
+
 #include "engine/run_report.hpp"
 #include "store/run_repository.hpp"
 
@@ -79,10 +82,17 @@ std::optional<double> metric_value(const json& metrics, std::string_view path) {
     const std::size_t slash = path.find('/', start);
     const std::string key(
         path.substr(start, slash == std::string_view::npos ? std::string_view::npos : slash - start));
-    if (!node->is_object()) return std::nullopt;
-    auto it = node->find(key);
-    if (it == node->end()) return std::nullopt;
-    node = &*it;
+    if (node->is_array()) {  // an element of a fixed-size figure, by its index
+      std::size_t i = 0;
+      const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), i);
+      if (ec != std::errc{} || end != key.data() + key.size() || i >= node->size()) return std::nullopt;
+      node = &(*node)[i];
+    } else {
+      if (!node->is_object()) return std::nullopt;
+      auto it = node->find(key);
+      if (it == node->end()) return std::nullopt;
+      node = &*it;
+    }
     if (slash == std::string_view::npos) break;
     start = slash + 1;
   }

@@ -15,14 +15,22 @@ export function checkFileShape(tally, form, file, ref, start) {
   const scene = file.messages.get('/scene') ?? [];
   tally.check(form, '/tf: one message a row', tf.length === ref.rows.length, `${tf.length} messages, ${ref.rows.length} rows`);
   const ci = (c) => ref.columns.indexOf(c);
-  // /scene every kScenePeriod (0.1 s) of simulated time: at the first row, then at the first row
-  // at or after the last scene's t + 0.1 (export/foxglove_messages.cpp, with its 1e-9 slack).
+  // /scene at the scene rows: recorded row n is one when n is a multiple of
+  // round(kScenePeriod / row period), kScenePeriod = 0.1 s (export/foxglove_messages.hpp). Each has
+  // the vehicle, then the paths' piece since the last scene row (left out while it has fewer than
+  // 2 points, so the first scene row has the vehicle alone).
+  const period = ref.rows.length > 1 ? ref.rows[1][0] - ref.rows[0][0] : 0.1;
+  const every = Math.max(1, Math.round(0.1 / period));
   const want = [];
-  let next = -Infinity;
-  for (const r of ref.rows) if (r[0] >= next) { want.push(tNs(r[0])); next = r[0] + 0.1 * (1 - 1e-9); }
-  const got = scene.map((m) => m.logTime - start);
-  tally.check(form, '/scene: as many as one every 0.1 s', got.length === want.length, `${got.length} messages, expected ${want.length}`);
-  for (let i = 0; i < Math.min(got.length, want.length); i++) tally.value(form, `/scene message ${i}`, 'log time - start [ns]', got[i], want[i], '/scene period');
+  for (let n = 0; n < ref.rows.length; n += every) want.push(tNs(ref.rows[n][0]));
+  const perTime = new Map();
+  for (const m of scene) perTime.set(m.logTime - start, (perTime.get(m.logTime - start) ?? 0) + 1);
+  const got = [...perTime.keys()];
+  tally.check(form, '/scene: at every scene row (one each 0.1 s)', got.length === want.length, `${got.length} scene times, expected ${want.length}`);
+  for (let i = 0; i < Math.min(got.length, want.length); i++) {
+    tally.value(form, `/scene time ${i}`, 'log time - start [ns]', got[i], want[i], '/scene period');
+    tally.value(form, `/scene time ${i}`, 'messages (the vehicle, then the paths but at the first)', perTime.get(got[i]), i === 0 ? 1 : 2, '/scene period');
+  }
   const sceneTimes = new Set(scene.map((m) => m.logTime));
   for (let i = 0; i < Math.min(tf.length, ref.rows.length); i++) {
     const r = ref.rows[i];
