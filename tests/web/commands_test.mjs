@@ -295,14 +295,15 @@ await step('move to: blend and ψ in degrees sent, onTarget on the ack, then "st
   await page.fill('#c-sp-blend', '3');
   await tid('cmd-setpoint').click();
   const sp = await until('a setpoint event', async () => (await events('setpoint'))[0], 10000, 200);
-  check(sp.detail === 'x 0.5 m, y -0.5 m, z 1.5 m, psi 1.5708 rad over 3 s', `the run got it: ${sp.detail}`);
+  // The event quotes each number as the shortest text that reads back exactly: 90° is π/2 rad.
+  check(sp.detail === `x 0.5 m, y -0.5 m, z 1.5 m, psi ${Math.PI / 2} rad over 3 s`, `the run got it: ${sp.detail}`);
   const targets = await until('onTarget', () => page.evaluate(() => (window.targets.length ? window.targets : null)), 5000);
   check(JSON.stringify(targets) === '[{"x":0.5,"y":-0.5,"z":1.5}]', `onTarget(${JSON.stringify(targets)})`);
   await page.evaluate(() => window.cmds.setReference({ x: 0.5, y: -0.5, z: 1.5, psi: Math.PI / 2 }));
   await tid('cmd-preset-step').click();
   await until('a second setpoint', async () => (await events('setpoint')).length === 2, 10000, 200);
   const step2 = (await events('setpoint'))[1];
-  check(step2.detail === 'x 1.5 m, y -0.5 m, z 1.5 m, psi 1.5708 rad over 2 s', `"step x + 1 m": ${step2.detail}`);
+  check(step2.detail === `x 1.5 m, y -0.5 m, z 1.5 m, psi ${Math.PI / 2} rad over 2 s`, `"step x + 1 m": ${step2.detail}`);
 });
 
 await step('no live run: everything off, shortcuts not taken; a refusal with no field shows in cmd-result', async () => {

@@ -43,7 +43,7 @@ TEST(SweepSpecMessagesTest, CountsAreWholeNumbersNeverExponents) {
   doc["random"] = {{"n", 2.5}};
   EXPECT_EQ(first_error(doc).detail, "must be an integer, got 2.5");
   doc["random"] = {{"n", 1e300}};
-  EXPECT_EQ(first_error(doc).detail, "must be an integer of at most 2^53 in magnitude, got 1e+300");
+  EXPECT_EQ(first_error(doc).detail, "must be an integer of at most 2^53 in magnitude, got 1e300");
 }
 
 TEST(SweepSpecMessagesTest, WhatWasGotIsSaidPrecisely) {
