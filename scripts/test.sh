@@ -66,9 +66,11 @@ stage "sanitizer unit tests"
 (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --output-on-failure -j "$jobs" -L unit)
 
+# No PCH here: with it, GCC 12's -O2 TSan build reports -Warray-bounds and -Wstringop-overread
+# falsely inside std::string's concatenation (engine/command_json.cpp), which it does not without.
 stage "thread-sanitizer build (engine, run service)"
 OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
-  "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=ON \
+  "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=OFF \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
 stage "thread-sanitizer engine and run-service tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
