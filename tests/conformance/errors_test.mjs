@@ -15,7 +15,7 @@
 import { writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { Tally, setup } from './harness.mjs';
-import { Server, octosim } from './forms.mjs';
+import { octosim, withServer } from './forms.mjs';
 
 const ctx = setup('errors_test');
 const tally = new Tally('conformance.errors_test');
@@ -89,9 +89,7 @@ function compareError(rest, cli, file) {
   checkNumbers('CLI', 'stderr', c.detail);
 }
 
-let server;
-try {
-  server = await Server.start(ctx);
+await withServer(ctx, tally, async (server) => {
   const runsBefore = (await server.api('GET', '/api/runs?limit=100')).json?.runs?.length ?? 0;
   for (const [what, text] of BAD) {
     tally.scope = what;
@@ -174,11 +172,4 @@ try {
       errors.length > 0 && errors.every((e) => e.parameter === name || e.pointer === name), JSON.stringify(errors));
     checkNumbers('REST', p, r.json?.detail);
   }
-} catch (e) {
-  tally.crash('harness', e);
-} finally {
-  tally.scope = '';
-  if (server) await server.stop();
-  ctx.cleanup();
-}
-tally.finish();
+});

@@ -15,7 +15,7 @@
 import { writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { Tally, isTimingKey, setup, sleep } from './harness.mjs';
-import { Server, downloads, flyOnCli, flyOnServer, octosim, readMcap, tNs } from './forms.mjs';
+import { downloads, flyOnCli, flyOnServer, octosim, readMcap, tNs, withServer } from './forms.mjs';
 import { compareEvents, compareMetrics, compareTopics, jsonEvents, logEvents, metricAt, metricPaths } from './compare.mjs';
 import { checkMetricsMessage, compareServerEventsMetrics, serverForms } from './checks.mjs';
 import { SCENARIOS } from './scenarios.mjs';
@@ -218,9 +218,7 @@ async function flight(server, sc) {
   }
 }
 
-let server;
-try {
-  server = await Server.start(ctx);
+await withServer(ctx, tally, async (server) => {
   for (const sc of [...SCENARIOS, DIVERGED]) {
     tally.scope = sc.name;
     try {
@@ -229,11 +227,4 @@ try {
       tally.crash('harness', e);
     }
   }
-} catch (e) {
-  tally.crash('harness', e);
-} finally {
-  tally.scope = '';
-  if (server) await server.stop();
-  ctx.cleanup();
-}
-tally.finish();
+});

@@ -27,6 +27,25 @@ export async function call(base, method, p, body, { raw = false } = {}) {
   return { status: res.status, json, text, buf, headers: res.headers };
 }
 
+/**
+ * A test's body on a server of its own: a crash in it is tallied (the run goes on to its verdict),
+ * the server is stopped and the scratch folder removed whatever happened, then the tally's verdict.
+ */
+export async function withServer(ctx, tally, body) {
+  let server;
+  try {
+    server = await Server.start(ctx);
+    await body(server);
+  } catch (e) {
+    tally.crash('harness', e);
+  } finally {
+    tally.scope = '';
+    if (server) await server.stop();
+    ctx.cleanup();
+  }
+  tally.finish();
+}
+
 export class Server {
   static async start(ctx) {
     const s = new Server();

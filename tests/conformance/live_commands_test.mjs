@@ -10,16 +10,14 @@
 //     each event at or after the row that triggered the command.
 //   node live_commands_test.mjs <octosim binary> <source tree>
 import { Tally, setup } from './harness.mjs';
-import { Server, downloads, flyOnServer } from './forms.mjs';
+import { downloads, flyOnServer, withServer } from './forms.mjs';
 import { compareServerEventsMetrics, compareServerRows, serverForms } from './checks.mjs';
 import { LIVE } from './scenarios.mjs';
 
 const ctx = setup('live_commands_test');
 const tally = new Tally('conformance.live_commands_test');
 
-let server;
-try {
-  server = await Server.start(ctx);
+await withServer(ctx, tally, async (server) => {
   tally.scope = LIVE.name;
   const f = await flyOnServer(server, LIVE.config, { commands: LIVE.commands });
   tally.check('server', 'the run waited in the queue while its viewers attached', f.queuedAtAttach === 'queued', f.queuedAtAttach);
@@ -55,11 +53,4 @@ try {
       tally.value('Foxglove status', `${kind} status`, 'level (info)', st[0]?.level, 0, 'status level');
     }
   }
-} catch (e) {
-  tally.crash('harness', e);
-} finally {
-  tally.scope = '';
-  if (server) await server.stop();
-  ctx.cleanup();
-}
-tally.finish();
+});

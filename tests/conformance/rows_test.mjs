@@ -15,7 +15,7 @@
 // Events and metrics are events_metrics_test's; live commands live_commands_test's.
 //   node rows_test.mjs <octosim binary> <source tree>
 import { Tally, isTimingKey, setup } from './harness.mjs';
-import { Server, downloads, flyOnCli, flyOnServer, parseCsv, readMcap, tNs } from './forms.mjs';
+import { downloads, flyOnCli, flyOnServer, parseCsv, readMcap, tNs, withServer } from './forms.mjs';
 import { compareRowTopics, compareRows, compareTopicSets, compareTopics, relativeStamps } from './compare.mjs';
 import { compareSchemas, compareServerRows, serverForms } from './checks.mjs';
 import { SCENARIOS, THINNED } from './scenarios.mjs';
@@ -88,9 +88,7 @@ async function thinned(server) {
   }
 }
 
-let server;
-try {
-  server = await Server.start(ctx);
+await withServer(ctx, tally, async (server) => {
   for (const sc of [...SCENARIOS, THINNED]) {
     tally.scope = sc.name;
     try {
@@ -99,11 +97,4 @@ try {
       tally.crash('harness', e);
     }
   }
-} catch (e) {
-  tally.crash('harness', e);
-} finally {
-  tally.scope = '';
-  if (server) await server.stop();
-  ctx.cleanup();
-}
-tally.finish();
+});

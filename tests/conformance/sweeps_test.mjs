@@ -13,7 +13,7 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { Tally, setup, sleep } from './harness.mjs';
-import { Server, octosim } from './forms.mjs';
+import { octosim, withServer } from './forms.mjs';
 
 const ctx = setup('sweeps_test');
 const tally = new Tally('conformance.sweeps_test');
@@ -37,9 +37,7 @@ async function waitSweep(server, id) {
   throw new Error(`sweep ${id} never ended`);
 }
 
-let server;
-try {
-  server = await Server.start(ctx);
+await withServer(ctx, tally, async (server) => {
   const fileA = path.join(ctx.dir, 'a.json');
   const outA = path.join(ctx.dir, 'a');
   writeFileSync(fileA, JSON.stringify(spec('conformance a')));
@@ -113,11 +111,4 @@ try {
   const m = octosim(ctx, ['sweep', 'merge', outA, path.join(ctx.dir, 'b'), '--out', merged]);
   tally.check('sweep (CLI)', 'merge of two specs exits 2, naming both hashes', m.status === 2 && (m.stderr.match(/[0-9a-f]{16}/g) ?? []).length >= 2, `exit ${m.status}: ${m.stderr.trim()}`);
   tally.check('sweep (CLI)', 'and leaves no OUT/sweep.db', !existsSync(path.join(merged, 'sweep.db')));
-} catch (e) {
-  tally.crash('harness', e);
-} finally {
-  tally.scope = '';
-  if (server) await server.stop();
-  ctx.cleanup();
-}
-tally.finish();
+});
