@@ -121,7 +121,7 @@ json load_document(const RunOptions& o) {
   json doc = json::object();
   if (!o.config_path.empty()) {
     if (auto err = config::parse_json_text(read_text_file(o.config_path), 32, doc))
-      throw BadConfig{o.config_path + ": " + (err->pointer.empty() ? err->detail : err->message())};
+      throw BadConfig{o.config_path + ": " + err->message()};
     // The same words as the server's 400 for the same document: one parser says it.
     if (!doc.is_object())
       throw BadConfig{o.config_path + ": " + config::parse_run_config(doc).errors.front().message()};

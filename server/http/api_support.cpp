@@ -71,7 +71,7 @@ std::optional<Response> parse_body(const Request& req, json& doc) {
     return problem(400, "JSON nesting deeper than " + std::to_string(kMaxJsonDepth), "invalid-json",
                    {config::FieldError{"", "JSON nesting deeper than " + std::to_string(kMaxJsonDepth)}});
   if (auto err = config::parse_json_text(body, kMaxJsonDepth, doc))
-    return problem(400, err->pointer.empty() ? err->detail : err->message(), "invalid-json", {*err});
+    return problem(400, err->message(), "invalid-json", {*err});
   return std::nullopt;
 }
 

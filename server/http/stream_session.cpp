@@ -196,8 +196,7 @@ void StreamSession::handle_message(const std::string& text) {
   if (!ws_.got_text()) return send_error(json(nullptr), "messages must be JSON text");
   if (json_nesting_depth(text, 32) > 32) return send_error(json(nullptr), "JSON nesting deeper than 32");
   json doc;
-  if (auto err = config::parse_json_text(text, 32, doc))
-    return send_error(json(nullptr), err->pointer.empty() ? err->detail : err->message());
+  if (auto err = config::parse_json_text(text, 32, doc)) return send_error(json(nullptr), err->message());
   json id = nullptr;
   if (doc.is_object())
     if (auto it = doc.find("id"); it != doc.end() && (it->is_string() || it->is_number())) id = *it;
