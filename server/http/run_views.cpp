@@ -70,12 +70,18 @@ json event_json(const store::EventRecord& e) {
   return out;
 }
 
+json owner_json(const std::string& id, const std::string& name) {
+  if (id.empty()) return nullptr;
+  return {{"id", id}, {"name", name}};
+}
+
 json run_summary_json(const service::RunView& v) {
   const store::RunRecord& r = v.record;
   json out = {{"id", r.id},
               {"name", r.name},
               {"scenario", r.scenario},
               {"controller", r.controller},
+              {"owner", owner_json(r.owner_id, r.owner_name)},
               {"created_at", r.created_at},
               {"started_at", optional_json(r.started_at)},
               {"finished_at", optional_json(r.finished_at)},
@@ -94,6 +100,7 @@ json run_detail_json(const service::RunDetail& d) {
               {"name", r.name},
               {"scenario", r.scenario},
               {"controller", r.controller},
+              {"owner", owner_json(r.owner_id, r.owner_name)},
               {"config", r.config},
               {"metrics", r.metrics ? *r.metrics : json(nullptr)},
               {"error", optional_json(r.error)},

@@ -13,6 +13,8 @@ namespace octosim::http {
 
 nlohmann::json run_links(const std::string& id);
 nlohmann::json event_json(const store::EventRecord& e);
+/// A run's or a sweep's "owner": {"id", "name"} of the student who created it, or null.
+nlohmann::json owner_json(const std::string& id, const std::string& name);
 /// A run in a list: id, name, scenario, controller, times, status, headline metrics,
 /// event_counts ({"gust": 1, ...}: only the kinds it had).
 nlohmann::json run_summary_json(const service::RunView& run);

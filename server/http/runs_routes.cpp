@@ -43,16 +43,18 @@ void create_run(ApiContext& ctx, const Request& req, Done done) {
     for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
     return done(problem(400, detail, "invalid-config", parsed.errors));
   }
-  ctx.service.create(std::move(*parsed.config), [done](service::Outcome<service::CreatedRun> c) {
-    if (!c.ok()) return done(problem_response(c.problem()));
-    const std::string& id = c.value().id;
-    Response r = json_response(201, {{"id", id},
-                                     {"status", "queued"},
-                                     {"config", std::move(c.value().config)},
-                                     {"links", run_links(id)}});
-    r.set_header("Location", "/api/runs/" + id);
-    done(std::move(r));
-  });
+  ctx.service.create(
+      std::move(*parsed.config), service::Owner{}, [done](service::Outcome<service::CreatedRun> c) {
+        if (!c.ok()) return done(problem_response(c.problem()));
+        const std::string& id = c.value().id;
+        Response r = json_response(201, {{"id", id},
+                                         {"status", "queued"},
+                                         {"owner", owner_json(c.value().owner.id, c.value().owner.name)},
+                                         {"config", std::move(c.value().config)},
+                                         {"links", run_links(id)}});
+        r.set_header("Location", "/api/runs/" + id);
+        done(std::move(r));
+      });
 }
 
 void list_runs(ApiContext& ctx, const Request& req, Done done) {

@@ -1,5 +1,7 @@
 #include "http/sweep_views.hpp"
 
+#include "http/run_views.hpp"
+
 namespace octosim::http {
 
 using nlohmann::json;
@@ -47,6 +49,7 @@ json sweep_progress_json(const service::SweepProgressView& p) {
 json sweep_summary_json(const service::SweepView& v) {
   json j = sweep::to_json(v.record);
   j.erase("spec");
+  j["owner"] = owner_json(v.record.owner_id, v.record.owner_name);
   j["status"] = octosim::to_string(v.progress.status);
   j["progress"] = sweep_progress_json(v.progress);
   j["links"] = sweep_links(v.record.id);
@@ -55,6 +58,7 @@ json sweep_summary_json(const service::SweepView& v) {
 
 json sweep_detail_json(const service::SweepDetail& d) {
   json j = sweep::to_json(d.sweep.record);
+  j["owner"] = owner_json(d.sweep.record.owner_id, d.sweep.record.owner_name);
   j["status"] = octosim::to_string(d.sweep.progress.status);
   j["progress"] = sweep_progress_json(d.sweep.progress);
   if (d.plan) j = plan_parts(*d.plan, std::move(j));

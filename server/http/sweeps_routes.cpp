@@ -36,7 +36,7 @@ Response sweep_problem(const service::Problem& p) {
 void create_sweep(service::SweepService& sweeps, const Request& req, Done done) {
   json doc;
   if (auto err = parse_body(req, doc)) return done(std::move(*err));
-  sweeps.create(std::move(doc), [done](service::Outcome<service::CreatedSweep> c) {
+  sweeps.create(std::move(doc), service::Owner{}, [done](service::Outcome<service::CreatedSweep> c) {
     if (!c.ok()) return done(sweep_problem(c.problem()));
     const std::string& id = c.value().sweep.record.id;
     json body = sweep_summary_json(c.value().sweep);

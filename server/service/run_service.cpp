@@ -64,8 +64,8 @@ void RunService::run(F&& work) {
   });
 }
 
-void RunService::create(config::RunConfig cfg, Reply<CreatedRun> reply) {
-  run([this, cfg = std::move(cfg), reply = std::move(reply)] {
+void RunService::create(config::RunConfig cfg, Owner owner, Reply<CreatedRun> reply) {
+  run([this, cfg = std::move(cfg), owner = std::move(owner), reply = std::move(reply)] {
     if (!engine_.can_accept()) return reply(queue_full(options_.retry_after_s));
     CreatedRun created;
     try {
@@ -79,7 +79,10 @@ void RunService::create(config::RunConfig cfg, Reply<CreatedRun> reply) {
       rec.version = options_.version;
       rec.git_commit = options_.git_commit;
       rec.columns = engine::run_telemetry_columns(cfg);
+      rec.owner_id = owner.id;
+      rec.owner_name = owner.id.empty() ? std::string() : owner.name;
       created.id = rec.id;
+      created.owner = {rec.owner_id, rec.owner_name};
       // Committed before the answer, so a GET right after the 201 finds the run.
       store_.writer()
           .submit([rec = std::move(rec)](store::RunRepository& repo) { return repo.create_run(rec); })
@@ -98,6 +101,19 @@ void RunService::create(config::RunConfig cfg, Reply<CreatedRun> reply) {
     });
     if (sr == engine::SubmitResult::queue_full) return reply(queue_full(options_.retry_after_s));
     reply(Problem{Refusal::internal, "internal", "the run could not be started", {}, 0});
+  });
+}
+
+void RunService::owner(std::string id, Reply<Owner> reply) {
+  run([this, id = std::move(id), reply = std::move(reply)] {
+    std::optional<std::pair<std::string, std::string>> o;
+    try {
+      o = store_.readers().with([&](store::RunRepository& repo) { return repo.get_owner(id); });
+    } catch (const std::exception& e) {
+      return reply(internal(e));
+    }
+    if (!o) return reply(run_not_found());
+    reply(Owner{std::move(o->first), std::move(o->second)});
   });
 }
 

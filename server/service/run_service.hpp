@@ -23,6 +23,7 @@
 #include "engine/internals.hpp"
 #include "engine/run_manager.hpp"
 #include "service/outcome.hpp"
+#include "service/owner.hpp"
 #include "service/run_recorder.hpp"
 #include "store/store.hpp"
 
@@ -56,6 +57,7 @@ struct RunPage {
 struct CreatedRun {
   std::string id;
   nlohmann::json config;  // normalised
+  Owner owner;
 };
 
 /// A finished run's stream, read from the store: the record, its history thinned to
@@ -111,7 +113,13 @@ class RunService {
   RunService(const RunService&) = delete;
   RunService& operator=(const RunService&) = delete;
 
-  void create(config::RunConfig config, Reply<CreatedRun> reply);
+  /// `owner`: who the run is recorded as belonging to (empty: nobody).
+  void create(config::RunConfig config, Owner owner, Reply<CreatedRun> reply);
+  void create(config::RunConfig config, Reply<CreatedRun> reply) {
+    create(std::move(config), Owner{}, std::move(reply));
+  }
+  /// The run's owner as stored (empty: none); not_found when there is no such run.
+  void owner(std::string id, Reply<Owner> reply);
   void get(std::string id, Reply<RunDetail> reply);
   /// Records without their config, metrics as JSON text (RunRecord::metrics_text), with their
   /// event_counts (a live run's from the engine); a finished run for which query.id_only says

@@ -273,8 +273,8 @@ void SweepService::stop() {
   impl_->pool.join();
 }
 
-void SweepService::create(nlohmann::json doc, Reply<CreatedSweep> reply) {
-  impl_->run([this, doc = std::move(doc), reply = std::move(reply)] {
+void SweepService::create(nlohmann::json doc, Owner owner, Reply<CreatedSweep> reply) {
+  impl_->run([this, doc = std::move(doc), owner = std::move(owner), reply = std::move(reply)] {
     sweep::SweepLimits limits;
     limits.hard_max_cases = options_.max_cases;
     sweep::PlanResult loaded = sweep::load_sweep(doc, limits);
@@ -298,6 +298,8 @@ void SweepService::create(nlohmann::json doc, Reply<CreatedSweep> reply) {
     try {
       sweep::SweepRecord rec =
           sweep::new_sweep_record(*loaded.plan, {}, options_.version, options_.git_commit);
+      rec.owner_id = owner.id;
+      rec.owner_name = owner.id.empty() ? std::string() : owner.name;
       rec.id = impl_->write([rec](sweep::SweepRepository& repo) { return repo.create_sweep(rec); });
       CreatedSweep created;
       created.sweep.record =
@@ -422,6 +424,18 @@ void SweepService::flight(std::string id, std::int64_t case_index, std::string c
           return v;
         });
       });
+}
+
+void SweepService::owner(std::string id, Reply<Owner> reply) {
+  impl_->run([this, id = std::move(id), reply = std::move(reply)] {
+    try {
+      auto rec = impl_->read([&](sweep::SweepRepository& repo) { return repo.get_sweep(id); });
+      if (!rec) return reply(sweep_not_found());
+      reply(Owner{rec->owner_id, rec->owner_name});
+    } catch (const std::exception& e) {
+      reply(internal(e));
+    }
+  });
 }
 
 void SweepService::cancel(std::string id, Reply<RunStatus> reply) {

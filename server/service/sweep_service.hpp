@@ -27,6 +27,7 @@
 
 #include "engine/run_manager.hpp"
 #include "service/outcome.hpp"
+#include "service/owner.hpp"
 #include "service/sweep_progress.hpp"
 #include "store/store.hpp"
 #include "sweep/sweep_report.hpp"
@@ -103,7 +104,13 @@ class SweepService {
 
   /// Validates the spec (every flight, as a run config) and queues the sweep. Invalid: the
   /// fields (JSON Pointers into the spec) and why.
-  void create(nlohmann::json spec, Reply<CreatedSweep> reply);
+  /// `owner`: who the sweep is recorded as belonging to (empty: nobody).
+  void create(nlohmann::json spec, Owner owner, Reply<CreatedSweep> reply);
+  void create(nlohmann::json spec, Reply<CreatedSweep> reply) {
+    create(std::move(spec), Owner{}, std::move(reply));
+  }
+  /// The sweep's owner as stored (empty: none); not_found when there is no such sweep.
+  void owner(std::string id, Reply<Owner> reply);
   void list(Reply<std::vector<SweepView>> reply);
   /// With its aggregates when asked: the worst flights ranked by metric `worst_by` (one of the
   /// sweep's metrics; empty: its first; else an "invalid-parameter" Problem), `worst_n` of them.

@@ -43,6 +43,8 @@ struct RunRecord {
   std::string git_commit;
   std::string config_hash;           // computed from `config` by create_run when left empty
   std::vector<std::string> columns;  // the telemetry column names
+  std::string owner_id;              // the student who created it (students mode); "" = no owner
+  std::string owner_name;            // their name then; "" with no owner
   // Read-only, maintained by the store:
   std::optional<nlohmann::json> metrics;    // present once finished with metrics
   std::optional<std::string> metrics_text;  // instead, when listed with raw_metrics
@@ -99,10 +101,11 @@ struct TelemetryPosition {
 
 struct ListQuery {
   std::optional<RunStatus> status;
-  int limit = 50;            // clamped to [1, 1000]
-  std::string cursor;        // next_cursor of the previous page, "" for the first; else a run id
-  bool with_config = true;   // false: RunRecord::config left empty (a list does not show it)
-  bool raw_metrics = false;  // true: RunRecord::metrics_text holds the JSON text, metrics unparsed
+  std::optional<std::string> owner;  // only this owner's runs (RunRecord::owner_id)
+  int limit = 50;                    // clamped to [1, 1000]
+  std::string cursor;                // next_cursor of the previous page, "" for the first; else a run id
+  bool with_config = true;           // false: RunRecord::config left empty (a list does not show it)
+  bool raw_metrics = false;          // true: RunRecord::metrics_text holds the JSON text, metrics unparsed
   /// When set, a run for which it returns true (given its id and status) comes back with only
   /// those two: the caller already has the rest (a finished run's list entry never changes).
   std::function<bool(const RunRecord&)> id_only;

@@ -14,10 +14,10 @@ namespace octosim::store {
 namespace {
 
 // The columns read_run() expects, in its order. SQL below is assembled from constants only.
-#define OCTOSIM_RUN_COLUMNS                                                                       \
-  "r.id, r.name, r.scenario, r.controller, r.status, r.config_json, r.created_at, r.started_at, " \
-  "r.finished_at, r.progress, r.sim_time, r.error, r.version, r.git_commit, r.config_hash, "      \
-  "r.columns_json, r.telemetry_rows, r.telemetry_bytes, m.metrics_json "                          \
+#define OCTOSIM_RUN_COLUMNS                                                                        \
+  "r.id, r.name, r.scenario, r.controller, r.status, r.config_json, r.created_at, r.started_at, "  \
+  "r.finished_at, r.progress, r.sim_time, r.error, r.version, r.git_commit, r.config_hash, "       \
+  "r.columns_json, r.telemetry_rows, r.telemetry_bytes, m.metrics_json, r.owner_id, r.owner_name " \
   "FROM runs r LEFT JOIN metrics m ON m.run_id = r.id "
 
 constexpr const char* kGetRun = "SELECT " OCTOSIM_RUN_COLUMNS "WHERE r.id = ?1";
@@ -29,6 +29,14 @@ constexpr const char* kIdsAllAfter = "SELECT id, status FROM runs WHERE id < ?2 
 constexpr const char* kIdsStatus = "SELECT id, status FROM runs WHERE status = ?3 ORDER BY id DESC LIMIT ?1";
 constexpr const char* kIdsStatusAfter =
     "SELECT id, status FROM runs WHERE status = ?3 AND id < ?2 ORDER BY id DESC LIMIT ?1";
+// One owner's (runs_by_owner): ?4 the owner id.
+constexpr const char* kIdsOwner = "SELECT id, status FROM runs WHERE owner_id = ?4 ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsOwnerAfter =
+    "SELECT id, status FROM runs WHERE owner_id = ?4 AND id < ?2 ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsOwnerStatus =
+    "SELECT id, status FROM runs WHERE owner_id = ?4 AND status = ?3 ORDER BY id DESC LIMIT ?1";
+constexpr const char* kIdsOwnerStatusAfter =
+    "SELECT id, status FROM runs WHERE owner_id = ?4 AND status = ?3 AND id < ?2 ORDER BY id DESC LIMIT ?1";
 
 constexpr const char* kUnfinished = "('queued', 'running')";
 constexpr const char* kOldestFinished =
@@ -59,6 +67,8 @@ RunRecord read_run(const Statement& s, bool with_config = true, bool raw_metrics
   r.columns = nlohmann::json::parse(s.column_text(15)).get<std::vector<std::string>>();
   r.telemetry_rows = s.column_int(16);
   r.telemetry_bytes = s.column_int(17);
+  r.owner_id = s.column_text(19);
+  r.owner_name = s.column_text(20);
   if (auto m = s.column_text_or_null(18)) {
     if (raw_metrics)
       r.metrics_text = std::move(*m);
@@ -161,8 +171,8 @@ std::string RunRepository::create_run(RunRecord run) {
   Transaction tx(db_);
   Statement s = db_.prepare(
       "INSERT INTO runs (id, name, scenario, controller, status, config_json, created_at, started_at, "
-      "finished_at, progress, sim_time, error, version, git_commit, config_hash, columns_json) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16)");
+      "finished_at, progress, sim_time, error, version, git_commit, config_hash, columns_json, owner_id, "
+      "owner_name) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
   s.bind(1, run.id)
       .bind(2, run.name)
       .bind(3, run.scenario)
@@ -179,6 +189,8 @@ std::string RunRepository::create_run(RunRecord run) {
       .bind(14, run.git_commit)
       .bind(15, run.config_hash)
       .bind(16, nlohmann::json(run.columns).dump())
+      .bind(17, run.owner_id)
+      .bind(18, run.owner_name)
       .run();
   tx.commit();
   return run.id;
@@ -314,12 +326,22 @@ std::optional<RunStatus> RunRepository::get_status(const std::string& run_id) {
   return state->status;
 }
 
+std::optional<std::pair<std::string, std::string>> RunRepository::get_owner(const std::string& run_id) {
+  Statement s = db_.prepare("SELECT owner_id, owner_name FROM runs WHERE id = ?1");
+  s.bind(1, run_id);
+  if (!s.step()) return std::nullopt;
+  return std::pair{s.column_text(0), s.column_text(1)};
+}
+
 ListPage RunRepository::list_runs(const ListQuery& query) {
   const int limit = std::clamp(query.limit, 1, 1000);
   const bool after = !query.cursor.empty();
   if (after && !is_valid_run_id(query.cursor))
     throw std::invalid_argument("list_runs: the cursor is not a run id");
-  const char* sql = query.status ? (after ? kIdsStatusAfter : kIdsStatus) : (after ? kIdsAllAfter : kIdsAll);
+  const char* sql = query.owner ? (query.status ? (after ? kIdsOwnerStatusAfter : kIdsOwnerStatus)
+                                                : (after ? kIdsOwnerAfter : kIdsOwner))
+                                : (query.status ? (after ? kIdsStatusAfter : kIdsStatus)
+                                                : (after ? kIdsAllAfter : kIdsAll));
   ReadTransaction snapshot(db_);
   ListPage page;
   {
@@ -327,6 +349,7 @@ ListPage RunRepository::list_runs(const ListQuery& query) {
     s.bind(1, limit + 1);
     if (after) s.bind(2, query.cursor);
     if (query.status) s.bind(3, to_string(*query.status));
+    if (query.owner) s.bind(4, *query.owner);
     while (s.step()) {
       RunRecord r;
       r.id = s.column_text(0);

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "store/database.hpp"
@@ -68,6 +69,8 @@ class RunRepository {
 
   std::optional<RunRecord> get_run(const std::string& run_id);
   std::optional<RunStatus> get_status(const std::string& run_id);
+  /// The run's owner_id and owner_name ("" and "": none); nullopt when there is no such run.
+  std::optional<std::pair<std::string, std::string>> get_owner(const std::string& run_id);
   /// Newest first; cursor-based: pass the page's next_cursor to get the following page. Each run
   /// read whole (not id_only) comes with its event_counts, from one query for the page.
   /// Throws std::invalid_argument when the cursor is not one this store could have issued.

@@ -15,7 +15,8 @@ namespace {
 #define OCTOSIM_SWEEP_COLUMNS                                                                     \
   "s.id, s.name, s.spec_json, s.spec_hash, s.status, s.created_at, s.started_at, s.finished_at, " \
   "s.shard_index, s.shard_count, s.n_cases, s.n_flights, s.shard_flights, s.error, s.version, "   \
-  "s.git_commit, (SELECT COUNT(*) FROM sweep_flights f WHERE f.sweep_id = s.id) FROM sweeps s "
+  "s.git_commit, (SELECT COUNT(*) FROM sweep_flights f WHERE f.sweep_id = s.id), s.owner_id, "    \
+  "s.owner_name FROM sweeps s "
 
 constexpr const char* kGetSweep = "SELECT " OCTOSIM_SWEEP_COLUMNS "WHERE s.id = ?1";
 constexpr const char* kListSweeps = "SELECT " OCTOSIM_SWEEP_COLUMNS "ORDER BY s.id DESC";
@@ -53,6 +54,8 @@ SweepRecord read_sweep(const Statement& s) {
   r.version = s.column_text(14);
   r.git_commit = s.column_text(15);
   r.flights_recorded = s.column_int(16);
+  r.owner_id = s.column_text(17);
+  r.owner_name = s.column_text(18);
   return r;
 }
 
@@ -102,8 +105,8 @@ std::string SweepRepository::create_sweep(SweepRecord s) {
   store::Transaction tx(db_);
   Statement st = db_.prepare(
       "INSERT INTO sweeps (id, name, spec_json, spec_hash, status, created_at, started_at, finished_at, "
-      "shard_index, shard_count, n_cases, n_flights, shard_flights, error, version, git_commit) "
-      "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16)");
+      "shard_index, shard_count, n_cases, n_flights, shard_flights, error, version, git_commit, owner_id, "
+      "owner_name) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)");
   st.bind(1, s.id)
       .bind(2, s.name)
       .bind(3, s.spec.dump())
@@ -120,6 +123,8 @@ std::string SweepRepository::create_sweep(SweepRecord s) {
       .bind(14, s.error)
       .bind(15, s.version)
       .bind(16, s.git_commit)
+      .bind(17, s.owner_id)
+      .bind(18, s.owner_name)
       .run();
   tx.commit();
   return s.id;

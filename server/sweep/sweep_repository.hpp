@@ -46,6 +46,8 @@ struct SweepRecord {
   std::optional<std::string> error;
   std::string version;
   std::string git_commit;
+  std::string owner_id;    // the student who created it (students mode); "" = no owner
+  std::string owner_name;  // their name then
   // Read-only:
   std::int64_t flights_recorded = 0;
 };

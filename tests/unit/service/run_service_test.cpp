@@ -124,6 +124,44 @@ TEST_F(RunServiceTest, CreatedRunIsStoredAtOnceAndCompletes) {
   EXPECT_EQ(wait_finished(id), RunStatus::completed);
 }
 
+TEST_F(RunServiceTest, OwnerIsStoredWithTheRunAndListedByOwner) {
+  Wait<CreatedRun> w;
+  service_->create(short_hover(0.05), Owner{"0123456789abcdef0123456789abcdef", "Ada"}, w.cb());
+  auto c = w.get();
+  ASSERT_TRUE(c.ok());
+  EXPECT_EQ(c.value().owner.name, "Ada");
+  const std::string theirs = c.value().id;
+  const std::string nobodys = create(short_hover(0.05));
+  Wait<Owner> o;
+  service_->owner(theirs, o.cb());
+  auto owner = o.get();
+  ASSERT_TRUE(owner.ok());
+  EXPECT_EQ(owner.value().id, "0123456789abcdef0123456789abcdef");
+  EXPECT_EQ(owner.value().name, "Ada");
+  Wait<Owner> none;
+  service_->owner(nobodys, none.cb());
+  ASSERT_TRUE(none.get().ok());
+  Wait<Owner> missing;
+  service_->owner(store::new_run_id(), missing.cb());
+  EXPECT_EQ(missing.get().problem().kind, Refusal::not_found);
+  // The list of one owner's runs holds theirs only, with every status filter and cursor.
+  store::ListQuery q;
+  q.owner = "0123456789abcdef0123456789abcdef";
+  Wait<RunPage> page;
+  service_->list(q, page.cb());
+  auto p = page.get();
+  ASSERT_TRUE(p.ok());
+  ASSERT_EQ(p.value().runs.size(), 1u);
+  EXPECT_EQ(p.value().runs[0].record.id, theirs);
+  EXPECT_EQ(p.value().runs[0].record.owner_name, "Ada");
+  q.owner = "ffffffffffffffffffffffffffffffff";
+  Wait<RunPage> empty;
+  service_->list(q, empty.cb());
+  EXPECT_TRUE(empty.get().value().runs.empty());
+  wait_finished(theirs);
+  wait_finished(nobodys);
+}
+
 TEST_F(RunServiceTest, TelemetryPullsGiveTheStoredRowsBitForBit) {
   const std::string id = create(short_hover(2.0));
   ASSERT_EQ(wait_finished(id), RunStatus::completed);
