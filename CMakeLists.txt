@@ -130,9 +130,14 @@ octosim_layer(octosim_foxglove foxglove)
 target_link_libraries(octosim_foxglove PUBLIC octosim_service octosim_export nlohmann_json::nlohmann_json
                       Boost::headers Threads::Threads)
 
+# The students' signed identities (serve --students): HMAC-SHA-256 and random bytes from OpenSSL.
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+octosim_layer(octosim_identity identity)
+target_link_libraries(octosim_identity PUBLIC OpenSSL::Crypto nlohmann_json::nlohmann_json)
+
 find_package(ZLIB REQUIRED)
 octosim_layer(octosim_http http)
-target_link_libraries(octosim_http PUBLIC octosim_foxglove octosim_service octosim_export octosim_engine octosim_store ZLIB::ZLIB
+target_link_libraries(octosim_http PUBLIC octosim_foxglove octosim_service octosim_export octosim_engine octosim_store octosim_identity ZLIB::ZLIB
                       Boost::headers Threads::Threads)
 target_compile_definitions(octosim_http PUBLIC BOOST_BEAST_USE_STD_STRING_VIEW BOOST_ASIO_NO_DEPRECATED)
 

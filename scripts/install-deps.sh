@@ -12,8 +12,8 @@ profiles=("$@")
 [ ${#profiles[@]} -eq 0 ] && profiles=(all)
 
 build_pkgs=(g++ make cmake ccache git pkg-config libboost1.81-dev nlohmann-json3-dev libeigen3-dev
-  libsqlite3-dev libcli11-dev zlib1g-dev libzstd-dev)
-runtime_pkgs=(libsqlite3-0 zlib1g libzstd1 libstdc++6 ca-certificates curl)
+  libsqlite3-dev libcli11-dev zlib1g-dev libzstd-dev libssl-dev)
+runtime_pkgs=(libsqlite3-0 zlib1g libzstd1 libssl3 libstdc++6 ca-certificates curl)
 test_pkgs=(libgtest-dev libgmock-dev googletest libbenchmark-dev curl jq wrk sqlite3 chromium
   mmdebstrap iproute2 valgrind gnuplot-nox clang-format python3 python3-yaml
   slurmctld slurmd slurm-client munge)

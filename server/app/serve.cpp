@@ -14,8 +14,10 @@
 #include "http/openapi.hpp"
 #include "http/server.hpp"
 #include "http/stream_json.hpp"
+#include "identity/crypto.hpp"
 #include "service/run_recorder.hpp"
 #include "service/run_service.hpp"
+#include "store/server_keys.hpp"
 #include "store/store.hpp"
 
 namespace octosim::app {
@@ -46,6 +48,18 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   s->add_option("--token", o.api.token,
                 "secret: creating, changing and deleting need Authorization: Bearer SECRET")
       ->envname("OCTOSIM_TOKEN");
+  s->add_flag("--students", o.api.students,
+              "a lab class: each student names themself once and owns their runs (needs --token, the "
+              "teacher's)")
+      ->envname("OCTOSIM_STUDENTS");
+  s->add_option("--student-live-runs", o.api.student_live_runs,
+                "with --students: runs a student may have live (queued or flying) at once (0: no limit)")
+      ->envname("OCTOSIM_STUDENT_LIVE_RUNS")
+      ->check(CLI::Range(0, 10000));
+  s->add_option("--student-runs-per-minute", o.api.student_runs_per_minute,
+                "with --students: runs a student may create per minute (0: no limit)")
+      ->envname("OCTOSIM_STUDENT_RUNS_PER_MINUTE")
+      ->check(CLI::Range(0, 100000));
   s->add_option("--migrations", o.migrations,
                 "folder of the db/ migrations (default: found next to the binary)")
       ->envname("OCTOSIM_MIGRATIONS");
@@ -93,6 +107,12 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
     std::fprintf(stderr, "octosim: bad argument: --token must not contain whitespace\n");
     return kExitBadConfig;
   }
+  if (o.api.students && o.api.token.empty()) {
+    std::fprintf(stderr,
+                 "octosim: bad argument: --students needs --token (the teacher's secret: the teacher may "
+                 "do everything, students only what is theirs)\n");
+    return kExitBadConfig;
+  }
   store::StoreOptions so;
   so.migrations_dir = find_migrations(o);
   so.writer.retention.max_runs = o.max_runs;
@@ -128,6 +148,23 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   sweeps->start();
   http::ApiOptions ao = o.api;
   ao.web_root = o.web;
+  if (ao.students) {
+    try {
+      ao.student_key = store->writer()
+                           .submit([](store::RunRepository& repo) {
+                             return store::server_key(
+                                 repo.database(), "student-cookie", [] { return identity::random_bytes(32); },
+                                 store::unix_now());
+                           })
+                           .get();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "octosim: cannot read or make the students' key in %s: %s\n", o.db.c_str(),
+                   e.what());
+      sweeps->stop();
+      runs->shutdown();
+      return kExitFailure;
+    }
+  }
   http::ServerMetrics metrics;
   auto api = std::make_unique<http::Api>(ao, *service, metrics, OCTOSIM_VERSION, sweeps.get());
   auto server = std::make_unique<http::Server>(o.server, *api);

@@ -1,5 +1,6 @@
 #include "http/api.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <memory>
@@ -18,11 +19,10 @@ Response method_not_allowed(const std::string& allow) {
   return r;
 }
 
-bool constant_time_equal(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  unsigned char diff = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  return diff == 0;
+// In a lab class the per-address limit is a ceiling for a whole class behind one address (a
+// school's NAT): each student has their own limits (StudentLimits).
+double address_scale(const ApiOptions& o) {
+  return o.students ? std::max(1.0, o.students_per_address) : 1.0;
 }
 
 }  // namespace
@@ -70,20 +70,24 @@ std::size_t FinishedRunCache::bytes() const {
 Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metrics, std::string version,
          service::SweepService* sweeps)
     : options_(std::move(options)),
+      access_(options_),
       service_(service),
       metrics_(metrics),
-      limiter_(options_.run_rate, options_.run_burst),
+      limiter_(options_.run_rate * address_scale(options_), options_.run_burst * address_scale(options_)),
+      student_limits_(options_.student_live_runs, options_.student_runs_per_minute),
       files_(options_.web_root),
       openapi_text_(dump_json(openapi_document(version))),
       finished_(options_.finished_cache_bytes),
       summaries_(options_.summary_cache_bytes),
-      ctx_{options_, service_, metrics_, limiter_, finished_, summaries_, openapi_text_} {
+      ctx_{options_,        access_,   service_,   metrics_,     limiter_,
+           student_limits_, finished_, summaries_, openapi_text_} {
   add_meta_routes(router_, ctx_);
   add_run_routes(router_, ctx_);
   add_telemetry_routes(router_, ctx_);
   add_internals_routes(router_, ctx_);
   add_metrics_routes(router_, ctx_);
-  if (sweeps) add_sweep_routes(router_, *sweeps);
+  if (sweeps) add_sweep_routes(router_, ctx_, *sweeps);
+  add_session_routes(router_, ctx_);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {
     done(problem(426, "this is a WebSocket endpoint: send an Upgrade request", "upgrade-required"));
   });
@@ -92,29 +96,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
 Api::~Api() = default;
 
 bool Api::authorized(const Request& req) const {
-  if (options_.token.empty()) return true;
-  const std::string_view auth = req.header("authorization");
-  constexpr std::string_view kBearer = "Bearer ";
-  if (auth.size() > kBearer.size() && auth.substr(0, kBearer.size()) == kBearer)
-    return constant_time_equal(auth.substr(kBearer.size()), options_.token);
-  return false;
-}
-
-bool Api::origin_allowed(const Request& req) const {
-  if (!req.has_header("origin")) return true;
-  const std::string_view origin = req.header("origin");
-  const std::string_view host = req.header("host");
-  if (!host.empty() && (origin == "http://" + std::string(host) || origin == "https://" + std::string(host)))
-    return true;
-  return cors_origin(req).has_value();
-}
-
-std::optional<std::string> Api::cors_origin(const Request& req) const {
-  if (!req.has_header("origin")) return std::nullopt;
-  const std::string_view origin = req.header("origin");
-  for (const auto& o : options_.allow_origins)
-    if (o == origin || o == "*") return std::string(origin);
-  return std::nullopt;
+  return options_.token.empty() || access_.caller(req).teacher();
 }
 
 void Api::handle(const Request& req, Done done) {
@@ -146,11 +128,10 @@ void Api::handle(const Request& req, Done done) {
     return done(files_.serve(req));
   }
   const bool writes = m == "POST" || m == "DELETE" || m == "PUT" || m == "PATCH";
-  if (writes && !authorized(req)) {
-    Response r = problem(401, "this server needs Authorization: Bearer <token> to create, change or delete",
-                         "unauthorized");
-    r.set_header("WWW-Authenticate", "Bearer");
-    return done(std::move(r));
+  // POST and DELETE /api/session give and take an identity: they need none. In a lab class a
+  // student's writes reach the routes, which check what is theirs; the rest need the token.
+  if (writes && req.path != "/api/session") {
+    if (auto refused = access_.may_create(access_.caller(req))) return done(to_problem(*refused));
   }
   Router::Match match = router_.match(m, req.path);
   if (!match.handler) {

@@ -38,11 +38,11 @@ std::string session_id() {
 }  // namespace
 
 FoxgloveSession::FoxgloveSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id,
-                                 bool may_command, std::string subprotocol)
+                                 Caller caller, std::string subprotocol)
     : ws_(std::move(socket)),
       shared_(std::move(shared)),
       run_id_(std::move(run_id)),
-      may_command_(may_command),
+      caller_(std::move(caller)),
       subprotocol_(std::move(subprotocol)),
       poll_timer_(ws_.get_executor()) {}
 
@@ -404,9 +404,14 @@ void FoxgloveSession::publish(std::uint32_t client_channel, std::string_view pay
   if (it == client_channels_.end())
     return send_status(fg::StatusLevel::error, "channel " + std::to_string(client_channel) +
                                                    " was not advertised (advertise /commands first)");
-  if (!may_command_)
-    return send_status(fg::StatusLevel::error,
-                       "this server needs the token to send commands (connect with ?token=)");
+  const Access& access = shared_->api.access();
+  if (!access.needs_owner(caller_)) {
+    if (auto refused = access.may_change(caller_, nullptr, "run", "command"))
+      return send_status(fg::StatusLevel::error,
+                         access.mode() == AccessMode::token
+                             ? "this server needs the token to send commands (connect with ?token=)"
+                             : refused->detail + " (or connect with ?token=)");
+  }
   json doc = json::parse(payload, nullptr, false);
   if (!doc.is_object()) return send_status(fg::StatusLevel::error, "a command is a JSON object");
   engine::CommandParse parsed;
@@ -420,10 +425,41 @@ void FoxgloveSession::publish(std::uint32_t client_channel, std::string_view pay
     for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
     return send_status(fg::StatusLevel::error, detail.empty() ? "invalid command" : detail);
   }
-  std::weak_ptr<FoxgloveSession> weak = weak_from_this();
   const std::string run = it->second;
+  if (!access.needs_owner(caller_)) return send_command(run, std::move(*parsed.command));
+  if (auto o = owners_.find(run); o != owners_.end()) {
+    if (auto refused = access.may_change(caller_, &o->second, "run", "command"))
+      return send_status(fg::StatusLevel::error, "run " + run + ": " + refused->detail);
+    return send_command(run, std::move(*parsed.command));
+  }
+  auto& waiting = awaiting_owner_[run];
+  waiting.push_back(std::move(*parsed.command));
+  if (waiting.size() > 1) return;  // its owner is being looked up
+  std::weak_ptr<FoxgloveSession> weak = weak_from_this();
+  shared_->api.service().owner(run, [weak, run](service::Outcome<service::Owner> o) {
+    if (auto s = weak.lock())
+      net::post(s->ws_.get_executor(),
+                [s, run, o = std::move(o)]() mutable { s->on_owner(run, std::move(o)); });
+  });
+}
+
+void FoxgloveSession::on_owner(const std::string& run, service::Outcome<service::Owner> owner) {
+  auto node = awaiting_owner_.extract(run);
+  if (node.empty()) return;
+  if (!owner.ok()) return send_status(fg::StatusLevel::error, "run " + run + " is not live");
+  const service::Owner& o = owners_[run] = std::move(owner.value());
+  for (auto& command : node.mapped()) {
+    if (auto refused = shared_->api.access().may_change(caller_, &o, "run", "command"))
+      send_status(fg::StatusLevel::error, "run " + run + ": " + refused->detail);
+    else
+      send_command(run, std::move(command));
+  }
+}
+
+void FoxgloveSession::send_command(const std::string& run, engine::Command command) {
+  std::weak_ptr<FoxgloveSession> weak = weak_from_this();
   shared_->api.service().command(
-      run, std::move(*parsed.command), [weak, run](service::Outcome<engine::CommandReply> r) {
+      run, std::move(command), [weak, run](service::Outcome<engine::CommandReply> r) {
         auto s = weak.lock();
         if (!s) return;
         std::string text;

@@ -10,7 +10,8 @@
 /// The messages come from the run's FoxgloveFeed, shared with every other viewer of the run.
 /// Same rules as the dashboard stream: a bounded queue per client, the oldest MessageData
 /// dropped (and counted) when full, never slowing the run; Origin checked at the upgrade;
-/// commands only with the token when the server has one. Touched only on its strand.
+/// commands by the rules of http/access.hpp (with a token, only the teacher's; in a lab class,
+/// the run's owner's too). Touched only on its strand.
 
 #include <boost/asio/steady_timer.hpp>
 #include <deque>
@@ -20,6 +21,7 @@
 #include <set>
 #include <string>
 
+#include "engine/command.hpp"
 #include "foxglove/foxglove_feed.hpp"
 #include "foxglove/foxglove_protocol.hpp"
 #include "http/session_shared.hpp"
@@ -31,7 +33,7 @@ class FoxgloveSession : public ClosableSession,
                         public std::enable_shared_from_this<FoxgloveSession> {
  public:
   /// `run_id` empty: every live run. `subprotocol`: the one chosen from the client's offer.
-  FoxgloveSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, bool may_command,
+  FoxgloveSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, Caller caller,
                   std::string subprotocol);
   ~FoxgloveSession() override;
 
@@ -79,6 +81,8 @@ class FoxgloveSession : public ClosableSession,
   void handle_text(std::string_view text);
   void handle_binary(std::string_view bytes);
   void publish(std::uint32_t client_channel, std::string_view payload);
+  void send_command(const std::string& run, engine::Command command);
+  void on_owner(const std::string& run, service::Outcome<service::Owner> owner);
   void close(websocket::close_code code);
   void stop_following();
   std::string topic_prefix(const std::string& run_id) const;
@@ -86,7 +90,10 @@ class FoxgloveSession : public ClosableSession,
   websocket::stream<beast::tcp_stream> ws_;
   std::shared_ptr<Shared> shared_;
   const std::string run_id_;
-  const bool may_command_;
+  const Caller caller_;
+  // In a lab class a student's commands to a run wait for its owner, looked up once; in order.
+  std::map<std::string, service::Owner> owners_;
+  std::map<std::string, std::deque<engine::Command>> awaiting_owner_;
   const std::string subprotocol_;
   bhttp::request<bhttp::string_body> req_;
   beast::flat_buffer rbuf_;

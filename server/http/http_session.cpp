@@ -311,15 +311,15 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
     answered_ = true;
     return write(std::move(r));
   }
-  bool may_command = api.authorized(req);
   std::optional<control::Axis> internals;
   const auto q = parse_query(req.query);
   if (!q) {
     shared_->ws_slots.fetch_sub(1);
     return refuse_with(query_escape_problem(req.query));
   }
+  std::string query_token;  // ?token=: a WebSocket cannot always send an Authorization header
   for (const auto& [k, v] : *q) {
-    if (k == "token" && !api.options().token.empty() && v == api.options().token) may_command = true;
+    if (k == "token") query_token = v;
     if (k == "internals" && !foxglove && !v.empty()) {  // ?internals=x: that axis's internals from the start
       internals = engine::axis_from_name(v);
       if (!internals) {
@@ -331,12 +331,15 @@ void HttpSession::upgrade(bhttp::request<bhttp::string_body> msg) {
   }
   // Whether the run exists is the service's to say, off this thread: a run that does not is
   // refused with a 404 before the upgrade is accepted.
+  // Who may send commands is decided per command (a lab class's owners); who this is, now.
+  Caller caller = api.access().caller(req, query_token);
   shared_->api.metrics().count_request(101);
   beast::get_lowest_layer(stream_).expires_never();
   if (foxglove)
-    return std::make_shared<FoxgloveSession>(stream_.release_socket(), shared_, id, may_command, subprotocol)
+    return std::make_shared<FoxgloveSession>(stream_.release_socket(), shared_, id, std::move(caller),
+                                             subprotocol)
         ->run(std::move(msg));
-  std::make_shared<StreamSession>(stream_.release_socket(), shared_, id, may_command, internals)
+  std::make_shared<StreamSession>(stream_.release_socket(), shared_, id, std::move(caller), internals)
       ->run(std::move(msg));
 }
 

@@ -1,5 +1,7 @@
 // The runs resource: POST/GET /api/runs, GET/DELETE /api/runs/{id}, POST .../cancel,
 // POST .../commands, GET /api/compare.
+#include <algorithm>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <unordered_map>
@@ -12,6 +14,7 @@
 #include "http/run_views.hpp"
 #include "http/stream_json.hpp"
 #include "http/text_util.hpp"
+#include "identity/student_cookie.hpp"
 #include "store/run_id.hpp"
 
 namespace octosim::http {
@@ -24,6 +27,25 @@ constexpr std::size_t kMaxCompareIds = 20;
 
 Response no_such_run() {
   return problem(404, "no run with this id", "run-not-found");
+}
+
+/// Calls `then` when the caller may `action` the run (its owner or the teacher in a lab class;
+/// anyone in open mode; the teacher with a token), else answers 401, 403 or 404.
+void when_may_change(ApiContext& ctx, const Request& req, const std::string& id, const char* action,
+                     Done done, std::function<void(Done)> then) {
+  const Caller caller = ctx.access.caller(req);
+  if (!ctx.access.needs_owner(caller)) {
+    if (auto refused = ctx.access.may_change(caller, nullptr, "run", action))
+      return done(to_problem(*refused));
+    return then(std::move(done));
+  }
+  ctx.service.owner(id, [&ctx, caller, action, done = std::move(done),
+                         then = std::move(then)](service::Outcome<service::Owner> o) mutable {
+    if (!o.ok()) return done(problem_response(o.problem()));
+    if (auto refused = ctx.access.may_change(caller, &o.value(), "run", action))
+      return done(to_problem(*refused));
+    then(std::move(done));
+  });
 }
 
 void create_run(ApiContext& ctx, const Request& req, Done done) {
@@ -43,18 +65,39 @@ void create_run(ApiContext& ctx, const Request& req, Done done) {
     for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
     return done(problem(400, detail, "invalid-config", parsed.errors));
   }
-  ctx.service.create(
-      std::move(*parsed.config), service::Owner{}, [done](service::Outcome<service::CreatedRun> c) {
-        if (!c.ok()) return done(problem_response(c.problem()));
-        const std::string& id = c.value().id;
-        Response r = json_response(201, {{"id", id},
-                                         {"status", "queued"},
-                                         {"owner", owner_json(c.value().owner.id, c.value().owner.name)},
-                                         {"config", std::move(c.value().config)},
-                                         {"links", run_links(id)}});
-        r.set_header("Location", "/api/runs/" + id);
-        done(std::move(r));
-      });
+  const Caller caller = ctx.access.caller(req);
+  const bool limited = ctx.access.students() && caller.student();
+  if (limited) {
+    const auto live = ctx.service.live_ids();
+    const auto d = ctx.student_limits.reserve(caller.id, [&](const std::string& id) {
+      return std::find(live.begin(), live.end(), id) != live.end();
+    });
+    if (!d.allowed) {
+      Response r = problem(429, d.detail, "student-limit");
+      r.set_header("Retry-After", std::to_string(d.retry_after_s));
+      return done(std::move(r));
+    }
+  }
+  auto& limits = ctx.student_limits;
+  ctx.service.create(std::move(*parsed.config), caller.as_owner(),
+                     [&limits, limited, student = caller.id, done](service::Outcome<service::CreatedRun> c) {
+                       if (limited) {
+                         if (c.ok())
+                           limits.created(student, c.value().id);
+                         else
+                           limits.not_created(student);
+                       }
+                       if (!c.ok()) return done(problem_response(c.problem()));
+                       const std::string& id = c.value().id;
+                       Response r = json_response(
+                           201, {{"id", id},
+                                 {"status", "queued"},
+                                 {"owner", owner_json(c.value().owner.id, c.value().owner.name)},
+                                 {"config", std::move(c.value().config)},
+                                 {"links", run_links(id)}});
+                       r.set_header("Location", "/api/runs/" + id);
+                       done(std::move(r));
+                     });
 }
 
 void list_runs(ApiContext& ctx, const Request& req, Done done) {
@@ -79,6 +122,20 @@ void list_runs(ApiContext& ctx, const Request& req, Done done) {
     if (!c->empty() && !store::is_valid_run_id(*c))
       return done(query_problem("cursor", "is not a cursor of this server, got " + quote_input(*c)));
     lq.cursor = *c;
+  }
+  if (auto o = query_value(*q, "owner"); o && !o->empty()) {
+    if (*o == "me") {
+      const Caller caller = ctx.access.caller(req);
+      if (!caller.student())
+        return done(query_problem(
+            "owner", "me needs a student's identity (POST /api/session first); this request has none"));
+      lq.owner = caller.id;
+    } else if (identity::is_student_id(*o)) {
+      lq.owner = *o;
+    } else {
+      return done(
+          query_problem("owner", "must be me or a student id (32 hex digits), got " + quote_input(*o)));
+    }
   }
   // A finished run's entry never changes: it is written once and kept (bounded in bytes), and
   // the store reads only the id and status of those it has (the predicate takes their text).
@@ -220,16 +277,20 @@ void add_run_routes(Router& router, ApiContext& ctx) {
   router.add("GET", "/api/runs/{id}", for_run([&ctx](const std::string& id, const Request&, Done done) {
                get_run(ctx, id, std::move(done));
              }));
-  router.add("DELETE", "/api/runs/{id}", for_run([&ctx](const std::string& id, const Request&, Done done) {
-               delete_run(ctx, id, std::move(done));
+  router.add("DELETE", "/api/runs/{id}",
+             for_run([&ctx](const std::string& id, const Request& req, Done done) {
+               when_may_change(ctx, req, id, "delete", std::move(done),
+                               [&ctx, id](Done d) { delete_run(ctx, id, std::move(d)); });
              }));
   router.add("POST", "/api/runs/{id}/cancel",
-             for_run([&ctx](const std::string& id, const Request&, Done done) {
-               cancel_run(ctx, id, std::move(done));
+             for_run([&ctx](const std::string& id, const Request& req, Done done) {
+               when_may_change(ctx, req, id, "cancel", std::move(done),
+                               [&ctx, id](Done d) { cancel_run(ctx, id, std::move(d)); });
              }));
   router.add("POST", "/api/runs/{id}/commands",
              for_run([&ctx](const std::string& id, const Request& req, Done done) {
-               send_command(ctx, id, req, std::move(done));
+               when_may_change(ctx, req, id, "command", std::move(done),
+                               [&ctx, id, req](Done d) { send_command(ctx, id, req, std::move(d)); });
              }));
   router.add("GET", "/api/compare", [&ctx](const Request& req, const RouteParams&, Done done) {
     compare_runs(ctx, req, std::move(done));

@@ -32,11 +32,11 @@ class StreamSession::Viewer final : public engine::StreamSubscriber {
 };
 
 StreamSession::StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id,
-                             bool may_command, std::optional<control::Axis> internals)
+                             Caller caller, std::optional<control::Axis> internals)
     : ws_(std::move(socket)),
       shared_(std::move(shared)),
       run_id_(std::move(run_id)),
-      may_command_(may_command),
+      caller_(std::move(caller)),
       internals_at_connect_(internals) {}
 
 StreamSession::~StreamSession() {
@@ -203,7 +203,13 @@ void StreamSession::handle_message(const std::string& text) {
   if (doc.is_object() && doc.value("type", "") == "internals") return handle_internals(doc, id);
   if (!doc.is_object() || doc.value("type", "") != "command")
     return send_error(id, "expected {\"type\":\"command\", ...} or {\"type\":\"internals\", \"axis\": ...}");
-  if (!may_command_) return send_error(id, "this server needs the token to send commands (?token=)");
+  const Access& access = shared_->api.access();
+  if (!access.needs_owner(caller_)) {
+    if (auto refused = access.may_change(caller_, nullptr, "run", "command"))
+      return send_error(id, access.mode() == AccessMode::token
+                                ? "this server needs the token to send commands (?token=)"
+                                : refused->detail + " (or connect with ?token=)");
+  }
   engine::CommandParse parsed;
   try {
     parsed = engine::parse_command(doc, true);
@@ -215,9 +221,44 @@ void StreamSession::handle_message(const std::string& text) {
     for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
     return send_error(id, detail.empty() ? "invalid command" : detail);
   }
+  if (!access.needs_owner(caller_)) return send_command(id, std::move(*parsed.command));
+  if (owner_) {
+    if (auto refused = access.may_change(caller_, &*owner_, "run", "command"))
+      return send_error(id, refused->detail);
+    return send_command(id, std::move(*parsed.command));
+  }
+  awaiting_owner_.emplace_back(id, std::move(*parsed.command));
+  if (owner_lookup_) return;
+  owner_lookup_ = true;
+  std::weak_ptr<StreamSession> weak = weak_from_this();
+  shared_->api.service().owner(run_id_, [weak](service::Outcome<service::Owner> o) {
+    if (auto s = weak.lock())
+      net::post(s->ws_.get_executor(), [s, o = std::move(o)]() mutable { s->on_owner(std::move(o)); });
+  });
+}
+
+void StreamSession::on_owner(service::Outcome<service::Owner> owner) {
+  owner_lookup_ = false;
+  auto waiting = std::move(awaiting_owner_);
+  awaiting_owner_.clear();
+  if (!owner.ok()) {
+    for (auto& [id, command] : waiting) send_error(id, "the run is not live");
+    return;
+  }
+  owner_ = std::move(owner.value());
+  const Access& access = shared_->api.access();
+  for (auto& [id, command] : waiting) {
+    if (auto refused = access.may_change(caller_, &*owner_, "run", "command"))
+      send_error(id, refused->detail);
+    else
+      send_command(id, std::move(command));
+  }
+}
+
+void StreamSession::send_command(const json& id, engine::Command command) {
   std::weak_ptr<StreamSession> weak = weak_from_this();
   shared_->api.service().command(
-      run_id_, std::move(*parsed.command), [weak, id](service::Outcome<engine::CommandReply> r) {
+      run_id_, std::move(command), [weak, id](service::Outcome<engine::CommandReply> r) {
         auto s = weak.lock();
         if (!s) return;
         if (!r.ok()) return s->post_error(id, "the run is not live");

@@ -21,7 +21,8 @@ namespace octosim::http {
 class StreamSession : public ClosableSession, public std::enable_shared_from_this<StreamSession> {
  public:
   /// `internals`: the axis `?internals=` asked for at connect, if any.
-  StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, bool may_command,
+  /// `caller`: who opened it (the token's teacher, a student, nobody), for the commands.
+  StreamSession(tcp::socket&& socket, std::shared_ptr<Shared> shared, std::string run_id, Caller caller,
                 std::optional<control::Axis> internals = std::nullopt);
   ~StreamSession() override;
 
@@ -44,6 +45,8 @@ class StreamSession : public ClosableSession, public std::enable_shared_from_thi
   void on_read(beast::error_code ec, std::size_t);
   void handle_message(const std::string& text);
   void handle_internals(const nlohmann::json& doc, const nlohmann::json& id);
+  void send_command(const nlohmann::json& id, engine::Command command);
+  void on_owner(service::Outcome<service::Owner> owner);
   void send_error(const nlohmann::json& id, const std::string& detail);
   void post_error(const nlohmann::json& id, const std::string& detail);  // from any thread
   void unsubscribe();
@@ -52,7 +55,11 @@ class StreamSession : public ClosableSession, public std::enable_shared_from_thi
   websocket::stream<beast::tcp_stream> ws_;
   std::shared_ptr<Shared> shared_;
   std::string run_id_;
-  bool may_command_;
+  Caller caller_;
+  // In a lab class a student's commands wait for the run's owner, looked up once; in order.
+  std::optional<service::Owner> owner_;
+  bool owner_lookup_ = false;
+  std::deque<std::pair<nlohmann::json, engine::Command>> awaiting_owner_;
   std::optional<control::Axis> internals_at_connect_;
   bhttp::request<bhttp::string_body> req_;
   beast::flat_buffer rbuf_;

@@ -1,6 +1,7 @@
 // The sweeps resource: POST/GET /api/sweeps, POST /api/sweeps/import, GET/DELETE
 // /api/sweeps/{id}, POST .../cancel, GET .../cases, .../cases/{case}/{controller},
 // .../results.csv, .../progress (server-sent events).
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -33,18 +34,38 @@ Response sweep_problem(const service::Problem& p) {
   return problem_response(p);
 }
 
-void create_sweep(service::SweepService& sweeps, const Request& req, Done done) {
+/// Calls `then` when the caller may `action` the sweep (its owner or the teacher in a lab
+/// class; anyone in open mode; the teacher with a token), else answers 401, 403 or 404.
+void when_may_change(ApiContext& ctx, service::SweepService& sweeps, const Request& req,
+                     const std::string& id, const char* action, Done done, std::function<void(Done)> then) {
+  const Caller caller = ctx.access.caller(req);
+  if (!ctx.access.needs_owner(caller)) {
+    if (auto refused = ctx.access.may_change(caller, nullptr, "sweep", action))
+      return done(to_problem(*refused));
+    return then(std::move(done));
+  }
+  sweeps.owner(id, [&ctx, caller, action, done = std::move(done),
+                    then = std::move(then)](service::Outcome<service::Owner> o) mutable {
+    if (!o.ok()) return done(sweep_problem(o.problem()));
+    if (auto refused = ctx.access.may_change(caller, &o.value(), "sweep", action))
+      return done(to_problem(*refused));
+    then(std::move(done));
+  });
+}
+
+void create_sweep(ApiContext& ctx, service::SweepService& sweeps, const Request& req, Done done) {
   json doc;
   if (auto err = parse_body(req, doc)) return done(std::move(*err));
-  sweeps.create(std::move(doc), service::Owner{}, [done](service::Outcome<service::CreatedSweep> c) {
-    if (!c.ok()) return done(sweep_problem(c.problem()));
-    const std::string& id = c.value().sweep.record.id;
-    json body = sweep_summary_json(c.value().sweep);
-    body["spec"] = c.value().sweep.record.spec;
-    Response r = json_response(202, body);
-    r.set_header("Location", "/api/sweeps/" + id);
-    done(std::move(r));
-  });
+  sweeps.create(std::move(doc), ctx.access.caller(req).as_owner(),
+                [done](service::Outcome<service::CreatedSweep> c) {
+                  if (!c.ok()) return done(sweep_problem(c.problem()));
+                  const std::string& id = c.value().sweep.record.id;
+                  json body = sweep_summary_json(c.value().sweep);
+                  body["spec"] = c.value().sweep.record.spec;
+                  Response r = json_response(202, body);
+                  r.set_header("Location", "/api/sweeps/" + id);
+                  done(std::move(r));
+                });
 }
 
 void import_sweep(service::SweepService& sweeps, const Request& req, Done done) {
@@ -190,9 +211,9 @@ Handler for_sweep(F f) {
 
 }  // namespace
 
-void add_sweep_routes(Router& router, service::SweepService& sweeps) {
-  router.add("POST", "/api/sweeps", [&sweeps](const Request& req, const RouteParams&, Done done) {
-    create_sweep(sweeps, req, std::move(done));
+void add_sweep_routes(Router& router, ApiContext& ctx, service::SweepService& sweeps) {
+  router.add("POST", "/api/sweeps", [&ctx, &sweeps](const Request& req, const RouteParams&, Done done) {
+    create_sweep(ctx, sweeps, req, std::move(done));
   });
   router.add("GET", "/api/sweeps", [&sweeps](const Request&, const RouteParams&, Done done) {
     sweeps.list([done](service::Outcome<std::vector<service::SweepView>> l) {
@@ -202,21 +223,29 @@ void add_sweep_routes(Router& router, service::SweepService& sweeps) {
       done(json_response(200, {{"sweeps", std::move(out)}}));
     });
   });
-  router.add("POST", "/api/sweeps/import", [&sweeps](const Request& req, const RouteParams&, Done done) {
-    import_sweep(sweeps, req, std::move(done));
-  });
+  router.add(
+      "POST", "/api/sweeps/import", [&ctx, &sweeps](const Request& req, const RouteParams&, Done done) {
+        // An imported sweep has no owner: in a lab class it is the teacher's to bring in.
+        if (ctx.access.students() && !ctx.access.caller(req).teacher())
+          return done(problem(403, "in a lab class only the teacher may import a sweep file", "not-owner"));
+        import_sweep(sweeps, req, std::move(done));
+      });
   router.add("GET", "/api/sweeps/{id}",
              for_sweep([&sweeps](const std::string& id, const Request& req, const RouteParams&, Done done) {
                get_sweep(sweeps, id, req, std::move(done));
              }));
-  router.add("DELETE", "/api/sweeps/{id}",
-             for_sweep([&sweeps](const std::string& id, const Request&, const RouteParams&, Done done) {
-               delete_sweep(sweeps, id, std::move(done));
-             }));
-  router.add("POST", "/api/sweeps/{id}/cancel",
-             for_sweep([&sweeps](const std::string& id, const Request&, const RouteParams&, Done done) {
-               cancel_sweep(sweeps, id, std::move(done));
-             }));
+  router.add(
+      "DELETE", "/api/sweeps/{id}",
+      for_sweep([&ctx, &sweeps](const std::string& id, const Request& req, const RouteParams&, Done done) {
+        when_may_change(ctx, sweeps, req, id, "delete", std::move(done),
+                        [&sweeps, id](Done d) { delete_sweep(sweeps, id, std::move(d)); });
+      }));
+  router.add(
+      "POST", "/api/sweeps/{id}/cancel",
+      for_sweep([&ctx, &sweeps](const std::string& id, const Request& req, const RouteParams&, Done done) {
+        when_may_change(ctx, sweeps, req, id, "cancel", std::move(done),
+                        [&sweeps, id](Done d) { cancel_sweep(sweeps, id, std::move(d)); });
+      }));
   router.add("GET", "/api/sweeps/{id}/cases",
              for_sweep([&sweeps](const std::string& id, const Request& req, const RouteParams&, Done done) {
                list_cases(sweeps, id, req, std::move(done));
