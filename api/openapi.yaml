@@ -744,6 +744,27 @@
           "null"
         ]
       },
+      "Owner": {
+        "additionalProperties": false,
+        "description": "the student who created it (serve --students), by the id and the name of their identity then; null for no owner: the teacher's, or a server not in students mode",
+        "properties": {
+          "id": {
+            "$ref": "#/components/schemas/StudentId"
+          },
+          "name": {
+            "minLength": 1,
+            "type": "string"
+          }
+        },
+        "required": [
+          "id",
+          "name"
+        ],
+        "type": [
+          "object",
+          "null"
+        ]
+      },
       "Problem": {
         "properties": {
           "detail": {
@@ -920,6 +941,9 @@
           },
           "name": {
             "type": "string"
+          },
+          "owner": {
+            "$ref": "#/components/schemas/Owner"
           },
           "pace": {
             "type": "number"
@@ -3387,6 +3411,9 @@
           "links": {
             "$ref": "#/components/schemas/Links"
           },
+          "owner": {
+            "$ref": "#/components/schemas/Owner"
+          },
           "status": {
             "const": "queued"
           }
@@ -3395,7 +3422,8 @@
           "id",
           "status",
           "config",
-          "links"
+          "links",
+          "owner"
         ],
         "type": "object"
       },
@@ -3460,6 +3488,9 @@
           },
           "name": {
             "type": "string"
+          },
+          "owner": {
+            "$ref": "#/components/schemas/Owner"
           },
           "paused": {
             "type": "boolean"
@@ -3641,6 +3672,78 @@
           }
         ]
       },
+      "Session": {
+        "additionalProperties": false,
+        "properties": {
+          "identity": {
+            "description": "who the request comes from: a student (their octosim_student cookie, students mode only), the teacher (Authorization: Bearer <token>), or null",
+            "oneOf": [
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "id": {
+                    "$ref": "#/components/schemas/StudentId"
+                  },
+                  "kind": {
+                    "const": "student"
+                  },
+                  "name": {
+                    "type": "string"
+                  }
+                },
+                "required": [
+                  "kind",
+                  "id",
+                  "name"
+                ],
+                "type": "object"
+              },
+              {
+                "additionalProperties": false,
+                "properties": {
+                  "kind": {
+                    "const": "teacher"
+                  }
+                },
+                "required": [
+                  "kind"
+                ],
+                "type": "object"
+              },
+              {
+                "type": "null"
+              }
+            ]
+          },
+          "mode": {
+            "description": "open: everyone may do everything; token: only the teacher (the token) writes; students: a lab class, each student owns their runs",
+            "enum": [
+              "open",
+              "token",
+              "students"
+            ],
+            "type": "string"
+          }
+        },
+        "required": [
+          "mode",
+          "identity"
+        ],
+        "type": "object"
+      },
+      "SessionRequest": {
+        "additionalProperties": false,
+        "properties": {
+          "name": {
+            "description": "1 to 40 characters after trimming white space, no control characters",
+            "type": "string"
+          }
+        },
+        "required": [
+          "name"
+        ],
+        "type": "object"
+      },
       "Sets7": {
         "items": {
           "$ref": "#/components/schemas/NumberOrNull"
@@ -3659,6 +3762,11 @@
           "failed",
           "interrupted"
         ],
+        "type": "string"
+      },
+      "StudentId": {
+        "description": "128 random bits, hex",
+        "pattern": "^[0-9a-f]{32}$",
         "type": "string"
       },
       "Sweep": {
@@ -3941,6 +4049,9 @@
           "name": {
             "type": "string"
           },
+          "owner": {
+            "$ref": "#/components/schemas/Owner"
+          },
           "progress": {
             "$ref": "#/components/schemas/SweepProgress"
           },
@@ -4125,11 +4236,17 @@
       "bearer": {
         "scheme": "bearer",
         "type": "http"
+      },
+      "student": {
+        "description": "a student's identity in a lab class (POST /api/session)",
+        "in": "cookie",
+        "name": "octosim_student",
+        "type": "apiKey"
       }
     }
   },
   "info": {
-    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field of a body as a JSON Pointer, or [{parameter, detail}] naming a bad query parameter (problem type urn:octosim:problem:bad-parameter). With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage).",
+    "description": "Errors are application/problem+json (RFC 9457) with errors: [{pointer, detail}] naming each bad field of a body as a JSON Pointer, or [{parameter, detail}] naming a bad query parameter (problem type urn:octosim:problem:bad-parameter). With --token, POST and DELETE need Authorization: Bearer <token>. Live runs stream over the WebSocket /api/runs/{id}/stream (messages: components.schemas.ServerMessage, ClientMessage). With --students (a lab class, with --token as the teacher's), a student's identity is the octosim_student cookie from POST /api/session: students create runs and sweeps, which are theirs, and only their owner or the teacher may command, cancel or delete them (403 not-owner); per-student limits answer 429 with Retry-After.",
     "summary": "A coaxial octorotor flown by an interval type-2 fuzzy adaptive controller, simulated on a server.",
     "title": "octosim",
     "version": "0.1.0"
@@ -4200,7 +4317,7 @@
     },
     "/api/foxglove": {
       "get": {
-        "description": "As /api/runs/{id}/foxglove, for every run queued or flying: its topics prefixed /runs/{id} and its frames {id}/base_link under one world, advertised when the run appears and unadvertised when it ends, so a viewer stays connected while runs come and go. No time capability (each run has its own clock); commands on /runs/{id}/commands.",
+        "description": "As /api/runs/{id}/foxglove, for every run queued or flying: its topics prefixed /runs/{id} and its frames {id}/base_link under one world, advertised when the run appears and unadvertised when it ends, so a viewer stays connected while runs come and go. No time capability (each run has its own clock); commands on /runs/{id}/commands. With --students, a student's socket (their cookie at the upgrade) may command the runs they own; a command to another's is answered with an error naming its owner.",
         "operationId": "openFoxgloveAll",
         "parameters": [
           {
@@ -4243,6 +4360,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "WebSocket upgrade: every live run on the Foxglove WebSocket protocol, each under /runs/{id}/"
@@ -4313,6 +4433,14 @@
             "description": "next_cursor of the previous page, as given; a cursor the server did not issue is answered 400 naming cursor",
             "in": "query",
             "name": "cursor",
+            "schema": {
+              "type": "string"
+            }
+          },
+          {
+            "description": "only this student's runs: their id, or me (the caller's own, which needs a student identity); anything else is a 400 naming owner",
+            "in": "query",
+            "name": "owner",
             "schema": {
               "type": "string"
             }
@@ -4395,6 +4523,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "validate a config and queue a run"
@@ -4408,6 +4539,9 @@
             "description": "deleted"
           },
           "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "403": {
             "$ref": "#/components/responses/Problem"
           },
           "404": {
@@ -4424,6 +4558,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "remove a finished run and its data"
@@ -4472,6 +4609,9 @@
           "401": {
             "$ref": "#/components/responses/Problem"
           },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
           "404": {
             "$ref": "#/components/responses/Problem"
           },
@@ -4486,6 +4626,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "stop a queued or running run"
@@ -4526,6 +4669,9 @@
           "401": {
             "$ref": "#/components/responses/Problem"
           },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
           "404": {
             "$ref": "#/components/responses/Problem"
           },
@@ -4549,6 +4695,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "a live command to a queued or running run (the WebSocket's command message)"
@@ -4556,7 +4705,7 @@
     },
     "/api/runs/{id}/foxglove": {
       "get": {
-        "description": "Subprotocol foxglove.sdk.v1 or foxglove.websocket.v1 (the first offered is chosen; any other is a 400). serverInfo (capabilities time, clientPublish), advertise of the MCAP export's topics (/tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events, /metrics; JSON with JSON Schemas), subscribe/unsubscribe, binary MessageData (log time = the run's start + t, ns) and Time. Commands published on a client channel /commands (JSON, as POST /api/runs/{id}/commands) need the token when the server has one. A finished run is a 409 (open its MCAP file instead).",
+        "description": "Subprotocol foxglove.sdk.v1 or foxglove.websocket.v1 (the first offered is chosen; any other is a 400). serverInfo (capabilities time, clientPublish), advertise of the MCAP export's topics (/tf, /scene, /state, /reference, /thrusts, /disturbance, /plant, /controller, /events, /metrics; JSON with JSON Schemas), subscribe/unsubscribe, binary MessageData (log time = the run's start + t, ns) and Time. Commands published on a client channel /commands (JSON, as POST /api/runs/{id}/commands) need the token when the server has one. A finished run is a 409 (open its MCAP file instead). With --students, a student's socket (their cookie at the upgrade) may command the runs they own; a command to another's is answered with an error naming its owner.",
         "operationId": "openFoxglove",
         "parameters": [
           {
@@ -4605,6 +4754,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "WebSocket upgrade: the live run on the Foxglove WebSocket protocol (Foxglove, Lichtblick, PlotJuggler)"
@@ -4690,7 +4842,7 @@
     },
     "/api/runs/{id}/stream": {
       "get": {
-        "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>.",
+        "description": "Anyone may watch. With --token, the socket may send commands only when the upgrade carries Authorization: Bearer <token> or ?token=<token>. With --students, a student's socket (their cookie at the upgrade) may command the runs they own; a command to another's is answered with an error naming its owner.",
         "operationId": "openStream",
         "parameters": [
           {
@@ -4747,6 +4899,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "WebSocket upgrade: hello, frames, events, acks, internals, end (ServerMessage); accepts ClientMessage"
@@ -4911,6 +5066,121 @@
         "summary": "the presets with their full configs"
       }
     },
+    "/api/session": {
+      "delete": {
+        "operationId": "deleteSession",
+        "responses": {
+          "204": {
+            "description": "cleared",
+            "headers": {
+              "Set-Cookie": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "forget this browser's identity (the cookie is cleared; its runs stay its owner's)"
+      },
+      "get": {
+        "operationId": "getSession",
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Session"
+                }
+              }
+            },
+            "description": "the mode and the identity"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "the server's mode and who this request comes from"
+      },
+      "post": {
+        "description": "Answers with Set-Cookie: octosim_student=base64url(payload).base64url(HMAC-SHA-256(key, payload)); Max-Age=604800; Path=/; HttpOnly; SameSite=Strict. The payload is {v, id, name, iat}; the key is the server's, kept in its database (a restart keeps identities valid). A browser that already has an identity keeps its id (and its runs) under the new name. 409 when the server is not in students mode; 403 from another site's Origin.",
+        "operationId": "createSession",
+        "requestBody": {
+          "content": {
+            "application/json": {
+              "schema": {
+                "$ref": "#/components/schemas/SessionRequest"
+              }
+            }
+          },
+          "required": true
+        },
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Session"
+                }
+              }
+            },
+            "description": "the same identity, renamed",
+            "headers": {
+              "Set-Cookie": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "201": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Session"
+                }
+              }
+            },
+            "description": "a new identity",
+            "headers": {
+              "Set-Cookie": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "409": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "415": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "429": {
+            "$ref": "#/components/responses/RetryLater"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "a lab class: give this browser a student identity (or a new name for the one it has)"
+      }
+    },
     "/api/sweeps": {
       "get": {
         "operationId": "listSweeps",
@@ -4997,6 +5267,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "queue a sweep (validated whole first)"
@@ -5057,6 +5330,9 @@
           "401": {
             "$ref": "#/components/responses/Problem"
           },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
           "413": {
             "$ref": "#/components/responses/Problem"
           },
@@ -5086,6 +5362,9 @@
           "401": {
             "$ref": "#/components/responses/Problem"
           },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
           "404": {
             "$ref": "#/components/responses/Problem"
           },
@@ -5100,6 +5379,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "delete a finished sweep, its flights and their kept runs"
@@ -5178,6 +5460,9 @@
           "401": {
             "$ref": "#/components/responses/Problem"
           },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
           "404": {
             "$ref": "#/components/responses/Problem"
           },
@@ -5192,6 +5477,9 @@
           {},
           {
             "bearer": []
+          },
+          {
+            "student": []
           }
         ],
         "summary": "stop a queued or running sweep (its recorded flights stay)"

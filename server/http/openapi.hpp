@@ -10,5 +10,7 @@ namespace octosim::http {
 nlohmann::json openapi_document(const std::string& version);
 /// Adds the /api/sweeps paths and their schemas (openapi_sweeps.cpp).
 void add_sweep_openapi(nlohmann::json& doc);
+/// Adds /api/session, the owners of runs and sweeps and a lab class's answers (openapi_session.cpp).
+void add_session_openapi(nlohmann::json& doc);
 
 }  // namespace octosim::http

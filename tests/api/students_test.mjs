@@ -28,6 +28,7 @@ if (!octosim || !root) {
 const require = createRequire(path.resolve(root, 'package.json'));
 const WebSocket = require('ws');
 const { FoxgloveClient } = require('@foxglove/ws-protocol');
+const Ajv2020 = require('ajv/dist/2020').default;
 
 const TOKEN = 'teacher-secret';
 const tmp = mkdtempSync(path.join(tmpdir(), 'octosim-students-'));
@@ -152,7 +153,13 @@ try {
     check(`POST /api/session with ${why}: 400 naming ${pointer}`,
       isProblem(r, 400) && r.json?.errors?.[0]?.pointer === pointer && r.json.detail.startsWith(pointer), r.text);
   }
+  // The answers match the served OpenAPI document's schemas.
+  const ajv = new Ajv2020({ strict: false });
+  ajv.addSchema(await (await fetch(`${base}/api/openapi.json`)).json(), 'oas');
+  const valid = (name, value) => ajv.getSchema(`oas#/components/schemas/${name}`)(value);
+  check('GET /api/session matches Session', valid('Session', none.json) && valid('Session', teacherSession.json));
   const ada = await identify(base, '  Ada  ');
+  check('POST /api/session matches Session', valid('Session', ada.r.json), ada.r.text);
   check('POST /api/session: 201 with the student identity', ada.r.status === 201 && ada.r.json?.identity?.kind === 'student' &&
     ada.name === 'Ada' && /^[0-9a-f]{32}$/.test(ada.id ?? ''), ada.r.text);
   check('the cookie is HttpOnly, SameSite=Strict, Path=/, lives a school day or more',
@@ -186,10 +193,12 @@ try {
   check('A creates a run: 201 with its owner', created.status === 201 && created.json?.owner?.id === ada.id &&
     created.json.owner.name === 'Ada', created.text);
   const runA = created.json?.id;
+  check('the 201 matches RunCreated', valid('RunCreated', created.json));
   const got = await call(base, 'GET', `/api/runs/${runA}`);
   check('anyone reads it, with its owner', got.status === 200 && got.json?.owner?.name === 'Ada', got.text);
   const listed = await call(base, 'GET', '/api/runs', undefined, { cookie: bob.cookie });
   check('B lists it, with its owner', listed.json?.runs?.some((r) => r.id === runA && r.owner?.id === ada.id), listed.text);
+  check('the list matches RunList', valid('RunList', listed.json) && valid('Run', got.json));
   const mine = await call(base, 'GET', '/api/runs?owner=me', undefined, { cookie: ada.cookie });
   check('?owner=me: A\'s runs', mine.json?.runs?.length === 1 && mine.json.runs[0].id === runA, mine.text);
   const bobs = await call(base, 'GET', '/api/runs?owner=me', undefined, { cookie: bob.cookie });
