@@ -88,17 +88,19 @@ async function stream(base, id, who = {}) {
 
 // A Foxglove viewer of the run as someone, publishing one command on /commands; resolves with
 // the status that answers it.
-async function foxglovePublish(base, id, command, who = {}) {
+// With `all`, on /api/foxglove (every live run), the command on /runs/{id}/commands.
+async function foxglovePublish(base, id, command, who = {}, all = false) {
   const headers = who.cookie ? { Cookie: `octosim_student=${who.cookie}` } : {};
   const q = who.token ? `?token=${who.token}` : '';
-  const ws = new WebSocket(`${base.replace('http', 'ws')}/api/runs/${id}/foxglove${q}`,
+  const where = all ? '/api/foxglove' : `/api/runs/${id}/foxglove`;
+  const ws = new WebSocket(`${base.replace('http', 'ws')}${where}${q}`,
     [FoxgloveClient.SUPPORTED_SUBPROTOCOL], { headers });
   const client = new FoxgloveClient({ ws });
   client.on('error', () => {});
   const statuses = [];
   client.on('status', (s) => statuses.push(s));
   await withTimeout(new Promise((resolve) => client.on('serverInfo', resolve)), 10000, 'foxglove serverInfo');
-  const ch = client.advertise({ topic: '/commands', encoding: 'json', schemaName: 'octosim.Command' });
+  const ch = client.advertise({ topic: all ? `/runs/${id}/commands` : '/commands', encoding: 'json', schemaName: 'octosim.Command' });
   client.sendMessage(ch, new TextEncoder().encode(JSON.stringify(command)));
   const status = await withTimeout((async () => {
     for (;;) {
@@ -230,6 +232,9 @@ try {
   // ... and on Foxglove's /commands.
   const fb = await foxglovePublish(base, runA, gust, { cookie: bob.cookie });
   check('B\'s Foxglove /commands publish: an error status naming Ada', fb.level === 2 && fb.message.includes('"Ada"'), JSON.stringify(fb));
+  const fbAll = await foxglovePublish(base, runA, gust, { cookie: bob.cookie }, true);
+  check('B\'s publish on /api/foxglove\'s /runs/{A\'s}/commands: an error status naming Ada', fbAll.level === 2 &&
+    fbAll.message.includes('"Ada"') && fbAll.message.includes(runA), JSON.stringify(fbAll));
   const fAnon = await foxglovePublish(base, runA, gust);
   check('nobody\'s Foxglove publish: an error status telling to POST /api/session', fAnon.level === 2 &&
     /api\/session/.test(fAnon.message), JSON.stringify(fAnon));
@@ -245,6 +250,8 @@ try {
     sa.msgs.indexOf(ra1) < sa.msgs.indexOf(ra2), JSON.stringify([ra1, ra2]));
   const fa = await foxglovePublish(base, runA, gust, { cookie: ada.cookie });
   check('A\'s Foxglove publish: applied', fa.level === 0 && /applied/.test(fa.message), JSON.stringify(fa));
+  const faAll = await foxglovePublish(base, runA, gust, { cookie: ada.cookie }, true);
+  check('A\'s publish on /api/foxglove: applied', faAll.level === 0 && /applied/.test(faAll.message), JSON.stringify(faAll));
   const rt = await call(base, 'POST', `/api/runs/${runA}/commands`, gust, { token: TOKEN });
   check('the teacher\'s REST command: 200', rt.status === 200, rt.text);
   const st = await stream(base, runA, { token: TOKEN });
@@ -255,7 +262,7 @@ try {
   for (const s of [sa, sb, st]) s.ws.close();
   await sleep(500);
   const ev = await call(base, 'GET', `/api/runs/${runA}`);
-  check('the run recorded the 6 gusts of A and the teacher, none of B', ev.json?.event_counts?.gust === 6, JSON.stringify(ev.json?.event_counts));
+  check('the run recorded the 7 gusts of A and the teacher, none of B', ev.json?.event_counts?.gust === 7, JSON.stringify(ev.json?.event_counts));
 
   // Limits per student: 3 live at once, 6 per minute.
   const more = [];

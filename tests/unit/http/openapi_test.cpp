@@ -127,14 +127,18 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       EXPECT_TRUE(is_camel_case(id)) << where << ": " << id;
       EXPECT_TRUE(ids.insert(id).second) << where << ": " << id << " twice";
       // Reads need no token; writes (and a stream's commands) take the bearer token when the
-      // server has one.
+      // server has one, and those a lab class's student may make their cookie too. The session
+      // itself needs neither.
       ASSERT_TRUE(op->contains("security")) << where;
       const bool websocket = path.key() == "/api/runs/{id}/stream" ||
                              path.key() == "/api/runs/{id}/foxglove" || path.key() == "/api/foxglove";
-      if (op.key() == "get" && !websocket)
+      const bool teacher_only = path.key() == "/api/sweeps/import";
+      if ((op.key() == "get" && !websocket) || path.key() == "/api/session")
         EXPECT_EQ((*op)["security"], json::array()) << where;
-      else
+      else if (teacher_only)
         EXPECT_EQ((*op)["security"], json::parse(R"([{}, {"bearer": []}])")) << where;
+      else
+        EXPECT_EQ((*op)["security"], json::parse(R"([{}, {"bearer": []}, {"student": []}])")) << where;
       bool client_error = false;
       for (auto r = (*op)["responses"].begin(); r != (*op)["responses"].end(); ++r)
         client_error = client_error || r.key()[0] == '4';
@@ -148,7 +152,8 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
                      "listControllers", "getOpenapi",          "getMetrics",     "listTelemetryColumns",
                      "createSweep",     "listSweeps",          "importSweep",    "getSweep",
                      "deleteSweep",     "cancelSweep",         "listSweepCases", "getSweepFlight",
-                     "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll"}));
+                     "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll",
+                     "getSession",      "createSession",       "deleteSession"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
