@@ -3715,6 +3715,25 @@
               }
             ]
           },
+          "limits": {
+            "additionalProperties": false,
+            "description": "students mode only: each student's limits (0: none)",
+            "properties": {
+              "live_runs": {
+                "minimum": 0,
+                "type": "integer"
+              },
+              "runs_per_minute": {
+                "minimum": 0,
+                "type": "integer"
+              }
+            },
+            "required": [
+              "live_runs",
+              "runs_per_minute"
+            ],
+            "type": "object"
+          },
           "mode": {
             "description": "open: everyone may do everything; token: only the teacher (the token) writes; students: a lab class, each student owns their runs",
             "enum": [

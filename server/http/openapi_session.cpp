@@ -19,6 +19,11 @@ constexpr const char* kSchemas = R"json({
     "type": "object", "additionalProperties": false, "required": ["mode", "identity"],
     "properties": {
       "mode": {"type": "string", "enum": ["open", "token", "students"], "description": "open: everyone may do everything; token: only the teacher (the token) writes; students: a lab class, each student owns their runs"},
+      "limits": {
+        "type": "object", "additionalProperties": false, "required": ["live_runs", "runs_per_minute"],
+        "description": "students mode only: each student's limits (0: none)",
+        "properties": {"live_runs": {"type": "integer", "minimum": 0}, "runs_per_minute": {"type": "integer", "minimum": 0}}
+      },
       "identity": {
         "description": "who the request comes from: a student (their octosim_student cookie, students mode only), the teacher (Authorization: Bearer <token>), or null",
         "oneOf": [

@@ -21,8 +21,12 @@ json identity_json(const Caller& c) {
   return nullptr;
 }
 
-json session_json(const Access& access, const Caller& c) {
-  return {{"mode", to_string(access.mode())}, {"identity", identity_json(c)}};
+json session_json(const ApiContext& ctx, const Caller& c) {
+  json out = {{"mode", to_string(ctx.access.mode())}, {"identity", identity_json(c)}};
+  if (ctx.access.students())
+    out["limits"] = {{"live_runs", ctx.options.student_live_runs},
+                     {"runs_per_minute", ctx.options.student_runs_per_minute}};
+  return out;
 }
 
 double unix_now() {
@@ -30,7 +34,7 @@ double unix_now() {
 }
 
 void get_session(ApiContext& ctx, const Request& req, Done done) {
-  done(json_response(200, session_json(ctx.access, ctx.access.caller(req))));
+  done(json_response(200, session_json(ctx, ctx.access.caller(req))));
 }
 
 void post_session(ApiContext& ctx, const Request& req, Done done) {
@@ -78,7 +82,7 @@ void post_session(ApiContext& ctx, const Request& req, Done done) {
   after.kind = Caller::Kind::student;
   after.id = who.id;
   after.name = who.name;
-  Response r = json_response(before.student() ? 200 : 201, session_json(ctx.access, after));
+  Response r = json_response(before.student() ? 200 : 201, session_json(ctx, after));
   r.set_header("Set-Cookie", ctx.access.set_cookie(who));
   done(std::move(r));
 }

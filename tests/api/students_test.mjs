@@ -142,8 +142,9 @@ try {
   const s1 = await start('class.db', ['--student-live-runs', '3', '--student-runs-per-minute', '6']);
   const base = s1.base;
   const none = await call(base, 'GET', '/api/session');
-  check('GET /api/session without a cookie: mode students, no identity',
-    none.status === 200 && none.json?.mode === 'students' && none.json?.identity === null, none.text);
+  check('GET /api/session without a cookie: mode students, no identity, the limits',
+    none.status === 200 && none.json?.mode === 'students' && none.json?.identity === null &&
+    none.json.limits?.live_runs === 3 && none.json.limits.runs_per_minute === 6, none.text);
   const teacherSession = await call(base, 'GET', '/api/session', undefined, { token: TOKEN });
   check('GET /api/session with the token: the teacher', teacherSession.json?.identity?.kind === 'teacher', teacherSession.text);
 
@@ -329,6 +330,11 @@ try {
   check('40 students from one address each launch: all 201', launched.every((r) => r.status === 201),
     launched.filter((r) => r.status !== 201).map((r) => `${r.status} ${r.text}`).slice(0, 3).join(' | '));
   check('each run is its student\'s', launched.every((r, i) => r.json?.owner?.id === many[i].id));
+
+  // DELETE /api/session clears the cookie (a new name then gives a new identity).
+  const cleared = await call(base, 'DELETE', '/api/session', undefined, { cookie: bob.cookie });
+  check('DELETE /api/session: 204 clearing the cookie', cleared.status === 204 &&
+    /^octosim_student=; Max-Age=0;.*HttpOnly/.test(cleared.headers.get('set-cookie') ?? ''), cleared.headers.get('set-cookie'));
 
   // A restart on the same database keeps the identities; another database's key refuses them.
   const renamed = await call(base, 'POST', '/api/session', { name: 'Ada L.' }, { cookie: ada.cookie });
