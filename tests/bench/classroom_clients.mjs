@@ -131,10 +131,12 @@ function watch(ctx, rec, who, until, rand) {
       rec.commandsSent++;
       ws.send(JSON.stringify({ type: 'command', id, ...cmd }));
     };
-    const schedule = () => {
-      // Random moments in the middle of the run's wall-clock length (pace 1: its duration).
-      const wall = opt.duration * 1000;
-      const when = () => wall * (0.15 + 0.6 * rand());
+    const schedule = (buf) => {
+      // Random moments of simulated time in the middle of the run, counted from the first frame's
+      // t (the stream may have opened late): at pace 1 a simulated second takes a wall second.
+      let t = 0;
+      try { t = Number(JSON.parse(buf.toString()).t) || 0; } catch { /* sent at once */ }
+      const when = () => Math.max(0, 1000 * (opt.duration * (0.15 + 0.6 * rand()) - t));
       const rotor = 1 + Math.floor(rand() * 8);
       timers.push(setTimeout(() => send({ command: 'gust', accel: [1, 0, 0], duration: 0.5 }), when()));
       timers.push(setTimeout(() => send({ command: 'fault', rotor, effectiveness: 0.5 }), when()));
@@ -155,7 +157,7 @@ function watch(ctx, rec, who, until, rand) {
       const now = performance.now();
       // Frames are most of the traffic: found by their type's bytes, not parsed.
       if (buf.indexOf(kFrameType) >= 0) {
-        if (rec.frames++ === 0) { rec.firstFrameAt = epoch(); schedule(); } else rec.gaps.push(now - last);
+        if (rec.frames++ === 0) { rec.firstFrameAt = epoch(); schedule(buf); } else rec.gaps.push(now - last);
         last = now;
         return;
       }

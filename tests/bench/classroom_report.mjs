@@ -72,6 +72,7 @@ export function summarise({ opt, mode, students, background, server, clients, br
       ws_refused_runs_completed: refusedWs.filter((s) => s.finalStatus === 'completed').length,
       streams_ended: count((s) => s.endStatus),
       frames: watched.reduce((a, s) => a + s.frames, 0),
+      viewers_without_frames: watched.filter((s) => s.frames === 0).length,
       frame_gap_ms: dist(gapsAll, 1),
       worst_viewer_gap_p99_ms: perViewerP99.length ? round(Math.max(...perViewerP99), 1) : null,
       viewers_over_gap_p99_target: perViewerP99.filter((x) => x > kTargets.gap_p99_ms).length,
