@@ -12,7 +12,7 @@
 // gust and a rotor fault over the WebSocket; --chromium of them are real dashboards (Chromium)
 // instead of Node clients. At the same moment --pace0 full `paper` runs at pace 0 and a sweep of
 // --sweep full `paper` flights are posted. A 429/503 to a POST is answered by waiting its
-// Retry-After and posting again, until --max-wall (default: duration + 60 s) after the start,
+// Retry-After and posting again, until --max-wall (default: duration + 40 s) after the start,
 // when the bench stops waiting: a run not started by then is reported as never started.
 // Measured: start latency (the student's first POST to the server's timings.started_at), runs
 // that waited for a slot, frame gaps, dropped frames (/metrics), command ack latency, 429/503,
@@ -61,7 +61,7 @@ function parseArgs(argv) {
     else { console.error(`unknown argument ${k}\n${kUsage}`); process.exit(2); }
   }
   if (opt.chromium > opt.students) { console.error(`--chromium: at most --students (${opt.students}), got ${opt.chromium}`); process.exit(2); }
-  opt.maxWall ??= opt.duration + 60;
+  opt.maxWall ??= opt.duration + 40;
   return opt;
 }
 
@@ -77,6 +77,7 @@ async function main(opt) {
   const token = `bench-teacher-${process.pid}`;
   const flags = [...(wantStudents ? ['--students', '--token', token] : []), ...opt.serverArgs];
   const loadStart = loadAvg();
+  const tSetup = epoch();
   const server = await startServer(opt.bin, opt.root, flags);
   const dashboards = [];
   const cleanup = async () => {
@@ -149,6 +150,7 @@ async function main(opt) {
     const sum = summarise({ opt, mode, students: all, background, server: srv, clients, browsers: browserFigs,
       wallS, loadStart, loadEnd });
     const nodeRecs = records;
+    sum.setup_s = +(t0 - tSetup).toFixed(1);
     sum.students.node_clients = nodeRecs.length;
     sum.students.other_message_types = Object.assign({}, ...nodeRecs.map((r) => r.otherMessages));
     return sum;

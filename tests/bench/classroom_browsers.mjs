@@ -96,7 +96,8 @@ export async function readDashboard(d) {
   return {
     run: d.rec.id,
     view_run: got.run,
-    shows_own_run: got.run === d.rec.id && got.t > 0,
+    shows_own_run: got.run === d.rec.id,
+    shows_its_telemetry: got.run === d.rec.id && got.t > 0,
     view_t_s: round(got.t, 2),
     webgl: got.webgl,
     raf_fps: round((1000 * got.perf.frames) / got.perf.spanMs, 1),

@@ -119,7 +119,7 @@ export function textReport(sum) {
   lines.push(`classroom_bench: ${s.n} students (${sum.mode} mode), runs of ${sum.options.duration_s} s at pace 1, ` +
     `${sum.options.stream_hz} Hz; background ${sum.options.pace0} pace-0 runs and a ${sum.options.sweep_flights}-flight sweep; ` +
     `${sum.machine.cores} cores, load ${show(sum.machine.load_avg_1min_at_start)} -> ${show(sum.machine.load_avg_1min_at_end)}; ` +
-    `${sum.wall_s} s wall`);
+    `${sum.wall_s} s wall (the class) + ${show(sum.setup_s)} s setup`);
   lines.push(textTable([
     ['', 'n', 'p50', 'p99', 'max'],
     ['start latency s (POST -> running)', s.start_latency_s.n, show(s.start_latency_s.p50), show(s.start_latency_s.p99), show(s.start_latency_s.max)],
@@ -154,8 +154,8 @@ export function textReport(sum) {
   ]));
   if (sum.browsers.length) {
     lines.push(textTable([
-      ['dashboard', 'own run shown', 'rAF fps', 'stream frames/s', 'gap p99 ms', 'start s'],
-      ...sum.browsers.map((x, i) => [i + 1, x.shows_own_run ? 'yes' : `no (${show(x.view_run)})`, show(x.raf_fps),
+      ['dashboard', 'view3d shows own run', 'at t s', 'rAF fps', 'stream frames/s', 'gap p99 ms', 'start s'],
+      ...sum.browsers.map((x, i) => [i + 1, x.error ? `no run (${x.error})` : x.shows_own_run ? 'yes' : `no (${show(x.view_run)})`, show(x.view_t_s), show(x.raf_fps),
         show(x.stream_frames_per_s), show(x.stream_gap_ms_p99), show(x.start_latency_s)]),
     ]));
   }
