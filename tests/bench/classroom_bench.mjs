@@ -136,7 +136,7 @@ async function main(opt) {
     await sampler.stop();
     const loadEnd = loadAvg();
     const all = [...records, ...browserRecs];
-    await settleRecords(ctx, all);
+    await settleRecords(ctx, all, until);
     browserRecs.forEach((r, k) => { if (browserFigs[k]) browserFigs[k].start_latency_s = Number.isFinite(r.startLatencyS) ? +r.startLatencyS.toFixed(3) : null; });
     const background = await finishBackground(ctx, bg);
     const srv = serverFigures(server, sampler, before, after, wallS);

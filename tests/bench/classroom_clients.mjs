@@ -177,14 +177,20 @@ function watch(ctx, rec, who, until, rand) {
 // After the students: each run's final status and start latency from the server's own timings
 // (started_at, in epoch seconds) against the student's first POST; waited = the gap between
 // created_at and started_at (a run admitted at once starts within milliseconds).
-export async function settleRecords(ctx, records) {
+// A student whose stream was refused did not see its run end: its run is waited for, until
+// `until` (epoch s).
+export async function settleRecords(ctx, records, until) {
   const lanes = 8;
   let next = 0;
   const lane = async () => {
     while (next < records.length) {
       const rec = records[next++];
       if (!rec.id) continue;
-      const r = await call(ctx.base, 'GET', `/api/runs/${rec.id}`);
+      let r = await call(ctx.base, 'GET', `/api/runs/${rec.id}`);
+      while (rec.wsRefused && r.status === 200 && ['queued', 'running'].includes(r.json.status) && epoch() < until) {
+        await sleep(250);
+        r = await call(ctx.base, 'GET', `/api/runs/${rec.id}`);
+      }
       if (r.status !== 200) { rec.finalStatus = `GET ${r.status}`; continue; }
       rec.finalStatus = r.json.status;
       const t = r.json.timings ?? {};

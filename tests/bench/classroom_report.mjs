@@ -42,7 +42,8 @@ export function summarise({ opt, mode, students, background, server, clients, br
   const refusedWs = students.filter((s) => s.wsRefused);
   const wsRefusals = {};
   for (const s of refusedWs) {
-    const k = `${s.wsRefused.status} ${s.wsRefused.detail}`;
+    const ra = s.wsRefused.retryAfter === null ? 'no Retry-After' : `Retry-After ${s.wsRefused.retryAfter} s`;
+    const k = `${s.wsRefused.status} (${ra}) ${s.wsRefused.detail}`;
     wsRefusals[k] = (wsRefusals[k] ?? 0) + 1;
   }
   return {
