@@ -66,6 +66,7 @@ export function summarise({ opt, mode, students, background, server, clients, br
       hello_said_queued: count((s) => s.helloStatus === 'queued'),
       waited_for_a_slot: count((s) => s.waitedForSlot),
       start_latency_s: dist(startLat, 3),
+      start_latency_started_s: dist(started.map((x) => x.startLatencyS), 3),
       statuses,
       ws_opened: watched.length,
       ws_refused: refusedWs.length,
@@ -124,6 +125,7 @@ export function textReport(sum) {
   lines.push(textTable([
     ['', 'n', 'p50', 'p99', 'max'],
     ['start latency s (POST -> running)', s.start_latency_s.n, show(s.start_latency_s.p50), show(s.start_latency_s.p99), show(s.start_latency_s.max)],
+    ['  of the runs that started', s.start_latency_started_s.n, show(s.start_latency_started_s.p50), show(s.start_latency_started_s.p99), show(s.start_latency_started_s.max)],
     ['frame gap ms (all viewers)', s.frame_gap_ms.n, show(s.frame_gap_ms.p50), show(s.frame_gap_ms.p99), show(s.frame_gap_ms.max)],
     ['command ack ms', s.ack_latency_ms.n, show(s.ack_latency_ms.p50), show(s.ack_latency_ms.p99), show(s.ack_latency_ms.max)],
   ]));
