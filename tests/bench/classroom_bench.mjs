@@ -5,8 +5,8 @@
 //        [--mode auto|open|students] [--server-arg ARG ...] [--json OUT.json] [--strict]
 // Its own server (the real binary, a temporary database, --host 127.0.0.1, --workers 2; with
 // --mode students or when `serve --help` lists --students, `--students --token T`). Students
-// mode is then confirmed by GET /api/session answering 200 with a `mode`; each student gets its
-// own cookie from POST /api/session, the background work the teacher's token.
+// mode is then confirmed by GET /api/session answering 200 with mode "students"; each student
+// gets its own cookie from POST /api/session, the background work the teacher's token.
 // Within the first second, --students students press Launch: each POSTs a paced `paper` run
 // (pace 1, --duration s, stream_hz 30), watches its stream, and at two random moments sends a
 // gust and a rotor fault over the WebSocket; --chromium of them are real dashboards (Chromium)
@@ -87,9 +87,10 @@ async function main(opt) {
   process.once('SIGINT', async () => { await cleanup(); process.exit(130); });
   process.once('SIGTERM', async () => { await cleanup(); process.exit(143); });
   try {
-    const sessMode = await sessionMode(server.base);
-    if (wantStudents && !sessMode) throw new Error('started with --students but GET /api/session does not answer 200 with a mode');
-    const mode = sessMode ? `students (${sessMode})` : 'open';
+    const reported = await sessionMode(server.base);
+    const sessMode = reported === 'students';
+    if (wantStudents && !sessMode) throw new Error(`started with --students but GET /api/session says mode ${reported}`);
+    const mode = reported ?? 'open';
     const ctx = { base: server.base, opt, identities: [], teacher: sessMode ? { token } : null };
     const nNode = opt.students - opt.chromium;
     log(`server pid ${server.pid} on ${server.base}, ${mode} mode; ${nNode} Node students, ${opt.chromium} dashboards`);
@@ -101,7 +102,7 @@ async function main(opt) {
     } else ctx.identities = Array.from({ length: nNode }, () => null);
     for (let k = 0; k < opt.chromium; k++) {
       log(`opening dashboard ${k + 1} of ${opt.chromium}...`);
-      dashboards.push(await openDashboard(opt.root, server.base, `dashboard ${k}`, !!sessMode));
+      dashboards.push(await openDashboard(opt.root, server.base, `dashboard ${k}`, sessMode));
     }
     await sleep(500);
 

@@ -9,6 +9,7 @@ import { sleep } from './bench_lib.mjs';
 const require = createRequire(path.resolve(path.dirname(new URL(import.meta.url).pathname), '../../package.json'));
 const WebSocket = require('ws');
 const kFrameType = Buffer.from('"type":"frame"');
+const kTimeKey = Buffer.from('"t":');  // a frame's only key named t (its rows are bare arrays)
 
 // Epoch seconds with sub-millisecond resolution: compared with the server's timings.started_at
 // (the same machine's clock).
@@ -46,8 +47,8 @@ export async function call(base, method, p, body, who) {
   return { status: res.status, json, text, headers: res.headers };
 }
 
-// Students mode is on when GET /api/session answers 200 with a `mode` (today's main has no such
-// endpoint: 404). Returns the mode's name or null.
+// The server's access mode from GET /api/session (200 with `mode`: open, token or students), or
+// null from a server without that endpoint (404: open mode).
 export async function sessionMode(base) {
   try {
     const r = await call(base, 'GET', '/api/session');
@@ -113,14 +114,12 @@ function watch(ctx, rec, who, until, rand) {
     const ws = new WebSocket(`${base.replace('http', 'ws')}/api/runs/${rec.id}/stream`,
       { headers: authHeaders(who), origin: base, handshakeTimeout: 30000 });
     const sentAt = new Map();
-    const timers = [];
     let last = 0;
     let done = false;
     const finish = () => {
       if (done) return;
       done = true;
       clearTimeout(giveUp);
-      for (const t of timers) clearTimeout(t);
       resolve();
     };
     const giveUp = setTimeout(() => { ws.terminate(); finish(); }, Math.max(0, (until - epoch()) * 1000));
@@ -131,15 +130,19 @@ function watch(ctx, rec, who, until, rand) {
       rec.commandsSent++;
       ws.send(JSON.stringify({ type: 'command', id, ...cmd }));
     };
-    const schedule = (buf) => {
-      // Random moments of simulated time in the middle of the run, counted from the first frame's
-      // t (the stream may have opened late): at pace 1 a simulated second takes a wall second.
-      let t = 0;
-      try { t = Number(JSON.parse(buf.toString()).t) || 0; } catch { /* sent at once */ }
-      const when = () => Math.max(0, 1000 * (opt.duration * (0.15 + 0.6 * rand()) - t));
-      const rotor = 1 + Math.floor(rand() * 8);
-      timers.push(setTimeout(() => send({ command: 'gust', accel: [1, 0, 0], duration: 0.5 }), when()));
-      timers.push(setTimeout(() => send({ command: 'fault', rotor, effectiveness: 0.5 }), when()));
+    // Two random moments of simulated time in the middle of the run: each command goes with the
+    // first frame at or past its moment, so both land while the run flies, whenever the stream
+    // opened and however the run kept its pace.
+    const rotor = 1 + Math.floor(rand() * 8);
+    const pending = [
+      { at: opt.duration * (0.15 + 0.6 * rand()), cmd: { command: 'gust', accel: [1, 0, 0], duration: 0.5 } },
+      { at: opt.duration * (0.15 + 0.6 * rand()), cmd: { command: 'fault', rotor, effectiveness: 0.5 } },
+    ];
+    const onFrameTime = (buf) => {
+      const k = buf.indexOf(kTimeKey);
+      if (k < 0) return;
+      const t = parseFloat(buf.toString('latin1', k + kTimeKey.length, k + kTimeKey.length + 24));
+      for (const p of pending) if (!p.sent && t >= p.at) { p.sent = true; send(p.cmd); }
     };
     ws.on('unexpected-response', (req, res) => {
       let body = '';
@@ -157,7 +160,8 @@ function watch(ctx, rec, who, until, rand) {
       const now = performance.now();
       // Frames are most of the traffic: found by their type's bytes, not parsed.
       if (buf.indexOf(kFrameType) >= 0) {
-        if (rec.frames++ === 0) { rec.firstFrameAt = epoch(); schedule(buf); } else rec.gaps.push(now - last);
+        if (rec.frames++ === 0) rec.firstFrameAt = epoch(); else rec.gaps.push(now - last);
+        onFrameTime(buf);
         last = now;
         return;
       }
