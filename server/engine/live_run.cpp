@@ -25,6 +25,9 @@ constexpr double kProgressSeconds = 0.5;
 // a live classroom run 7 % of a core in timer wake-ups alone; the viewers see frames at stream_hz
 // (30 Hz by default) anyway, and a command waits at most this long more.
 constexpr double kMinPacedSleepSeconds = 0.004;
+// A running run tells the cost model what it cost every this much simulated time (and at its
+// end): the budget learns a kind's cost from a class's first runs, not only once they end.
+constexpr double kCostReportSimSeconds = 5.0;
 
 double seconds_since(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -77,7 +80,7 @@ void LiveRun::begin() {
   } catch (const std::exception& e) {
     return finish(RunStatus::failed, std::string("could not start: ") + e.what());
   }
-  fanout_.set_status(RunStatus::running);
+  fanout_.set_status(RunStatus::running);  // and out of the queue
   if (context_.observer) context_.observer->on_started(id_);
   const auto now = Clock::now();
   anchor_wall_ = now;
@@ -142,7 +145,8 @@ void LiveRun::chunk() {
   context_.busy.fetch_sub(1);
   const double spent = seconds_since(start, end);
   compute_seconds_ += spent;
-  cpu_seconds_ += thread_cpu_seconds() - cpu0;
+  const double cpu_stepping = thread_cpu_seconds();
+  cpu_seconds_ += cpu_stepping - cpu0;
   if (steps > 0 && spent > 0) {  // aim each chunk at kChunkBudget of work
     const double per_step = spent / static_cast<double>(steps);
     steps_per_chunk_ = std::clamp<long long>(
@@ -157,6 +161,11 @@ void LiveRun::chunk() {
         n += take_internals(sim, config_.controller.type, static_cast<control::Axis>(a), snaps[n]) ? 1 : 0;
     fanout_.publish_internals(std::span<const InternalsSnapshot>(snaps.data(), n), end);
   }
+  // The budget's measure is the whole chunk, publishing (frame encoding, fan-out) included;
+  // cpu_seconds_ (the run's cpu_time_s metric) stays the stepping's.
+  cost_cpu_ += thread_cpu_seconds() - cpu0;
+  cost_sim_ += static_cast<double>(sim.step_index() - before) * config_.dt_control;
+  if (cost_sim_ >= kCostReportSimSeconds) report_cost(false);
   if (sim.finished()) return finish(sim.outcome().status, sim.outcome().reason);
   if (context_.stopping.load()) return;  // interrupt() is on its way
   if (pace_ > 0.0) {
@@ -200,9 +209,16 @@ void LiveRun::publish(Clock::time_point now) {
   fanout_.frame_if_due(now);
 }
 
+void LiveRun::report_cost(bool final) {
+  // A run's last few steps are too short a measure alone; the cost model ignores those.
+  if (context_.on_cost && (cost_sim_ > 0.0 || !final)) context_.on_cost(id_, cost_cpu_, cost_sim_);
+  cost_cpu_ = cost_sim_ = 0.0;
+}
+
 void LiveRun::finish(RunStatus status, const std::string& reason) {
   if (finished_) return;
   finished_ = true;
+  if (sim_) report_cost(true);
   timer_.cancel();
   RunEnd end{status, reason, std::nullopt, 0.0};
   if (sim_) {
@@ -249,6 +265,7 @@ void LiveRun::apply(const Command& cmd, const std::function<void(const CommandRe
           fanout_.set_pace(c.value);
           resume = !paused_;
           sim.note_event("pace", "pace " + config::shortest(c.value));
+          if (context_.on_pace) context_.on_pace(id_, c.value);
         } else if constexpr (std::is_same_v<T, GustCommand>) {
           sim.command_gust(c.accel, c.duration);
         } else if constexpr (std::is_same_v<T, FaultCommand>) {

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ struct RunContext {
   const int history_rows;
   /// Called on the run's strand once its end went to its viewers and the observer.
   const std::function<void(const std::string& id)> on_done;
+  /// Set before any run starts. Called on the run's strand: `cpu_s` of its workers' CPU went to
+  /// its chunks (stepping and publishing) for `sim_s` simulated seconds, since the last call.
+  std::function<void(const std::string& id, double cpu_s, double sim_s)> on_cost;
+  /// Set before any run starts. Called on the run's strand when a pace command took effect.
+  std::function<void(const std::string& id, double pace)> on_pace;
   std::atomic<bool> stopping{false};  // the engine is shutting down: chunks stop re-posting
   std::atomic<int> busy{0};           // workers inside a chunk now
   std::atomic<std::uint64_t> total_steps{0};
@@ -63,6 +69,8 @@ class LiveRun : public std::enable_shared_from_this<LiveRun> {
   void command(Command cmd, std::function<void(const CommandReply&)> reply);
   /// The engine stops: the run ends as interrupted.
   void interrupt();
+  /// Its place in the start queue (any thread; see TelemetryFanout::set_queue_position).
+  void set_queue_position(std::optional<int> position) { fanout_.set_queue_position(position); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -105,6 +113,9 @@ class LiveRun : public std::enable_shared_from_this<LiveRun> {
   double compute_seconds_ = 0.0;  // wall time inside chunks
   double cpu_seconds_ = 0.0;      // this run's share of its workers' CPU time
   long long steps_per_chunk_ = 500;
+  // What the chunks cost since the last RunContext::on_cost, for the engine's cost model.
+  double cost_cpu_ = 0.0, cost_sim_ = 0.0;
+  void report_cost(bool final);
 };
 
 }  // namespace octosim::engine

@@ -6,10 +6,12 @@
 #include <boost/asio/post.hpp>
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <mutex>
 #include <thread>
 
+#include "engine/cost_model.hpp"
 #include "engine/live_run.hpp"
 #include "engine/run_scheduler.hpp"
 
@@ -21,10 +23,13 @@ using SteadyClock = std::chrono::steady_clock;
 namespace {
 EngineOptions resolved(EngineOptions o) {
   if (o.workers <= 0) o.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (o.max_active <= 0) o.max_active = 4 * o.workers;
+  if (!(o.cpu_budget > 0.0)) o.cpu_budget = EngineOptions::kUtilisation * o.workers;
+  if (!(o.run_cost > 0.0)) o.run_cost = EngineOptions{}.run_cost;
   o.max_queued = std::max(0, o.max_queued);
   return o;
 }
+
+using Chain = std::function<ChainStep(bool stop)>;
 }  // namespace
 
 struct RunManager::Impl {
@@ -32,9 +37,23 @@ struct RunManager::Impl {
       : options(resolved(o)),
         context(encoder, observer, options.history_rows, [this](const std::string& id) { done(id); }),
         guard(asio::make_work_guard(io)),
-        scheduler(options.max_active, options.max_queued) {
+        scheduler(SchedulerLimits{options.workers, options.cpu_budget, options.max_queued}),
+        costs(options.run_cost) {
+    context.on_cost = [this](const std::string& id, double cpu_s, double sim_s) {
+      measured(id, cpu_s, sim_s);
+    };
+    context.on_pace = [this](const std::string& id, double pace) { repaced(id, pace); };
     for (int i = 0; i < options.workers; ++i) threads.emplace_back([this] { io.run(); });
   }
+
+  struct Live {
+    std::shared_ptr<LiveRun> run;
+    RunClass cls;
+    std::string kind;  // cost_kind()
+    double dt_control;
+    double pace;
+    std::optional<int> shown_position;  // the last queue position sent to its viewers
+  };
 
   const EngineOptions options;
   RunContext context;
@@ -42,9 +61,11 @@ struct RunManager::Impl {
   asio::executor_work_guard<asio::io_context::executor_type> guard;
   std::vector<std::thread> threads;
 
-  mutable std::mutex mu;  // guards scheduler, runs
+  mutable std::mutex mu;  // guards scheduler, costs, runs, parked
   RunScheduler scheduler;
-  std::map<std::string, std::shared_ptr<LiveRun>> runs;
+  CostModel costs;
+  std::map<std::string, Live> runs;
+  std::deque<std::shared_ptr<Chain>> parked;  // chains waiting for a batch slot
 
   std::atomic<std::uint64_t> background_tasks{0};
 
@@ -53,21 +74,126 @@ struct RunManager::Impl {
   mutable std::uint64_t rate_steps = 0;
   mutable double rate = 0.0;
 
-  /// A run's end went out (on its strand): its slot, if it held one, goes to the next run.
+  double cost_of_locked(const Live& l) const { return paced_cost(l.pace, costs.cost(l.kind, l.dt_control)); }
+
+  /// Who the scheduler let go: their runs (the caller starts them once the mutex is free) and
+  /// parked chains (posted now). Then every waiting run's viewers learn their new place.
+  std::vector<std::shared_ptr<LiveRun>> woken_locked(const Wake& w) {
+    std::vector<std::shared_ptr<LiveRun>> start;
+    for (const auto& id : w.runs) {
+      Live& l = runs.at(id);
+      l.shown_position.reset();
+      start.push_back(l.run);
+    }
+    for (int i = 0; i < w.chains && !parked.empty(); ++i) {
+      post_chain(parked.front());
+      parked.pop_front();
+    }
+    positions_locked();
+    return start;
+  }
+
+  void positions_locked() {
+    for (const auto& id : scheduler.queue()) {
+      Live& l = runs.at(id);
+      const std::optional<int> pos = scheduler.queue_position(id);
+      if (pos != l.shown_position) {
+        l.shown_position = pos;
+        l.run->set_queue_position(pos);
+      }
+    }
+  }
+
+  static void start_all(const std::vector<std::shared_ptr<LiveRun>>& start) {
+    for (const auto& run : start) run->start();
+  }
+
+  /// A run's end went out (on its strand): what it held goes to whoever waits.
   void done(const std::string& id) {
-    std::shared_ptr<LiveRun> next;
+    std::vector<std::shared_ptr<LiveRun>> start;
     {
       std::lock_guard lock(mu);
       runs.erase(id);
-      if (auto next_id = scheduler.release(id)) next = runs.at(*next_id);
+      start = woken_locked(scheduler.release(id));
     }
-    if (next) next->start();
+    start_all(start);
   }
 
-  std::shared_ptr<LiveRun> find(const std::string& id) const {
-    std::lock_guard lock(mu);
+  /// A running run measured its chunks: its kind's cost is learned, and every paced run of that
+  /// kind claims the budget by the new estimate.
+  void measured(const std::string& id, double cpu_s, double sim_s) {
+    std::vector<std::shared_ptr<LiveRun>> start;
+    {
+      std::lock_guard lock(mu);
+      const auto it = runs.find(id);
+      if (it == runs.end()) return;
+      const std::string kind = it->second.kind;
+      costs.observe(kind, cpu_s, sim_s);
+      Wake all;
+      for (auto& [other, l] : runs) {
+        if (l.kind != kind || l.cls != RunClass::paced) continue;
+        Wake w = scheduler.set_cost(other, cost_of_locked(l));
+        all.runs.insert(all.runs.end(), w.runs.begin(), w.runs.end());
+      }
+      start = woken_locked(all);
+    }
+    start_all(start);
+  }
+
+  /// A pace command took effect: a paced run claims pace × its cost from now on.
+  void repaced(const std::string& id, double pace) {
+    std::vector<std::shared_ptr<LiveRun>> start;
+    {
+      std::lock_guard lock(mu);
+      const auto it = runs.find(id);
+      if (it == runs.end()) return;
+      it->second.pace = pace;
+      if (it->second.cls != RunClass::paced) return;
+      start = woken_locked(scheduler.set_cost(id, cost_of_locked(it->second)));
+    }
+    start_all(start);
+  }
+
+  /// Posts one step of a chain that holds a batch slot; the mutex may be held.
+  void post_chain(std::shared_ptr<Chain> chain) {
+    asio::post(io, [this, chain = std::move(chain)] {
+      context.busy.fetch_add(1);
+      ChainStep next = ChainStep::done;
+      try {
+        next = (*chain)(context.stopping.load());
+      } catch (const std::exception& e) {  // a worker thread must not die of it
+        std::fprintf(stderr, "octosim engine: a background chain failed: %s\n", e.what());
+      }
+      context.busy.fetch_sub(1);
+      background_tasks.fetch_add(1);
+      if (next == ChainStep::more) return post_chain(chain);
+      std::vector<std::shared_ptr<LiveRun>> start;
+      {
+        std::lock_guard lock(mu);
+        if (next == ChainStep::done) {
+          start = woken_locked(scheduler.chain_end());
+        } else {
+          Wake w;
+          if (scheduler.chain_yield(w)) {
+            post_chain(chain);
+          } else {
+            parked.push_back(chain);
+          }
+          start = woken_locked(w);
+        }
+      }
+      start_all(start);
+    });
+  }
+
+  Live* find_locked(const std::string& id) {
     auto it = runs.find(id);
-    return it == runs.end() ? nullptr : it->second;
+    return it == runs.end() ? nullptr : &it->second;
+  }
+  std::shared_ptr<LiveRun> find(const std::string& id) {
+    std::lock_guard lock(mu);
+    const Live* l = find_locked(id);
+    return l ? l->run : nullptr;
   }
 };
 
@@ -85,17 +211,24 @@ bool RunManager::can_accept() const {
 
 SubmitResult RunManager::submit(const std::string& id, const config::RunConfig& config) {
   auto run = std::make_shared<LiveRun>(impl_->io, impl_->context, id, config);
+  Impl::Live live{run,
+                  config.pace > 0.0 ? RunClass::paced : RunClass::batch,
+                  cost_kind(config),
+                  config.dt_control,
+                  config.pace,
+                  std::nullopt};
   {
     std::lock_guard lock(impl_->mu);
     if (impl_->runs.count(id)) return SubmitResult::duplicate;
-    switch (impl_->scheduler.admit(id)) {
+    switch (impl_->scheduler.admit(id, live.cls, impl_->cost_of_locked(live))) {
       case Admission::refused:
         return SubmitResult::queue_full;
       case Admission::queued:
-        impl_->runs.emplace(id, run);
+        impl_->runs.emplace(id, std::move(live));
+        impl_->positions_locked();
         return SubmitResult::accepted;
       case Admission::started:
-        impl_->runs.emplace(id, run);
+        impl_->runs.emplace(id, std::move(live));
         break;
     }
   }
@@ -110,7 +243,8 @@ bool RunManager::cancel(const std::string& id) {
   {
     std::lock_guard lock(impl_->mu);
     if (impl_->scheduler.slot(id) == Slot::waiting) {
-      impl_->scheduler.release(id);  // leaves the queue; it held no slot, so none is freed
+      impl_->scheduler.release(id);  // leaves the queue; it held nothing, so nothing is freed
+      impl_->positions_locked();
       waiting = true;
     }
   }
@@ -159,6 +293,17 @@ bool RunManager::post_task(std::function<void()> task) {
   return true;
 }
 
+bool RunManager::run_chain(std::function<ChainStep(bool stop)> step) {
+  auto chain = std::make_shared<Chain>(std::move(step));
+  std::lock_guard lock(impl_->mu);
+  if (impl_->context.stopping.load()) return false;
+  if (impl_->scheduler.chain_begin())
+    impl_->post_chain(std::move(chain));
+  else
+    impl_->parked.push_back(std::move(chain));
+  return true;
+}
+
 std::optional<RunSnapshot> RunManager::snapshot(const std::string& id) const {
   auto run = impl_->find(id);
   if (!run) return std::nullopt;
@@ -168,8 +313,8 @@ std::optional<RunSnapshot> RunManager::snapshot(const std::string& id) const {
 std::vector<std::string> RunManager::live_ids() const {
   std::lock_guard lock(impl_->mu);
   std::vector<std::string> ids;
-  for (const auto& [id, run] : impl_->runs)
-    if (!run->fanout().finished()) ids.push_back(id);
+  for (const auto& [id, l] : impl_->runs)
+    if (!l.run->fanout().finished()) ids.push_back(id);
   return ids;
 }
 
@@ -178,9 +323,22 @@ EngineStats RunManager::stats() const {
   std::vector<std::shared_ptr<LiveRun>> runs;
   {
     std::lock_guard lock(impl_->mu);
-    s.queued = impl_->scheduler.queued();
-    s.active = impl_->scheduler.active();
-    for (const auto& [id, run] : impl_->runs) runs.push_back(run);
+    const RunScheduler& sc = impl_->scheduler;
+    s.queued = sc.queued();
+    s.queued_paced = sc.queued_paced();
+    s.queued_batch = sc.queued_batch();
+    s.active = sc.active();
+    s.cpu_budget = sc.limits().cpu_budget;
+    s.paced_in_use = sc.paced_in_use();
+    s.paced_running = sc.paced_running();
+    s.batch_runs = sc.batch_runs();
+    s.chains_running = sc.chains_running();
+    s.chains_parked = sc.chains_parked();
+    s.batch_running = s.batch_runs + s.chains_running;
+    s.batch_allowed = sc.limits().workers;
+    s.run_cost_prior = impl_->costs.prior();
+    for (const auto& [kind, l] : impl_->costs.learned()) s.learned.push_back({kind, l.cost, l.samples});
+    for (const auto& [id, l] : impl_->runs) runs.push_back(l.run);
   }
   for (const auto& run : runs) s.viewers += run->fanout().viewer_count();
   s.workers = impl_->options.workers;
@@ -207,8 +365,20 @@ void RunManager::shutdown() {
     std::lock_guard lock(impl_->mu);
     if (impl_->context.stopping.load() && impl_->threads.empty()) return;
     impl_->context.stopping.store(true);
-    impl_->scheduler.stop();  // the waiting runs never held a slot: they end without one
-    for (const auto& [id, run] : impl_->runs) runs.push_back(run);
+    impl_->scheduler.stop();  // the waiting runs never held anything: they end without it
+    for (const auto& [id, l] : impl_->runs) runs.push_back(l.run);
+    // A parked chain is told to stop on a worker, as a running one is at its next step.
+    for (auto& chain : impl_->parked) {
+      impl_->scheduler.chain_dropped();
+      asio::post(impl_->io, [chain] {
+        try {
+          (*chain)(true);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "octosim engine: a background chain failed: %s\n", e.what());
+        }
+      });
+    }
+    impl_->parked.clear();
   }
   for (const auto& run : runs) run->interrupt();
   impl_->guard.reset();

@@ -1,6 +1,8 @@
 #pragma once
 /// The live runs of a server, the facade the rest of the server uses. It wires three parts:
-/// - RunScheduler (run_scheduler.hpp): the `max_active` slots and the bounded queue;
+/// - RunScheduler (run_scheduler.hpp): admission by the CPU a run needs (paced runs by the
+///   budget, batch runs and background chains by the `workers` batch slots), and the queue;
+/// - CostModel (cost_model.hpp): what a paced run costs, learned from the runs flown;
 /// - LiveRun (live_run.hpp): each run's Simulation advanced in chunks on its own strand, by a
 ///   pool of `workers` threads running one Asio io_context, paced, commanded, cancelled;
 /// - TelemetryFanout (telemetry_fanout.hpp): each run's viewers, history and frames.
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "config/run_config.hpp"
+#include "engine/chain_step.hpp"
 #include "engine/command.hpp"
 #include "engine/run_observer.hpp"
 #include "engine/simulation.hpp"
@@ -26,21 +29,43 @@
 namespace octosim::engine {
 
 struct EngineOptions {
-  int workers = 0;          // 0: the number of cores
-  int max_active = 0;       // runs advanced at once; 0: 4 × workers
-  int max_queued = 64;      // runs waiting beyond max_active; more → queue full
+  int workers = 0;  // 0: the number of cores
+  /// [cores] the paced runs may claim in all; 0: kUtilisation × workers (the rest of the CPU
+  /// is left to the HTTP threads, the WebSocket viewers and the store's writer).
+  double cpu_budget = 0.0;
+  static constexpr double kUtilisation = 0.8;
+  /// [CPU-seconds per simulated second at dt_control = 1 ms] what a paced run of a kind not yet
+  /// measured is taken to cost. A `paper` run measures ≈ 0.002 here; the prior is set higher,
+  /// so that the first runs of a kind cannot overfill the budget before one is measured.
+  double run_cost = 0.005;
+  int max_queued = 64;      // runs waiting to start; more → queue full
   int history_rows = 4000;  // rows in a late viewer's hello
+};
+
+struct LearnedCost {
+  std::string kind;  // cost_kind()
+  double cpu_per_sim_second = 0.0;
+  long long samples = 0;
 };
 
 struct EngineStats {
   int queued = 0;
-  int active = 0;  // runs holding a slot
+  int queued_paced = 0, queued_batch = 0;
+  int active = 0;             // runs started and not yet ended
+  double cpu_budget = 0.0;    // [cores]
+  double paced_in_use = 0.0;  // [cores] claimed by the running paced runs
+  int paced_running = 0;
+  int batch_running = 0;  // batch slots held: pace-0 runs and background chains
+  int batch_allowed = 0;  // the workers
+  int batch_runs = 0, chains_running = 0, chains_parked = 0;
+  double run_cost_prior = 0.0;
+  std::vector<LearnedCost> learned;
   int busy_workers = 0;
   int workers = 0;
   double steps_per_second = 0.0;  // control steps, recent average over all runs
   std::uint64_t total_steps = 0;
   int viewers = 0;
-  std::uint64_t background_tasks = 0;  // post_task()s run (a sweep's flights)
+  std::uint64_t background_tasks = 0;  // post_task()s and chain steps run
 };
 
 enum class SubmitResult { accepted, queue_full, duplicate };
@@ -71,11 +96,16 @@ class RunManager {
   bool set_internals(const std::string& id, const StreamSubscriber* viewer,
                      std::optional<control::Axis> axis);
 
-  /// Runs `task` on one of the worker threads, in turn with the runs' chunks (FIFO): how
-  /// background work such as a sweep's flights shares the pool with interactive runs. Keep a
-  /// task short (one flight), since a run's next chunk may wait for it. False (and `task`
+  /// Runs `task` on one of the worker threads, in turn with the runs' chunks (FIFO). Keep it
+  /// short (a few ms), since a paced run's next chunk may wait for it. False (and `task`
   /// dropped) once shutdown() has begun.
   bool post_task(std::function<void()> task);
+  /// Background batch work (a sweep's flights) as a chain of short steps (~2 ms each), run one
+  /// after the other on the workers while the chain holds a batch slot (run_scheduler.hpp):
+  /// parked at a `yield` when its turn goes to a batch run, resumed when a slot is its again.
+  /// `step(stop)` is called with stop = true once if the engine stops first: it must clean up
+  /// and return done. False (and `step` dropped, never called) once shutdown() has begun.
+  bool run_chain(std::function<ChainStep(bool stop)> step);
 
   std::optional<RunSnapshot> snapshot(const std::string& id) const;
   std::vector<std::string> live_ids() const;

@@ -68,6 +68,7 @@ struct HelloData {
   const std::vector<std::string>& columns;
   RowsView history;
   std::span<const FlightEvent> events;
+  std::optional<int> queue_position{};  // 1-based place in the start queue, while it waits
 };
 
 /// Rows recorded since the last frame, with the run's time and progress.
@@ -75,6 +76,9 @@ struct FrameData {
   double t;
   double progress;
   RowsView rows;
+  /// While the run waits to start: its place in the queue (a frame without rows tells the
+  /// viewers each time it changes); nullopt once it runs.
+  std::optional<int> queue_position{};
 };
 
 /// The answer to a live command: acknowledged (`ok`, with the command's name and the simulation

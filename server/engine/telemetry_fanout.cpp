@@ -27,6 +27,17 @@ TelemetryFanout::TelemetryFanout(const StreamEncoder& encoder, std::string id,
 void TelemetryFanout::set_status(RunStatus status) {
   std::lock_guard lock(mu_);
   state_.status = status;
+  if (status != RunStatus::queued) state_.queue_position.reset();
+}
+
+void TelemetryFanout::set_queue_position(std::optional<int> position) {
+  std::lock_guard lock(mu_);
+  if (state_.queue_position == position) return;
+  state_.queue_position = position;
+  if (end_ || state_.status != RunStatus::queued) return;
+  // Under the lock, as a hello is sent: the order a viewer sees is the order of the changes.
+  const StreamMessage msg{MessageKind::frame, encoder_.frame({0.0, 0.0, RowsView{{}, n_cols_}, position})};
+  for (const auto& v : targets_locked()) v->deliver(msg);
 }
 
 void TelemetryFanout::set_paused(bool paused) {
@@ -186,7 +197,8 @@ void TelemetryFanout::subscribe(std::shared_ptr<StreamSubscriber> viewer) {
                         state_.sim_time,
                         columns_,
                         RowsView{history_, n_cols_, every},
-                        state_.events};
+                        state_.events,
+                        state_.queue_position};
   // Delivered under the lock (deliver() only queues): no frame or event can overtake the hello,
   // since every broadcast reads the viewer list under the same lock.
   viewer->deliver({MessageKind::hello, encoder_.hello(hello)});

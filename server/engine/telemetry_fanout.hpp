@@ -36,8 +36,9 @@ struct RunSnapshot {
   RunStatus status = RunStatus::queued;
   bool paused = false;
   double sim_time = 0.0;
-  double progress = 0.0;  // 0..1
-  double pace = 0.0;      // in force now (a pace command changes it)
+  double progress = 0.0;              // 0..1
+  double pace = 0.0;                  // in force now (a pace command changes it)
+  std::optional<int> queue_position;  // 1-based place in the start queue, while queued
   std::vector<FlightEvent> events;
 };
 
@@ -74,6 +75,9 @@ class TelemetryFanout {
   static constexpr double kInternalsHz = 10.0;
 
   // --- any thread
+  /// The run's place in the start queue changed (nullopt: it left the queue): the snapshot says
+  /// so and, while the run is queued, every viewer gets a frame without rows carrying it.
+  void set_queue_position(std::optional<int> position);
   /// Sends the viewer its hello, then (if the run is over) the end; else it receives what the
   /// run publishes from now on. No frame or event can reach it before its hello.
   void subscribe(std::shared_ptr<StreamSubscriber> viewer);

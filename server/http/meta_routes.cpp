@@ -84,6 +84,16 @@ void add_meta_routes(Router& router, ApiContext& ctx) {
   router.add("GET", "/api/health", [&ctx](const Request&, const RouteParams&, Done done) {
     const engine::EngineStats s = ctx.service.engine_stats();
     const auto& o = ctx.service.options();
+    json learned = json::array();
+    for (const auto& l : s.learned)
+      learned.push_back(
+          {{"kind", l.kind}, {"cpu_per_sim_second", l.cpu_per_sim_second}, {"samples", l.samples}});
+    const json admission = {{"cpu_budget", s.cpu_budget},         {"paced_in_use", s.paced_in_use},
+                            {"paced_runs", s.paced_running},      {"batch_running", s.batch_running},
+                            {"batch_allowed", s.batch_allowed},   {"batch_runs", s.batch_runs},
+                            {"chains_running", s.chains_running}, {"chains_parked", s.chains_parked},
+                            {"queued_paced", s.queued_paced},     {"queued_batch", s.queued_batch},
+                            {"run_cost_prior", s.run_cost_prior}, {"learned_costs", std::move(learned)}};
     done(json_response(200, {{"status", "ok"},
                              {"version", o.version},
                              {"git_commit", o.git_commit},
@@ -91,7 +101,8 @@ void add_meta_routes(Router& router, ApiContext& ctx) {
                              {"busy_workers", s.busy_workers},
                              {"queue_depth", s.queued},
                              {"active_runs", s.active},
-                             {"accepting", ctx.service.accepting()}}));
+                             {"accepting", ctx.service.accepting()},
+                             {"admission", admission}}));
   });
   router.add("GET", "/api/scenarios", fixed_body(scenarios_body()));
   router.add("GET", "/api/controllers", fixed_body(controllers_body()));

@@ -34,6 +34,26 @@ void add_metrics_routes(Router& router, ApiContext& ctx) {
       gauge(out, "octosim_queue_depth", "Runs waiting for a worker.", std::to_string(s.queued));
       gauge(out, "octosim_active_runs", "Runs being advanced.", std::to_string(s.active));
       gauge(out, "octosim_workers", "Worker threads.", std::to_string(s.workers));
+      auto number = [](double x) {
+        std::string t;
+        append_number(t, x, "0");
+        return t;
+      };
+      gauge(out, "octosim_cpu_budget_cores", "CPU the paced runs may claim [cores].", number(s.cpu_budget));
+      gauge(out, "octosim_paced_cores_in_use", "CPU claimed by the running paced runs [cores].",
+            number(s.paced_in_use));
+      gauge(out, "octosim_batch_running", "Batch slots held: pace-0 runs and sweep chains.",
+            std::to_string(s.batch_running));
+      gauge(out, "octosim_batch_allowed", "Batch slots (the workers).", std::to_string(s.batch_allowed));
+      out +=
+          "# HELP octosim_queued_runs Runs waiting to start, by class.\n# TYPE octosim_queued_runs gauge\n";
+      out += "octosim_queued_runs{class=\"paced\"} " + std::to_string(s.queued_paced) + "\n";
+      out += "octosim_queued_runs{class=\"batch\"} " + std::to_string(s.queued_batch) + "\n";
+      out +=
+          "# HELP octosim_run_cost Learned CPU-seconds per simulated second, by kind of run.\n"
+          "# TYPE octosim_run_cost gauge\n";
+      for (const auto& l : s.learned)
+        out += "octosim_run_cost{kind=\"" + l.kind + "\"} " + number(l.cpu_per_sim_second) + "\n";
       gauge(out, "octosim_busy_workers", "Worker threads busy now.", std::to_string(s.busy_workers));
       std::string sps;
       append_number(sps, s.steps_per_second, "0");

@@ -87,7 +87,18 @@ constexpr const char* kSkeleton = R"json({
         "properties": {
           "status": {"const": "ok"}, "version": {"type": "string"}, "git_commit": {"type": "string"},
           "workers": {"type": "integer"}, "busy_workers": {"type": "integer"}, "queue_depth": {"type": "integer"},
-          "active_runs": {"type": "integer"}, "accepting": {"type": "boolean"}
+          "active_runs": {"type": "integer"}, "accepting": {"type": "boolean"},
+          "admission": {"type": "object", "description": "admission by the CPU a run needs: paced runs claim pace × their kind's cost of the budget; pace-0 runs and sweep chains share the batch slots (one per worker)",
+            "properties": {
+              "cpu_budget": {"type": "number", "description": "CPU the paced runs may claim [cores]"},
+              "paced_in_use": {"type": "number", "description": "claimed by the running paced runs [cores]"},
+              "paced_runs": {"type": "integer"}, "batch_running": {"type": "integer", "description": "batch slots held"},
+              "batch_allowed": {"type": "integer"}, "batch_runs": {"type": "integer"}, "chains_running": {"type": "integer"},
+              "chains_parked": {"type": "integer"}, "queued_paced": {"type": "integer"}, "queued_batch": {"type": "integer"},
+              "run_cost_prior": {"type": "number", "description": "CPU-seconds per simulated second at dt_control 1 ms of a kind not yet measured"},
+              "learned_costs": {"type": "array", "items": {"type": "object", "required": ["kind", "cpu_per_sim_second", "samples"],
+                "properties": {"kind": {"type": "string", "description": "controller/estimator/sensors[/fdi] @ dt_control"}, "cpu_per_sim_second": {"type": "number"}, "samples": {"type": "integer"}}}}
+            }}
         }
       },
       "Scenarios": {
@@ -125,6 +136,7 @@ constexpr const char* kSkeleton = R"json({
         "properties": {
           "id": {"$ref": "#/components/schemas/RunId"}, "name": {"type": "string"}, "scenario": {"type": "string"}, "controller": {"type": "string"},
           "status": {"$ref": "#/components/schemas/Status"}, "paused": {"type": "boolean"}, "pace": {"type": "number"},
+          "queue_position": {"type": ["integer", "null"], "minimum": 1, "description": "1-based place in the start queue while queued, else null"},
           "progress": {"type": "number", "minimum": 0, "maximum": 1}, "sim_time": {"type": "number"},
           "config": {"$ref": "#/components/schemas/RunConfig"},
           "timings": {"type": "object", "properties": {"created_at": {"type": "number"}, "started_at": {"type": ["number", "null"]}, "finished_at": {"type": ["number", "null"]}, "wall_s": {"type": ["number", "null"]}}},
@@ -210,9 +222,9 @@ constexpr const char* kSkeleton = R"json({
         "description": "WebSocket messages from the server, one JSON text message each.",
         "oneOf": [
           {"type": "object", "required": ["type", "run", "columns", "history"], "properties": {
-            "type": {"const": "hello"}, "run": {"type": "object", "description": "the run config with id and status"},
+            "type": {"const": "hello"}, "run": {"type": "object", "description": "the run config with id, status and queue_position (1-based place in the start queue, null when not queued)"},
             "columns": {"type": "array", "items": {"type": "string"}}, "history": {"type": "array", "maxItems": 4000, "items": {"type": "array"}}}},
-          {"type": "object", "required": ["type", "rows"], "properties": {"type": {"const": "frame"}, "rows": {"type": "array", "items": {"type": "array"}}}},
+          {"type": "object", "required": ["type", "rows"], "properties": {"type": {"const": "frame"}, "rows": {"type": "array", "items": {"type": "array"}}, "queue_position": {"type": ["integer", "null"], "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); null once it runs"}}},
           {"type": "object", "required": ["type", "t", "kind"], "properties": {"type": {"const": "event"}, "t": {"type": "number"}, "kind": {"type": "string"}}},
           {"$ref": "#/components/schemas/Ack"},
           {"$ref": "#/components/schemas/CommandError"},

@@ -38,12 +38,14 @@ void overlay_live(json& out, const service::RunView& v) {
   out["progress"] = rec.progress;
   out["sim_time"] = rec.sim_time;
   out["paused"] = false;
+  out["queue_position"] = nullptr;
   if (v.live && !is_finished(rec.status) && !is_finished(v.live->status)) {
     out["status"] = to_string(v.live->status);
     out["paused"] = v.live->paused;
     out["progress"] = v.live->progress;
     out["sim_time"] = v.live->sim_time;
     out["pace"] = v.live->pace;
+    if (v.live->queue_position) out["queue_position"] = *v.live->queue_position;
   }
 }
 

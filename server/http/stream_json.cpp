@@ -33,6 +33,7 @@ json hello_message(const engine::HelloData& hello) {
   run["status"] = hello.paused && hello.status == RunStatus::running ? "paused" : to_string(hello.status);
   run["progress"] = hello.progress;
   run["t"] = hello.t;
+  run["queue_position"] = hello.queue_position ? json(*hello.queue_position) : json(nullptr);
   json events = json::array();
   for (const auto& e : hello.events) events.push_back(event_message(e));
   return json{{"type", "hello"},
@@ -43,8 +44,11 @@ json hello_message(const engine::HelloData& hello) {
 }
 
 json frame_message(const engine::FrameData& frame) {
-  return json{
-      {"type", "frame"}, {"t", frame.t}, {"progress", frame.progress}, {"rows", rows_json(frame.rows)}};
+  return json{{"type", "frame"},
+              {"t", frame.t},
+              {"progress", frame.progress},
+              {"rows", rows_json(frame.rows)},
+              {"queue_position", frame.queue_position ? json(*frame.queue_position) : json(nullptr)}};
 }
 
 json event_message(const engine::FlightEvent& e) {

@@ -155,7 +155,9 @@ struct SweepService::Impl {
         std::lock_guard lock(mu);
         mine->progress = p;
       };
-      ro.post_flight = [this](std::function<void()> task) { return engine.post_task(std::move(task)); };
+      ro.post_chain = [this](std::function<engine::ChainStep(bool)> step) {
+        return engine.run_chain(std::move(step));
+      };
       sweep::RunSummary summary;
       try {
         summary = sweep::run_sweep(job.plan, job.id, store.writer(), ro);

@@ -4,9 +4,10 @@
 /// aggregates, flights paged and sorted), cancelled, deleted, exported as CSV, imported from a
 /// sweep file made by `octosim sweep run` / `merge`.
 ///
-/// Sharing the pool: a sweep's flights are engine tasks (RunManager::post_task), each one
-/// flight posting the next behind whatever else waits, at most `workers` at once; an interactive
-/// run's next chunk therefore waits for one flight at most (a `paper` flight is ≈ 0.25 s).
+/// Sharing the pool: a sweep's flights fly as `workers` engine chains (RunManager::run_chain),
+/// each step ~2 ms of a flight re-posted behind whatever else waits, so a paced run's next chunk
+/// waits for a step, never for a whole flight (a `paper` flight is ≈ 0.25 s); the chains share
+/// the batch slots fairly with pace-0 runs (engine/run_scheduler.hpp).
 ///
 /// Nothing is lost when the server stops or dies: each batch of landed flights is committed as
 /// it lands, a sweep that stop() interrupts is written back as queued, and start() resumes every

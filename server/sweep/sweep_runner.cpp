@@ -6,10 +6,7 @@
 #include <thread>
 #include <unordered_map>
 
-#include "config/run_config_json.hpp"
 #include "engine/run_report.hpp"
-#include "engine/telemetry.hpp"
-#include "store/run_id.hpp"
 
 namespace octosim::sweep {
 
@@ -19,88 +16,11 @@ namespace {
 
 constexpr std::size_t kRowsPerChunk = 512;  // as service::RunRecorder stores a run
 
-/// Keeps every recorded row of one flight.
-class RowBuffer final : public engine::TelemetrySink {
- public:
-  void row(const engine::TelemetryRow& r) override {
-    chunk.n_cols = r.size;
-    chunk.data.insert(chunk.data.end(), r.v.begin(), r.v.begin() + r.size);
-  }
-  store::TelemetryChunk chunk;
-};
-
-bool success_of(const SuccessRule& rule, const sim::Metrics& m) {
-  for (int i = 0; i < sim::kMetricAxes; ++i)
-    if (const auto& t = rule.max_abs_error[static_cast<std::size_t>(i)])
-      if (!(m.max_abs_error[static_cast<std::size_t>(i)] <= *t)) return false;
-  return true;
-}
-
 }  // namespace
 
 std::int64_t shard_cases(std::int64_t n_cases, const Shard& s) {
   if (s.count <= 0 || s.index < 0 || s.index >= s.count || n_cases <= s.index) return 0;
   return (n_cases - s.index + s.count - 1) / s.count;
-}
-
-std::optional<FlownFlight> fly_flight(const SweepPlan& plan, std::int64_t k, int c, const FlyOptions& o) {
-  FlownFlight out;
-  FlightRecord& f = out.record;
-  f.case_index = k;
-  f.controller_index = c;
-  f.metrics.assign(plan.spec().metrics.size(), std::nullopt);
-  try {
-    f.params = plan.params(k);
-    if (auto e = plan.flight_document(k, c, f.config)) throw std::invalid_argument(e->message());
-    config::ParseResult pr = config::parse_run_config(f.config);
-    if (!pr.ok()) throw std::invalid_argument("bad config: " + pr.errors.front().message());
-    const config::RunConfig& cfg = *pr.config;
-    const TelemetryKeep keep = plan.spec().telemetry.keep;
-    RowBuffer rows;
-    engine::HeadlessResult r =
-        engine::run_headless(cfg, keep == TelemetryKeep::none ? nullptr : &rows, o.cancel);
-    if (r.outcome.status == RunStatus::running) return std::nullopt;  // cancelled
-    f.status = r.outcome.status == RunStatus::completed ? FlightStatus::completed : FlightStatus::diverged;
-    f.sim_time = r.outcome.t;
-    f.error = engine::run_error(r.outcome.reason);
-    const json metrics = engine::metrics_to_json(r.metrics);
-    for (std::size_t i = 0; i < plan.spec().metrics.size(); ++i)
-      f.metrics[i] = metric_value(metrics, plan.spec().metrics[i]);
-    f.success = f.status == FlightStatus::completed && success_of(plan.spec().success, r.metrics);
-    if (keep == TelemetryKeep::every || (keep == TelemetryKeep::failures && !f.success)) {
-      KeptRun kept;
-      kept.run.id = store::new_run_id();
-      kept.run.name = (plan.spec().name.empty() ? "sweep " + plan.hash() : plan.spec().name) + ", case " +
-                      std::to_string(k) + ", " + plan.controller_label(c);
-      kept.run.scenario = cfg.scenario;
-      kept.run.config = config::to_json(cfg);
-      kept.run.controller = kept.run.config["controller"]["type"].get<std::string>();
-      kept.run.version = o.version;
-      kept.run.git_commit = o.git_commit;
-      kept.run.columns = engine::run_telemetry_columns(cfg);
-      kept.rows = std::move(rows.chunk);
-      for (const auto& e : r.events)
-        kept.events.push_back({e.t, e.kind, json::object({{"detail", e.detail}})});
-      kept.finish.status = r.outcome.status;
-      kept.finish.reason = f.error;
-      kept.finish.metrics = metrics;
-      kept.finish.sim_time = r.outcome.t;
-      out.kept = std::move(kept);
-    }
-  } catch (const std::exception& e) {
-    f.status = FlightStatus::crashed;
-    f.success = false;
-    f.error = e.what();
-    f.metrics.assign(plan.spec().metrics.size(), std::nullopt);
-    out.kept.reset();
-  } catch (...) {
-    f.status = FlightStatus::crashed;
-    f.success = false;
-    f.error = "unknown exception";
-    f.metrics.assign(plan.spec().metrics.size(), std::nullopt);
-    out.kept.reset();
-  }
-  return out;
 }
 
 std::size_t record_flights(store::RunRepository& runs, const std::string& sweep_id, const SweepPlan& plan,
@@ -296,41 +216,54 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
   auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
   const FlyOptions fly{options.cancel, options.version, options.git_commit};
 
-  // Flies the next flight not yet recorded; false when there is none left, the sweep is
-  // cancelled, or a write failed.
+  // The next flight not yet recorded: false when there is none left or the sweep is cancelled.
+  auto pick_next = [&](std::int64_t& k, int& c) -> bool {
+    while (!cancelled()) {
+      const std::int64_t f = next.fetch_add(1);
+      if (f >= total) return false;
+      k = shard.index + (f / n_ctrl) * shard.count;
+      c = static_cast<int>(f % n_ctrl);
+      if (!std::binary_search(recorded.begin(), recorded.end(), k * n_ctrl + c)) return true;
+    }
+    return false;
+  };
+  // A landed flight joins the batch (waiting while too much is in the air): false when a
+  // write failed.
+  auto land = [&](std::int64_t k, FlownFlight flown) -> bool {
+    const std::size_t bytes = flown.kept ? flown.kept->rows.data.size() * sizeof(double) : 0;
+    std::optional<Batch> due;
+    {
+      std::unique_lock lock(mutex);
+      // Back-pressure: a few batches in the air at most, whatever the writer's queue holds.
+      changed.wait(lock, [&] {
+        return (pending_bytes == 0 || pending_bytes + bytes <= options.max_pending_bytes) &&
+               pending_flights < max_pending_flights;
+      });
+      pending_bytes += bytes;
+      ++pending_flights;
+      if (batch.flights.empty()) batch.started = Clock::now();
+      batch.landed.push_back({k, flown.record.status, flown.record.success});
+      batch.flights.push_back(std::move(flown));
+      batch.bytes += bytes;
+      due = take_batch(false);
+    }
+    return !due || post_batch(std::move(*due));
+  };
+  auto write_failed = [&](const char* what) {
+    std::lock_guard lock(mutex);
+    record_error(what);
+  };
+  // Flies the next flight not yet recorded, whole; false when there is none left, the sweep
+  // is cancelled, or a write failed.
   auto fly_next = [&]() -> bool {
     try {
-      while (!cancelled()) {
-        const std::int64_t f = next.fetch_add(1);
-        if (f >= total) return false;
-        const std::int64_t k = shard.index + (f / n_ctrl) * shard.count;
-        const int c = static_cast<int>(f % n_ctrl);
-        if (std::binary_search(recorded.begin(), recorded.end(), k * n_ctrl + c)) continue;
-        std::optional<FlownFlight> flown = fly_flight(plan, k, c, fly);
-        if (!flown) return false;
-        const std::size_t bytes = flown->kept ? flown->kept->rows.data.size() * sizeof(double) : 0;
-        std::optional<Batch> due;
-        {
-          std::unique_lock lock(mutex);
-          // Back-pressure: a few batches in the air at most, whatever the writer's queue holds.
-          changed.wait(lock, [&] {
-            return (pending_bytes == 0 || pending_bytes + bytes <= options.max_pending_bytes) &&
-                   pending_flights < max_pending_flights;
-          });
-          pending_bytes += bytes;
-          ++pending_flights;
-          if (batch.flights.empty()) batch.started = Clock::now();
-          batch.landed.push_back({k, flown->record.status, flown->record.success});
-          batch.flights.push_back(std::move(*flown));
-          batch.bytes += bytes;
-          due = take_batch(false);
-        }
-        if (due && !post_batch(std::move(*due))) return false;
-        return true;
-      }
+      std::int64_t k = 0;
+      int c = 0;
+      if (!pick_next(k, c)) return false;
+      std::optional<FlownFlight> flown = fly_flight(plan, k, c, fly);
+      return flown && land(k, std::move(*flown));
     } catch (const std::exception& e) {
-      std::lock_guard lock(mutex);
-      record_error(e.what());
+      write_failed(e.what());
     }
     return false;
   };
@@ -342,13 +275,53 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
 
   const int n_workers = std::max(1, options.workers);
   std::vector<std::thread> threads;
-  std::function<void()> chain;  // one flight, then the next posted behind whatever waits
-  if (options.post_flight) {
-    chain = [&] {
-      if (!fly_next() || !options.post_flight(chain)) worker_done();
+  if (options.post_chain) {
+    // A chain flies its flight a step of about chunk_budget at a time (the step count follows
+    // the flight's measured speed), and yields when it lands.
+    struct ChainState {
+      std::unique_ptr<FlightInFlight> flight;
+      std::int64_t k = 0;
+      long long steps = 256;
+    };
+    const double budget_s = std::chrono::duration<double>(options.chunk_budget).count();
+    auto make_chain = [&] {  // each chain its own state
+      return [&, state = std::make_shared<ChainState>()](bool stop) -> engine::ChainStep {
+        ChainState& st = *state;
+        try {
+          if (stop || cancelled()) {
+            st.flight.reset();
+            worker_done();
+            return engine::ChainStep::done;
+          }
+          if (!st.flight) {
+            int c = 0;
+            if (!pick_next(st.k, c)) {
+              worker_done();
+              return engine::ChainStep::done;
+            }
+            st.flight = std::make_unique<FlightInFlight>(plan, st.k, c, fly);
+          }
+          const auto t0 = Clock::now();
+          if (!st.flight->advance(st.steps)) {
+            const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+            if (spent > 0)
+              st.steps = std::clamp<long long>(
+                  static_cast<long long>(static_cast<double>(st.steps) * budget_s / spent), 16, 1 << 20);
+            return engine::ChainStep::more;
+          }
+          FlownFlight flown = st.flight->land();
+          st.flight.reset();
+          if (land(st.k, std::move(flown))) return engine::ChainStep::yield;
+        } catch (const std::exception& e) {
+          write_failed(e.what());
+        }
+        st.flight.reset();
+        worker_done();
+        return engine::ChainStep::done;
+      };
     };
     for (int i = 0; i < n_workers; ++i)
-      if (!options.post_flight(chain)) worker_done();
+      if (!options.post_chain(make_chain())) worker_done();
   } else {
     for (int i = 0; i < n_workers; ++i)
       threads.emplace_back([&] {

@@ -1,7 +1,7 @@
 #pragma once
-/// Flying a sweep: one flight (fly_flight, pure computation), recording it (record_flight, one
-/// transaction), and the whole of a shard on N worker threads (run_sweep), its results streamed
-/// into the store as they finish, so memory stays flat in the number of cases.
+/// Flying a sweep: one flight (sweep_flight.hpp: fly_flight, FlightInFlight), recording it (record_flight,
+/// one transaction), and the whole of a shard on N worker threads (run_sweep), its results streamed into the
+/// store as they finish, so memory stays flat in the number of cases.
 ///
 /// A flight flies as `octosim run` flies a config: engine::run_headless, with no pacing and no
 /// viewers. It diverging is a result (FlightStatus::diverged); an exception while building or
@@ -20,8 +20,10 @@
 #include <optional>
 #include <string>
 
+#include "engine/chain_step.hpp"
 #include "store/records.hpp"
 #include "store/store_writer.hpp"
+#include "sweep/sweep_flight.hpp"
 #include "sweep/sweep_plan.hpp"
 #include "sweep/sweep_repository.hpp"
 
@@ -34,29 +36,6 @@ struct Shard {
 };
 /// How many of n_cases shard `s` flies.
 std::int64_t shard_cases(std::int64_t n_cases, const Shard& s);
-
-/// A flight's kept telemetry, stored as an ordinary run (runs, telemetry_chunks, events, metrics).
-struct KeptRun {
-  store::RunRecord run;  // id, name, scenario, controller, normalised config, columns, build
-  store::TelemetryChunk rows;
-  std::vector<store::EventRecord> events;
-  store::RunFinish finish;  // status, reason, every metric, sim_time
-};
-
-struct FlownFlight {
-  FlightRecord record;
-  std::optional<KeptRun> kept;  // when the spec keeps this flight's telemetry
-};
-
-struct FlyOptions {
-  const std::atomic<bool>* cancel = nullptr;  // stops the flight within engine::kCancelCheckSteps
-  std::string version;                        // of kept runs
-  std::string git_commit;
-};
-
-/// Flies flight (case k, controller c). nullopt when `cancel` stopped it (nothing to record).
-std::optional<FlownFlight> fly_flight(const SweepPlan& plan, std::int64_t k, int c,
-                                      const FlyOptions& options = {});
 
 /// Records flown flights in one transaction: each one's kept run first (if any: rows in chunks
 /// of 512, events, finish), then the flights. A flight already recorded is left as it is (and
@@ -85,17 +64,21 @@ struct SweepProgress {
   double rate = 0.0;  // flights flown per second by this call
 };
 
-/// Hands a task to a thread pool; false when the pool takes no more (the task is dropped).
-using PostTask = std::function<bool(std::function<void()>)>;
+/// Hands a chain of steps to a pool (engine::RunManager::run_chain): it calls `step(stop)` until
+/// that returns done (with stop = true once if it stops first); false when the pool takes no
+/// more (the step is dropped, never called).
+using PostChain = std::function<bool(std::function<engine::ChainStep(bool stop)>)>;
 
 struct RunnerOptions {
-  /// Flights in the air at once: on this many threads of run_sweep's own, or, with post_flight,
-  /// this many chains of tasks.
+  /// Flights in the air at once: on this many threads of run_sweep's own, or, with post_chain,
+  /// this many chains.
   int workers = 1;
-  /// Set: flights fly on that pool instead, one task per flight, each posting the next, so
-  /// other work queued there (a server's interactive runs) waits for one flight at most. The
-  /// pool must run each task it accepts; run_sweep returns once every chain has ended.
-  PostTask post_flight;
+  /// Set: flights fly on that pool instead, as `workers` chains of steps of about chunk_budget
+  /// of flying each (a chain yields after each landed flight), so other work queued there (a
+  /// server's paced runs) waits for one step at most. The pool must run each chain it accepts
+  /// to its end; run_sweep returns once every chain has ended.
+  PostChain post_chain;
+  std::chrono::microseconds chunk_budget{2000};
   Shard shard;
   /// Read between flights and every engine::kCancelCheckSteps steps within one: once true, the
   /// flights in the air are dropped, the recorded ones committed, and run_sweep returns.

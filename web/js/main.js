@@ -26,6 +26,13 @@ import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
 
+/** 1 → "1st", 2 → "2nd", 11 → "11th", 23 → "23rd": a queued run's place in line. */
+function ordinal(n) {
+  const tens = n % 100, ones = n % 10;
+  const suffix = tens >= 11 && tens <= 13 ? 'th' : ({ 1: 'st', 2: 'nd', 3: 'rd' }[ones] ?? 'th');
+  return `${n}${suffix}`;
+}
+
 const $ = (sel) => document.querySelector(sel);
 
 class App {
@@ -319,7 +326,8 @@ class App {
     node.dataset.mode = mode;
     const name = s.name || s.scenario || 'custom';
     const head = ended ? 'ENDED' : { live: 'LIVE', review: 'LIVE · reviewing (End: back to live)', replay: 'REPLAY' }[mode];
-    const status = s.paused && s.status === 'running' ? 'paused' : s.status;
+    const status = s.paused && s.status === 'running' ? 'paused'
+      : s.status === 'queued' && s.queuePosition ? `queued — ${ordinal(s.queuePosition)} in line` : s.status;
     // Called on every playhead move: the DOM is touched only when the text changes.
     const text = `${head} · ${name} · ${s.controller ?? ''} · ${status}`;
     if (node.textContent !== text) node.textContent = text;
@@ -344,7 +352,7 @@ class App {
         trace.append(m.history);
         const st = m.run?.status ?? 'queued';
         this.summary = { name: m.run?.name ?? '', scenario: m.run?.scenario ?? '', controller: m.run?.controller?.type ?? '',
-          status: st === 'paused' ? 'running' : st, paused: st === 'paused' };
+          status: st === 'paused' ? 'running' : st, paused: st === 'paused', queuePosition: m.run?.queue_position ?? null };
         this.#useTrace(id, trace, m.run, m.events);
         this.playhead.open(trace.length ? trace.data[0][0] : 0, trace.lastTime, { live: true });
         this.commands.setEnabled(!kFinished.has(this.summary.status));
@@ -357,6 +365,7 @@ class App {
       frame: (m) => {
         const t0 = performance.now();
         if (!this.trace) return;
+        if (m.queue_position != null) { this.summary.queuePosition = m.queue_position; this.#renderState(); return; }
         this.trace.append(m.rows);
         this.playhead.extend(this.trace.lastTime);
         this.viewDirty = this.plotDirty = true;

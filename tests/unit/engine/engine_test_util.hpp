@@ -53,15 +53,17 @@ class TestEncoder final : public StreamEncoder {
     }
     nlohmann::json ev = nlohmann::json::array();
     for (const auto& e : h.events) ev.push_back(e.kind);
-    return text({{"type", "hello"},
-                 {"id", h.id},
-                 {"status", to_string(h.status)},
-                 {"paused", h.paused},
-                 {"progress", h.progress},
-                 {"t", h.t},
-                 {"columns", h.columns},
-                 {"history", history},
-                 {"events", ev}});
+    return text(
+        {{"type", "hello"},
+         {"id", h.id},
+         {"status", to_string(h.status)},
+         {"paused", h.paused},
+         {"progress", h.progress},
+         {"t", h.t},
+         {"columns", h.columns},
+         {"history", history},
+         {"events", ev},
+         {"queue_position", h.queue_position ? nlohmann::json(*h.queue_position) : nlohmann::json()}});
   }
   Text frame(const FrameData& f) const override {
     ++frames;
@@ -70,7 +72,12 @@ class TestEncoder final : public StreamEncoder {
       const auto r = f.rows.row(i);
       rows.push_back(std::vector<double>(r.begin(), r.end()));
     }
-    return text({{"type", "frame"}, {"t", f.t}, {"progress", f.progress}, {"rows", rows}});
+    return text(
+        {{"type", "frame"},
+         {"t", f.t},
+         {"progress", f.progress},
+         {"rows", rows},
+         {"queue_position", f.queue_position ? nlohmann::json(*f.queue_position) : nlohmann::json()}});
   }
   Text event(const FlightEvent& e) const override {
     ++events;

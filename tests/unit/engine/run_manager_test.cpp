@@ -99,6 +99,12 @@ struct Viewer final : StreamSubscriber {
   }
 };
 
+/// One worker whose budget fits one paced run at a time: a run of unmeasured kind is taken to
+/// cost a whole core at pace 1 (the prior), over a budget of half a core.
+EngineOptions one_paced_at_a_time(int max_queued) {
+  return {.workers = 1, .cpu_budget = 0.5, .run_cost = 1.0, .max_queued = max_queued};
+}
+
 struct CsvRows final : TelemetrySink {
   std::vector<double> flat;
   void row(const TelemetryRow& r) override { flat.insert(flat.end(), r.v.begin(), r.v.begin() + r.size); }
@@ -107,7 +113,7 @@ struct CsvRows final : TelemetrySink {
 TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 2}, encoder, &rec);
   std::vector<config::RunConfig> configs;
   for (int i = 0; i < 8; ++i)
     configs.push_back(parse(json{{"scenario", i % 2 ? "hover" : "paper_nominal"},
@@ -142,7 +148,7 @@ TEST(RunManagerTest, ConcurrentRunsGiveTheSameTelemetryAsSequentialOnes) {
 TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 2}, encoder, &rec);
   config::RunConfig c = parse(json{{"scenario", "hover"},
                                    {"controller", {{"type", "pid"}}},
                                    {"duration", 3.0},
@@ -185,7 +191,7 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
 TEST(RunManagerTest, APacedRunsWallTimeIsItsWallClockAndItsSteppingIsTimedApart) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 1}, encoder, &rec);
   const config::RunConfig c =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 2.0}, {"pace", 4.0}});
   const auto start = std::chrono::steady_clock::now();
@@ -208,7 +214,7 @@ TEST(RunManagerTest, APacedRunsWallTimeIsItsWallClockAndItsSteppingIsTimedApart)
 TEST(RunManagerTest, InternalsGoOnlyToTheViewersWhoAskAtRecordedStepsAtMostTenHz) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 2}, encoder, &rec);
   const config::RunConfig c =
       parse(json{{"scenario", "hover"}, {"duration", 3.0}, {"pace", 2.0}, {"record_every", 10}});
   ASSERT_EQ(mgr.submit("i", c), SubmitResult::accepted);
@@ -248,7 +254,7 @@ TEST(RunManagerTest, AFinishedRunLeavesTheEngineOnceItsEndIsDelivered) {
   Recorder rec;
   rec.hold_starts = true;  // the run cannot finish before the viewer is there
   TestEncoder encoder;
-  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 1}, encoder, &rec);
   ASSERT_EQ(
       mgr.submit("f",
                  parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 1.0}})),
@@ -270,7 +276,7 @@ TEST(RunManagerTest, AFinishedRunLeavesTheEngineOnceItsEndIsDelivered) {
 TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({2, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 2}, encoder, &rec);
   ASSERT_EQ(mgr.submit("c", parse(json{{"scenario", "hover"},
                                        {"controller", {{"type", "pid"}}},
                                        {"pace", 2.0},
@@ -336,7 +342,7 @@ TEST(RunManagerTest, CommandsAreAppliedAndAcknowledgedWithTheirSimulationTime) {
 TEST(RunManagerTest, CancelStopsARunWithinMilliseconds) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 1}, encoder, &rec);
   ASSERT_EQ(
       mgr.submit("k",
                  parse(json{{"scenario", "paper"}, {"controller", {{"type", "pid"}}}, {"duration", 3600}})),
@@ -356,7 +362,7 @@ TEST(RunManagerTest, CancelStopsARunWithinMilliseconds) {
 TEST(RunManagerTest, QueueBoundsAndShutdownInterrupts) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 1, 2, 4000}, encoder, &rec);
+  RunManager mgr(one_paced_at_a_time(2), encoder, &rec);
   const config::RunConfig slow =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
   EXPECT_EQ(mgr.submit("a", slow), SubmitResult::accepted);
@@ -386,7 +392,7 @@ TEST(RunManagerTest, CancellingAQueuedRunTakesNoSlot) {
   Recorder rec;
   rec.hold_starts = true;
   TestEncoder encoder;
-  RunManager mgr({1, 1, 2, 4000}, encoder, &rec);
+  RunManager mgr(one_paced_at_a_time(2), encoder, &rec);
   const config::RunConfig slow =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
   ASSERT_EQ(mgr.submit("a", slow), SubmitResult::accepted);
@@ -409,7 +415,7 @@ TEST(RunManagerTest, CancellingAQueuedRunTakesNoSlot) {
 TEST(RunManagerTest, ShutdownReleasesOnlyTheSlotsThatWereHeld) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 1, 4, 4000}, encoder, &rec);
+  RunManager mgr(one_paced_at_a_time(4), encoder, &rec);
   const config::RunConfig slow =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}});
   for (const char* id : {"a", "b", "c", "d"}) ASSERT_EQ(mgr.submit(id, slow), SubmitResult::accepted);
@@ -430,7 +436,7 @@ TEST(RunManagerTest, ShutdownReleasesOnlyTheSlotsThatWereHeld) {
 TEST(RunManagerTest, SnapshotShowsThePaceInForce) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 0, 64, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 1}, encoder, &rec);
   ASSERT_EQ(
       mgr.submit("p", parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"pace", 1.0}})),
       SubmitResult::accepted);
@@ -445,7 +451,7 @@ TEST(RunManagerTest, SnapshotShowsThePaceInForce) {
 TEST(RunManagerTest, AQueuedRunStartsWhenASlotIsFreed) {
   Recorder rec;
   TestEncoder encoder;
-  RunManager mgr({1, 1, 8, 4000}, encoder, &rec);
+  RunManager mgr({.workers = 1, .max_queued = 8}, encoder, &rec);
   const config::RunConfig quick =
       parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 0.5}});
   for (const char* id : {"a", "b", "c"}) ASSERT_EQ(mgr.submit(id, quick), SubmitResult::accepted);

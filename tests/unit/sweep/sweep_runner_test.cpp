@@ -124,29 +124,53 @@ TEST(SweepRunnerTest, ResultsDoNotDependOnWorkersShardsOrOrder) {
   EXPECT_EQ(csv_of(dir / "merged.db"), whole);
 }
 
-TEST(SweepRunnerTest, FlightsPostedToAPoolGiveTheSameResults) {
+/// Runs each chain posted to it on `pool`, one step per task (as the engine does), counting the
+/// steps and the flights landed (yields); refuses chains after `accept` of them.
+struct ChainPool {
+  boost::asio::thread_pool& pool;
+  int accept = 1 << 30;
+  int stop_after_steps = 1 << 30;
+  std::atomic<int> chains{0}, steps{0}, yields{0};
+  using Step = std::function<engine::ChainStep(bool)>;
+  void post(std::shared_ptr<Step> step) {
+    boost::asio::post(pool, [this, step] {
+      const engine::ChainStep next = (*step)(steps.fetch_add(1) >= stop_after_steps);
+      if (next == engine::ChainStep::done) return;
+      if (next == engine::ChainStep::yield) ++yields;
+      post(step);
+    });
+  }
+  PostChain poster() {
+    return [this](Step step) {
+      if (chains.fetch_add(1) >= accept) return false;
+      post(std::make_shared<Step>(std::move(step)));
+      return true;
+    };
+  }
+};
+
+TEST(SweepRunnerTest, FlightsFlownInShortStepsOnAPoolGiveTheSameResults) {
   TempDir dir;
   const SweepPlan plan = plan_of(small_spec());
   RunnerOptions threads;
   threads.workers = 2;
   fly(dir / "threads.db", plan, threads);
 
-  // A pool of two threads taking one task per flight, as a server's engine does; every task it
-  // is given counted, so the chains are seen to post one flight at a time.
+  // A pool of two threads taking one step per task, as a server's engine does: every flight is
+  // cut into many steps, and each chain yields once per landed flight.
   boost::asio::thread_pool pool(2);
-  std::atomic<int> tasks{0};
+  ChainPool chains{pool};
   RunnerOptions posted;
   posted.workers = 2;
-  posted.post_flight = [&](std::function<void()> task) {
-    ++tasks;
-    boost::asio::post(pool, std::move(task));
-    return true;
-  };
+  posted.post_chain = chains.poster();
+  posted.chunk_budget = std::chrono::microseconds(1);  // 16 control steps a task
   const Flown f = fly(dir / "posted.db", plan, posted);
   pool.join();
   EXPECT_EQ(f.summary.status, RunStatus::completed);
   EXPECT_EQ(f.summary.progress.flights_done, 24);
-  EXPECT_EQ(tasks.load(), 24 + 2);  // one per flight, and each chain's last look finding none left
+  EXPECT_EQ(chains.chains.load(), 2);
+  EXPECT_EQ(chains.yields.load(), 24);
+  EXPECT_GT(chains.steps.load(), 5 * 24);  // 300 control steps a flight: no flight flew in one task
   EXPECT_EQ(csv_of(dir / "posted.db"), csv_of(dir / "threads.db"));
 }
 
@@ -154,19 +178,31 @@ TEST(SweepRunnerTest, APoolThatRefusesEndsTheSweepAsFailedNotHung) {
   TempDir dir;
   const SweepPlan plan = plan_of(small_spec());
   boost::asio::thread_pool pool(1);
-  std::atomic<int> accepted{0};
+  ChainPool chains{pool, 0};  // a pool shutting down already
   RunnerOptions o;
   o.workers = 2;
-  o.post_flight = [&](std::function<void()> task) {
-    if (accepted.fetch_add(1) >= 5) return false;  // a pool shutting down after 5 tasks
-    boost::asio::post(pool, std::move(task));
-    return true;
-  };
+  o.post_chain = chains.poster();
   const Flown f = fly(dir / "refused.db", plan, o);
   pool.join();
   EXPECT_EQ(f.summary.status, RunStatus::failed);
-  EXPECT_LT(f.summary.progress.flights_done, 24);
+  EXPECT_EQ(f.summary.progress.flights_done, 0);
+}
+
+TEST(SweepRunnerTest, AChainToldToStopEndsTheSweepAsFailedNotHung) {
+  TempDir dir;
+  const SweepPlan plan = plan_of(small_spec());
+  boost::asio::thread_pool pool(1);
+  ChainPool chains{pool};
+  chains.stop_after_steps = 200;  // an engine stopping: each chain is told so at its next step
+  RunnerOptions o;
+  o.workers = 2;
+  o.post_chain = chains.poster();
+  o.chunk_budget = std::chrono::microseconds(1);  // 16 control steps a task
+  const Flown f = fly(dir / "stopped.db", plan, o);
+  pool.join();
+  EXPECT_EQ(f.summary.status, RunStatus::failed);
   EXPECT_GT(f.summary.progress.flights_done, 0);
+  EXPECT_LT(f.summary.progress.flights_done, 24);
 }
 
 TEST(SweepRunnerTest, AMissingShardIsNamedAndADifferentSpecRefused) {
