@@ -411,6 +411,72 @@
           "active_runs": {
             "type": "integer"
           },
+          "admission": {
+            "description": "admission by the CPU a run needs: paced runs claim pace × their kind's cost of the budget; pace-0 runs and sweep chains share the batch slots (one per worker)",
+            "properties": {
+              "batch_allowed": {
+                "type": "integer"
+              },
+              "batch_running": {
+                "description": "batch slots held",
+                "type": "integer"
+              },
+              "batch_runs": {
+                "type": "integer"
+              },
+              "chains_parked": {
+                "type": "integer"
+              },
+              "chains_running": {
+                "type": "integer"
+              },
+              "cpu_budget": {
+                "description": "CPU the paced runs may claim [cores]",
+                "type": "number"
+              },
+              "learned_costs": {
+                "items": {
+                  "properties": {
+                    "cpu_per_sim_second": {
+                      "type": "number"
+                    },
+                    "kind": {
+                      "description": "controller/estimator/sensors[/fdi] @ dt_control",
+                      "type": "string"
+                    },
+                    "samples": {
+                      "type": "integer"
+                    }
+                  },
+                  "required": [
+                    "kind",
+                    "cpu_per_sim_second",
+                    "samples"
+                  ],
+                  "type": "object"
+                },
+                "type": "array"
+              },
+              "paced_in_use": {
+                "description": "claimed by the running paced runs [cores]",
+                "type": "number"
+              },
+              "paced_runs": {
+                "type": "integer"
+              },
+              "queued_batch": {
+                "type": "integer"
+              },
+              "queued_paced": {
+                "type": "integer"
+              },
+              "run_cost_prior": {
+                "description": "CPU-seconds per simulated second at dt_control 1 ms of a kind not yet measured",
+                "type": "number"
+              }
+            },
+            "type": "object"
+          },
           "busy_workers": {
             "type": "integer"
           },
@@ -931,6 +997,14 @@
             "maximum": 1,
             "minimum": 0,
             "type": "number"
+          },
+          "queue_position": {
+            "description": "1-based place in the start queue while queued, else null",
+            "minimum": 1,
+            "type": [
+              "integer",
+              "null"
+            ]
           },
           "scenario": {
             "type": "string"
@@ -3541,7 +3615,7 @@
                 "type": "array"
               },
               "run": {
-                "description": "the run config with id and status",
+                "description": "the run config with id, status and queue_position (1-based place in the start queue, null when not queued)",
                 "type": "object"
               },
               "type": {
@@ -3558,6 +3632,13 @@
           },
           {
             "properties": {
+              "queue_position": {
+                "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); null once it runs",
+                "type": [
+                  "integer",
+                  "null"
+                ]
+              },
               "rows": {
                 "items": {
                   "type": "array"

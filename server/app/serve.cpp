@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include <system_error>
 
 #include "app/commands.hpp"
+#include "config/run_config_json.hpp"
 #include "engine/run_manager.hpp"
 #include "http/api.hpp"
 #include "http/openapi.hpp"
@@ -22,6 +24,19 @@ namespace octosim::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+// CLI::Range lets "nan" through (every comparison with it is false).
+const CLI::Validator kFinite(
+    [](std::string& text) {
+      try {
+        return std::isfinite(std::stod(text)) ? std::string() : "must be a finite number, got " + text;
+      } catch (const std::exception&) {
+        return "must be a number, got " + text;
+      }
+    },
+    "FINITE");
+}  // namespace
+
 CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   auto* s = app.add_subcommand("serve", "serve the dashboard, the REST API and the WebSocket streams");
   s->add_option("--port", o.server.port, "TCP port (0: any free port)")
@@ -34,6 +49,18 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
   s->add_option("--workers", o.engine.workers, "simulation worker threads (0: one per core)")
       ->envname("OCTOSIM_WORKERS")
       ->check(CLI::Range(0, 256));
+  s->add_option(
+       "--cpu-budget", o.engine.cpu_budget,
+       "cores the paced runs may claim in all (0: " + config::shortest(engine::EngineOptions::kUtilisation) +
+           " x workers); a paced run claims pace x its kind's measured CPU per simulated second")
+      ->envname("OCTOSIM_CPU_BUDGET")
+      ->check(kFinite & CLI::Range(0.0, 4096.0));
+  s->add_option(
+       "--run-cost", o.engine.run_cost,
+       "CPU-seconds per simulated second (at dt_control 1 ms) a paced run of a kind not yet measured "
+       "is taken to cost")
+      ->envname("OCTOSIM_RUN_COST")
+      ->check(kFinite & CLI::Range(1e-6, 1000.0));
   s->add_option("--run-rate", o.api.run_rate, "runs created per second per client address (0: no limit)")
       ->envname("OCTOSIM_RUN_RATE")
       ->check(CLI::Range(0.0, 1e6));
@@ -57,7 +84,8 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
       ->envname("OCTOSIM_MAX_DB_MB")
       ->check(CLI::Range(0.0, 1e7));
   s->add_option("--queue", o.engine.max_queued,
-                "runs that may wait for a worker before POST /api/runs answers 503")
+                "runs that may wait to start (past the CPU budget or the batch slots) before POST /api/runs "
+                "answers 503")
       ->envname("OCTOSIM_QUEUE")
       ->check(CLI::Range(0, 100000));
   s->add_option("--io-threads", o.server.io_threads, "threads serving HTTP and WebSocket")

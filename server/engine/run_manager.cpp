@@ -209,6 +209,14 @@ bool RunManager::can_accept() const {
   return impl_->scheduler.can_admit();
 }
 
+bool RunManager::can_accept(const config::RunConfig& config) const {
+  const Impl::Live live{nullptr,           config.pace > 0.0 ? RunClass::paced : RunClass::batch,
+                        cost_kind(config), config.dt_control,
+                        config.pace,       std::nullopt};
+  std::lock_guard lock(impl_->mu);
+  return impl_->scheduler.can_admit(live.cls, impl_->cost_of_locked(live));
+}
+
 SubmitResult RunManager::submit(const std::string& id, const config::RunConfig& config) {
   auto run = std::make_shared<LiveRun>(impl_->io, impl_->context, id, config);
   Impl::Live live{run,

@@ -78,8 +78,11 @@ class RunManager {
   RunManager(const RunManager&) = delete;
   RunManager& operator=(const RunManager&) = delete;
 
-  /// Whether a submit would be accepted now (for a 503 before anything is stored).
+  /// Whether the start queue has room: any submit would be accepted now.
   bool can_accept() const;
+  /// Whether a submit of this config would be accepted now (for a 503 before anything is
+  /// stored): it starts, or it may wait in the queue.
+  bool can_accept(const config::RunConfig& config) const;
   /// Starts (or queues) a run under the given id with a validated config.
   SubmitResult submit(const std::string& id, const config::RunConfig& config);
   /// Cancels a queued or running run; false when it is not live.

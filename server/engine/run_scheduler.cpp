@@ -23,8 +23,14 @@ bool RunScheduler::paced_fits(double cost) const {
 }
 
 bool RunScheduler::can_admit() const {
-  return !stopped_ && (queued() < limits_.max_queued || (batch_queue_.empty() && free_batch_slot()) ||
-                       (paced_queue_.empty() && paced_fits(0.0)));
+  return !stopped_ && queued() < limits_.max_queued;
+}
+
+bool RunScheduler::can_admit(RunClass cls, double cost) const {
+  if (stopped_) return false;
+  const bool starts = cls == RunClass::paced ? paced_queue_.empty() && paced_fits(std::max(0.0, cost))
+                                             : batch_queue_.empty() && free_batch_slot();
+  return starts || queued() < limits_.max_queued;
 }
 
 Admission RunScheduler::admit(const std::string& id, RunClass cls, double cost) {

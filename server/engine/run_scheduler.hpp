@@ -54,8 +54,11 @@ class RunScheduler {
   /// @throws std::invalid_argument if workers < 1, cpu_budget is not positive, or max_queued < 0.
   explicit RunScheduler(const SchedulerLimits& limits);
 
-  /// Whether some run could be admitted now (started or queued).
+  /// Whether the queue has room: any run would be admitted now (started or queued).
   bool can_admit() const;
+  /// Whether a run of `cls` costing `cost` would be admitted now (it may start though the
+  /// queue is full).
+  bool can_admit(RunClass cls, double cost) const;
   /// A new run of `cls` costing `cost` cores (paced; ignored for batch): `started` (start it),
   /// `queued`, or `refused` (queue full, stopped, or the id already admitted).
   Admission admit(const std::string& id, RunClass cls, double cost);

@@ -66,7 +66,7 @@ void RunService::run(F&& work) {
 
 void RunService::create(config::RunConfig cfg, Reply<CreatedRun> reply) {
   run([this, cfg = std::move(cfg), reply = std::move(reply)] {
-    if (!engine_.can_accept()) return reply(queue_full(options_.retry_after_s));
+    if (!engine_.can_accept(cfg)) return reply(queue_full(options_.retry_after_s));
     CreatedRun created;
     try {
       created.config = config::to_json(cfg);

@@ -43,28 +43,38 @@ req GET /api/health
 expect 200 "GETs are not rate limited"
 stop_server
 
-# --- queue full: 1 worker advances 4 runs at once, no queue: the 5th gets 503
-OCTOSIM_QUEUE=0 start_server --workers 1 --run-rate 0
+# --- queue full: runs at pace 0.01 taken to cost 1 CPU-s per simulated second claim 0.01 cores
+# each, a budget of 0.015 fits one at a time; three may wait; the 5th gets 503. (At that pace
+# no run reaches the 5 simulated seconds after which the engine learns their real cost.)
+OCTOSIM_QUEUE=3 OCTOSIM_RUN_COST=1 start_server --workers 1 --cpu-budget 0.015 --run-rate 0
 ids=()
 for i in 1 2 3 4; do
-  post_json /api/runs '{"scenario":"hover","duration":30,"pace":1}'
+  post_json /api/runs '{"scenario":"hover","duration":30,"pace":0.01}'
   expect 201 "paced run $i"
   ids+=("$(jqb .id)")
 done
-post_json /api/runs '{"scenario":"hover","duration":30,"pace":1}'
+post_json /api/runs '{"scenario":"hover","duration":30,"pace":0.01}'
 expect_problem 503 "queue full"
 check "503 Retry-After" bash -c "[ '$(header Retry-After)' -ge 1 ]"
 req GET /api/health
 check "health shows a full server" jq -e '.accepting == false' "$TMP/body"
+check "health shows the budget and the queue by class" jq -e \
+  '.admission.cpu_budget == 0.015 and .admission.paced_in_use == 0.01 and .admission.queued_paced == 3 and .admission.queued_batch == 0 and .admission.batch_allowed == 1' "$TMP/body"
+req GET "/api/runs/${ids[3]}"
+check "a queued run shows its place in line" jq -e '.status == "queued" and .queue_position == 3' "$TMP/body"
 req GET "/api/runs?status=queued"
 check "the refused run was not kept" jq -e --argjson n 0 '[.runs[] | select(.status == "queued")] | length <= 4' "$TMP/body"
 req POST "/api/runs/${ids[0]}/cancel"
 expect 202 "cancel one"
 wait_status "${ids[0]}" cancelled
-post_json /api/runs '{"scenario":"hover","duration":30,"pace":1}'
+post_json /api/runs '{"scenario":"hover","duration":30,"pace":0.01}'
 expect 201 "room again after a cancel"
 ids+=("$(jqb .id)")
 wait_status "${ids[1]}" running
+req GET "/api/runs/${ids[3]}"
+check "its place moves up as the queue moves" jq -e '.queue_position == 2' "$TMP/body"
+req GET "/api/runs/${ids[1]}"
+check "a running run has no place in line" jq -e '.queue_position == null' "$TMP/body"
 # --- SIGTERM with live runs: exit 0 within 5 s; the runs end interrupted
 stop_server
 start_server --run-rate 0

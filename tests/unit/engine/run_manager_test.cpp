@@ -370,7 +370,10 @@ TEST(RunManagerTest, QueueBoundsAndShutdownInterrupts) {
   EXPECT_EQ(mgr.submit("b", slow), SubmitResult::accepted);
   EXPECT_EQ(mgr.submit("c", slow), SubmitResult::accepted);
   EXPECT_FALSE(mgr.can_accept());
+  EXPECT_FALSE(mgr.can_accept(slow));
   EXPECT_EQ(mgr.submit("d", slow), SubmitResult::queue_full);
+  // The queue is full, but a pace-0 run would start in the free batch slot.
+  EXPECT_TRUE(mgr.can_accept(parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}})));
   ASSERT_TRUE(rec.wait_started("a"));
   EXPECT_EQ(mgr.snapshot("b")->status, RunStatus::queued);
   EXPECT_EQ(mgr.stats().queued, 2);

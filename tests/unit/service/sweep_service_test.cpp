@@ -136,8 +136,9 @@ TEST_F(SweepServiceTest, ASweepFliesToCompletedOnTheEnginesWorkers) {
   EXPECT_EQ(p.flights_done, 24);
   EXPECT_EQ(p.cases_done, 12);
   EXPECT_EQ(p.completed, 24);
-  // The engine's pool flew them, one task per flight (and one more per chain, finding none left).
-  EXPECT_EQ(engine_->stats().background_tasks, 24u + 2u);
+  // The engine's pool flew them as chains of steps: at least one per flight, and one more per
+  // chain finding none left.
+  EXPECT_GE(engine_->stats().background_tasks, 24u + 2u);
 
   auto d = wait<SweepDetail>([&](auto cb) { sweeps_->get(id, true, "effort", 3, cb); });
   ASSERT_TRUE(d.ok());
