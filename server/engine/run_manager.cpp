@@ -119,14 +119,16 @@ struct RunManager::Impl {
     start_all(start);
   }
 
-  /// A running run measured its chunks: its kind's cost is learned, and every paced run of that
-  /// kind claims the budget by the new estimate.
+  /// A running paced run measured its chunks: its kind's cost is learned, and every paced run
+  /// of that kind claims the budget by the new estimate.
   void measured(const std::string& id, double cpu_s, double sim_s) {
     std::vector<std::shared_ptr<LiveRun>> start;
     {
       std::lock_guard lock(mu);
       const auto it = runs.find(id);
-      if (it == runs.end()) return;
+      // A pace-0 run publishes far less per simulated second (frames at stream_hz of wall time
+      // cover many simulated seconds): only paced runs teach what a paced run costs.
+      if (it == runs.end() || it->second.cls != RunClass::paced) return;
       const std::string kind = it->second.kind;
       costs.observe(kind, cpu_s, sim_s);
       Wake all;

@@ -35,9 +35,10 @@ struct EngineOptions {
   double cpu_budget = 0.0;
   static constexpr double kUtilisation = 0.8;
   /// [CPU-seconds per simulated second at dt_control = 1 ms] what a paced run of a kind not yet
-  /// measured is taken to cost. A `paper` run measures ≈ 0.002 here; the prior is set higher,
-  /// so that the first runs of a kind cannot overfill the budget before one is measured.
-  double run_cost = 0.005;
+  /// measured is taken to cost. Thirty `paper` runs at pace 1 measure ≈ 0.009 each on two
+  /// workers (the stepping ≈ 0.002, the rest frames and timer wake-ups); the prior is a little
+  /// above, so that the first runs of a kind cannot overfill the budget before one is measured.
+  double run_cost = 0.01;
   int max_queued = 64;      // runs waiting to start; more → queue full
   int history_rows = 4000;  // rows in a late viewer's hello
 };

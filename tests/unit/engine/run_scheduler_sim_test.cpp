@@ -154,7 +154,7 @@ TEST(RunSchedulerSimTest, PacedChunksWaitBoundedWhileASweepAndBatchRunsBothProgr
   EXPECT_EQ(sched.queued_batch(), 4);  // both slots are the sweep's
   for (int i = 0; i < 100; ++i) {
     const std::string id = "p" + std::to_string(i);
-    ASSERT_EQ(sched.admit(id, RunClass::paced, 0.002 * 1.0), Admission::started) << id;
+    ASSERT_EQ(sched.admit(id, RunClass::paced, 0.009), Admission::started) << id;
     pool.start_run(id, true);
   }
   pool.run(5'000'000);  // 5 s of fake time

@@ -8,8 +8,9 @@
 namespace octosim::engine {
 namespace {
 
-// A `paper` run at pace 1 measures ≈ 0.002 CPU-s per simulated second (cost_model.hpp).
-constexpr double kPaperCost = 0.002;
+// Thirty `paper` runs at pace 1 measure ≈ 0.009 CPU-s per simulated second each (frames and
+// wake-ups included) on two workers.
+constexpr double kPaperCost = 0.009;
 
 std::string nth(const char* prefix, int i) {
   return prefix + std::to_string(i);
@@ -19,9 +20,9 @@ TEST(RunSchedulerTest, AHundredPacedPaperRunsFitInTwoWorkersAndTheNextThatDoesNo
   RunScheduler s({.workers = 2, .cpu_budget = 1.6, .max_queued = 64});
   for (int i = 0; i < 100; ++i)
     ASSERT_EQ(s.admit(nth("p", i), RunClass::paced, kPaperCost), Admission::started) << i;
-  EXPECT_NEAR(s.paced_in_use(), 0.2, 1e-12);
-  // A fast paced run claiming 1.4 cores fits exactly (1.6 in all); one more paper run does not.
-  EXPECT_EQ(s.admit("fast", RunClass::paced, 1.4), Admission::started);
+  EXPECT_NEAR(s.paced_in_use(), 0.9, 1e-12);
+  // A fast paced run claiming 0.7 cores fits exactly (1.6 in all); one more paper run does not.
+  EXPECT_EQ(s.admit("fast", RunClass::paced, 0.7), Admission::started);
   EXPECT_EQ(s.admit("late", RunClass::paced, kPaperCost), Admission::queued);
   EXPECT_EQ(s.queue_position("late"), 1);
   EXPECT_EQ(s.paced_running(), 101);
@@ -50,7 +51,7 @@ TEST(RunSchedulerTest, PaceZeroRunsAreLimitedToTheWorkersWhateverThePacedLoad) {
   EXPECT_EQ(s.batch_runs(), 2);
   // Paced runs do not wait behind queued batch runs, and go ahead of them in the queue.
   EXPECT_EQ(s.admit("p30", RunClass::paced, kPaperCost), Admission::started);
-  EXPECT_EQ(s.admit("huge", RunClass::paced, 1.0), Admission::started);  // 0.062 + 1.0 ≤ 1.6
+  EXPECT_EQ(s.admit("huge", RunClass::paced, 1.0), Admission::started);  // 0.279 + 1.0 ≤ 1.6
   EXPECT_EQ(s.admit("huge2", RunClass::paced, 1.0), Admission::queued);
   EXPECT_EQ(s.queue_position("huge2"), 1);
   EXPECT_EQ(s.queue_position("b2"), 2);
