@@ -165,6 +165,20 @@ std::optional<RunSnapshot> RunManager::snapshot(const std::string& id) const {
   return run->fanout().snapshot();
 }
 
+std::vector<LiveTrack> RunManager::tracks(double window, std::size_t max_points) const {
+  std::vector<std::shared_ptr<LiveRun>> runs;
+  {
+    std::lock_guard lock(impl_->mu);
+    runs.reserve(impl_->runs.size());
+    for (const auto& [id, run] : impl_->runs) runs.push_back(run);
+  }
+  std::vector<LiveTrack> out;
+  out.reserve(runs.size());
+  for (const auto& run : runs)
+    if (!run->fanout().finished()) out.push_back(run->fanout().track(window, max_points));
+  return out;
+}
+
 std::vector<std::string> RunManager::live_ids() const {
   std::lock_guard lock(impl_->mu);
   std::vector<std::string> ids;

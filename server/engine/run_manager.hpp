@@ -78,6 +78,9 @@ class RunManager {
   bool post_task(std::function<void()> task);
 
   std::optional<RunSnapshot> snapshot(const std::string& id) const;
+  /// Every live run's track (TelemetryFanout::track), in id order: one lock per run, each held
+  /// for the points it copies.
+  std::vector<LiveTrack> tracks(double window, std::size_t max_points) const;
   std::vector<std::string> live_ids() const;
   EngineStats stats() const;
 

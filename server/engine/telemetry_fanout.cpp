@@ -19,6 +19,7 @@ TelemetryFanout::TelemetryFanout(const StreamEncoder& encoder, std::string id,
       columns_(std::move(columns)),
       n_cols_(static_cast<int>(columns_.size())),
       history_rows_(static_cast<std::size_t>(std::max(1, history_rows))),
+      track_cols_(TrackColumns::of(columns_)),
       frame_spacing_((config.pace > 0 ? config.pace : 1.0) / stream_hz(config)) {
   state_.id = id_;
   state_.pace = config.pace;
@@ -67,6 +68,13 @@ void TelemetryFanout::publish(std::span<const double> rows, std::span<const Flig
         history_.resize(((held + 1) / 2) * nc);
         history_stride_ *= 2;
       }
+    }
+    if (n > 0 && track_cols_.complete()) {
+      const double* last = rows.data() + (n - 1) * nc;
+      const TrackColumns& c = track_cols_;
+      latest_ = TrackPoint{last[c.t], last[c.x], last[c.y], last[c.x_d], last[c.y_d]};
+      latest_z_ = last[c.z];
+      latest_z_d_ = last[c.z_d];
     }
     state_.sim_time = sim_time;
     state_.progress = progress;
@@ -209,6 +217,27 @@ void TelemetryFanout::unsubscribe(const StreamSubscriber* viewer) {
 RunSnapshot TelemetryFanout::snapshot() const {
   std::lock_guard lock(mu_);
   return state_;
+}
+
+LiveTrack TelemetryFanout::track(double window, std::size_t max_points) const {
+  LiveTrack k;
+  std::lock_guard lock(mu_);
+  k.id = id_;
+  k.status = state_.status;
+  k.paused = state_.paused;
+  k.sim_time = state_.sim_time;
+  k.progress = state_.progress;
+  k.pace = state_.pace;
+  if (max_points == 0) return k;
+  k.trace.reserve(max_points + 1);
+  thin_track(history_, n_cols_, track_cols_, window, latest_ ? max_points - 1 : max_points, k.trace);
+  if (latest_) {
+    k.latest = latest_;
+    k.z = latest_z_;
+    k.z_d = latest_z_d_;
+    if (k.trace.empty() || k.trace.back().t < latest_->t) k.trace.push_back(*latest_);
+  }
+  return k;
 }
 
 bool TelemetryFanout::finished() const {

@@ -26,6 +26,7 @@
 
 #include "config/run_config.hpp"
 #include "core/run_status.hpp"
+#include "engine/live_track.hpp"
 #include "engine/stream_encoder.hpp"
 
 namespace octosim::engine {
@@ -83,6 +84,9 @@ class TelemetryFanout {
   /// The axes viewers want now (bit idx(axis)).
   unsigned internals_axes() const { return internals_axes_.load(std::memory_order_relaxed); }
   RunSnapshot snapshot() const;
+  /// The run's state, its latest position and reference, and its x-y trace over the last
+  /// `window` simulated seconds in at most `max_points` points (the class view).
+  LiveTrack track(double window, std::size_t max_points) const;
   bool finished() const;
   int viewer_count() const;
   /// Rows held for the hello (at most 2 × history_rows).
@@ -98,6 +102,7 @@ class TelemetryFanout {
   const std::vector<std::string> columns_;
   const int n_cols_;
   const std::size_t history_rows_;
+  const TrackColumns track_cols_;
 
   // The strand's.
   std::vector<double> frame_rows_;
@@ -114,6 +119,9 @@ class TelemetryFanout {
   std::vector<double> history_;  // flat, every history_stride_-th row recorded
   long long history_stride_ = 1, history_seen_ = 0;
   std::optional<StreamMessage> end_;
+  // The newest row's position and reference: the history may have skipped it (its stride).
+  std::optional<TrackPoint> latest_;
+  double latest_z_ = 0.0, latest_z_d_ = 0.0;
   struct InternalsWish {
     const StreamSubscriber* viewer;
     control::Axis axis;

@@ -83,6 +83,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
   add_telemetry_routes(router_, ctx_);
   add_internals_routes(router_, ctx_);
   add_metrics_routes(router_, ctx_);
+  add_class_routes(router_, ctx_);
   if (sweeps) add_sweep_routes(router_, *sweeps);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {
     done(problem(426, "this is a WebSocket endpoint: send an Upgrade request", "upgrade-required"));

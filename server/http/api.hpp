@@ -67,6 +67,7 @@ void add_telemetry_routes(Router& router, ApiContext& ctx);            // teleme
 void add_internals_routes(Router& router, ApiContext& ctx);            // internals_routes.cpp
 void add_meta_routes(Router& router, ApiContext& ctx);                 // meta_routes.cpp
 void add_metrics_routes(Router& router, ApiContext& ctx);              // metrics_routes.cpp
+void add_class_routes(Router& router, ApiContext& ctx);                // class_routes.cpp
 void add_sweep_routes(Router& router, service::SweepService& sweeps);  // sweeps_routes.cpp
 
 class Api {

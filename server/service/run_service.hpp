@@ -154,6 +154,10 @@ class RunService {
   bool accepting() const { return engine_.can_accept(); }
   /// The ids of the runs queued or flying now.
   std::vector<std::string> live_ids() const { return engine_.live_ids(); }
+  /// Every live run's state and recent x-y track (engine::RunManager::tracks). A plain call.
+  std::vector<engine::LiveTrack> live_tracks(double window, std::size_t max_points) const {
+    return engine_.tracks(window, max_points);
+  }
   const ServiceOptions& options() const { return options_; }
 
  private:
