@@ -126,7 +126,7 @@ endforeach()
 # they are declared, leaving the longest ones for last. COST (seconds on an idle 2-core machine)
 # starts the long ones first, so that `ctest -j` packs the short ones around them; once a tree has
 # run, ctest's own measured times take over.
-set(octosim_test_costs web.classroom_test 90 web.replay_test 60 web.dashboard_test 55 web.token_test 20
+set(octosim_test_costs web.classroom_test 90 web.class_test 90 api.class_test 12 web.replay_test 60 web.dashboard_test 55 web.token_test 20
     deploy.slurm_test 25 web.commands_test 20 web.view3d_test 18 api.bad_input_test 15 api.rest_test 9
     stream.ws_test 9 api.crash_test 8 api.concurrency_test 8 cli.sweep_test 7 api.limits_test 7
     api.openapi_contract_test 5 api.kill_download_test 4 api.sweeps_test 40 web.sweeps_test 16 node.mcap_test 15

@@ -13,7 +13,10 @@ import { loadPrefs, savePrefs } from './core/prefs.js';
 import { StatusLine } from './core/status.js';
 import { RunStream } from './core/stream.js';
 import { Trace } from './core/telemetry.js';
+import { ClassView } from './class/view.js';
 import { Compare } from './compare/view.js';
+import { IdentityBox } from './core/identity.js';
+import { loadSession, mayChange, session, whyNot } from './core/session.js';
 import { EventList } from './flight/events.js';
 import { Plots } from './flight/plots.js';
 import { stateFromEvents } from './flight/state.js';
@@ -64,6 +67,8 @@ class App {
     this.launcher = new Launcher($('#launch-form'), (run) => this.#launched(run), this.report);
     this.playhead = new Playhead($('#playhead'), (t) => this.#seek(t));
     this.compare = new Compare($('#compare-result'), this.report);
+    this.classView = new ClassView($('#class-view'), { open: (run) => this.open(run), report: this.report });
+    this.identity = new IdentityBox($('#identity'), { changed: () => this.#identityChanged(), report: this.report });
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
     this.internals = new InternalsPanel(this.panelsEl.querySelector('.panel[data-panel="internals"]'), {
       stream: () => (this.mode === 'live' ? this.stream : null),
@@ -133,6 +138,9 @@ class App {
   }
 
   async start() {
+    await loadSession();
+    this.identity.render();
+    this.#identityChanged(false);
     this.runs.start();
     for (;;) {
       try {
@@ -148,6 +156,7 @@ class App {
     if (m) {
       try { this.open(await api.run(m[1])); } catch { /* an old link */ }
     }
+    if (location.hash === '#class') this.#setView('class');
     const sw = /sweep=([\w-]+)/.exec(location.hash);
     if (sw) {
       this.#setView('sweeps');
@@ -162,6 +171,25 @@ class App {
     if (this.runs.selected !== summary.id) this.runs.select(summary.id, false);
     if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start');
     else this.watch(summary.id);
+  }
+
+  /** A student's name given (or the session read): "my runs" and what may be changed follow. */
+  #identityChanged(refresh = true) {
+    this.runs.setMine(session.mode === 'students' && session.identity?.kind === 'student');
+    if (refresh && this.runId) this.#allowCommands();
+  }
+
+  /** The live commands are enabled for a live run this browser may change (else a tooltip why). */
+  async #allowCommands() {
+    const id = this.runId;
+    if (this.mode !== 'live' || !id || kFinished.has(this.summary?.status)) return;
+    if (session.mode === 'open') { this.commands.setEnabled(true); return; }
+    let run = this.runs.summary(id);
+    if (!run) { try { run = await api.run(id); } catch { return; } }
+    if (this.runId !== id) return;
+    const ok = mayChange(run);
+    this.commands.setEnabled(ok);
+    $('#commands').title = ok ? '' : whyNot(run);
   }
 
   setPresentation(on) {
@@ -196,7 +224,11 @@ class App {
   // the run shown if finished (else the newest finished one), Compare to the last comparison,
   // Sweeps to the sweeps (the run shown stays as it is, behind).
   async #tab(view) {
-    if (view === 'compare') { this.#setView(view); return; }
+    if (view === 'compare' || view === 'class') {
+      this.#setView(view);
+      if (view === 'class') history.replaceState(null, '', '#class');
+      return;
+    }
     if (view === 'sweeps') {
       this.#setView(view);
       // On a phone (one column) the sweeps are below the sidebar: bring them into view.
@@ -220,15 +252,17 @@ class App {
     this.viewName = view;
     for (const t of document.querySelectorAll('.tabs [role=tab]')) t.setAttribute('aria-selected', String(t.dataset.view === view));
     const compare = view === 'compare';
-    this.panelsEl.hidden = compare;
+    const klass = view === 'class';
+    this.panelsEl.hidden = compare || klass;
+    this.classView.setVisible(klass);
     $('#compare-result').hidden = !compare;
     if (compare && !$('#compare-result').childElementCount) {
       $('#compare-result').textContent = 'Tick two or more finished runs in the run list and press "Compare selected".';
     }
     const sweeps = view === 'sweeps';
-    $('#playhead').hidden = compare || sweeps || !this.trace;
+    $('#playhead').hidden = compare || sweeps || klass || !this.trace;
     $('#empty-view').hidden = true;
-    if (!compare) this.layout.show(view);
+    if (!compare && !klass) this.layout.show(view);
     this.sweeps.setVisible(sweeps);
     document.body.dataset.view = view;
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
@@ -286,7 +320,7 @@ class App {
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
     this.internals.setRun(id, config, this.mode, trace);
     this.viewDirty = this.plotDirty = true;
-    $('#playhead').hidden = this.viewName === 'compare' || this.viewName === 'sweeps';
+    $('#playhead').hidden = ['compare', 'sweeps', 'class'].includes(this.viewName);
   }
 
   #addEvent(ev) {
@@ -348,6 +382,7 @@ class App {
         this.#useTrace(id, trace, m.run, m.events);
         this.playhead.open(trace.length ? trace.data[0][0] : 0, trace.lastTime, { live: true });
         this.commands.setEnabled(!kFinished.has(this.summary.status));
+        this.#allowCommands();
         this.#setPaused(this.summary.paused);
         if (Number.isFinite(m.run?.pace)) this.commands.setPace(m.run.pace);
         this.status.set('run', '');
@@ -399,7 +434,7 @@ class App {
   /** Replay from stored telemetry, with the playhead at the start or the end. */
   async replayRun(id, at = 'start') {
     // A live run that ends while the Sweeps view is shown goes on to its replay behind it.
-    const behind = at === 'end' && this.viewName === 'sweeps';
+    const behind = at === 'end' && (this.viewName === 'sweeps' || this.viewName === 'class');
     this.#stop();
     const seq = this.seq;
     this.mode = 'replay';
@@ -449,7 +484,7 @@ class App {
       (t.tagName === 'INPUT' && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(t.type));
     if (typing) return;
     // The Sweeps view has no playhead and no live run in front: only p and s apply there.
-    if (this.viewName === 'sweeps' && !['p', 'P', 's', 'S'].includes(ev.key)) return;
+    if ((this.viewName === 'sweeps' || this.viewName === 'class') && !['p', 'P', 's', 'S'].includes(ev.key)) return;
     const onControl = t.closest?.('button, a, [role=tab], [role=grid], [tabindex="0"]');
     const k = ev.key;
     if (k === ' ' && !onControl) {

@@ -66,7 +66,7 @@ export const api = {
   health: () => request('GET', '/api/health'),
   scenarios: () => request('GET', '/api/scenarios'),
   controllers: () => request('GET', '/api/controllers'),
-  listRuns: (limit = 50) => request('GET', `/api/runs?limit=${limit}`),
+  listRuns: (limit = 50, { owner } = {}) => request('GET', `/api/runs?limit=${limit}${owner ? `&owner=${enc(owner)}` : ''}`),
   run: (id) => request('GET', `/api/runs/${enc(id)}`),
   createRun: (config) => request('POST', '/api/runs', config),
   deleteRun: (id) => request('DELETE', `/api/runs/${enc(id)}`),

@@ -11,6 +11,7 @@ import { kEventColors } from '../core/palette.js';
 import { el, fmt, fmtIso, fmtMetric, fmtSeconds, fmtTime, fmtUnit, shortId } from '../core/format.js';
 import { countEvents, eventBadge, eventsTable } from './events.js';
 import { metricCards, metricsTables, positionRmse } from './metrics.js';
+import { mayChange, myId, whyNot } from '../core/session.js';
 
 const kPollMs = 1500;
 const kPage = 50;         // runs listed at first, and added by "show older"
@@ -67,6 +68,13 @@ export class RunList {
 
   start() { this.refresh(); }
 
+  /** Offers the "my runs" filter (students mode, once the student has a name). */
+  setMine(available) {
+    this.mineLabel.hidden = !available;
+    if (!available && this.mine) { this.mine = false; this.mineBox.checked = false; }
+    this.refresh();
+  }
+
   stop() { clearTimeout(this.timer); this.timer = 0; }
 
   /** Puts the keyboard focus on the list (its current row). */
@@ -80,7 +88,7 @@ export class RunList {
   async refresh() {
     clearTimeout(this.timer);
     try {
-      const list = await api.listRuns(this.limit);
+      const list = await api.listRuns(this.limit, this.mine ? { owner: 'me' } : {});
       if (this.failing) { this.failing = false; this.on.report('server reachable again'); }
       this.#render(list.runs ?? []);
       // Older runs exist past this page: offer them (up to the most one request returns).
@@ -97,6 +105,10 @@ export class RunList {
     root.classList.add('runs-list');
     this.compareBtn = el('button', { type: 'button', 'data-testid': 'compare', class: 'compare-btn', disabled: true,
       'aria-describedby': `runs-hint-${n}` }, 'Compare selected');
+    // In students mode: only the runs this browser's student owns (GET /api/runs?owner=me).
+    this.mineBox = el('input', { type: 'checkbox', 'data-testid': 'runs-mine' });
+    this.mineBox.addEventListener('change', () => { this.mine = this.mineBox.checked; this.refresh(); });
+    this.mineLabel = el('label', { class: 'runs-mine', hidden: true, title: 'only the runs you launched' }, this.mineBox, ' my runs');
     this.compareBtn.addEventListener('click', () => { if (this.ticked.size >= 2) this.on.compare(this.#tickedInOrder()); });
     this.hint = el('span', { class: 'hint', id: `runs-hint-${n}`, 'aria-live': 'polite' }, 'tick two or more finished runs');
     this.body = el('tbody');
@@ -113,7 +125,7 @@ export class RunList {
       this.refresh();
     });
     root.replaceChildren(
-      el('div', { class: 'runs-actions' }, this.compareBtn, this.hint),
+      el('div', { class: 'runs-actions' }, this.compareBtn, this.mineLabel, this.hint),
       el('div', { class: 'runs-wrap' }, this.table, this.empty),
       el('p', { class: 'hint runs-keys', id: `runs-keys-${n}` }, '↑ ↓ move · Enter opens · Space ticks for compare'),
       el('div', { class: 'runs-more' }, this.more));
@@ -185,6 +197,7 @@ export class RunList {
     const seen = new Set();
     let prev = null;
     for (const s of runs) {
+      if (this.mine && s.owner?.id !== myId()) continue;
       seen.add(s.id);
       let r = this.rows.get(s.id);
       if (!r) {
@@ -297,7 +310,8 @@ export class RunList {
     time.textContent = when;
     time.dateTime = fmtIso(s.created_at);
     time.title = `created ${fmtIso(s.created_at)}`;
-    tr.querySelector('.run-sc').textContent = `${s.scenario || 'custom'} · ${s.controller}`;
+    tr.querySelector('.run-sc').textContent = `${s.scenario || 'custom'} · ${s.controller}${s.owner ? ` · ${s.owner.name}` : ''}`;
+    tr.dataset.owner = s.owner?.name ?? '';
     tr.querySelector('.run-id').title = s.id;
 
     const st = tr.querySelector('.st');
@@ -423,8 +437,9 @@ export class RunList {
     this.#setRun(id);
     const m = run.metrics;
     const finished = kFinished.has(run.status);
-    const del = el('button', { type: 'button', class: 'danger', 'data-testid': 'run-delete', disabled: !finished,
-      'aria-label': `delete run ${shortId(id)}` }, 'delete');
+    const mine = mayChange(run);
+    const del = el('button', { type: 'button', class: 'danger', 'data-testid': 'run-delete', disabled: !finished || !mine,
+      title: mine ? null : whyNot(run), 'aria-label': `delete run ${shortId(id)}` }, 'delete');
     let armed = 0;
     del.addEventListener('click', async () => {
       if (!armed) {
@@ -446,8 +461,8 @@ export class RunList {
         this.on.report(`delete: ${e.message}`, 'bad');
       }
     });
-    const cancel = el('button', { type: 'button', 'data-testid': 'run-cancel', disabled: finished,
-      'aria-label': `cancel run ${shortId(id)}` }, 'cancel');
+    const cancel = el('button', { type: 'button', 'data-testid': 'run-cancel', disabled: finished || !mine,
+      title: mine ? null : whyNot(run), 'aria-label': `cancel run ${shortId(id)}` }, 'cancel');
     cancel.addEventListener('click', async () => {
       try { await api.cancelRun(id); this.refresh(); } catch (e) { this.on.report(`cancel: ${e.message}`, 'bad'); }
     });
@@ -470,6 +485,7 @@ export class RunList {
           el('span', { class: `st st-${run.status}` }, statusText(run)),
           el('span', { class: 'st st-paused', hidden: !(run.status === 'running' && run.paused) }, 'paused'),
           el('span', {}, `${run.scenario || 'custom'} · ${run.controller}`),
+          run.owner ? el('span', { class: 'run-owner', 'data-testid': 'run-owner' }, `by ${run.owner.name}`) : null,
           created ? el('time', { datetime: fmtIso(created), title: fmtIso(created) }, fmtTime(created)) : null,
           el('span', { class: 'mono run-id', title: 'run id' }, id)),
         el('p', { class: 'run-progress' }, 't = ', el('span', { class: 'sim-time mono' }, fmtSeconds(run.sim_time)),
