@@ -89,6 +89,262 @@
         ],
         "type": "string"
       },
+      "Broadcast": {
+        "additionalProperties": false,
+        "properties": {
+          "acks": {
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "command": {
+                  "type": "string"
+                },
+                "detail": {
+                  "description": "why it was not (not ok)",
+                  "type": "string"
+                },
+                "ok": {
+                  "type": "boolean"
+                },
+                "run": {
+                  "$ref": "#/components/schemas/RunId"
+                },
+                "t": {
+                  "description": "the simulated time it was applied at [s] (ok)",
+                  "type": "number"
+                }
+              },
+              "required": [
+                "run",
+                "ok",
+                "command"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          },
+          "sent": {
+            "description": "runs that applied the command",
+            "minimum": 0,
+            "type": "integer"
+          }
+        },
+        "required": [
+          "sent",
+          "acks"
+        ],
+        "type": "object"
+      },
+      "ClassTile": {
+        "additionalProperties": false,
+        "properties": {
+          "controller": {
+            "type": "string"
+          },
+          "id": {
+            "$ref": "#/components/schemas/RunId"
+          },
+          "name": {
+            "type": "string"
+          },
+          "owner": {
+            "description": "who launched it (students mode), or null",
+            "oneOf": [
+              {
+                "type": "null"
+              },
+              {
+                "properties": {
+                  "id": {
+                    "type": "string"
+                  },
+                  "name": {
+                    "type": "string"
+                  }
+                },
+                "required": [
+                  "id",
+                  "name"
+                ],
+                "type": "object"
+              }
+            ]
+          },
+          "pace": {
+            "minimum": 0,
+            "type": "number"
+          },
+          "paused": {
+            "type": "boolean"
+          },
+          "position_m": {
+            "oneOf": [
+              {
+                "type": "null"
+              },
+              {
+                "properties": {
+                  "x": {
+                    "type": "number"
+                  },
+                  "y": {
+                    "type": "number"
+                  },
+                  "z": {
+                    "type": "number"
+                  }
+                },
+                "required": [
+                  "x",
+                  "y",
+                  "z"
+                ],
+                "type": "object"
+              }
+            ]
+          },
+          "progress": {
+            "maximum": 1,
+            "minimum": 0,
+            "type": "number"
+          },
+          "queue_position": {
+            "description": "its place in the queue, while queued (when the server reports one)",
+            "minimum": 1,
+            "type": "integer"
+          },
+          "scenario": {
+            "type": "string"
+          },
+          "status": {
+            "enum": [
+              "queued",
+              "running"
+            ],
+            "type": "string"
+          },
+          "t": {
+            "description": "simulated time reached [s]",
+            "type": "number"
+          },
+          "trace": {
+            "additionalProperties": false,
+            "description": "the x-y path of the last `window` simulated seconds and its reference, at most `points` rows evenly spaced, the latest row last; rounded to 1 mm and 1 ms",
+            "properties": {
+              "t": {
+                "items": {
+                  "type": "number"
+                },
+                "type": "array"
+              },
+              "x": {
+                "items": {
+                  "type": "number"
+                },
+                "type": "array"
+              },
+              "x_ref": {
+                "items": {
+                  "type": "number"
+                },
+                "type": "array"
+              },
+              "y": {
+                "items": {
+                  "type": "number"
+                },
+                "type": "array"
+              },
+              "y_ref": {
+                "items": {
+                  "type": "number"
+                },
+                "type": "array"
+              }
+            },
+            "required": [
+              "t",
+              "x",
+              "y",
+              "x_ref",
+              "y_ref"
+            ],
+            "type": "object"
+          },
+          "tracking_error_axes_m": {
+            "description": "p - p_ref per axis [m]",
+            "oneOf": [
+              {
+                "type": "null"
+              },
+              {
+                "properties": {
+                  "x": {
+                    "type": "number"
+                  },
+                  "y": {
+                    "type": "number"
+                  },
+                  "z": {
+                    "type": "number"
+                  }
+                },
+                "required": [
+                  "x",
+                  "y",
+                  "z"
+                ],
+                "type": "object"
+              }
+            ]
+          },
+          "tracking_error_m": {
+            "description": "|p - p_ref| [m] at the latest recorded row; null before the first",
+            "minimum": 0,
+            "type": [
+              "number",
+              "null"
+            ]
+          }
+        },
+        "required": [
+          "id",
+          "name",
+          "owner",
+          "scenario",
+          "controller",
+          "status",
+          "paused",
+          "pace",
+          "t",
+          "progress",
+          "tracking_error_m",
+          "tracking_error_axes_m",
+          "position_m",
+          "trace"
+        ],
+        "type": "object"
+      },
+      "ClassView": {
+        "additionalProperties": false,
+        "properties": {
+          "count": {
+            "minimum": 0,
+            "type": "integer"
+          },
+          "runs": {
+            "items": {
+              "$ref": "#/components/schemas/ClassTile"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "count",
+          "runs"
+        ],
+        "type": "object"
+      },
       "ClientMessage": {
         "oneOf": [
           {
@@ -4137,6 +4393,106 @@
   "jsonSchemaDialect": "https://json-schema.org/draft/2020-12/schema",
   "openapi": "3.1.0",
   "paths": {
+    "/api/class": {
+      "get": {
+        "description": "Built from the engine's live state (no store read per row): each run's status, the tracking error at its latest row and a short x-y trace. Cheap enough to poll at 1-2 Hz with a hundred live runs.",
+        "operationId": "getClass",
+        "parameters": [
+          {
+            "description": "at most this many trace points per run",
+            "in": "query",
+            "name": "points",
+            "schema": {
+              "default": 120,
+              "maximum": 200,
+              "minimum": 2,
+              "type": "integer"
+            }
+          },
+          {
+            "description": "the trace's span [s of simulated time], back from the latest row",
+            "in": "query",
+            "name": "window",
+            "schema": {
+              "default": 30,
+              "exclusiveMinimum": 0,
+              "maximum": 600,
+              "type": "number"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/ClassView"
+                }
+              }
+            },
+            "description": "the tiles"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "every live run (queued or running) as a tile of the teacher's class view, oldest first"
+      }
+    },
+    "/api/class/commands": {
+      "post": {
+        "description": "Queued runs have no flight yet and are left out. With --token (and in students mode) only the teacher's token may send it.",
+        "operationId": "broadcastCommand",
+        "requestBody": {
+          "content": {
+            "application/json": {
+              "schema": {
+                "$ref": "#/components/schemas/Command"
+              }
+            }
+          },
+          "required": true
+        },
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Broadcast"
+                }
+              }
+            },
+            "description": "sent; one ack per running run"
+          },
+          "400": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "401": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "403": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "413": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [
+          {},
+          {
+            "bearer": []
+          }
+        ],
+        "summary": "one live command (as POST /api/runs/{id}/commands) to every running run; each records it as its own event"
+      }
+    },
     "/api/compare": {
       "get": {
         "operationId": "compareRuns",

@@ -440,6 +440,7 @@ nlohmann::json openapi_document(const std::string& version) {
   doc["components"]["schemas"]["RunConfig"] = config::run_config_schema();
   doc["components"]["schemas"]["RunConfig"].erase("$schema");
   add_sweep_openapi(doc);
+  add_class_openapi(doc);
   return doc;
 }
 

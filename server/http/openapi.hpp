@@ -10,5 +10,7 @@ namespace octosim::http {
 nlohmann::json openapi_document(const std::string& version);
 /// Adds the /api/sweeps paths and their schemas (openapi_sweeps.cpp).
 void add_sweep_openapi(nlohmann::json& doc);
+/// Adds the /api/class paths and their schemas (openapi_class.cpp).
+void add_class_openapi(nlohmann::json& doc);
 
 }  // namespace octosim::http

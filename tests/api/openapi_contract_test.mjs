@@ -76,6 +76,7 @@ try {
     ['Run', `/api/runs/${liveId}`],
     ['Telemetry', `/api/runs/${id}/telemetry?format=json&every=10`],
     ['Compare', `/api/compare?ids=${id},${second}`],
+    ['ClassView', '/api/class'],
   ];
   for (const [name, what] of responses) {
     const body = typeof what === 'string' ? await (await fetch(`${base}${what}`)).json() : what;
@@ -83,13 +84,18 @@ try {
     check(!!validate, `schema ${name} exists`);
     if (validate) check(validate(body), `${typeof what === 'string' ? what : 'POST /api/runs'} matches ${name}: ${JSON.stringify(validate.errors)}`);
   }
+  const sent = await fetch(`${base}/api/class/commands`, { method: 'POST', headers: { 'content-type': 'application/json' },
+    body: JSON.stringify({ command: 'gust', accel: [1, 0, 0], duration: 0.5 }) });
+  const sentBody = await sent.json();
+  check(sent.status === 200 && schemaOf('Broadcast')(sentBody) && sentBody.sent >= 1,
+    `POST /api/class/commands matches Broadcast: ${sent.status} ${JSON.stringify(sentBody)} ${JSON.stringify(schemaOf('Broadcast').errors)}`);
   const problem = await post({ duration: -1 });
   const problemBody = await problem.json();
   check(schemaOf('Problem')(problemBody), `a 400 matches Problem: ${JSON.stringify(schemaOf('Problem').errors)}`);
   // A query parameter's problem names it by "parameter", never by an empty pointer, and matches
   // the schema's FieldError (one of pointer or parameter); so does a body's repeated key.
   for (const [what, path] of [['limit', '/api/runs?limit=0'], ['format', `/api/runs/${id}/telemetry?format=xml`],
-    ['axis', `/api/runs/${id}/internals?axis=w&t=1`]]) {
+    ['axis', `/api/runs/${id}/internals?axis=w&t=1`], ['points', '/api/class?points=0']]) {
     const body = await (await fetch(`${base}${path}`)).json();
     check(schemaOf('Problem')(body), `${path}: matches Problem: ${JSON.stringify(schemaOf('Problem').errors)}`);
     check(body.errors?.length === 1 && body.errors[0].parameter === what && !('pointer' in body.errors[0]),
