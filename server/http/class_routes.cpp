@@ -33,7 +33,7 @@ json tile_json(const service::ClassTile& tile) {
   const engine::LiveTrack& k = tile.track;
   json j = {{"id", r.id},
             {"name", r.name},
-            {"owner", nullptr},
+            {"owner", owner_json(r.owner_id, r.owner_name)},
             {"scenario", r.scenario},
             {"controller", r.controller},
             {"status", to_string(k.status)},
