@@ -12,6 +12,7 @@ export function tileOwner(run) {
 /** A distance read from the back of a room: millimetres below a metre, no powers of ten. */
 export function errorText(m) {
   if (!Number.isFinite(m)) return '–';
+  if (m < 5e-6) return '< 0.01 mm';
   if (m < 1) return `${(m * 1000).toFixed(m < 0.01 ? 2 : 1)} mm`;
   return `${m.toFixed(m < 10 ? 2 : 1)} m`;
 }
@@ -33,8 +34,9 @@ export class ClassTile {
     this.canvas = el('canvas', { class: 'ct-trace', 'aria-hidden': 'true' });
     this.root = el('button', { type: 'button', class: 'class-tile', 'data-testid': 'class-tile', 'data-run': run.id },
       el('span', { class: 'ct-head' }, this.owner, this.status),
-      el('span', { class: 'ct-plot' }, this.canvas),
-      el('span', { class: 'ct-foot' }, this.error, el('span', { class: 'ct-right' }, this.what, this.time)));
+      el('span', { class: 'ct-body' },
+        el('span', { class: 'ct-plot' }, this.canvas),
+        el('span', { class: 'ct-side' }, el('span', { class: 'ct-elabel' }, 'tracking error'), this.error, this.what, this.time)));
     this.root.addEventListener('click', () => open(this.run));
     this.update(run);
   }
@@ -48,14 +50,15 @@ export class ClassTile {
     this.owner.classList.toggle('anon', !owner);
     this.status.textContent = statusText(run);
     this.status.className = `ct-status st st-${run.paused ? 'paused' : run.status}`;
-    this.what.textContent = `${run.scenario || 'custom'} · ${run.controller}`;
+    this.what.textContent = run.scenario || 'custom';
+    this.what.title = `${run.scenario || 'custom'} · ${run.controller}`;
     const e = run.tracking_error_m;
-    this.error.textContent = typeof e === 'number' ? `|e| ${errorText(e)}` : '|e| –';
+    this.error.textContent = typeof e === 'number' ? errorText(e) : '–';
     this.error.dataset.value = typeof e === 'number' ? String(e) : '';
     const ax = run.tracking_error_axes_m;
     this.error.title = ax ? `position − reference: x ${fmtUnit(ax.x, 'm')}, y ${fmtUnit(ax.y, 'm')}, z ${fmtUnit(ax.z, 'm')}` : 'no row yet';
-    this.time.textContent = `t ${Number(run.t ?? 0).toFixed(0)} s`;
-    this.root.setAttribute('aria-label', `${owner || 'run'} ${shortId(run.id)}: ${this.what.textContent}, ${statusText(run)}, ` +
+    this.time.textContent = `${run.controller} · t ${Number(run.t ?? 0).toFixed(0)} s`;
+    this.root.setAttribute('aria-label', `${owner || 'run'} ${shortId(run.id)}: ${this.what.title}, ${statusText(run)}, ` +
       `tracking error ${typeof e === 'number' ? fmtUnit(e, 'm') : 'not yet known'}; open it full size`);
     this.draw();
   }
@@ -79,7 +82,7 @@ export class ClassTile {
       }
     }
     // At least half a metre across, so a hover's millimetres do not fill the tile.
-    const span = Math.max(x1 - x0, y1 - y0, 0.5) * 1.15;
+    const span = Math.max(x1 - x0, y1 - y0, 0.2) * 1.15;
     const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
     const pad = 6 * dpr;
     const s = Math.min(w - 2 * pad, h - 2 * pad) / span;
