@@ -20,14 +20,13 @@ TrackColumns TrackColumns::of(const std::vector<std::string>& columns) {
   return c;
 }
 
-void thin_track(std::span<const double> rows, int n_cols, const TrackColumns& cols, double window,
+void thin_track(std::span<const double> rows, int n_cols, const TrackColumns& cols, double from,
                 std::size_t max_points, std::vector<TrackPoint>& out) {
   if (n_cols <= 0 || !cols.complete() || max_points == 0) return;
   const std::size_t nc = static_cast<std::size_t>(n_cols);
   const std::size_t n = rows.size() / nc;
   if (n == 0) return;
   const auto t_of = [&](std::size_t r) { return rows[r * nc + static_cast<std::size_t>(cols.t)]; };
-  const double from = t_of(n - 1) - window;
   // The first row at or after `from` (rows are in time order).
   std::size_t lo = 0, hi = n - 1;
   while (lo < hi) {

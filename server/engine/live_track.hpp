@@ -36,9 +36,9 @@ struct LiveTrack {
   std::vector<TrackPoint> trace;  // oldest first, the latest row last
 };
 
-/// The rows of `rows` (flat, row-major, `n_cols` wide, t ascending) with t ≥ t_end − window,
-/// at most `max_points` of them evenly spaced, always with the last row; appended to `out`.
-void thin_track(std::span<const double> rows, int n_cols, const TrackColumns& cols, double window,
+/// The rows of `rows` (flat, row-major, `n_cols` wide, t ascending) with t ≥ `from`, at most
+/// `max_points` of them evenly spaced, always with the last row; appended to `out`.
+void thin_track(std::span<const double> rows, int n_cols, const TrackColumns& cols, double from,
                 std::size_t max_points, std::vector<TrackPoint>& out);
 
 }  // namespace octosim::engine

@@ -230,7 +230,9 @@ LiveTrack TelemetryFanout::track(double window, std::size_t max_points) const {
   k.pace = state_.pace;
   if (max_points == 0) return k;
   k.trace.reserve(max_points + 1);
-  thin_track(history_, n_cols_, track_cols_, window, latest_ ? max_points - 1 : max_points, k.trace);
+  // The window ends at the newest row, which the history may have skipped.
+  const double from = (latest_ ? latest_->t : state_.sim_time) - window;
+  thin_track(history_, n_cols_, track_cols_, from, latest_ ? max_points - 1 : max_points, k.trace);
   if (latest_) {
     k.latest = latest_;
     k.z = latest_z_;
