@@ -1,5 +1,6 @@
 // The dashboard's wiring: the views (Live: a run flying, with commands; Replay: a finished run
-// from stored telemetry; Compare; Sweeps: build, follow and read sweeps, fly one of their cases)
+// from stored telemetry; Compare; Sweeps: build, follow and read sweeps, fly one of their cases;
+// Class: every live run as a tile, and commands to all of them)
 // over one shared core (web/js/README.md names the folders). The panels of the run shown
 // (flight/: 3D view, plots, thrusts, events; internals/: the controller's insides) serve Live and
 // Replay alike; the run list (runs/) opens runs in either. One animation loop draws; data arrive
