@@ -5,6 +5,7 @@
 
 #include "config/run_config_json.hpp"
 #include "engine/command_json.hpp"
+#include "http/access.hpp"
 #include "http/api.hpp"
 #include "http/api_support.hpp"
 #include "http/problem.hpp"
@@ -98,6 +99,12 @@ void get_class(ApiContext& ctx, const Request& req, Done done) {
 }
 
 void broadcast(ApiContext& ctx, const Request& req, Done done) {
+  // The edge already refused a caller who may change nothing (401); a student may change their
+  // own runs, but the whole class is the teacher's.
+  if (ctx.access.mode() != AccessMode::open && !ctx.access.caller(req).teacher())
+    return done(to_problem(
+        Refused{403, "teacher-only",
+                "only the teacher (Authorization: Bearer <token>) may send a command to every run"}));
   json doc;
   if (auto err = parse_body(req, doc)) return done(std::move(*err));
   if (!doc.is_object())
