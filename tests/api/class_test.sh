@@ -101,4 +101,28 @@ expect 200 "the teacher's broadcast"
 check "sent to the one run" jq -e '.sent == 1' "$TMP/body"
 stop_server
 
+# A lab class (--students): a student flies their own run and sees it on the class's tiles
+# with their name, but the whole class is the teacher's to command.
+start_server --workers 2 --run-rate 0 --students --token t0ken
+post_json /api/session '{"name":"Ada"}' -c "$TMP/ada.jar"
+expect 201 "Ada gets an identity"
+post_json /api/runs '{"scenario":"hover","pace":1,"duration":30}' -b "$TMP/ada.jar"
+expect 201 "Ada launches"
+aid=$(jqb .id)
+wait_status "$aid" running
+req GET /api/class
+check "Ada's tile carries her name" jq -e --arg id "$aid" '.runs[0].id == $id and .runs[0].owner.name == "Ada"
+  and (.runs[0].owner.id | length) > 0' "$TMP/body"
+post_json /api/class/commands '{"command":"gust","accel":[1,0,0],"duration":0.5}' -b "$TMP/ada.jar"
+expect_problem 403 "a student's broadcast"
+check "says it is the teacher's" jq -e '.detail | test("teacher")' "$TMP/body"
+post_json /api/class/commands '{"command":"gust","accel":[1,0,0],"duration":0.5}'
+expect_problem 401 "an anonymous broadcast"
+req GET "/api/runs/$aid"
+check "no gust reached Ada's run" jq -e '[.events[] | select(.kind == "gust")] | length == 0' "$TMP/body"
+post_json /api/class/commands '{"command":"gust","accel":[1,0,0],"duration":0.5}' -H 'Authorization: Bearer t0ken'
+expect 200 "the teacher's broadcast"
+check "sent to Ada's run" jq -e --arg id "$aid" '.sent == 1 and .acks[0].run == $id' "$TMP/body"
+stop_server
+
 finish
