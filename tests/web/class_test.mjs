@@ -20,8 +20,8 @@ async function student(name) {
   await b.page.getByTestId('student-name').fill(name);
   await b.page.getByTestId('student-join').click();
   await until(`${name}'s identity`, async () => (await b.page.getByTestId('student-identity').textContent()).includes(name));
-  await b.page.fill('#f-duration', '90');
   await b.page.selectOption('[data-testid="scenario"]', 'paper');
+  await b.page.fill('#f-duration', '90');
   await b.page.click('[data-testid="launch"]');
   const id = await until(`${name}'s run`, async () => (await b.page.getByTestId('view3d').getAttribute('data-run')) || null);
   students[name] = { ...b, id };
@@ -59,6 +59,11 @@ await step('each student sees their own run under "my runs", not the other\'s', 
     await until('the details', async () => (await cancel.count()) === 1);
     check(await cancel.isDisabled() && /not yours|'s:/.test(await cancel.getAttribute('title') ?? ''),
       `${name} cannot cancel the other's run, and is told why (${await cancel.getAttribute('title')})`);
+    await until(`${name}'s live commands to be off for the other's run`, async () =>
+      (await page.getByTestId('view3d').getAttribute('data-run')) === other && await page.locator('[data-testid="cmd-gust"]').isDisabled());
+    check(/not yours|'s:/.test(await page.locator('#commands').getAttribute('title') ?? ''),
+      `${name}'s live commands say why they are off (${await page.locator('#commands').getAttribute('title')})`);
+    await page.evaluate(() => window.scrollTo(0, 0));
     await page.screenshot({ path: join(shots, `class_student_${name}.png`) });
   }
 });
@@ -130,6 +135,7 @@ await step('30 live runs fit one 1280 × 720 projector', async () => {
   check(fonts >= 16, `owners in type of at least 16 px (${fonts})`);
   await page.screenshot({ path: join(shots, 'class_view_30.png') });
   mkdirSync(join(root, 'docs', 'img'), { recursive: true });
+  // OCTOSIM_UPDATE_DOCS_IMG=1 refreshes the README's picture of the class view from this run.
   if (process.env.OCTOSIM_UPDATE_DOCS_IMG) copyFileSync(join(shots, 'class_view_30.png'), join(root, 'docs', 'img', 'class_view.png'));
   await page.setViewportSize({ width: 390, height: 844 });
   await sleep(1500);

@@ -50,14 +50,15 @@ export class ClassTile {
     this.owner.classList.toggle('anon', !owner);
     this.status.textContent = statusText(run);
     this.status.className = `ct-status st st-${run.paused ? 'paused' : run.status}`;
-    this.what.textContent = run.scenario || 'custom';
+    this.what.textContent = `${run.scenario || 'custom'} · t ${Number(run.t ?? 0).toFixed(0)} s`;
     this.what.title = `${run.scenario || 'custom'} · ${run.controller}`;
     const e = run.tracking_error_m;
     this.error.textContent = typeof e === 'number' ? errorText(e) : '–';
     this.error.dataset.value = typeof e === 'number' ? String(e) : '';
     const ax = run.tracking_error_axes_m;
     this.error.title = ax ? `position − reference: x ${fmtUnit(ax.x, 'm')}, y ${fmtUnit(ax.y, 'm')}, z ${fmtUnit(ax.z, 'm')}` : 'no row yet';
-    this.time.textContent = `${run.controller} · t ${Number(run.t ?? 0).toFixed(0)} s`;
+    this.time.textContent = run.controller;
+    this.time.title = run.controller;
     this.root.setAttribute('aria-label', `${owner || 'run'} ${shortId(run.id)}: ${this.what.title}, ${statusText(run)}, ` +
       `tracking error ${typeof e === 'number' ? fmtUnit(e, 'm') : 'not yet known'}; open it full size`);
     this.draw();
