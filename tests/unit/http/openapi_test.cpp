@@ -148,7 +148,8 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
                      "listControllers", "getOpenapi",          "getMetrics",     "listTelemetryColumns",
                      "createSweep",     "listSweeps",          "importSweep",    "getSweep",
                      "deleteSweep",     "cancelSweep",         "listSweepCases", "getSweepFlight",
-                     "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll"}));
+                     "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll",
+                     "getClass",        "broadcastCommand"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
