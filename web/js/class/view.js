@@ -51,7 +51,7 @@ export class ClassView {
   async poll() {
     clearTimeout(this.timer);
     try {
-      const body = await request('GET', '/api/class?points=120');
+      const body = await request('GET', '/api/class?points=80');
       if (this.failing) { this.failing = false; this.report('server reachable again'); }
       if (this.visible) this.#render(body.runs ?? []);
     } catch (e) {
