@@ -12,5 +12,7 @@ nlohmann::json openapi_document(const std::string& version);
 void add_sweep_openapi(nlohmann::json& doc);
 /// Adds the /api/class paths and their schemas (openapi_class.cpp).
 void add_class_openapi(nlohmann::json& doc);
+/// Adds /api/session, the owners of runs and sweeps and a lab class's answers (openapi_session.cpp).
+void add_session_openapi(nlohmann::json& doc);
 
 }  // namespace octosim::http

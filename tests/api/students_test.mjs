@@ -28,6 +28,7 @@ if (!octosim || !root) {
 const require = createRequire(path.resolve(root, 'package.json'));
 const WebSocket = require('ws');
 const { FoxgloveClient } = require('@foxglove/ws-protocol');
+const Ajv2020 = require('ajv/dist/2020').default;
 
 const TOKEN = 'teacher-secret';
 const tmp = mkdtempSync(path.join(tmpdir(), 'octosim-students-'));
@@ -87,17 +88,19 @@ async function stream(base, id, who = {}) {
 
 // A Foxglove viewer of the run as someone, publishing one command on /commands; resolves with
 // the status that answers it.
-async function foxglovePublish(base, id, command, who = {}) {
+// With `all`, on /api/foxglove (every live run), the command on /runs/{id}/commands.
+async function foxglovePublish(base, id, command, who = {}, all = false) {
   const headers = who.cookie ? { Cookie: `octosim_student=${who.cookie}` } : {};
   const q = who.token ? `?token=${who.token}` : '';
-  const ws = new WebSocket(`${base.replace('http', 'ws')}/api/runs/${id}/foxglove${q}`,
+  const where = all ? '/api/foxglove' : `/api/runs/${id}/foxglove`;
+  const ws = new WebSocket(`${base.replace('http', 'ws')}${where}${q}`,
     [FoxgloveClient.SUPPORTED_SUBPROTOCOL], { headers });
   const client = new FoxgloveClient({ ws });
   client.on('error', () => {});
   const statuses = [];
   client.on('status', (s) => statuses.push(s));
   await withTimeout(new Promise((resolve) => client.on('serverInfo', resolve)), 10000, 'foxglove serverInfo');
-  const ch = client.advertise({ topic: '/commands', encoding: 'json', schemaName: 'octosim.Command' });
+  const ch = client.advertise({ topic: all ? `/runs/${id}/commands` : '/commands', encoding: 'json', schemaName: 'octosim.Command' });
   client.sendMessage(ch, new TextEncoder().encode(JSON.stringify(command)));
   const status = await withTimeout((async () => {
     for (;;) {
@@ -139,8 +142,9 @@ try {
   const s1 = await start('class.db', ['--student-live-runs', '3', '--student-runs-per-minute', '6']);
   const base = s1.base;
   const none = await call(base, 'GET', '/api/session');
-  check('GET /api/session without a cookie: mode students, no identity',
-    none.status === 200 && none.json?.mode === 'students' && none.json?.identity === null, none.text);
+  check('GET /api/session without a cookie: mode students, no identity, the limits',
+    none.status === 200 && none.json?.mode === 'students' && none.json?.identity === null &&
+    none.json.limits?.live_runs === 3 && none.json.limits.runs_per_minute === 6, none.text);
   const teacherSession = await call(base, 'GET', '/api/session', undefined, { token: TOKEN });
   check('GET /api/session with the token: the teacher', teacherSession.json?.identity?.kind === 'teacher', teacherSession.text);
 
@@ -152,7 +156,13 @@ try {
     check(`POST /api/session with ${why}: 400 naming ${pointer}`,
       isProblem(r, 400) && r.json?.errors?.[0]?.pointer === pointer && r.json.detail.startsWith(pointer), r.text);
   }
+  // The answers match the served OpenAPI document's schemas.
+  const ajv = new Ajv2020({ strict: false });
+  ajv.addSchema(await (await fetch(`${base}/api/openapi.json`)).json(), 'oas');
+  const valid = (name, value) => ajv.getSchema(`oas#/components/schemas/${name}`)(value);
+  check('GET /api/session matches Session', valid('Session', none.json) && valid('Session', teacherSession.json));
   const ada = await identify(base, '  Ada  ');
+  check('POST /api/session matches Session', valid('Session', ada.r.json), ada.r.text);
   check('POST /api/session: 201 with the student identity', ada.r.status === 201 && ada.r.json?.identity?.kind === 'student' &&
     ada.name === 'Ada' && /^[0-9a-f]{32}$/.test(ada.id ?? ''), ada.r.text);
   check('the cookie is HttpOnly, SameSite=Strict, Path=/, lives a school day or more',
@@ -186,10 +196,12 @@ try {
   check('A creates a run: 201 with its owner', created.status === 201 && created.json?.owner?.id === ada.id &&
     created.json.owner.name === 'Ada', created.text);
   const runA = created.json?.id;
+  check('the 201 matches RunCreated', valid('RunCreated', created.json));
   const got = await call(base, 'GET', `/api/runs/${runA}`);
   check('anyone reads it, with its owner', got.status === 200 && got.json?.owner?.name === 'Ada', got.text);
   const listed = await call(base, 'GET', '/api/runs', undefined, { cookie: bob.cookie });
   check('B lists it, with its owner', listed.json?.runs?.some((r) => r.id === runA && r.owner?.id === ada.id), listed.text);
+  check('the list matches RunList', valid('RunList', listed.json) && valid('Run', got.json));
   const mine = await call(base, 'GET', '/api/runs?owner=me', undefined, { cookie: ada.cookie });
   check('?owner=me: A\'s runs', mine.json?.runs?.length === 1 && mine.json.runs[0].id === runA, mine.text);
   const bobs = await call(base, 'GET', '/api/runs?owner=me', undefined, { cookie: bob.cookie });
@@ -221,6 +233,9 @@ try {
   // ... and on Foxglove's /commands.
   const fb = await foxglovePublish(base, runA, gust, { cookie: bob.cookie });
   check('B\'s Foxglove /commands publish: an error status naming Ada', fb.level === 2 && fb.message.includes('"Ada"'), JSON.stringify(fb));
+  const fbAll = await foxglovePublish(base, runA, gust, { cookie: bob.cookie }, true);
+  check('B\'s publish on /api/foxglove\'s /runs/{A\'s}/commands: an error status naming Ada', fbAll.level === 2 &&
+    fbAll.message.includes('"Ada"') && fbAll.message.includes(runA), JSON.stringify(fbAll));
   const fAnon = await foxglovePublish(base, runA, gust);
   check('nobody\'s Foxglove publish: an error status telling to POST /api/session', fAnon.level === 2 &&
     /api\/session/.test(fAnon.message), JSON.stringify(fAnon));
@@ -236,6 +251,8 @@ try {
     sa.msgs.indexOf(ra1) < sa.msgs.indexOf(ra2), JSON.stringify([ra1, ra2]));
   const fa = await foxglovePublish(base, runA, gust, { cookie: ada.cookie });
   check('A\'s Foxglove publish: applied', fa.level === 0 && /applied/.test(fa.message), JSON.stringify(fa));
+  const faAll = await foxglovePublish(base, runA, gust, { cookie: ada.cookie }, true);
+  check('A\'s publish on /api/foxglove: applied', faAll.level === 0 && /applied/.test(faAll.message), JSON.stringify(faAll));
   const rt = await call(base, 'POST', `/api/runs/${runA}/commands`, gust, { token: TOKEN });
   check('the teacher\'s REST command: 200', rt.status === 200, rt.text);
   const st = await stream(base, runA, { token: TOKEN });
@@ -246,7 +263,7 @@ try {
   for (const s of [sa, sb, st]) s.ws.close();
   await sleep(500);
   const ev = await call(base, 'GET', `/api/runs/${runA}`);
-  check('the run recorded the 6 gusts of A and the teacher, none of B', ev.json?.event_counts?.gust === 6, JSON.stringify(ev.json?.event_counts));
+  check('the run recorded the 7 gusts of A and the teacher, none of B', ev.json?.event_counts?.gust === 7, JSON.stringify(ev.json?.event_counts));
 
   // Limits per student: 3 live at once, 6 per minute.
   const more = [];
@@ -313,6 +330,11 @@ try {
   check('40 students from one address each launch: all 201', launched.every((r) => r.status === 201),
     launched.filter((r) => r.status !== 201).map((r) => `${r.status} ${r.text}`).slice(0, 3).join(' | '));
   check('each run is its student\'s', launched.every((r, i) => r.json?.owner?.id === many[i].id));
+
+  // DELETE /api/session clears the cookie (a new name then gives a new identity).
+  const cleared = await call(base, 'DELETE', '/api/session', undefined, { cookie: bob.cookie });
+  check('DELETE /api/session: 204 clearing the cookie', cleared.status === 204 &&
+    /^octosim_student=; Max-Age=0;.*HttpOnly/.test(cleared.headers.get('set-cookie') ?? ''), cleared.headers.get('set-cookie'));
 
   // A restart on the same database keeps the identities; another database's key refuses them.
   const renamed = await call(base, 'POST', '/api/session', { name: 'Ada L.' }, { cookie: ada.cookie });
