@@ -90,6 +90,10 @@ await step('a student may not broadcast; the teacher\'s gust reaches both runs',
   const refused = await students.Ada.page.evaluate(async () => (await fetch('/api/class/commands', {
     method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ command: 'gust', accel: [1, 0, 0], duration: 1 }) })).status);
   check(refused === 401 || refused === 403, `a student's broadcast is refused (${refused})`);
+  await students.Ada.page.click('[data-testid="tab-class"]');
+  await students.Ada.page.locator('[data-testid="class-tile"]').first().waitFor({ state: 'visible' });
+  check(await students.Ada.page.getByTestId('class-broadcast-gust').isDisabled(), 'a student\'s class view offers no broadcast');
+  await students.Ada.page.click('[data-testid="tab-live"]');
   const { page } = teacher;
   await page.getByTestId('class-broadcast-gust').click();
   const result = await until('the broadcast result', async () => {

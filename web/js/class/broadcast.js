@@ -3,6 +3,7 @@
 // drone"), a rotor fault, a mass change. It says how many runs got it.
 import { request } from '../core/api.js';
 import { el } from '../core/format.js';
+import { isTeacher, session } from '../core/session.js';
 
 const kGusts = { '+x': [2, 0, 0], '−x': [-2, 0, 0], '+y': [0, 2, 0], '−y': [0, -2, 0] };
 
@@ -19,8 +20,19 @@ export class BroadcastBar {
     const mass = el('button', { type: 'button', 'data-testid': 'class-broadcast-mass', title: 'the airframe becomes 1.5 × heavier' }, 'Mass ×1.5');
     mass.addEventListener('click', () => this.send({ command: 'mass', scale: 1.5 }, 'mass'));
     this.result = el('span', { class: 'cb-result', 'data-testid': 'class-broadcast-result', role: 'status', 'aria-live': 'polite' });
+    this.buttons = [gust, fault, mass];
+    for (const b of this.buttons) b.dataset.title = b.title;
     root.replaceChildren(el('span', { class: 'cb-label' }, 'To every running run:'),
       this.dir, gust, this.rotor, fault, mass, this.result);
+  }
+
+  /** With a token (and in a lab class) the whole class is the teacher's to command. */
+  allow() {
+    const ok = session.mode === 'open' || isTeacher();
+    for (const b of this.buttons) {
+      b.disabled = !ok;
+      b.title = ok ? b.dataset.title : 'only the teacher may send to everyone: open the page once as /?token=SECRET';
+    }
   }
 
   async send(body, what) {

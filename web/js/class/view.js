@@ -45,7 +45,7 @@ export class ClassView {
     this.visible = on;
     this.root.hidden = !on;
     clearTimeout(this.timer);
-    if (on) this.poll();
+    if (on) { this.broadcast.allow(); this.poll(); }
   }
 
   async poll() {
