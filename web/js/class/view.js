@@ -9,6 +9,7 @@ import { ClassTile } from './tile.js';
 const kPollMs = 1000;
 const kAspect = 1.35;   // a tile's width over its height, ideally
 const kMinWidth = 170;  // px: below this the type would be unreadable from the back of a room
+const kMaxWidth = 420;  // px: a few runs do not each fill half a screen
 
 /** The columns that give n tiles of aspect kAspect the largest size in a w × h box. */
 export function gridColumns(n, w, h) {
@@ -19,7 +20,7 @@ export function gridColumns(n, w, h) {
     if (w / cols < kMinWidth && cols > 1) break;
     if (tw > bestSize + 0.5) { best = cols; bestSize = tw; }
   }
-  return best;
+  return Math.max(best, Math.ceil(w / kMaxWidth));
 }
 
 export class ClassView {
@@ -97,9 +98,11 @@ export class ClassView {
     const cols = gridColumns(n, w, h);
     const rows = Math.ceil(n / cols);
     const gap = 6;
-    const th = Math.max(110, Math.min((h - gap * (rows - 1)) / rows, (w / cols) / 1.0));
+    const th = Math.max(110, Math.min((h - gap * (rows - 1)) / rows, (w / cols) / kAspect));
     this.grid.style.gridTemplateColumns = `repeat(${cols}, minmax(0, 1fr))`;
     this.grid.style.gridAutoRows = `${Math.floor(th)}px`;
     this.grid.dataset.cols = String(cols);
+    // Larger tiles, larger type: what a projector shows of 4 runs is read from further away.
+    this.grid.style.setProperty('--ts', String(Math.min(1.6, Math.max(1, th / 125)).toFixed(2)));
   }
 }
