@@ -59,10 +59,11 @@ await step('each student sees their own run under "my runs", not the other\'s', 
     await until('the details', async () => (await cancel.count()) === 1);
     check(await cancel.isDisabled() && /not yours|'s:/.test(await cancel.getAttribute('title') ?? ''),
       `${name} cannot cancel the other's run, and is told why (${await cancel.getAttribute('title')})`);
-    await until(`${name}'s live commands to be off for the other's run`, async () =>
-      (await page.getByTestId('view3d').getAttribute('data-run')) === other && await page.locator('[data-testid="cmd-gust"]').isDisabled());
-    check(/not yours|'s:/.test(await page.locator('#commands').getAttribute('title') ?? ''),
-      `${name}'s live commands say why they are off (${await page.locator('#commands').getAttribute('title')})`);
+    // The panel is off while the stream connects; once the run is known, it says why it stays off.
+    const why = await until(`${name}'s live commands to be off for the other's run, saying why`, async () =>
+      (await page.getByTestId('view3d').getAttribute('data-run')) === other && await page.locator('[data-testid="cmd-gust"]').isDisabled()
+        && /not yours|'s:/.test(await page.locator('#commands').getAttribute('title') ?? '') && await page.locator('#commands').getAttribute('title'));
+    check(await page.locator('[data-testid="cmd-gust"]').isDisabled(), `${name}'s live commands are off for the other's run (${why})`);
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.screenshot({ path: join(shots, `class_student_${name}.png`) });
   }

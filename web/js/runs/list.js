@@ -71,8 +71,7 @@ export class RunList {
   /** Offers the "my runs" filter (students mode, once the student has a name). */
   setMine(available) {
     this.mineLabel.hidden = !available;
-    if (!available && this.mine) { this.mine = false; this.mineBox.checked = false; }
-    this.refresh();
+    if (!available && this.mine) { this.mine = false; this.mineBox.checked = false; this.refresh(); }
   }
 
   stop() { clearTimeout(this.timer); this.timer = 0; }
