@@ -86,6 +86,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
   add_telemetry_routes(router_, ctx_);
   add_internals_routes(router_, ctx_);
   add_metrics_routes(router_, ctx_);
+  add_class_routes(router_, ctx_);
   if (sweeps) add_sweep_routes(router_, ctx_, *sweeps);
   add_session_routes(router_, ctx_);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {

@@ -78,6 +78,7 @@ void add_telemetry_routes(Router& router, ApiContext& ctx);  // telemetry_routes
 void add_internals_routes(Router& router, ApiContext& ctx);  // internals_routes.cpp
 void add_meta_routes(Router& router, ApiContext& ctx);       // meta_routes.cpp
 void add_metrics_routes(Router& router, ApiContext& ctx);    // metrics_routes.cpp
+void add_class_routes(Router& router, ApiContext& ctx);      // class_routes.cpp
 void add_sweep_routes(Router& router, ApiContext& ctx, service::SweepService& sweeps);  // sweeps_routes.cpp
 void add_session_routes(Router& router, ApiContext& ctx);                               // session_routes.cpp
 

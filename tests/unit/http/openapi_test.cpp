@@ -132,7 +132,7 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
       ASSERT_TRUE(op->contains("security")) << where;
       const bool websocket = path.key() == "/api/runs/{id}/stream" ||
                              path.key() == "/api/runs/{id}/foxglove" || path.key() == "/api/foxglove";
-      const bool teacher_only = path.key() == "/api/sweeps/import";
+      const bool teacher_only = path.key() == "/api/sweeps/import" || path.key() == "/api/class/commands";
       if ((op.key() == "get" && !websocket) || path.key() == "/api/session")
         EXPECT_EQ((*op)["security"], json::array()) << where;
       else if (teacher_only)
@@ -153,7 +153,8 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
                      "createSweep",     "listSweeps",          "importSweep",    "getSweep",
                      "deleteSweep",     "cancelSweep",         "listSweepCases", "getSweepFlight",
                      "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll",
-                     "getSession",      "createSession",       "deleteSession"}));
+                     "getClass",        "broadcastCommand",    "getSession",     "createSession",
+                     "deleteSession"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
