@@ -325,7 +325,7 @@ std::vector<LiveTrack> RunManager::tracks(double window, std::size_t max_points)
   {
     std::lock_guard lock(impl_->mu);
     runs.reserve(impl_->runs.size());
-    for (const auto& [id, run] : impl_->runs) runs.push_back(run);
+    for (const auto& [id, live] : impl_->runs) runs.push_back(live.run);
   }
   std::vector<LiveTrack> out;
   out.reserve(runs.size());
