@@ -3920,11 +3920,9 @@
           {
             "properties": {
               "queue_position": {
-                "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); null once it runs",
-                "type": [
-                  "integer",
-                  "null"
-                ]
+                "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); absent once it runs",
+                "minimum": 1,
+                "type": "integer"
               },
               "rows": {
                 "items": {

@@ -224,7 +224,7 @@ constexpr const char* kSkeleton = R"json({
           {"type": "object", "required": ["type", "run", "columns", "history"], "properties": {
             "type": {"const": "hello"}, "run": {"type": "object", "description": "the run config with id, status and queue_position (1-based place in the start queue, null when not queued)"},
             "columns": {"type": "array", "items": {"type": "string"}}, "history": {"type": "array", "maxItems": 4000, "items": {"type": "array"}}}},
-          {"type": "object", "required": ["type", "rows"], "properties": {"type": {"const": "frame"}, "rows": {"type": "array", "items": {"type": "array"}}, "queue_position": {"type": ["integer", "null"], "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); null once it runs"}}},
+          {"type": "object", "required": ["type", "rows"], "properties": {"type": {"const": "frame"}, "rows": {"type": "array", "items": {"type": "array"}}, "queue_position": {"type": "integer", "minimum": 1, "description": "while the run waits to start: its 1-based place in the queue (a frame without rows each time it changes); absent once it runs"}}},
           {"type": "object", "required": ["type", "t", "kind"], "properties": {"type": {"const": "event"}, "t": {"type": "number"}, "kind": {"type": "string"}}},
           {"$ref": "#/components/schemas/Ack"},
           {"$ref": "#/components/schemas/CommandError"},

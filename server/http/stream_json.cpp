@@ -44,11 +44,11 @@ json hello_message(const engine::HelloData& hello) {
 }
 
 json frame_message(const engine::FrameData& frame) {
-  return json{{"type", "frame"},
-              {"t", frame.t},
-              {"progress", frame.progress},
-              {"rows", rows_json(frame.rows)},
-              {"queue_position", frame.queue_position ? json(*frame.queue_position) : json(nullptr)}};
+  json f{{"type", "frame"}, {"t", frame.t}, {"progress", frame.progress}, {"rows", rows_json(frame.rows)}};
+  // Only a queued run's frames say where it stands: a flying run's thirty frames a second per
+  // viewer need not carry a null.
+  if (frame.queue_position) f["queue_position"] = *frame.queue_position;
+  return f;
 }
 
 json event_message(const engine::FlightEvent& e) {

@@ -74,6 +74,7 @@ async function sweeps(server, sc, config, ref, status, runConfig) {
     tally.value('sweep (CLI)', 'the case', 'status', cases[0].status, status, 'status');
     compareSweepMetrics('sweep (CLI)', cases[0].metrics, ref, spec.metrics);
   }
+  await server.releaseBatch();
   const posted = await server.api('POST', '/api/sweeps', spec);
   if (!tally.check('sweep (REST)', 'POST /api/sweeps accepts the spec', posted.status === 202, `${posted.status} ${posted.text.slice(0, 200)}`)) return;
   const id = posted.json.id;

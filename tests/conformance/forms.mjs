@@ -3,17 +3,22 @@
 // so they see it from its first row), its REST record, CSV, JSON and MCAP downloads (whole and
 // sliced), and the same config flown by `octosim run` with --csv, --metrics and --mcap.
 //
-// A run waits in the queue because blockers hold every slot: the engine advances 4 × workers
-// runs at once, so the server runs with one worker and four slow paced hover runs; releasing
-// one lets the run under test start, with its viewers already subscribed.
+// A run waits in the queue because blockers hold what it would take: the server has one worker
+// (one slot for pace-0 runs) and a CPU budget for paced runs far below one run's cost (a paced
+// run still starts when no other paced run holds any), so a running paced hover run keeps every
+// other paced run waiting and a paused pace-0 one every other pace-0 run; releasing the blocker
+// of the run's class lets it start, with its viewers already subscribed.
 import { spawnSync } from 'node:child_process';
 import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { sleep, withTimeout } from './harness.mjs';
 import { startOctosim } from '../node/octosim_server.mjs';
 
-const SLOTS = 4; // RunManager: max_active = 4 × workers, and the server has one worker
-const BLOCKER = { scenario: 'hover', name: 'conformance blocker', duration: 3600, pace: 1, record_every: 1000, stream_hz: 1 };
+const BLOCKERS = {
+  paced: { scenario: 'hover', name: 'conformance blocker (paced)', duration: 3600, pace: 1, record_every: 1000, stream_hz: 1 },
+  batch: { scenario: 'hover', name: 'conformance blocker (pace 0)', duration: 3600, pace: 0, record_every: 100000, stream_hz: 1 },
+};
+const classOf = (config) => ((config.pace ?? 0) > 0 ? 'paced' : 'batch');
 const FINAL = ['completed', 'diverged', 'cancelled', 'failed', 'interrupted'];
 
 /** A REST call: {status, json, text}; `raw` sends a body as it is (bad JSON, empty). */
@@ -51,10 +56,10 @@ export class Server {
     const s = new Server();
     s.ctx = ctx;
     s.srv = await startOctosim(ctx.octosim, ['--db', path.join(ctx.dir, 'octosim.db'), '--web', path.join(ctx.root, 'web'),
-      '--workers', '1', '--run-rate', '0', '--queue', '64']);
+      '--workers', '1', '--cpu-budget', '0.000001', '--run-rate', '0', '--queue', '64']);
     s.base = s.srv.base;
     s.ws = s.base.replace('http', 'ws');
-    s.blockers = [];
+    s.blockers = {};
     return s;
   }
 
@@ -76,24 +81,37 @@ export class Server {
     }
   }
 
-  /** Every slot held by a running blocker, so the next run created waits in the queue. */
+  /** A running blocker of each class, so the next run created waits in the queue. */
   async fillSlots() {
-    while (this.blockers.length < SLOTS) {
-      const r = await this.api('POST', '/api/runs', BLOCKER);
+    for (const [cls, config] of Object.entries(BLOCKERS)) {
+      if (this.blockers[cls]) continue;
+      const r = await this.api('POST', '/api/runs', config);
       if (r.status !== 201) throw new Error(`blocker refused: ${r.status} ${r.text}`);
-      this.blockers.push(r.json.id);
+      this.blockers[cls] = r.json.id;
+      await this.waitStatus(r.json.id, ['running']);
+      // A pace-0 blocker keeps its slot paused, without burning the worker the others share.
+      if (cls === 'batch') {
+        const p = await this.api('POST', `/api/runs/${r.json.id}/commands`, { id: 'hold', command: 'pause' });
+        if (p.status !== 200) throw new Error(`blocker pause refused: ${p.status} ${p.text}`);
+      }
     }
-    for (const id of this.blockers) await this.waitStatus(id, ['running']);
   }
 
-  /** Lets the first queued run start. */
-  async releaseSlot() {
-    const id = this.blockers.shift();
+  /** Lets the first queued run of `config`'s class start. */
+  async releaseSlot(config) {
+    const cls = classOf(config);
+    const id = this.blockers[cls];
+    delete this.blockers[cls];
     await this.api('POST', `/api/runs/${id}/cancel`);
   }
 
+  /** Frees the pace-0 slot its paused blocker holds: a sweep's flights share that slot too. */
+  async releaseBatch() {
+    if (this.blockers.batch) await this.releaseSlot({ pace: 0 });
+  }
+
   async stop() {
-    for (const id of this.blockers) await this.api('POST', `/api/runs/${id}/cancel`).catch(() => {});
+    for (const id of Object.values(this.blockers)) await this.api('POST', `/api/runs/${id}/cancel`).catch(() => {});
     this.srv.proc.kill('SIGTERM');
     await new Promise((r) => { this.srv.proc.once('exit', r); setTimeout(r, 3000); });
   }
@@ -194,7 +212,7 @@ export async function flyOnServer(server, config, { commands = [], foxglove = tr
       else replies.push(server.api('POST', `/api/runs/${id}/commands`, c.body).then((r) => ({ ...c, reply: r })));
     }
   };
-  await server.releaseSlot();
+  await server.releaseSlot(created.json.config);
   const run = await server.waitStatus(id, FINAL, timeoutMs);
   await withTimeout(stream.ended, 10000, 'stream end');
   if (foxglove) await withTimeout(fox.metricsSeen, 10000, 'foxglove /metrics').catch(() => {});

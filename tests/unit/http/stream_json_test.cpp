@@ -37,6 +37,7 @@ TEST_F(JsonStreamEncoderTest, HelloIsTheRunTheColumnsTheHistoryAndTheEvents) {
   run["status"] = "running";
   run["progress"] = 0.25;
   run["t"] = 0.5;
+  run["queue_position"] = nullptr;  // a running run has no place in the queue
   EXPECT_EQ(
       *encoder_.hello(hello(RunStatus::running, false)),
       R"({"columns":["t","x"],"events":[{"detail":"rotor 2 at 0%","kind":"fault","t":0.125,"type":"event"}],)"
