@@ -1,7 +1,7 @@
 // A class on one server (issue 22). Benchmark, not a test: prints figures and a verdict against
 // the issue's targets; exits 0 whatever the verdict unless --strict.
 //   node tests/bench/classroom_bench.mjs <octosim> <source tree> [--students 100] [--duration 20]
-//        [--pace0 20] [--sweep 200] [--chromium 3] [--stream-hz 30] [--max-wall S] [--seed 1]
+//        [--pace0 20] [--sweep 200] [--chromium 3] [--client-nice 10] [--stream-hz 30] [--max-wall S] [--seed 1]
 //        [--mode auto|open|students] [--server-arg ARG ...] [--json OUT.json] [--strict]
 // Its own server (the real binary, a temporary database, --host 127.0.0.1, --workers 2; with
 // --mode students or when `serve --help` lists --students, `--students --token T`). Students
@@ -28,14 +28,14 @@ import { summarise, textReport } from './classroom_report.mjs';
 import { descendantsCpuSeconds, measure, serverFigures, startSampler } from './classroom_server.mjs';
 
 const kUsage = 'usage: node classroom_bench.mjs <octosim> <source tree> [--students 100] [--duration 20] [--pace0 20] ' +
-  '[--sweep 200] [--chromium 3] [--stream-hz 30] [--max-wall S] [--seed 1] [--mode auto|open|students] ' +
+  '[--sweep 200] [--chromium 3] [--client-nice 10] [--stream-hz 30] [--max-wall S] [--seed 1] [--mode auto|open|students] ' +
   '[--server-arg ARG ...] [--json OUT.json] [--strict]';
 
 function parseArgs(argv) {
   const [bin, root, ...rest] = argv;
   if (!bin || !root) { console.error(kUsage); process.exit(2); }
   const opt = { bin: path.resolve(bin), root: path.resolve(root), students: 100, duration: 20, pace0: 20, sweep: 200,
-    chromium: 3, streamHz: 30, maxWall: null, seed: 1, mode: 'auto', serverArgs: [], json: null, strict: false };
+    chromium: 3, clientNice: 10, streamHz: 30, maxWall: null, seed: 1, mode: 'auto', serverArgs: [], json: null, strict: false };
   const num = (k, v, min) => {
     const x = Number(v);
     if (!Number.isFinite(x) || x < min) { console.error(`${k}: must be a number >= ${min}, got ${JSON.stringify(v)}`); process.exit(2); }
@@ -49,6 +49,7 @@ function parseArgs(argv) {
     else if (k === '--pace0') opt.pace0 = num(k, v(), 0);
     else if (k === '--sweep') opt.sweep = num(k, v(), 0);
     else if (k === '--chromium') opt.chromium = num(k, v(), 0);
+    else if (k === '--client-nice') opt.clientNice = Math.min(19, Math.round(num(k, v(), 0)));
     else if (k === '--stream-hz') opt.streamHz = num(k, v(), 1);
     else if (k === '--max-wall') opt.maxWall = num(k, v(), 1);
     else if (k === '--seed') opt.seed = num(k, v(), 0);
@@ -93,7 +94,7 @@ async function main(opt) {
     const mode = reported ?? 'open';
     const ctx = { base: server.base, opt, identities: [], teacher: sessMode ? { token } : null };
     const nNode = opt.students - opt.chromium;
-    log(`server pid ${server.pid} on ${server.base}, ${mode} mode; ${nNode} Node students, ${opt.chromium} dashboards`);
+    log(`server pid ${server.pid} on ${server.base}, ${mode} mode; ${nNode} Node students, ${opt.chromium} dashboards (Chromium at nice ${opt.clientNice})`);
     if (sessMode) {
       for (let i = 0; i < nNode; i += 20) {
         const batch = Array.from({ length: Math.min(20, nNode - i) }, (_, j) => newStudent(server.base, `student ${i + j}`));
@@ -102,7 +103,7 @@ async function main(opt) {
     } else ctx.identities = Array.from({ length: nNode }, () => null);
     for (let k = 0; k < opt.chromium; k++) {
       log(`opening dashboard ${k + 1} of ${opt.chromium}...`);
-      dashboards.push(await openDashboard(opt.root, server.base, `dashboard ${k}`, sessMode));
+      dashboards.push(await openDashboard(opt.root, server.base, `dashboard ${k}`, sessMode, opt.clientNice));
     }
     await sleep(500);
 

@@ -3,7 +3,7 @@
 // launches its own paced run from the page (with its own cookie in students mode), opens it in
 // the dashboard and reports the animation frame rate, the stream's frame rate as the page
 // received it, and whether the 3D view shows its own run (view3d's data-run).
-import { mkdtempSync, rmSync } from 'node:fs';
+import { chmodSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -17,13 +17,26 @@ const kChromiumArgs = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
   '--disable-renderer-backgrounding', '--disable-background-timer-throttling', '--disable-backgrounding-occluded-windows'];
 
-// Opens a dashboard, ready (scenarios loaded), as student `name`. Returns its handle.
-export async function openDashboard(root, base, name, studentsMode) {
+// Opens a dashboard, ready (scenarios loaded), as student `name`, its Chromium at `nice`: a
+// student's browser runs on the student's laptop, not on the server's cores, so here it yields
+// them to the server (SwiftShader draws the 3D view on the CPU). Three things make it yield:
+// the nice of its session's autogroup (Playwright starts the browser in a session of its own,
+// and the kernel shares the CPU between autogroups whatever their processes' nice), the nice of
+// its processes, and no CAP_SYS_NICE (run as root, Chromium raises its display threads to -8).
+// Returns its handle.
+export async function openDashboard(root, base, name, studentsMode, nice = 0) {
   const require = createRequire(path.join(root, 'package.json'));
   const { chromium } = require('playwright-core');
   const profile = mkdtempSync(path.join(tmpdir(), 'octosim-bench-chromium-'));
+  let executablePath = process.env.OCTOSIM_CHROMIUM ?? '/usr/bin/chromium';
+  if (nice > 0) {
+    const wrapper = path.join(profile, 'chromium-nice.sh');
+    writeFileSync(wrapper, `#!/bin/sh\necho ${nice} > /proc/self/autogroup 2>/dev/null\nexec setpriv --bounding-set -sys_nice --inh-caps -sys_nice nice -n ${nice} ${JSON.stringify(executablePath)} "$@"\n`);
+    chmodSync(wrapper, 0o755);
+    executablePath = wrapper;
+  }
   const context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.OCTOSIM_CHROMIUM ?? '/usr/bin/chromium',
+    executablePath,
     headless: true, args: kChromiumArgs, viewport: { width: 1280, height: 720 }, timeout: 60000,
   });
   const page = context.pages()[0] ?? await context.newPage();
