@@ -284,8 +284,9 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
       long long steps = 256;
     };
     const double budget_s = std::chrono::duration<double>(options.chunk_budget).count();
+    // budget_s goes by value: the chains outlive this block (run_sweep waits for them below).
     auto make_chain = [&] {  // each chain its own state
-      return [&, state = std::make_shared<ChainState>()](bool stop) -> engine::ChainStep {
+      return [&, budget_s, state = std::make_shared<ChainState>()](bool stop) -> engine::ChainStep {
         ChainState& st = *state;
         try {
           if (stop || cancelled()) {
