@@ -13,7 +13,7 @@ namespace {
 store::ListQuery live_query(RunStatus status) {
   store::ListQuery q;
   q.status = status;
-  q.limit = 1000;  // more than the engine holds (max_active + max_queued)
+  q.limit = 1000;  // a class of 100 with room to spare; past it the view shows the oldest 1000
   q.with_config = false;
   return q;
 }
