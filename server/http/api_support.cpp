@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/command_json.hpp"
 #include "http/problem.hpp"
 #include "http/run_views.hpp"
 #include "http/text_util.hpp"
@@ -72,6 +73,22 @@ std::optional<Response> parse_body(const Request& req, json& doc) {
                    {config::FieldError{"", "JSON nesting deeper than " + std::to_string(kMaxJsonDepth)}});
   if (auto err = config::parse_json_text(body, kMaxJsonDepth, doc))
     return problem(400, err->message(), "invalid-json", {*err});
+  return std::nullopt;
+}
+
+std::optional<Response> parse_command_body(const Request& req, engine::Command& command) {
+  json doc;
+  if (auto err = parse_body(req, doc)) return err;
+  if (!doc.is_object())
+    return problem(400, "the command must be a JSON object", "invalid-command", {{"", "must be an object"}});
+  engine::CommandParse parsed = engine::parse_command(doc, false);
+  if (!parsed.command) {
+    std::string detail;
+    for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
+    if (detail.empty()) detail = "invalid command";
+    return problem(400, detail, "invalid-command", parsed.errors);
+  }
+  command = std::move(*parsed.command);
   return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/command.hpp"
 #include "http/http_types.hpp"
 #include "http/problem.hpp"
 #include "service/outcome.hpp"
@@ -26,6 +27,9 @@ Response problem_response(const service::Problem& p);
 /// repeated in an object: config::parse_json_text); an error response otherwise. An empty body
 /// is a 400 (empty-body): routes that take no body do not call this.
 std::optional<Response> parse_body(const Request& req, nlohmann::json& doc);
+/// Parses a REST command body (POST /api/runs/{id}/commands, /api/class/commands; "type" may
+/// be left out) into `command`; a 400 naming each bad field otherwise.
+std::optional<Response> parse_command_body(const Request& req, engine::Command& command);
 
 using Query = std::vector<std::pair<std::string, std::string>>;
 std::optional<std::string> query_value(const Query& q, std::string_view key);

@@ -4,7 +4,6 @@
 #include <nlohmann/json.hpp>
 
 #include "config/run_config_json.hpp"
-#include "engine/command_json.hpp"
 #include "http/access.hpp"
 #include "http/api.hpp"
 #include "http/api_support.hpp"
@@ -105,19 +104,9 @@ void broadcast(ApiContext& ctx, const Request& req, Done done) {
     return done(to_problem(
         Refused{403, "teacher-only",
                 "only the teacher (Authorization: Bearer <token>) may send a command to every run"}));
-  json doc;
-  if (auto err = parse_body(req, doc)) return done(std::move(*err));
-  if (!doc.is_object())
-    return done(
-        problem(400, "the command must be a JSON object", "invalid-command", {{"", "must be an object"}}));
-  engine::CommandParse parsed = engine::parse_command(doc, false);
-  if (!parsed.command) {
-    std::string detail;
-    for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
-    if (detail.empty()) detail = "invalid command";
-    return done(problem(400, detail, "invalid-command", parsed.errors));
-  }
-  service::broadcast_command(ctx.service, *parsed.command, [done](std::vector<service::BroadcastAck> acks) {
+  engine::Command command;
+  if (auto err = parse_command_body(req, command)) return done(std::move(*err));
+  service::broadcast_command(ctx.service, command, [done](std::vector<service::BroadcastAck> acks) {
     json list = json::array();
     std::size_t sent = 0;
     for (const service::BroadcastAck& a : acks) {

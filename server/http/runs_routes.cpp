@@ -7,7 +7,6 @@
 #include <unordered_map>
 
 #include "config/run_config_json.hpp"
-#include "engine/command_json.hpp"
 #include "http/api.hpp"
 #include "http/api_support.hpp"
 #include "http/problem.hpp"
@@ -207,19 +206,9 @@ void cancel_run(ApiContext& ctx, const std::string& id, Done done) {
 }
 
 void send_command(ApiContext& ctx, const std::string& id, const Request& req, Done done) {
-  json doc;
-  if (auto err = parse_body(req, doc)) return done(std::move(*err));
-  if (!doc.is_object())
-    return done(
-        problem(400, "the command must be a JSON object", "invalid-command", {{"", "must be an object"}}));
-  engine::CommandParse parsed = engine::parse_command(doc, false);
-  if (!parsed.command) {
-    std::string detail;
-    for (const auto& e : parsed.errors) detail += (detail.empty() ? "" : "; ") + e.message();
-    if (detail.empty()) detail = "invalid command";
-    return done(problem(400, detail, "invalid-command", parsed.errors));
-  }
-  ctx.service.command(id, std::move(*parsed.command), [done](service::Outcome<engine::CommandReply> r) {
+  engine::Command command;
+  if (auto err = parse_command_body(req, command)) return done(std::move(*err));
+  ctx.service.command(id, std::move(command), [done](service::Outcome<engine::CommandReply> r) {
     if (!r.ok()) return done(problem_response(r.problem()));
     const engine::CommandReply& a = r.value();
     if (a.ok) return done(json_response(200, reply_message(a)));
