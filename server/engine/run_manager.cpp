@@ -30,6 +30,16 @@ EngineOptions resolved(EngineOptions o) {
 }
 
 using Chain = std::function<ChainStep(bool stop)>;
+
+/// One step of a chain; a step that throws ends the chain (a worker thread must not die of it).
+ChainStep step_chain(const Chain& chain, bool stop) {
+  try {
+    return chain(stop);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "octosim engine: a background chain failed: %s\n", e.what());
+  }
+  return ChainStep::done;
+}
 }  // namespace
 
 struct RunManager::Impl {
@@ -160,12 +170,7 @@ struct RunManager::Impl {
   void post_chain(std::shared_ptr<Chain> chain) {
     asio::post(io, [this, chain = std::move(chain)] {
       context.busy.fetch_add(1);
-      ChainStep next = ChainStep::done;
-      try {
-        next = (*chain)(context.stopping.load());
-      } catch (const std::exception& e) {  // a worker thread must not die of it
-        std::fprintf(stderr, "octosim engine: a background chain failed: %s\n", e.what());
-      }
+      const ChainStep next = step_chain(*chain, context.stopping.load());
       context.busy.fetch_sub(1);
       background_tasks.fetch_add(1);
       if (next == ChainStep::more) return post_chain(chain);
@@ -288,21 +293,6 @@ bool RunManager::set_internals(const std::string& id, const StreamSubscriber* vi
   return true;
 }
 
-bool RunManager::post_task(std::function<void()> task) {
-  if (impl_->context.stopping.load()) return false;
-  asio::post(impl_->io, [this, task = std::move(task)] {
-    impl_->context.busy.fetch_add(1);
-    try {
-      task();
-    } catch (const std::exception& e) {  // a worker thread must not die of it
-      std::fprintf(stderr, "octosim engine: a background task failed: %s\n", e.what());
-    }
-    impl_->context.busy.fetch_sub(1);
-    impl_->background_tasks.fetch_add(1);
-  });
-  return true;
-}
-
 bool RunManager::run_chain(std::function<ChainStep(bool stop)> step) {
   auto chain = std::make_shared<Chain>(std::move(step));
   std::lock_guard lock(impl_->mu);
@@ -394,13 +384,7 @@ void RunManager::shutdown() {
     // A parked chain is told to stop on a worker, as a running one is at its next step.
     for (auto& chain : impl_->parked) {
       impl_->scheduler.chain_dropped();
-      asio::post(impl_->io, [chain] {
-        try {
-          (*chain)(true);
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "octosim engine: a background chain failed: %s\n", e.what());
-        }
-      });
+      asio::post(impl_->io, [chain] { step_chain(*chain, true); });
     }
     impl_->parked.clear();
   }

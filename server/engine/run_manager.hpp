@@ -66,7 +66,7 @@ struct EngineStats {
   double steps_per_second = 0.0;  // control steps, recent average over all runs
   std::uint64_t total_steps = 0;
   int viewers = 0;
-  std::uint64_t background_tasks = 0;  // post_task()s and chain steps run
+  std::uint64_t background_tasks = 0;  // chain steps run (a sweep's flights)
 };
 
 enum class SubmitResult { accepted, queue_full, duplicate };
@@ -100,10 +100,6 @@ class RunManager {
   bool set_internals(const std::string& id, const StreamSubscriber* viewer,
                      std::optional<control::Axis> axis);
 
-  /// Runs `task` on one of the worker threads, in turn with the runs' chunks (FIFO). Keep it
-  /// short (a few ms), since a paced run's next chunk may wait for it. False (and `task`
-  /// dropped) once shutdown() has begun.
-  bool post_task(std::function<void()> task);
   /// Background batch work (a sweep's flights) as a chain of short steps (~2 ms each), run one
   /// after the other on the workers while the chain holds a batch slot (run_scheduler.hpp):
   /// parked at a `yield` when its turn goes to a batch run, resumed when a slot is its again.
