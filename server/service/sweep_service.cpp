@@ -429,14 +429,10 @@ void SweepService::flight(std::string id, std::int64_t case_index, std::string c
 }
 
 void SweepService::owner(std::string id, Reply<Owner> reply) {
-  impl_->run([this, id = std::move(id), reply = std::move(reply)] {
-    try {
-      auto rec = impl_->read([&](sweep::SweepRepository& repo) { return repo.get_sweep(id); });
-      if (!rec) return reply(sweep_not_found());
-      reply(Owner{rec->owner_id, rec->owner_name});
-    } catch (const std::exception& e) {
-      reply(internal(e));
-    }
+  impl_->answer(std::move(reply), [this, id = std::move(id)]() -> Outcome<Owner> {
+    auto rec = impl_->read([&](sweep::SweepRepository& repo) { return repo.get_sweep(id); });
+    if (!rec) return sweep_not_found();
+    return Owner{rec->owner_id, rec->owner_name};
   });
 }
 
