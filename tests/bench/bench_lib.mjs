@@ -62,6 +62,19 @@ export async function waitFinished(base, id, deadlineMs = 120000, pollMs = 100) 
   throw new Error(`run ${id} not finished after ${deadlineMs} ms`);
 }
 
+// The fields of /proc/PID/stat from the 3rd (state) on: after the command name, which may
+// itself hold ") ".
+export function statFields(pid) {
+  const s = readFileSync(`/proc/${pid}/stat`, 'utf8');
+  return s.slice(s.lastIndexOf(')') + 2).split(' ');
+}
+
+// utime + stime of one process (all its threads) in seconds (USER_HZ: 1/100 s on Linux).
+export function cpuSeconds(pid) {
+  const f = statFields(pid);
+  return (Number(f[11]) + Number(f[12])) / 100;
+}
+
 // Resident memory of a process in MB: rss (VmRSS, now) and hwm (VmHWM, the peak).
 export function procMem(pid) {
   const s = readFileSync(`/proc/${pid}/status`, 'utf8');

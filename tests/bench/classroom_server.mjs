@@ -1,23 +1,10 @@
 // classroom_bench's view of the machine: the server's CPU time and memory from /proc, its
 // /metrics counters, /api/health sampled once a second, and the CPU of this process's other
 // children (the Chromium dashboards), which share the cores with the server.
-import { readdirSync, readFileSync } from 'node:fs';
+import { readdirSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
-import { api, procMem, round, sleep } from './bench_lib.mjs';
+import { api, cpuSeconds, procMem, round, sleep, statFields } from './bench_lib.mjs';
 import { pct } from './classroom_report.mjs';
-
-const kTick = 100;  // USER_HZ: /proc/PID/stat counts CPU time in 1/100 s on Linux
-
-function statFields(pid) {
-  const s = readFileSync(`/proc/${pid}/stat`, 'utf8');
-  return s.slice(s.lastIndexOf(')') + 2).split(' ');  // fields from the 3rd (state) on
-}
-
-// utime + stime of one process (all its threads) in seconds.
-export function cpuSeconds(pid) {
-  const f = statFields(pid);
-  return (Number(f[11]) + Number(f[12])) / kTick;
-}
 
 // utime + stime of every living descendant of `root` but `skip` (the server), in seconds.
 export function descendantsCpuSeconds(root, skip) {

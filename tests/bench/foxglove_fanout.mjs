@@ -5,10 +5,9 @@
 // every topic: the run's steps per CPU-second of the threads that flew it (its metrics'
 // cpu_time_s), the server's whole CPU time per simulated second, and the messages delivered.
 // The viewers run in this process and share the machine's cores.
-import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
-import { postRun, startServer, waitFinished } from './bench_lib.mjs';
+import { cpuSeconds, postRun, startServer, waitFinished } from './bench_lib.mjs';
 
 const require = createRequire(resolve('package.json'));
 const WebSocket = require('ws');
@@ -22,10 +21,6 @@ const rounds = Number(process.argv[6] ?? 3);
 const server = await startServer(bin, resolve('.'), ['--run-rate', '0']);
 const { base } = server;
 
-function cpuSeconds(pid) {  // utime + stime of the whole server process
-  const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
-  return (Number(f[11]) + Number(f[12])) / 100;
-}
 const config = { scenario: 'paper', pace, duration, stream_hz: 30 };
 
 async function fly(n) {

@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
 import { startOctosim } from '../node/octosim_server.mjs';
+import { cpuSeconds } from './bench_lib.mjs';
 
 const bin = process.argv[2] ?? 'build/octosim';
 const viewers = Number(process.argv[3] ?? 100);
@@ -26,10 +27,6 @@ async function finished(id) {
     if (!['queued', 'running'].includes(run.status)) return run;
     await sleep(50);
   }
-}
-function cpuSeconds(pid) {  // utime + stime of the whole server process
-  const f = readFileSync(`/proc/${pid}/stat`, 'utf8').split(') ')[1].split(' ');
-  return (Number(f[11]) + Number(f[12])) / 100;
 }
 function rssMb(pid) {
   return Number(/VmRSS:\s+(\d+)/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'))[1]) / 1024;
