@@ -48,6 +48,8 @@ CLI::App* add_serve_command(CLI::App& app, ServeOptions& o) {
       ->envname("OCTOSIM_HOST");
   s->add_option("--db", o.db, "SQLite database file")->envname("OCTOSIM_DB");
   s->add_option("--web", o.web, "folder of the dashboard's static files")->envname("OCTOSIM_WEB");
+  s->add_option("--lessons", o.lessons, "folder of the lessons, one JSON file each (lessons/README.md)")
+      ->envname("OCTOSIM_LESSONS");
   s->add_option("--workers", o.engine.workers, "simulation worker threads (0: one per core)")
       ->envname("OCTOSIM_WORKERS")
       ->check(CLI::Range(0, 256));
@@ -176,6 +178,7 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   sweeps->start();
   http::ApiOptions ao = o.api;
   ao.web_root = o.web;
+  ao.lessons_dir = o.lessons;
   if (ao.students) {
     try {
       ao.student_key = store->writer()
@@ -195,6 +198,10 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
   }
   http::ServerMetrics metrics;
   auto api = std::make_unique<http::Api>(ao, *service, metrics, OCTOSIM_VERSION, sweeps.get());
+  // A broken lesson is left out and said here (and in GET /api/lessons), never fatal: the class
+  // goes on with the others.
+  for (const auto& p : api->lessons().problems)
+    std::fprintf(stderr, "octosim: lesson left out: %s\n", p.message().c_str());
   auto server = std::make_unique<http::Server>(o.server, *api);
   try {
     server->start();
@@ -206,9 +213,11 @@ int cmd_serve(const ServeOptions& o, const char* argv0) {
     return kExitFailure;
   }
   if (!o.quiet) {
-    std::fprintf(stderr, "octosim %s (%s) serving http://%s:%u/ (db %s, web %s%s)\n", OCTOSIM_VERSION,
-                 OCTOSIM_GIT_COMMIT, o.server.host.c_str(), static_cast<unsigned>(server->port()),
-                 o.db.c_str(), o.web.c_str(), fs::is_directory(o.web) ? "" : ": missing, placeholder page");
+    std::fprintf(stderr, "octosim %s (%s) serving http://%s:%u/ (db %s, web %s%s, %zu lessons from %s%s)\n",
+                 OCTOSIM_VERSION, OCTOSIM_GIT_COMMIT, o.server.host.c_str(),
+                 static_cast<unsigned>(server->port()), o.db.c_str(), o.web.c_str(),
+                 fs::is_directory(o.web) ? "" : ": missing, placeholder page", api->lessons().lessons.size(),
+                 o.lessons.c_str(), fs::is_directory(o.lessons) ? "" : ": missing");
     std::fflush(stderr);
   }
   server->wait_for_stop_signal();

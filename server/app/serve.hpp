@@ -25,7 +25,8 @@ namespace octosim::app {
 struct ServeOptions {
   std::string db = "data/octosim.db";
   std::string web = "web";
-  std::string migrations;  // empty: db/ next to the binary, else the source tree's db/
+  std::string lessons = "lessons";  // lessons/README.md
+  std::string migrations;           // empty: db/ next to the binary, else the source tree's db/
   std::int64_t max_runs = 0;
   double max_db_mb = 0;
   bool quiet = false;

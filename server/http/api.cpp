@@ -79,6 +79,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
       openapi_text_(dump_json(openapi_document(version))),
       finished_(options_.finished_cache_bytes),
       summaries_(options_.summary_cache_bytes),
+      lessons_(service::load_lessons(options_.lessons_dir)),
       ctx_{options_,        access_,   service_,   metrics_,     limiter_,
            student_limits_, finished_, summaries_, openapi_text_} {
   add_meta_routes(router_, ctx_);
@@ -89,6 +90,7 @@ Api::Api(ApiOptions options, service::RunService& service, ServerMetrics& metric
   add_class_routes(router_, ctx_);
   if (sweeps) add_sweep_routes(router_, ctx_, *sweeps);
   add_session_routes(router_, ctx_);
+  add_lesson_routes(router_, lessons_);
   router_.add("GET", "/api/runs/{id}/stream", [](const Request&, const RouteParams&, Done done) {
     done(problem(426, "this is a WebSocket endpoint: send an Upgrade request", "upgrade-required"));
   });

@@ -20,6 +20,7 @@
 #include "http/server_metrics.hpp"
 #include "http/static_files.hpp"
 #include "http/student_limits.hpp"
+#include "service/lesson_catalogue.hpp"
 #include "service/run_service.hpp"
 #include "service/sweep_service.hpp"
 
@@ -38,6 +39,7 @@ struct ApiOptions {
   std::string student_key;                        // the cookies' HMAC key (serve keeps it in the database)
   std::vector<std::string> allow_origins;         // extra origins for WebSocket and CORS
   std::filesystem::path web_root;                 // static files; missing: a placeholder page
+  std::filesystem::path lessons_dir;              // lesson files (lessons/README.md); missing: none
   std::size_t finished_cache_bytes = 32u << 20;   // GET /api/runs/{id} bodies of finished runs
   std::size_t summary_cache_bytes = 8u << 20;     // their list entries
 };
@@ -81,6 +83,7 @@ void add_metrics_routes(Router& router, ApiContext& ctx);    // metrics_routes.c
 void add_class_routes(Router& router, ApiContext& ctx);      // class_routes.cpp
 void add_sweep_routes(Router& router, ApiContext& ctx, service::SweepService& sweeps);  // sweeps_routes.cpp
 void add_session_routes(Router& router, ApiContext& ctx);                               // session_routes.cpp
+void add_lesson_routes(Router& router, const service::LessonCatalogue& catalogue);      // lessons_routes.cpp
 
 class Api {
  public:
@@ -106,6 +109,8 @@ class Api {
   service::RunService& service() { return service_; }
   ServerMetrics& metrics() { return metrics_; }
   const ApiOptions& options() const { return options_; }
+  /// The lessons read from lessons_dir at construction, and the files left out with why.
+  const service::LessonCatalogue& lessons() const { return lessons_; }
 
  private:
   ApiOptions options_;
@@ -118,6 +123,7 @@ class Api {
   std::string openapi_text_;  // built once
   FinishedRunCache finished_;
   FinishedRunCache summaries_;
+  service::LessonCatalogue lessons_;
   ApiContext ctx_;
   Router router_;
 };

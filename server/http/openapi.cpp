@@ -454,6 +454,7 @@ nlohmann::json openapi_document(const std::string& version) {
   add_sweep_openapi(doc);
   add_class_openapi(doc);
   add_session_openapi(doc);
+  add_lesson_openapi(doc);
   return doc;
 }
 

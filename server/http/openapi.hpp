@@ -14,5 +14,7 @@ void add_sweep_openapi(nlohmann::json& doc);
 void add_class_openapi(nlohmann::json& doc);
 /// Adds /api/session, the owners of runs and sweeps and a lab class's answers (openapi_session.cpp).
 void add_session_openapi(nlohmann::json& doc);
+/// Adds /api/lessons and the lessons' schemas (openapi_lessons.cpp).
+void add_lesson_openapi(nlohmann::json& doc);
 
 }  // namespace octosim::http
