@@ -3,7 +3,7 @@
 #
 # Two stages. The build stage installs and builds with the project's own scripts, the same steps
 # as ./scripts/run.sh (scripts/install-deps.sh build, then scripts/build.sh); the runtime stage
-# holds only the binary, web/, the db/ migrations and the runtime libraries. Every RUN line calls
+# holds only the binary, web/, lessons/, the db/ migrations and the runtime libraries. Every RUN line calls
 # a committed script: tests/slow/docker_steps_test.sh replays these lines in a Debian 12 tree
 # made with mmdebstrap, so they are checked where no Docker engine runs.
 
@@ -27,6 +27,7 @@ ENV OCTOSIM_HOST=0.0.0.0 \
     OCTOSIM_PORT=8080 \
     OCTOSIM_DB=/data/octosim.db \
     OCTOSIM_WEB=/opt/octosim/web \
+    OCTOSIM_LESSONS=/opt/octosim/lessons \
     OCTOSIM_MIGRATIONS=/opt/octosim/db
 USER octosim
 WORKDIR /data

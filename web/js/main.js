@@ -26,6 +26,7 @@ import { View3D } from './flight/view3d/view.js';
 import { InternalsPanel } from './internals/panel.js';
 import { Commands } from './live/commands.js';
 import { Launcher } from './live/launcher.js';
+import { LessonsView } from './lessons/view.js';
 import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
@@ -76,6 +77,9 @@ class App {
     this.playhead = new Playhead($('#playhead'), (t) => this.#seek(t));
     this.compare = new Compare($('#compare-result'), this.report);
     this.classView = new ClassView($('#class-view'), { open: (run) => this.open(run), report: this.report });
+    this.lessons = new LessonsView($('#lessons-view'), { open: (run) => this.open(run), report: this.report,
+      launched: () => this.runs.refresh(), back: (id) => { this.#setView('lessons'); this.lessons.select(id); } });
+    this.lessons.mountBar(this.panelsEl);
     this.identity = new IdentityBox($('#identity'), { changed: () => this.#identityChanged(), report: this.report });
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
     this.internals = new InternalsPanel(this.panelsEl.querySelector('.panel[data-panel="internals"]'), {
@@ -164,7 +168,7 @@ class App {
     if (m) {
       try { this.open(await api.run(m[1])); } catch { /* an old link */ }
     }
-    if (location.hash === '#class') this.#setView('class');
+    if (location.hash === '#class' || location.hash === '#lessons') this.#setView(location.hash.slice(1));
     const sw = /sweep=([\w-]+)/.exec(location.hash);
     if (sw) {
       this.#setView('sweeps');
@@ -232,9 +236,9 @@ class App {
   // the run shown if finished (else the newest finished one), Compare to the last comparison,
   // Sweeps to the sweeps (the run shown stays as it is, behind).
   async #tab(view) {
-    if (view === 'compare' || view === 'class') {
+    if (view === 'compare' || view === 'class' || view === 'lessons') {
       this.#setView(view);
-      if (view === 'class') history.replaceState(null, '', '#class');
+      if (view === 'class' || view === 'lessons') history.replaceState(null, '', `#${view}`);
       return;
     }
     if (view === 'sweeps') {
@@ -261,16 +265,18 @@ class App {
     for (const t of document.querySelectorAll('.tabs [role=tab]')) t.setAttribute('aria-selected', String(t.dataset.view === view));
     const compare = view === 'compare';
     const klass = view === 'class';
-    this.panelsEl.hidden = compare || klass;
+    const lessons = view === 'lessons';
+    this.panelsEl.hidden = compare || klass || lessons;
     this.classView.setVisible(klass);
+    this.lessons.setVisible(lessons);
     $('#compare-result').hidden = !compare;
     if (compare && !$('#compare-result').childElementCount) {
       $('#compare-result').textContent = 'Tick two or more finished runs in the run list and press "Compare selected".';
     }
     const sweeps = view === 'sweeps';
-    $('#playhead').hidden = compare || sweeps || klass || !this.trace;
+    $('#playhead').hidden = compare || sweeps || klass || lessons || !this.trace;
     $('#empty-view').hidden = true;
-    if (!compare && !klass) this.layout.show(view);
+    if (!compare && !klass && !lessons) this.layout.show(view);
     this.sweeps.setVisible(sweeps);
     document.body.dataset.view = view;
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
@@ -306,6 +312,7 @@ class App {
     this.view.setTrace(null);
     this.view.setRun('', null);
     this.internals.setRun(null, null, 'idle');
+    this.lessons.highlight(null);
     this.view.setTarget?.(null);
     this.plots.destroy();
     this.thrusts.clear();
@@ -327,8 +334,9 @@ class App {
     this.events.set(this.eventsList);
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
     this.internals.setRun(id, config, this.mode, trace);
+    this.lessons.highlight(id);
     this.viewDirty = this.plotDirty = true;
-    $('#playhead').hidden = ['compare', 'sweeps', 'class'].includes(this.viewName);
+    $('#playhead').hidden = ['compare', 'sweeps', 'class', 'lessons'].includes(this.viewName);
   }
 
   #addEvent(ev) {
@@ -444,7 +452,7 @@ class App {
   /** Replay from stored telemetry, with the playhead at the start or the end. */
   async replayRun(id, at = 'start') {
     // A live run that ends while the Sweeps view is shown goes on to its replay behind it.
-    const behind = at === 'end' && (this.viewName === 'sweeps' || this.viewName === 'class');
+    const behind = at === 'end' && ['sweeps', 'class', 'lessons'].includes(this.viewName);
     this.#stop();
     const seq = this.seq;
     this.mode = 'replay';
@@ -494,7 +502,7 @@ class App {
       (t.tagName === 'INPUT' && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(t.type));
     if (typing) return;
     // The Sweeps view has no playhead and no live run in front: only p and s apply there.
-    if ((this.viewName === 'sweeps' || this.viewName === 'class') && !['p', 'P', 's', 'S'].includes(ev.key)) return;
+    if (['sweeps', 'class', 'lessons'].includes(this.viewName) && !['p', 'P', 's', 'S'].includes(ev.key)) return;
     const onControl = t.closest?.('button, a, [role=tab], [role=grid], [tabindex="0"]');
     const k = ev.key;
     if (k === ' ' && !onControl) {
