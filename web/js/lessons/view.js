@@ -171,7 +171,7 @@ export class LessonsView {
       else a.node.textContent = Object.keys(this.runs).length ? 'The answer appears when your runs have finished…'
         : 'Launch the runs: the answer is read from them.';
     }
-    if (!done && Object.keys(this.runs).length) this.poll = setTimeout(() => this.#refresh(), 400);
+    if (Object.values(this.runs).some((r) => !kFinished.has(r.status))) this.poll = setTimeout(() => this.#refresh(), 300);
   }
 
   async #refresh() {
