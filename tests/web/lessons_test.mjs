@@ -153,6 +153,7 @@ await step('a lesson\'s run opened in Replay: its panels to watch are outlined',
   const outlined = await page.locator('.panel.lesson-watch').evaluateAll((ps) => ps.map((p) => p.dataset.panel));
   check(JSON.stringify(outlined.sort()) === JSON.stringify([...lesson.watch].sort()), `exactly the lesson's panels are outlined (${outlined.join(', ')})`);
   check(await page.getByTestId('lesson-bar').isVisible(), 'the bar over the panels names the lesson');
+  await page.screenshot({ path: join(shots, 'lesson-replay-watch.png') });
   await page.locator('[data-testid="lesson-bar"] button').click();
   await until('back in the lesson', async () => (await page.getByTestId('tab-lessons').getAttribute('aria-selected')) === 'true');
   check(await page.locator(`[data-testid="lesson-pick"][data-lesson="${lesson.id}"]`).getAttribute('aria-current') === 'true', 'back to the same lesson');
@@ -188,6 +189,7 @@ await step('screenshots and axe at 1280 × 720 and 390 × 844', async () => {
     await page.waitForTimeout(200);
     const name = `lesson-${vp.width}x${vp.height}.png`;
     await page.screenshot({ path: join(shots, name) });
+    if (vp.width === 390) await page.screenshot({ path: join(shots, 'lesson-390-full.png'), fullPage: true });
     if (vp.width === 1280) {
       // The README's picture: the whole lesson, its answers included, at the projector's width;
       // OCTOSIM_UPDATE_DOCS_IMG=1 refreshes docs/img/lesson.png from it.

@@ -59,7 +59,11 @@ export class LessonsView {
     this.list = body.lessons ?? [];
     const items = this.list.map((l, i) => el('li', {}, el('button', {
       type: 'button', className: 'ls-pick', dataset: { lesson: l.id, testid: 'lesson-pick' },
-      onclick: () => this.select(l.id),
+      onclick: async () => {
+        await this.select(l.id);
+        // One column (a phone): the lesson is below the list, bring it into view.
+        if (matchMedia('(max-width: 760px)').matches) this.detail.scrollIntoView({ block: 'start' });
+      },
     }, el('span', { className: 'ls-num' }, `${i + 1}`), ` ${l.title}`)));
     this.nav.replaceChildren(el('ol', {}, ...items));
     if (!this.list.length) this.nav.append(el('p', { className: 'hint' }, 'This server has no lessons (octosim serve --lessons DIR).'));
