@@ -26,7 +26,8 @@ const check = (ok, what) => {
 };
 
 const dir = mkdtempSync(join(tmpdir(), 'octosim-contract-'));
-const { proc: server, port, base } = await startOctosim(bin, ['--db', join(dir, 'c.db'), '--run-rate', '0', '--workers', '2']);
+const { proc: server, port, base } = await startOctosim(bin, ['--db', join(dir, 'c.db'), '--run-rate', '0', '--workers', '2',
+  '--lessons', join(root, 'lessons')]);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 try {
@@ -77,6 +78,8 @@ try {
     ['Telemetry', `/api/runs/${id}/telemetry?format=json&every=10`],
     ['Compare', `/api/compare?ids=${id},${second}`],
     ['ClassView', '/api/class'],
+    ['LessonList', '/api/lessons'],
+    ['Lesson', '/api/lessons/estimation-fdi'],
   ];
   for (const [name, what] of responses) {
     const body = typeof what === 'string' ? await (await fetch(`${base}${what}`)).json() : what;
