@@ -162,8 +162,9 @@ export class LessonsView {
     this.runList.replaceChildren(...l.runs.map((r) => {
       const run = this.runs[r.key];
       const status = run ? run.status : 'not launched';
-      const open = run ? el('button', { type: 'button', dataset: { testid: 'lesson-open' },
-        onclick: () => this.hooks.open(run) }, kFinished.has(run.status) ? 'replay' : 'watch live') : '';
+      const verb = run && kFinished.has(run.status) ? 'replay' : 'watch live';
+      const open = run ? el('button', { type: 'button', dataset: { testid: 'lesson-open' }, 'aria-label': `${verb}: ${r.label}`,
+        onclick: () => this.hooks.open(run) }, verb) : '';
       return el('li', { dataset: { key: r.key, run: run?.id ?? '', status } },
         el('span', { className: 'ls-label' }, r.label), ' ', el('span', { className: 'ls-status' }, status), ' ', open);
     }));
