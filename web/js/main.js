@@ -64,6 +64,7 @@ class App {
     this.thrusts = new ThrustBars($('#thrusts'));
     this.events = new EventList($('[data-testid="events"]'), {
       jump: (t) => this.playhead.seek(t),
+      trace: () => this.trace,
       filter: (hidden) => this.plots.setHiddenKinds(hidden),
     });
     this.commands = new Commands($('#commands'), {

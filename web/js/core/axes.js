@@ -44,11 +44,17 @@ export function fitAxisSize(u, values, axisIdx, cycleNum) {
 
 /**
  * A y range at least minSpan wide: uPlot finds no axis increment for a span like 1e-20 (a state
- * that is zero but for rounding), and would throw while drawing.
+ * that is zero but for rounding), and would throw while drawing. symmetric: centred on 0, so two
+ * scales of signed errors (mm on the left, ° on the right) share their zero line.
  */
-export function rangeAtLeast(minSpan) {
+export function rangeAtLeast(minSpan, symmetric = false) {
   return (u, min, max) => {
     if (!Number.isFinite(min) || !Number.isFinite(max)) return [-minSpan, minSpan];
+    if (symmetric) {
+      const m = Math.max(Math.abs(min), Math.abs(max), minSpan / 2);
+      const [, hi] = uPlot.rangeNum(-m, m, 0.1, true);
+      return [-hi, hi];
+    }
     if (max - min < minSpan) {
       const c = (min + max) / 2;
       min = c - minSpan / 2;
@@ -58,12 +64,20 @@ export function rangeAtLeast(minSpan) {
   };
 }
 
-/** Axis options shared by the run plots and the comparison. */
-export function axesFor(unit, px = 12) {
+/**
+ * Axis options shared by the run plots and the comparison; unit2 adds a right-hand axis on the
+ * scale 'y2' (the tracking errors' ψ in degrees beside x, y, z in mm).
+ */
+export function axesFor(unit, px = 12, unit2 = null) {
   const font = `${px}px system-ui, "DejaVu Sans", sans-serif`;
   const labelFont = `bold ${font}`;
-  return [
+  const axes = [
     { label: 't [s]', labelSize: px + 4, size: px + 16, font, labelFont, values: tickValues },
     { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, font, labelFont, values: tickValues },
   ];
+  if (unit2) {
+    axes.push({ scale: 'y2', side: 1, grid: { show: false }, label: `[${unit2}]`, labelSize: px + 4, size: fitAxisSize,
+      font, labelFont, values: tickValues });
+  }
+  return axes;
 }

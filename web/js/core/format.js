@@ -122,7 +122,7 @@ export const kMetricUnits = {
   realtime_factor: '×',
 };
 
-/** The unit of a metric: metricUnit('rmse', 'x'), metricUnit('rmse/psi'), metricUnit('energy'). */
+/** The unit of a metric as the API gives it (radians for angles): metricUnit('rmse', 'x'), metricUnit('rmse/psi'), metricUnit('energy'). */
 export function metricUnit(name, axis) {
   if (axis === undefined && name.includes('/')) [name, axis] = name.split('/');
   const u = kMetricUnits[name];
@@ -130,10 +130,30 @@ export function metricUnit(name, axis) {
   return typeof u === 'string' ? u : (u[axis] ?? '');
 }
 
-/** The unit a metric is shown in: fractions as %. */
+export const kDegPerRad = 180 / Math.PI;
+
+/**
+ * The dashboard shows angles in degrees (the API keeps radians): an API unit's shown form and the
+ * factor from one to the other ('rad' → '°' × 57.3, 'rad²·s' → '°²·s' × 57.3², 'rad/s²' → '°/s²').
+ */
+export function shownUnit(u) {
+  const m = /^rad(²)?(.*)$/.exec(u ?? '');
+  if (!m) return { unit: u ?? '', k: 1 };
+  return { unit: `°${m[1] ?? ''}${m[2]}`, k: m[1] ? kDegPerRad * kDegPerRad : kDegPerRad };
+}
+
+/** The unit a metric is shown in: fractions as %, angles in degrees. */
 export function metricShownUnit(name, axis) {
   const u = metricUnit(name, axis);
-  return u === '1' ? '%' : u;
+  return u === '1' ? '%' : shownUnit(u).unit;
+}
+
+/** A metric's value in the unit it is shown in (metricShownUnit): fractions × 100, radians as degrees. */
+export function metricShownValue(name, v, axis) {
+  if (axis === undefined && name.includes('/')) [name, axis] = name.split('/');
+  if (typeof v !== 'number') return v;
+  const u = metricUnit(name, axis);
+  return u === '1' ? 100 * v : v * shownUnit(u).k;
 }
 
 /**
@@ -147,7 +167,20 @@ export function fmtMetric(name, v, digits = 3, { unit = true } = {}) {
   if (name === 'steps') return fmtInt(v);
   const u = metricUnit(name, axis);
   if (u === '1') return unit ? fmtUnit(100 * v, '%', digits) : fmt(100 * v, digits);
-  return unit ? fmtUnit(v, u, digits) : fmt(v, digits);
+  const { unit: su, k } = shownUnit(u);
+  return unit ? fmtUnit(v * k, su, digits) : fmt(v * k, digits);
+}
+
+/**
+ * The server's event text with its angles in degrees ("psi 0.3 rad over 2 s" → "ψ 17.2° over 2
+ * s"), for people; the state read from events parses the server's own text.
+ */
+export function degreesInText(s) {
+  if (!s) return s ?? '';
+  return String(s)
+    .replace(/\b(psi|phi|theta)\b/g, (w) => kAxisNames[w])
+    .replace(/([-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?) rad(\/s²|\/s)?(?![a-z])/g,
+      (m, v, per) => `${fmt(Number(v) * kDegPerRad, 3, { trim: true })}°${per ?? ''}`);
 }
 
 /** Radians as degrees: "8.00°". */

@@ -18,20 +18,20 @@ const kGap = 8;    // px (CSS gap)
  */
 export const kDefaultLayouts = {
   live: {
-    order: ['view', 'thrusts', 'commands', 'plot-position', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
+    order: ['view', 'thrusts', 'commands', 'plot-position', 'plot-error', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
       'internals', 'events', 'details', 'plot-ghat', 'plot-Fhat', 'plot-estimation'],
     size: {
-      view: [7, 7], thrusts: [5, 3], commands: [5, 9], 'plot-position': [7, 6], 'plot-attitude': [6, 6],
+      view: [7, 7], thrusts: [5, 3], commands: [5, 9], 'plot-position': [7, 6], 'plot-error': [5, 6], 'plot-attitude': [6, 6],
       'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], internals: [12, 14], events: [4, 6], details: [8, 8], 'plot-ghat': [6, 6],
       'plot-Fhat': [6, 6], 'plot-estimation': [12, 6],
     },
     collapsed: [],
   },
   replay: {
-    order: ['view', 'thrusts', 'events', 'plot-position', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
+    order: ['view', 'thrusts', 'events', 'plot-position', 'plot-error', 'plot-attitude', 'plot-yaw', 'plot-thrusts',
       'internals', 'details', 'plot-ghat', 'plot-Fhat', 'plot-estimation', 'commands'],
     size: {
-      view: [7, 7], thrusts: [5, 3], events: [5, 4], 'plot-position': [6, 6], 'plot-attitude': [6, 6],
+      view: [7, 7], thrusts: [5, 3], events: [5, 4], 'plot-position': [6, 6], 'plot-error': [6, 6], 'plot-attitude': [6, 6],
       'plot-yaw': [6, 6], 'plot-thrusts': [6, 6], internals: [12, 14], details: [12, 8], 'plot-ghat': [6, 6],
       'plot-Fhat': [6, 6], 'plot-estimation': [12, 6], commands: [5, 9],
     },

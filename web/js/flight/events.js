@@ -1,15 +1,31 @@
 // The events of the run shown (faults, variations, gusts, mass changes, setpoints, pause/resume,
 // pace): a list in time order with a chip per kind that filters both the list and the marks on
 // the plots (pace changes are off by default: they would mark every plot), and a click on an
-// event puts the playhead at its time.
+// event puts the playhead just after it, where its effect shows (a fault's rotor already without
+// thrust and crossed out). Angles in the server's text read in degrees.
+import { degreesInText } from '../core/format.js';
 import { kEventColors } from '../core/palette.js';
+
+/**
+ * Where the playhead goes to show an event: the first recorded row after its time (the row at
+ * or before it is the state the event changed, e.g. a failed rotor's thrust still 1.9 N), or the
+ * event's own time when no row follows yet.
+ */
+export function justAfter(trace, t) {
+  if (!trace || !trace.length) return t;
+  const ts = trace.data[0];
+  let i = trace.indexAtTime(t);
+  while (i < trace.length && !(ts[i] > t + 1e-9)) i++;
+  return i < trace.length ? ts[i] : t;
+}
 
 const kOffByDefault = ['pace'];
 
 export class EventList {
   /**
    * @param {HTMLElement} root  the panel body (gets data-testid="events")
-   * @param {{jump: (t: number) => void, filter: (hiddenKinds: string[]) => void}} on
+   * @param {{jump: (t: number) => void, filter: (hiddenKinds: string[]) => void,
+   *          trace?: () => import('../core/telemetry.js').Trace|null}} on  jump gets the time to show
    */
   constructor(root, on) {
     this.root = root;
@@ -78,10 +94,10 @@ export class EventList {
       k.textContent = e.kind;
       const d = document.createElement('span');
       d.className = 'ev-d';
-      d.textContent = e.detail ?? '';
+      d.textContent = degreesInText(e.detail);
       b.append(t, k, d);
-      b.setAttribute('aria-label', `${e.kind} at ${e.t.toFixed(2)} seconds${e.detail ? `: ${e.detail}` : ''}; move the playhead there`);
-      b.addEventListener('click', () => this.on.jump?.(e.t));
+      b.setAttribute('aria-label', `${e.kind} at ${e.t.toFixed(2)} seconds${e.detail ? `: ${degreesInText(e.detail)}` : ''}; show the moment just after it`);
+      b.addEventListener('click', () => this.on.jump?.(justAfter(this.on.trace?.(), e.t)));
       li.appendChild(b);
       return li;
     }));
