@@ -131,7 +131,8 @@ await step('events: a mark on every plot, a list, click to jump', async () => {
   await sleep(200);
   const t = await times();
   const faultT = stored.find((e) => e.kind === 'fault').t;
-  check(Math.abs(t.playhead - faultT) < 1e-9, `clicking the fault puts the playhead at its time (${t.playhead} s)`);
+  const after = paperTel.rows.find((r) => r[0] > faultT + 1e-9)[0];
+  check(t.playhead === after, `clicking the fault puts the playhead on the first row after it (${t.playhead} s; the fault at ${faultT} s)`);
   await sleep(200);
   const F3 = Number(await page.getAttribute('[data-testid="thrust-3"]', 'data-effectiveness'));
   check(F3 === 0 && await page.$eval('[data-testid="thrust-3"]', (e) => e.classList.contains('degraded')),

@@ -44,28 +44,28 @@ export function chartSpecs() {
   };
   const error = (a) => ({ col: a, minus: `${a}_d`, wrap: a === 'psi', k: a === 'psi' ? kDegPerRad : 1000,
     scale: a === 'psi' ? 'y2' : 'y', label: `e_${kSym[a]}`, stroke: kAxisColors[a], width: 2.5 });
-  const refs = ' (wide pale: reference)';
+  const refs = ' (pale: reference)';
   return [
-    { id: 'plot-position', title: `Position x, y, z vs reference${refs}`, unit: 'm', series: [...pair('x'), ...pair('y'), ...pair('z')],
+    { id: 'plot-position', title: `Position x, y, z${refs}`, unit: 'm', series: [...pair('x'), ...pair('y'), ...pair('z')],
       hint: 'x, y, z against their references' },
     // The lesson's central quantity: e = y − y_d (docs/model.md §7), in mm; ψ's in degrees on the right.
-    { id: 'plot-error', title: 'Tracking error e = actual − reference', unit: 'mm', unit2: '°', unit2Of: 'ψ', symmetric: true,
+    { id: 'plot-error', title: 'Tracking error (actual − reference)', unit: 'mm', unit2: '°', unit2Of: 'ψ', symmetric: true,
       minSpan: 0.01, minSpan2: 0.01,
       series: ['x', 'y', 'z', 'psi'].map(error), hint: 'the tracking errors e_x, e_y, e_z [mm] and e_ψ [°]' },
-    { id: 'plot-attitude', title: `Roll φ, pitch θ vs φ_d, θ_d${refs}`, unit: '°', minSpan: 0.5, series: [...pair('phi'), ...pair('theta')],
+    { id: 'plot-attitude', title: `Roll φ, pitch θ${refs}`, unit: '°', minSpan: 0.5, series: [...pair('phi'), ...pair('theta')],
       hint: 'roll and pitch against their references' },
-    { id: 'plot-yaw', title: `Yaw ψ vs ψ_d${refs}`, unit: '°', minSpan: 0.5, series: pair('psi'), hint: 'yaw against its reference' },
+    { id: 'plot-yaw', title: `Yaw ψ${refs}`, unit: '°', minSpan: 0.5, series: pair('psi'), hint: 'yaw against its reference' },
     { id: 'plot-thrusts', title: 'Rotor thrusts F1…F8 (dashed red: limit)', unit: 'N', limit: true,
       series: kRotorColors.map((s, j) => ({ col: `F${j + 1}`, label: `F${j + 1}`, stroke: s, width: 1.5 })),
       hint: 'the eight rotor thrusts' },
     // ĝ multiplies the control in ÿ = F̂ + ĝ·u (docs/model.md §7): a gain, in the controller's own
     // units, which differ by axis (u is a tilt for x, y, a thrust for z, a torque for the angles).
-    { id: 'plot-ghat', title: 'Adaptive estimates ĝ (θ_g): the input gain learnt', unit: 'acceleration per unit u', dec: 2,
+    { id: 'plot-ghat', title: 'Input gain ĝ learnt (θ_g)', unit: 'accel. per unit u', dec: 2,
       note: 'ĝ is the controller\'s estimate of g in ÿ = F + g·u: the acceleration one unit of its control u gives ' +
-        '(x, y: m/s² per unit tilt; z: m/s² per N; φ, θ, ψ: rad/s² per N·m). It adapts while the error is large.',
+        '(x, y: m/s² per unit tilt; z: m/s² per N; φ, θ, ψ: rad/s² per N·m).',
       series: kAxes.map((a) => ({ col: `ghat_${a}`, label: `ĝ_${kSym[a]}`, stroke: kAxisColors[a], width: 2 })),
       hint: 'the adaptive controller\'s input gains ĝ' },
-    { id: 'plot-Fhat', title: 'Adaptive estimates F̂ (θ_F): the drift learnt', unit: 'm/s²', unit2: '°/s²', unit2Of: 'φ, θ, ψ',
+    { id: 'plot-Fhat', title: 'Drift F̂ learnt (θ_F)', unit: 'm/s²', unit2: '°/s²', unit2Of: 'angles',
       series: kAxes.map((a) => ({ col: `Fhat_${a}`, k: kAngles.has(a) ? kDegPerRad : 1, scale: kAngles.has(a) ? 'y2' : 'y',
         label: `F̂_${kSym[a]}`, stroke: kAxisColors[a], width: 2 })),
       hint: 'the adaptive controller\'s drift estimates F̂' },
@@ -192,7 +192,7 @@ export class Plots {
       const body = this.bodyOf(spec.id);
       if (!body) continue;
       this.on.empty?.(spec.id, spec.series.length === 0);
-      this.on.title?.(spec.id, `${spec.title} [${spec.unit}${spec.unit2 ? `; ${spec.unit2Of ?? 'angles'}: ${spec.unit2}, right axis` : ''}]`);
+      this.on.title?.(spec.id, `${spec.title} [${spec.unit}${spec.unit2 ? `; ${spec.unit2Of ?? 'angles'} ${spec.unit2} right` : ''}]`);
       this.#hint(spec.id, false);
       if (!spec.series.length) continue;
       const c = { spec, body, hover: false, marks: [] };
