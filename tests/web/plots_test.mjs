@@ -16,6 +16,8 @@ const gusty = await api.launch({ scenario: 'paper', duration: 14, pace: 0,
   disturbances: { gusts: [{ t: 9, duration: 1, accel: [0, 5, 0] }] },
   faults: [{ rotor: 3, t: kFaultT, effectiveness: 0, known_to_allocator: true }] });
 const fusion = await api.launch({ scenario: 'sensor_fusion', duration: 31, pace: 0 });
+// Flown at 10× meanwhile, for the frame cost with a long live history on every chart.
+const longRun = await api.launch({ scenario: 'paper', duration: 600, pace: 10 });
 
 const chart = (id) => page.evaluate((pid) => {
   const c = window.octosim.plots.charts.find((x) => x.spec.id === pid);
@@ -120,6 +122,17 @@ await step('7: clicking a fault event shows the moment just after it (thrust gon
   check(s.t > kFaultT && s.t < kFaultT + 0.05, `the playhead at ${s.t} s, just after the fault at ${kFaultT} s`);
   check(s.F[2] < 0.05, `rotor 3's thrust already dropped (${s.F[2]} N)`);
   check(/✕/.test(label), `rotor 3 crossed out ("${label.trim()}")`);
+  // The fault's mark on a plot lands there too.
+  await page.getByTestId('scrubber').fill('5');
+  await until('the playhead at 5 s', async () => Math.abs((await shown(page)).t - 5) < 0.02, 5000, 50);
+  const over = page.locator('[data-plot="plot-thrusts"] .u-over');
+  await over.scrollIntoViewIfNeeded();
+  const m = await page.evaluate(() => window.octosim.plots.charts.find((c) => c.spec.id === 'plot-thrusts').marks
+    .find((x) => x.ev.kind === 'fault'));
+  await over.click({ position: { x: m.x, y: m.y + 3 } });
+  await until('the playhead to move', async () => (await shown(page)).t > 12, 5000, 50);
+  const s2 = await shown(page);
+  check(s2.t === s.t, `clicking the fault's mark lands at the same row (${s2.t} s)`);
 });
 
 await step('4: sensor_fusion: the estimation error in mm, scaled to the data; the three fault events as three marks', async () => {
@@ -176,6 +189,24 @@ await step('phone 390 × 844: the tracking-error plot fits', async () => {
   const w = await page.$eval('.panel[data-panel="plot-error"] .u-wrap', (e) => e.getBoundingClientRect().right);
   check(w <= 390, `inside the screen (right edge ${w.toFixed(0)} px)`);
   await screenshot(page, 'plots-error-390.png');
+});
+
+await step('the page\'s work per frame, live, with 100 s and more of history on every plot', async () => {
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.goto(`${srv.base}/#run=${longRun.id}`);
+  await page.reload();
+  await until('the live run shown', async () => { const s = await shown(page); return s.run === longRun.id && s.t > 100 ? s : null; }, 30000, 200);
+  await sleep(500);
+  await page.evaluate(() => window.octosimPerf.reset());
+  await sleep(4000);
+  const r = await page.evaluate(() => {
+    const w = [...window.octosimPerf.work].sort((a, b) => a - b);
+    const q = (p) => w[Math.min(w.length - 1, Math.floor(p * w.length))];
+    return { frames: w.length, p50: q(0.5), p95: q(0.95), charts: window.octosim.plots.charts.length, rows: window.octosim.plots.rows };
+  });
+  console.log(`PERF ${r.frames} frames, ${r.charts} charts, ${r.rows} rows: page work per frame p50 ${r.p50.toFixed(2)} ms, p95 ${r.p95.toFixed(2)} ms (no WebGL)`);
+  check(r.frames > 20 && r.rows > 1000, `measured over ${r.frames} frames with ${r.rows} rows on ${r.charts} charts`);
+  await api.post(`/api/runs/${longRun.id}/cancel`).catch(() => {});
 });
 
 await step('no console errors, nothing outside the server', async () => {

@@ -9,7 +9,7 @@
 // straight from the Trace; the caller decides when to redraw (paced, decoupled from arrival).
 import uPlot from 'uplot';
 import { axesFor, rangeAtLeast } from '../core/axes.js';
-import { degreesInText, kDegPerRad, kMinus } from '../core/format.js';
+import { degreesInText, fmt, kDegPerRad, kMinus } from '../core/format.js';
 import { kAxisColors, kAxisSymbols, kRotorColors, kSaturatedColor } from '../core/palette.js';
 import { wrapAngle } from '../core/telemetry.js';
 import { justAfter } from './events.js';
@@ -49,7 +49,7 @@ export function chartSpecs() {
     { id: 'plot-position', title: `Position x, y, z${refs}`, unit: 'm', series: [...pair('x'), ...pair('y'), ...pair('z')],
       hint: 'x, y, z against their references' },
     // The lesson's central quantity: e = y − y_d (docs/model.md §7), in mm; ψ's in degrees on the right.
-    { id: 'plot-error', title: 'Tracking error (actual − reference)', unit: 'mm', unit2: '°', unit2Of: 'ψ', symmetric: true,
+    { id: 'plot-error', title: 'Tracking error (actual − reference)', unit: 'mm', unit2: '°', unit2Of: 'ψ', symmetric: true, sig: 3,
       minSpan: 0.01, minSpan2: 0.01,
       series: ['x', 'y', 'z', 'psi'].map(error), hint: 'the tracking errors e_x, e_y, e_z [mm] and e_ψ [°]' },
     { id: 'plot-attitude', title: `Roll φ, pitch θ${refs}`, unit: '°', minSpan: 0.5, series: [...pair('phi'), ...pair('theta')],
@@ -213,7 +213,7 @@ export class Plots {
         legend: { live: true },
         series: [{ label: 't [s]', value: (u, v) => (v == null ? '–' : v.toFixed(2)) },
           ...spec.series.map((s) => ({ label: s.label, stroke: s.stroke, width: s.width ?? 1.5, dash: s.dash,
-            scale: s.scale ?? 'y', points: { show: false }, value: (u, v) => legendValue(v, dec) }))],
+            scale: s.scale ?? 'y', points: { show: false }, value: (u, v) => (spec.sig && v != null ? fmt(v, spec.sig) : legendValue(v, dec)) }))],
         plugins,
       };
       if (spec.note) body.prepend(Object.assign(document.createElement('p'), { className: 'plot-note', textContent: spec.note }));
