@@ -38,7 +38,7 @@ export function chartSpecs() {
   const pair = (a) => {
     const k = kAngles.has(a) ? kDegPerRad : 1;
     return [
-      { col: `${a}_d`, k, label: `${kSym[a]}_d`, stroke: fade(kAxisColors[a], 0.38), width: 6, ref: true },
+      { col: `${a}_d`, k, label: `${kSym[a]}_d`, stroke: fade(kAxisColors[a], 0.38), width: 6 },
       { col: a, k, label: kSym[a], stroke: kAxisColors[a], width: 2 },
     ];
   };
