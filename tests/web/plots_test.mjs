@@ -1,7 +1,7 @@
-// The run's plots as a student reads them (issue 23): the tracking-error plot and references that
-// stand out from their signals (finding 1), the estimation error in mm with one mark per event
-// (4), an event clicked shows its effect (7), degrees on every angle (9), a cold start that says
-// what the boxes are for and a ĝ plot that says what ĝ is (12). The tracking errors plotted are
+// The run's plots as a student reads them (issue 23's findings 1, 4, 7, 9, 12): the tracking-error
+// plot and references that stand out from their signals; the estimation error in mm with one
+// mark per event; an event clicked shows its effect; degrees on every angle; a cold start that
+// says what the boxes are for and a ĝ plot that says what ĝ is. The tracking errors plotted are
 // the API's telemetry, reference and actual, row for row.
 //   node plots_test.mjs <octosim> <repo-root>
 import { check, finish, info, loadDashboard, openBrowser, rest, screenshot, shown, sleep, startServer, step, until } from './lib.mjs';
