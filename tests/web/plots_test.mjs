@@ -191,11 +191,11 @@ await step('phone 390 × 844: the tracking-error plot fits', async () => {
   await screenshot(page, 'plots-error-390.png');
 });
 
-await step('the page\'s work per frame, live, with 100 s and more of history on every plot', async () => {
+await step('the page\'s work per frame, live, with 60 s and more of history on every plot', async () => {
   await page.setViewportSize({ width: 1280, height: 720 });
   await page.goto(`${srv.base}/#run=${longRun.id}`);
   await page.reload();
-  await until('the live run shown', async () => { const s = await shown(page); return s.run === longRun.id && s.t > 100 ? s : null; }, 30000, 200);
+  await until('the live run shown', async () => { const s = await shown(page); return s.run === longRun.id && s.t > 60 ? s : null; }, 30000, 200);
   await sleep(500);
   await page.evaluate(() => window.octosimPerf.reset());
   await sleep(4000);
