@@ -26,6 +26,8 @@ import { View3D } from './flight/view3d/view.js';
 import { InternalsPanel } from './internals/panel.js';
 import { Commands } from './live/commands.js';
 import { Launcher } from './live/launcher.js';
+import { CommandStrip } from './live/strip.js';
+import { bindKeys } from './keys.js';
 import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
@@ -72,6 +74,7 @@ class App {
       onTarget: (p) => { this.liveTarget = p; this.viewDirty = true; },
       onPausedChange: (p) => this.#setPaused(p),
     });
+    this.strip = new CommandStrip($('#cmd-strip'), this.commands);
     this.launcher = new Launcher($('#launch-form'), (run) => this.#launched(run), this.report);
     this.playhead = new Playhead($('#playhead'), (t) => this.#seek(t));
     this.compare = new Compare($('#compare-result'), this.report);
@@ -115,7 +118,7 @@ class App {
     for (const b of document.querySelectorAll('.ptools button')) b.tabIndex = -1;
     $('#layout-reset').addEventListener('click', () => { this.layout.reset(); this.report('layout reset'); });
     window.addEventListener('resize', () => { this.view.resize(); this.plots.resize(); this.compare.resize?.(); });
-    document.addEventListener('keydown', (ev) => this.#key(ev));
+    bindKeys(this, () => this.#toggleSide());
 
     this.mode = 'idle';         // idle | live | replay
     this.viewName = 'live';     // live | replay | compare | sweeps
@@ -177,8 +180,9 @@ class App {
     if (!summary?.id) return;
     history.replaceState(null, '', `#run=${summary.id}`);
     if (this.runs.selected !== summary.id) this.runs.select(summary.id, false);
-    if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start');
+    if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start').then(() => this.#reveal());
     else this.watch(summary.id);
+    this.#reveal();
   }
 
   /** A student's name given (or the session read): "my runs" and what may be changed follow. */
@@ -206,7 +210,8 @@ class App {
     this.prefs.presentation = on;
     savePrefs(this.prefs);
     this.plots.setFontScale(on ? 1.3 : 1);
-    if (on && this.viewName === 'compare') this.#setView(this.mode === 'replay' ? 'replay' : 'live');
+    this.layout.present(on);
+    $('#cmd-strip').hidden = !(on && this.viewName === 'live');
     if (this.viewName === 'sweeps') requestAnimationFrame(() => { this.sweeps.resized('sweep-boxplot'); this.sweeps.resized('sweep-scatter'); });
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
   }
@@ -214,9 +219,16 @@ class App {
   async showCompare(ids) {
     this.#setView('compare');
     // The results open where one looks: the top of the main area, not below the run list.
-    $('#main').scrollIntoView({ block: 'start' });
+    this.#reveal();
     await this.compare.show(ids);
-    $('#main').scrollIntoView({ block: 'start' });
+    this.#reveal();
+  }
+
+  /** Brings the run shown into view: on a phone (one column) the main area below the sidebar;
+   *  on a wide screen the top of the page, the header with it. */
+  #reveal() {
+    if (getComputedStyle($('.layout')).gridTemplateColumns.split(' ').length === 1) $('#main').scrollIntoView({ block: 'start' });
+    else window.scrollTo({ top: 0 });
   }
 
   #toggleSide(forceHidden) {
@@ -240,14 +252,14 @@ class App {
     if (view === 'sweeps') {
       this.#setView(view);
       // On a phone (one column) the sweeps are below the sidebar: bring them into view.
-      if (getComputedStyle($('.layout')).gridTemplateColumns.split(' ').length === 1) $('#main').scrollIntoView({ block: 'start' });
+      this.#reveal();
       return;
     }
     if (view === this.mode) { this.#setView(view); return; }
     let list = [];
     try { list = (await api.listRuns(50)).runs ?? []; } catch { /* offline: say so below */ }
     const pick = list.find((r) => (view === 'live' ? !kFinished.has(r.status) : kFinished.has(r.status)));
-    if (pick) { this.runs.select(pick.id, true); return; }
+    if (pick) { this.runs.select(pick.id, true); this.#reveal(); return; }
     this.#setView(view);
     this.#clear();
     $('#empty-view').textContent = view === 'live'
@@ -273,6 +285,7 @@ class App {
     if (!compare && !klass) this.layout.show(view);
     this.sweeps.setVisible(sweeps);
     document.body.dataset.view = view;
+    $('#cmd-strip').hidden = !(view === 'live' && document.body.classList.contains('presentation'));
     requestAnimationFrame(() => { this.view.resize(); this.plots.resize(); });
   }
 
@@ -282,7 +295,7 @@ class App {
     history.replaceState(null, '', `#run=${run.id}`);
     this.watch(run.id);
     // Keyboard users land on the live commands; phone users see the run, not the form.
-    $('#main').scrollIntoView({ block: 'start' });
+    this.#reveal();
     $('#commands').focus({ preventScroll: true });
   }
 
@@ -485,40 +498,6 @@ class App {
     if (this.mode === 'replay' && i >= 0) this.internals.seek(this.trace.data[0][i]);
     else if (this.mode === 'live') this.internals.review(this.playhead.follow || i < 0 ? NaN : this.trace.data[0][i]);
     this.#renderState();
-  }
-
-  #key(ev) {
-    if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
-    const t = ev.target;
-    const typing = t.closest?.('select, textarea, [contenteditable=""], [contenteditable="true"]') ||
-      (t.tagName === 'INPUT' && !['range', 'checkbox', 'radio', 'button', 'submit'].includes(t.type));
-    if (typing) return;
-    // The Sweeps view has no playhead and no live run in front: only p and s apply there.
-    if ((this.viewName === 'sweeps' || this.viewName === 'class') && !['p', 'P', 's', 'S'].includes(ev.key)) return;
-    const onControl = t.closest?.('button, a, [role=tab], [role=grid], [tabindex="0"]');
-    const k = ev.key;
-    if (k === ' ' && !onControl) {
-      ev.preventDefault();
-      if (this.mode === 'live' && this.playhead.follow) this.commands.shortcut(' ');
-      else this.playhead.togglePlay();
-    } else if (k === 'g' || k === 'G') {
-      if (this.mode === 'live') this.commands.shortcut('g');
-    } else if ((k === 'ArrowLeft' || k === 'ArrowRight') && !onControl && this.trace) {
-      ev.preventDefault();
-      const row = this.trace.length > 1 ? (this.trace.lastTime - this.trace.data[0][0]) / (this.trace.length - 1) : 0.01;
-      const dt = ev.shiftKey ? 1 : Math.max(row, 0.01);
-      this.playhead.step(k === 'ArrowLeft' ? -dt : dt);
-    } else if (k === 'Home' && !onControl && this.trace) {
-      ev.preventDefault();
-      this.playhead.seek(this.trace.data[0][0]);
-    } else if (k === 'End' && !onControl && this.trace) {
-      ev.preventDefault();
-      this.playhead.goLive();
-    } else if (k === 'p' || k === 'P') {
-      this.setPresentation(!document.body.classList.contains('presentation'));
-    } else if (k === 's' || k === 'S') {
-      this.#toggleSide();
-    }
   }
 
   #tick(now) {

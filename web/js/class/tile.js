@@ -59,8 +59,10 @@ export class ClassTile {
     this.error.title = ax ? `position − reference: x ${fmtUnit(ax.x, 'm')}, y ${fmtUnit(ax.y, 'm')}, z ${fmtUnit(ax.z, 'm')}` : 'no row yet';
     this.time.textContent = run.controller;
     this.time.title = run.controller;
-    this.root.setAttribute('aria-label', `${owner || 'run'} ${shortId(run.id)}: ${this.what.title}, ${statusText(run)}, ` +
-      `tracking error ${typeof e === 'number' ? fmtUnit(e, 'm') : 'not yet known'}; open it full size`);
+    // The tile's name is its visible text (a label that differs from it confuses speech input);
+    // the rest is its title.
+    this.root.title = `${owner || 'run'} ${shortId(run.id)}: ${this.what.title}, ${statusText(run)}, ` +
+      `tracking error ${typeof e === 'number' ? fmtUnit(e, 'm') : 'not yet known'}; open it full size`;
     this.draw();
   }
 

@@ -211,7 +211,7 @@ export class Compare {
       plots,
       el('div', { class: 'compare-lower' },
         el('section', { class: 'compare-diff' }, el('h3', {}, 'what differs'), this.#configDiff(runs), this.#events(runs)),
-        el('section', { class: 'compare-metrics' }, el('h3', {}, 'metrics'), el('div', { class: 'scroll-x' }, this.#table(cmp, runs)))));
+        el('section', { class: 'compare-metrics' }, el('h3', {}, 'metrics'), el('div', { class: 'scroll-x', tabindex: '0', role: 'region', 'aria-label': 'metrics' }, this.#table(cmp, runs)))));
     this.view.dataset.runs = ids.join(',');
     this.view.removeAttribute('aria-busy');
     this.#plots(plots, runs, thrustSel);
@@ -357,7 +357,7 @@ export class Compare {
   #configDiff(runs) {
     const diff = configDiff(runs.map((r) => r.run.config));
     if (!diff.length) return el('p', { class: 'hint', 'data-testid': 'config-diff' }, 'The configs are the same (but for their names).');
-    return el('div', { class: 'scroll-x' }, el('table', { class: 'config-diff', 'data-testid': 'config-diff' },
+    return el('div', { class: 'scroll-x', tabindex: '0', role: 'region', 'aria-label': 'configuration differences' }, el('table', { class: 'config-diff', 'data-testid': 'config-diff' },
       el('caption', {}, `config fields that differ (${diff.length})`),
       el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, 'field'),
         runs.map((r) => el('th', { scope: 'col', 'data-col-run': r.id, style: `--run:${r.color}` }, r.short)))),

@@ -8,8 +8,20 @@
 
 const kKey = 'octosim.layout.v2';  // {live: arrangement, replay: arrangement, sweeps: arrangement}
 const kCols = 12;
-const kRow = 40;   // px per grid row (CSS grid-auto-rows)
 const kGap = 8;    // px (CSS gap)
+// px per grid row: CSS --row, which grows with the screen's height (a 1080 p screen gets the
+// arrangement of a 720 p one, taller), so it is read from the page.
+const rowPx = (grid) => parseFloat(getComputedStyle(grid).gridAutoRows) || 40;
+
+/**
+ * Presentation mode's panels, by data-panel name, from this one list: `main` large on the left
+ * with `foot` under it, and the panels of `side` stacked on the right, sharing its height. A
+ * name with no panel in the page (or one with nothing to show) is skipped, so a new plot is
+ * added to presentation by adding its data-panel name to `side`.
+ */
+export const kPresentation = { main: 'view', foot: 'thrusts', side: ['plot-position', 'plot-attitude'] };
+const kPresentRows = 12;   // the presentation grid's rows (12 divides among 1, 2, 3, 4 or 6 panels)
+const kFootRows = 3;
 
 /**
  * The arrangements a first visit gets, one per view, for a 1280 × 720 screen with the sidebar
@@ -94,6 +106,35 @@ export class PanelLayout {
   /** The arrangement of the view shown (the live one for views without their own). */
   get state() { return this.states[this.view] ?? this.states.live; }
 
+  /**
+   * Presentation on or off: the panels of kPresentation get their places (data-present and the
+   * CSS variables --pc, --pr that web/css/app.css reads); the others are hidden by the CSS.
+   */
+  present(on) {
+    this.presenting = !!on;
+    this.#placePresentation();
+  }
+
+  #placePresentation() {
+    for (const p of this.panels.values()) {
+      delete p.dataset.present;
+      p.style.removeProperty('--pc');
+      p.style.removeProperty('--pr');
+    }
+    if (!this.presenting) return;
+    const use = (id) => { const p = this.panels.get(id); return p && !p.hidden ? p : null; };
+    const put = (p, slot, col, rows) => { p.dataset.present = slot; p.style.setProperty('--pc', col); p.style.setProperty('--pr', rows); };
+    const side = kPresentation.side.map(use).filter(Boolean);
+    const foot = use(kPresentation.foot);
+    const main = use(kPresentation.main);
+    const mainRows = foot ? kPresentRows - kFootRows : kPresentRows;
+    if (main) put(main, 'main', side.length ? '1' : '1 / -1', `1 / span ${mainRows}`);
+    if (foot) put(foot, 'foot', side.length ? '1' : '1 / -1', `${mainRows + 1} / span ${kFootRows}`);
+    const each = Math.floor(kPresentRows / Math.max(1, side.length));
+    side.forEach((p, k) => put(p, 'side', main || foot ? '2' : '1 / -1',
+      `${1 + k * each} / span ${k === side.length - 1 ? kPresentRows - k * each : each}`));
+  }
+
   /** Marks a panel as having nothing to show (e.g. estimates of a controller without them). */
   setEmpty(id, empty) {
     const p = this.panels.get(id);
@@ -164,6 +205,7 @@ export class PanelLayout {
       const views = (p.dataset.views ?? 'live replay').split(/\s+/);
       p.hidden = !views.includes(this.view) || p.hasAttribute('data-empty');
     }
+    if (this.presenting) this.#placePresentation();
   }
 
   #size(id, p) {
@@ -171,6 +213,7 @@ export class PanelLayout {
     const collapsed = this.state.collapsed.includes(id);
     p.style.gridColumn = `span ${w}`;
     p.style.gridRow = `span ${collapsed ? 1 : h}`;
+    p.style.setProperty('--rows', String(collapsed ? 1 : h));  // the height of a phone's one column
     p.classList.toggle('collapsed', collapsed);
     p.querySelector('.ptools [data-act="collapse"]')?.setAttribute('aria-expanded', String(!collapsed));
   }
@@ -249,7 +292,7 @@ export class PanelLayout {
       const x0 = ev.clientX, y0 = ev.clientY;
       const move = (e) => {
         const w = clamp(Math.round((r0.width + e.clientX - x0 + kGap) / (colW + kGap)), 2, kCols);
-        const h = clamp(Math.round((r0.height + e.clientY - y0 + kGap) / (kRow + kGap)), 2, 24);
+        const h = clamp(Math.round((r0.height + e.clientY - y0 + kGap) / (rowPx(this.grid) + kGap)), 2, 24);
         const [ow, oh] = this.state.size[id];
         if (w !== ow || h !== oh) {
           this.state.size[id] = [w, h];

@@ -109,6 +109,7 @@ export class Commands {
     this.toggling = false;     // a pause or resume is on its way
     this.reference = null;     // {x, y, z, psi} the run follows now, from the page
     this.forms = new Map();    // command name -> {form, fields: [{spec, input, error}]}
+    this.watchers = [];        // called after every change of state (the presentation strip)
     this.#build();
     this.setEnabled(false);
   }
@@ -144,6 +145,7 @@ export class Commands {
     }
     sel.value = opt.value;
     this.paceValue = opt.value;
+    this.#render();
   }
 
   /** The reference the run follows now ({x, y, z, psi} in m and rad), or null if unknown. */
@@ -175,6 +177,34 @@ export class Commands {
     }
     return false;
   }
+
+  /** Sends a command as the panel's own buttons do (its result shown here); true once acknowledged. */
+  command(body) {
+    if (!this.enabled) return Promise.resolve(false);
+    return this.#dispatch(body, null);
+  }
+
+  /** Sends one of the forms ('gust', 'fault', 'mass', 'setpoint') with the values it holds. */
+  submitForm(name) { this.#submit(name); }
+
+  /** Pause if running, resume if paused. */
+  togglePause() { if (!this.toggling) this.#toggle(this.paused ? 'resume' : 'pause'); }
+
+  /** Selects a pace and sends it. */
+  choosePace(value) {
+    this.pace.value = String(value);
+    if (this.pace.value === String(value)) this.#sendPace();
+  }
+
+  /** The "step x + 1 m" preset's command, or null while the reference is unknown. */
+  stepCommand() {
+    const r = this.reference;
+    if (!r) return null;
+    return { command: 'setpoint', x: Math.min(kMaxPosition, r.x + 1), y: r.y, z: Math.max(0, r.z), psi: wrapAngle(r.psi) };
+  }
+
+  /** fn() is called after every change of state (enabled, paused, reference, result, pace). */
+  watch(fn) { this.watchers.push(fn); }
 
   // ---- the DOM -----------------------------------------------------------------------------
 
@@ -212,11 +242,7 @@ export class Commands {
       b.addEventListener('click', () => { const body = make(); if (body) this.#dispatch(body, null); });
       return b;
     };
-    this.stepBtn = preset('cmd-preset-step', 'step x + 1 m', 'move to the current reference + 1 m in x (needs the reference)', () => {
-      const r = this.reference;
-      if (!r) return null;
-      return { command: 'setpoint', x: Math.min(kMaxPosition, r.x + 1), y: r.y, z: Math.max(0, r.z), psi: wrapAngle(r.psi) };
-    });
+    this.stepBtn = preset('cmd-preset-step', 'step x + 1 m', 'move to the current reference + 1 m in x (needs the reference)', () => this.stepCommand());
     const presets = el('div', { class: 'cmd-presets', role: 'group', 'aria-labelledby': 'cmd-presets-h' },
       el('h3', { id: 'cmd-presets-h', text: 'Presets' }),
       el('div', { class: 'cmd-preset-row' },
@@ -290,6 +316,7 @@ export class Commands {
     const r = this.reference;
     this.stepBtn.title = r ? `move to x ${fmt(r.x + 1)} m, y ${fmt(r.y)} m, z ${fmt(r.z)} m (the reference + 1 m in x)`
       : 'move to the current reference + 1 m in x (the reference is not known yet)';
+    for (const fn of this.watchers) fn();
   }
 
   // ---- validation --------------------------------------------------------------------------
@@ -386,6 +413,7 @@ export class Commands {
     this.#dispatch({ command: 'pace', value }, 'pace').then((ok) => {
       if (ok) this.paceValue = String(value);
       else if (this.pace.value === String(value)) this.pace.value = before;
+      this.#render();
     });
   }
 
@@ -401,6 +429,7 @@ export class Commands {
       this.result.textContent = `${name}: applied${t}${what ? ` (${what})` : ''}`;
       this.result.dataset.level = 'ok';
       this.report(`${name} applied${t}`);
+      this.#render();
       if (name === 'setpoint') {
         this.reference = { x: body.x, y: body.y, z: body.z, psi: body.psi ?? 0 };
         this.#render();
@@ -413,6 +442,7 @@ export class Commands {
       this.result.textContent = `${name}: refused: ${message}`;
       this.result.dataset.level = 'bad';
       this.report(`${name} refused: ${message}`, 'bad');
+      this.#render();
       return false;
     }
   }

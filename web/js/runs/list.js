@@ -11,7 +11,7 @@ import { kEventColors } from '../core/palette.js';
 import { el, fmt, fmtIso, fmtMetric, fmtSeconds, fmtTime, fmtUnit, shortId } from '../core/format.js';
 import { countEvents, eventBadge, eventsTable } from './events.js';
 import { metricCards, metricsTables, positionRmse } from './metrics.js';
-import { mayChange, myId, whyNot } from '../core/session.js';
+import { isTeacher, mayChange, myId, session, whyNot } from '../core/session.js';
 
 const kPollMs = 1500;
 const kPage = 50;         // runs listed at first, and added by "show older"
@@ -471,7 +471,8 @@ export class RunList {
       class: 'button', 'data-testid': 'run-mcap', title: 'for Foxglove, Lichtblick or PlotJuggler' }, 'MCAP');
     // While it flies, the run is also a live Foxglove WebSocket source: its URL, to paste into
     // Foxglove's, Lichtblick's or PlotJuggler's "open connection" (README: Live in Foxglove).
-    const live = run.status === 'running' || run.status === 'queued';
+    // Not offered to a class's students: an address to paste elsewhere is the teacher's business.
+    const live = (run.status === 'running' || run.status === 'queued') && (session.mode !== 'students' || isTeacher());
     const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/api/runs/${encodeURIComponent(id)}/foxglove`;
     const foxglove = el('label', { class: 'foxglove-url', hidden: !live, title: 'a live Foxglove WebSocket source: paste it into Open connection' },
       'Foxglove ', el('input', { type: 'text', readonly: true, value: wsUrl, size: Math.min(60, wsUrl.length),

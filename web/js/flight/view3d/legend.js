@@ -15,8 +15,8 @@ export function num(v, digits) {
 export function buildLegend(v, add) {
   const box = add(document.createElement('details'));
   box.className = 'v3d-legend';
-  // Open where it leaves room for the craft (a large view, a projector); a click opens it anywhere.
-  box.open = (v.el.clientHeight || 0) >= 520;
+  // Open from the start, so the wind arrow and the marks are explained; a click folds it away.
+  box.open = true;
   box.dataset.testid = 'view3d-legend';
   const sum = document.createElement('summary');
   sum.textContent = 'legend';

@@ -68,14 +68,14 @@ export function buildScene(v) {
   v.targetLine.frustumCulled = false;
   tg.add(v.targetLine);
   v.targetLabels = labelsIn(v, tg);
-  v.targetLabels.add([0, 0, 0], { px: 13, center: [0.5, 0] });
+  v.targetLabels.add([0, 0, 0], { px: 14, center: [0.5, 0] });
   tg.visible = false;
   scene.add(tg);
 }
 
 /** The ground: a 1 m grid, world axes x, y, z with a tick at each metre, labelled. */
 function buildGround(v, scene) {
-  const grid = new THREE.GridHelper(2 * kGridHalf, 2 * kGridHalf, 0x3a4759, 0x243040);
+  const grid = new THREE.GridHelper(2 * kGridHalf, 2 * kGridHalf, 0x60728c, 0x3d4b60);
   grid.rotation.x = Math.PI / 2;  // GridHelper lies in XZ; the ground is XY
   scene.add(grid);
   const labels = labelsIn(v, scene);
@@ -92,10 +92,10 @@ function buildGround(v, scene) {
     for (let m = 1; m < kAxisLength; m++) {
       const p = u.map((v) => v * m);
       seg(p.map((v, i) => v - side[i] * 0.07), p.map((v, i) => v + side[i] * 0.07));
-      labels.set(labels.add(p, { px: 11, bold: false, center: name === 'z' ? [1.2, 0.5] : [0.5, 1.15] }),
-        `${m}`, { fg: '#cbd5e0', bg: '' });
+      labels.set(labels.add(p, { px: 15, bold: false, center: name === 'z' ? [1.2, 0.5] : [0.5, 1.15] }),
+        `${m}`, { fg: '#e2e8f0', bg: 'rgba(15, 23, 32, 0.6)' });
     }
-    labels.set(labels.add(u.map((v) => v * (kAxisLength + 0.3)), { px: 14 }), `${name} [m]`,
+    labels.set(labels.add(u.map((v) => v * (kAxisLength + 0.3)), { px: 17 }), `${name} [m]`,
       { fg: kAxisColors[name], bg: 'rgba(15, 23, 32, 0.75)' });
   }
   const geo = new THREE.BufferGeometry();

@@ -17,7 +17,14 @@ import { buildLegend, num } from './legend.js';
 import { fillPaths } from './paths.js';
 import { buildScene, kOrbitOffset, kTargetColor } from './scene.js';
 
-const kSummaryEveryMs = 500;      // the screen-reader summary is rewritten at most this often
+const kSummaryEveryMs = 500;
+// The default framing: the craft (arms, rotors and their labels, kFrameMargin beyond the arm)
+// spans kFrameFill of the view's smaller side, seen from kOrbitOffset's direction, as the follow
+// camera shows it; the orbit camera keeps it there until the user moves the camera.
+const kFrameFill = 0.5;
+const kFrameMargin = 0.22;        // m beyond the arm: the rotor (0.1 m) and its number label
+const kTrackRate = 6;             // 1/s: how fast the orbit camera catches up with the craft
+const kTargetNear = 0.6;          // m: a craft this close to its "move to" target has arrived      // the screen-reader summary is rewritten at most this often
 const kLegendEveryMs = 250;       // the legend's wind value likewise
 
 const kColumns = ['t', 'x', 'y', 'z', 'phi', 'theta', 'psi', 'x_d', 'y_d', 'z_d', 'W1', 'W2', 'W3',
@@ -78,6 +85,8 @@ export class View3D {
     this.tmpV = new THREE.Vector3();
     this.tmpM = new THREE.Matrix4();
     this.tmpC = new THREE.Color();
+    this.userMoved = false;          // the user turned or zoomed the orbit camera: keep it
+    this.snap = true;                // the next frame puts the camera on the craft at once
 
     linkStylesheet();
     container.classList.add('v3d');  // scopes web/css/view3d.css
@@ -116,6 +125,7 @@ export class View3D {
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     buildScene(this);
     buildLegend(this, (node) => this.#add(node));
+    this.controls.addEventListener('start', () => { this.userMoved = true; });
     drawHealth(this);
     this.resize();
   }
@@ -156,6 +166,7 @@ export class View3D {
         for (const g of this.paths) g.reset();
         this.refDot.visible = false;
       }
+      this.snap = true;
     }
     this.summaryDirty = true;
   }
@@ -203,6 +214,24 @@ export class View3D {
     } else {
       this.wind.visible = false;
     }
+    this.#placeTargetLabel();
+  }
+
+  // The "move to" label sits above the target's ring while the craft is on its way, and at the
+  // foot of its line on the ground once the craft has arrived (else it would cover the craft);
+  // a target that low is named by the legend only.
+  #placeTargetLabel() {
+    const tg = this.target;
+    if (!tg || !this.targetText) return;
+    const arrived = Math.hypot(this.pos.x - tg.x, this.pos.y - tg.y, this.pos.z - tg.z) < kTargetNear;
+    const where = !arrived ? 'above' : tg.z > 2 * kTargetNear ? 'ground' : 'none';
+    if (where === this.targetWhere) return;
+    this.targetWhere = where;
+    const L = this.targetLabels, it = L.items[0];
+    it.center = where === 'ground' ? [0.5, 1.1] : [0.5, 0];
+    L.setAnchor(0, 0, 0, where === 'ground' ? 0 : tg.z + 0.22);
+    L.set(0, where === 'none' ? '' : this.targetText, { fg: '#0f1720', bg: kTargetColor });
+    L.dirty = true;
   }
 
   /**
@@ -236,8 +265,9 @@ export class View3D {
       const text = `(${num(tg.x, 2)}, ${num(tg.y, 2)}, ${num(tg.z, 2)}) m`;
       this.targetGroup.position.set(tg.x, tg.y, 0);
       this.targetRing.position.z = tg.z;
-      this.targetLabels.setAnchor(0, 0, 0, tg.z + 0.22);
-      this.targetLabels.set(0, `move to ${text}`, { fg: '#0f1720', bg: kTargetColor });
+      this.targetText = `move to ${text}`;
+      this.targetWhere = '';
+      this.#placeTargetLabel();
       const pos = this.targetLine.geometry.getAttribute('position');
       pos.setXYZ(1, 0, 0, tg.z);
       pos.needsUpdate = true;
@@ -283,10 +313,50 @@ export class View3D {
     if (!this.webgl) return;
     this.controls.enabled = this.cameraMode === 'orbit';
     if (this.cameraMode === 'orbit') {
-      this.controls.target.copy(this.pos);
-      this.camera.position.copy(this.pos).add(kOrbitOffset);
-      this.controls.update();
+      this.userMoved = false;
+      this.#frameCraft();
     }
+  }
+
+  /** The default framing (kFrameFill): the orbit camera on the craft, at the distance that makes it that large. */
+  #frameCraft() {
+    const c = this.camera;
+    const half = Math.tan((c.fov * Math.PI) / 360);
+    const fit = Math.min(half, half * c.aspect);  // the smaller side's half-angle tangent
+    const d = (this.armLength + kFrameMargin) / (kFrameFill * fit);
+    this.controls.target.copy(this.pos);
+    c.position.copy(kOrbitOffset).setLength(d).add(this.pos);
+    this.controls.update();
+  }
+
+  /**
+   * Where the craft is on the canvas (CSS px from its top-left): the box around its rotors and
+   * their labels, and the canvas's size; null without WebGL. For tests and for a look at the framing.
+   */
+  craftOnScreen() {
+    if (!this.webgl) return null;
+    const w = this.el.clientWidth, h = this.el.clientHeight, r = this.armLength + kFrameMargin;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    const p = new THREE.Vector3();
+    for (let k = 0; k < 16; k++) {
+      const a = (k * Math.PI) / 8;
+      p.set(this.pos.x + r * Math.cos(a), this.pos.y + r * Math.sin(a), this.pos.z + (k % 2 ? 0.12 : -0.06)).project(this.camera);
+      const sx = ((p.x + 1) / 2) * w, sy = ((1 - p.y) / 2) * h;
+      x0 = Math.min(x0, sx); x1 = Math.max(x1, sx); y0 = Math.min(y0, sy); y1 = Math.max(y1, sy);
+    }
+    return { x0, y0, x1, y1, w, h };
+  }
+
+  /** The "move to" label's box on the canvas (CSS px), or null when it is not drawn. */
+  targetLabelOnScreen() {
+    const it = this.targetLabels?.items[0];
+    if (!this.webgl || !this.targetGroup.visible || !it?.text || !it.w) return null;
+    const w = this.el.clientWidth, h = this.el.clientHeight;
+    const p = new THREE.Vector3(...it.anchor);
+    this.targetGroup.localToWorld(p).project(this.camera);
+    const sx = ((p.x + 1) / 2) * w, sy = ((1 - p.y) / 2) * h;
+    const [cx, cy] = it.center;
+    return { x0: sx - cx * it.w, x1: sx + (1 - cx) * it.w, y0: sy - (1 - cy) * it.h, y1: sy + cy * it.h };
   }
 
   /** Advances the animation by dt wall seconds and draws; keeps the text summary current. */
@@ -309,8 +379,11 @@ export class View3D {
       this.camera.position.lerp(want, Math.min(1, dt * 4));
       this.camera.lookAt(this.pos);
     } else {
-      // The orbit camera keeps its angle and distance (the user's) and tracks the craft.
-      const d = this.tmpV.copy(this.pos).sub(this.controls.target).multiplyScalar(Math.min(1, dt * 2));
+      // The orbit camera keeps its angle and distance (the default framing's, or the user's)
+      // and tracks the craft; a new run (or the first frame) puts it on the craft at once.
+      if (this.snap && !this.userMoved && Number.isFinite(this.t)) this.#frameCraft();
+      const d = this.tmpV.copy(this.pos).sub(this.controls.target).multiplyScalar(this.snap ? 1 : Math.min(1, dt * kTrackRate));
+      if (Number.isFinite(this.t)) this.snap = false;
       this.controls.target.add(d);
       this.camera.position.add(d);
       this.controls.update();
@@ -326,6 +399,7 @@ export class View3D {
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.viewport.value.set(w, h);
+    if (this.cameraMode === 'orbit' && !this.userMoved) this.#frameCraft();
   }
 
   dispose() {
