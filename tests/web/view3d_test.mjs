@@ -48,13 +48,12 @@ const ranges = (page) => page.evaluate(() => {
   await step('WebGL: the view, its legend and its summary are there', async () => {
     const d = await ds(page);
     check(d.webgl === 'yes' && d.failed === '' && d.target === '', `data-webgl=${d.webgl}, data-failed="${d.failed}", data-target="${d.target}"`);
-    const legend = await page.$eval('#v3d-test .v3d-legend', (e) => ({ text: e.textContent, open: e.open, pos: getComputedStyle(e).position,
-      wantOpen: e.parentElement.clientHeight >= 520 }));
+    const legend = await page.$eval('#v3d-test .v3d-legend', (e) => ({ text: e.textContent, open: e.open, pos: getComputedStyle(e).position }));
     for (const s of ['flown path', 'reference path', 'wind', 'move-to target', 'arrow length ∝ thrust, N', 'rotor colours = bars', 'grid: 1 m']) {
       check(legend.text.includes(s), `the legend says "${s}"`);
     }
-    check(legend.open === legend.wantOpen && legend.pos === 'absolute',
-      `the legend is ${legend.open ? 'open' : 'folded'} (open only on a view ≥ 520 px high), positioned over the view (web/css/view3d.css applied)`);
+    check(legend.open && legend.pos === 'absolute',
+      `the legend starts open, whatever the view's size, positioned over the view (web/css/view3d.css applied)`);
     const sr = await page.$eval('#v3d-test .sr-summary', (e) => ({ live: e.getAttribute('aria-live'), w: e.getBoundingClientRect().width }));
     check(sr.live === 'off' && sr.w <= 1, `the summary is visually hidden, aria-live=${sr.live}`);
   });

@@ -21,7 +21,7 @@ const kSummaryEveryMs = 500;
 // The default framing: the craft (arms, rotors and their labels, kFrameMargin beyond the arm)
 // spans kFrameFill of the view's smaller side, seen from kOrbitOffset's direction, as the follow
 // camera shows it; the orbit camera keeps it there until the user moves the camera.
-const kFrameFill = 0.5;
+const kFrameFill = 0.58;
 const kFrameMargin = 0.22;        // m beyond the arm: the rotor (0.1 m) and its number label
 const kTrackRate = 6;             // 1/s: how fast the orbit camera catches up with the craft
 const kTargetNear = 0.6;          // m: a craft this close to its "move to" target has arrived      // the screen-reader summary is rewritten at most this often
