@@ -22,6 +22,7 @@ const kSummaryEveryMs = 500;
 // spans kFrameFill of the view's smaller side, seen from kOrbitOffset's direction, as the follow
 // camera shows it; the orbit camera keeps it there until the user moves the camera.
 const kFrameFill = 0.58;
+const kFrameFlat = 0.7;           // the craft's height on screen over its width (its labels, its arrows), seen from 25° up
 const kFrameMargin = 0.22;        // m beyond the arm: the rotor (0.1 m) and its number label
 const kTrackRate = 6;             // 1/s: how fast the orbit camera catches up with the craft
 const kTargetNear = 0.6;          // m: a craft this close to its "move to" target has arrived      // the screen-reader summary is rewritten at most this often
@@ -86,6 +87,7 @@ export class View3D {
     this.tmpM = new THREE.Matrix4();
     this.tmpC = new THREE.Color();
     this.userMoved = false;          // the user turned or zoomed the orbit camera: keep it
+    this.legendShift = 0;            // px the picture is moved up, clear of the open legend
     this.snap = true;                // the next frame puts the camera on the craft at once
 
     linkStylesheet();
@@ -126,6 +128,8 @@ export class View3D {
     buildScene(this);
     buildLegend(this, (node) => this.#add(node));
     this.controls.addEventListener('start', () => { this.userMoved = true; });
+    this.legend = this.el.querySelector('.v3d-legend');
+    this.legend?.addEventListener('toggle', () => this.resize());
     drawHealth(this);
     this.resize();
   }
@@ -322,8 +326,12 @@ export class View3D {
   #frameCraft() {
     const c = this.camera;
     const half = Math.tan((c.fov * Math.PI) / 360);
-    const fit = Math.min(half, half * c.aspect);  // the smaller side's half-angle tangent
-    const d = (this.armLength + kFrameMargin) / (kFrameFill * fit);
+    // The part of the view the open legend leaves free (resize() shifts the picture into it).
+    const free = Math.max(0.5, 1 - this.legendShift / Math.max(1, this.el.clientHeight));
+    // Seen from kOrbitOffset's height the craft is kFrameFlat as high as it is wide: its width
+    // fits the view's width, its height the free height, each to kFrameFill.
+    const r = this.armLength + kFrameMargin;
+    const d = Math.max(r / (kFrameFill * half * c.aspect), (kFrameFlat * r) / (kFrameFill * half * free));
     this.controls.target.copy(this.pos);
     c.position.copy(kOrbitOffset).setLength(d).add(this.pos);
     this.controls.update();
@@ -397,6 +405,11 @@ export class View3D {
     const w = Math.max(1, this.el.clientWidth), h = Math.max(1, this.el.clientHeight);
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
+    // The craft is centred in what the open legend (bottom-left) leaves of the view: the picture
+    // moves up by half the legend's height.
+    this.legendShift = this.legend?.open ? Math.min(h / 2, this.legend.offsetHeight + 6) : 0;
+    if (this.legendShift > 0) this.camera.setViewOffset(w, h, 0, this.legendShift / 2, w, h);
+    else this.camera.clearViewOffset();
     this.camera.updateProjectionMatrix();
     this.viewport.value.set(w, h);
     if (this.cameraMode === 'orbit' && !this.userMoved) this.#frameCraft();
