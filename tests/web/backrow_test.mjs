@@ -111,10 +111,7 @@ await step('390 × 844: the commands and the controller panel hold all they show
   check(top >= 0 && top < 844 / 2, `after Replay the 3D view is on screen (its top at ${top.toFixed(0)} px)`);
 });
 
-await step('390 × 844 presentation: the thrust values do not run into one another', async () => {
-  await page.goto(`${srv.base}/#run=${live.id}`);
-  await page.reload();
-  await until('the live run', async () => { const s = await shown(page); return s.run === live.id && s.t > 0.5; });
+await step('390 × 844 presentation (of the replay): the thrust values do not run into one another', async () => {
   await page.locator('#main').focus();
   await page.keyboard.press('p');
   await sleep(600);
