@@ -1034,6 +1034,107 @@
         ],
         "type": "object"
       },
+      "Labels": {
+        "additionalProperties": false,
+        "description": "the one label table: every metric a run report can hold and every run-config field, with a human label and its unit (\"1\" a fraction, \"\" a plain number or count)",
+        "properties": {
+          "fields": {
+            "description": "every leaf run-config field by its JSON Pointer (a list item's index is *)",
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "label": {
+                  "type": "string"
+                },
+                "meaning": {
+                  "type": "string"
+                },
+                "pointer": {
+                  "type": "string"
+                },
+                "unit": {
+                  "type": "string"
+                }
+              },
+              "required": [
+                "pointer",
+                "label",
+                "unit",
+                "meaning"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          },
+          "metric_families": {
+            "description": "the README's metric list, a row each",
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "label": {
+                  "type": "string"
+                },
+                "meaning": {
+                  "type": "string"
+                },
+                "name": {
+                  "type": "string"
+                },
+                "units": {
+                  "description": "the units of all its axes, for people",
+                  "type": "string"
+                }
+              },
+              "required": [
+                "name",
+                "label",
+                "units",
+                "meaning"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          },
+          "metrics": {
+            "description": "one per metric path, as a sweep's metrics name them (rmse/x, estimation/nees_mean_bounds/0)",
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "family": {
+                  "type": "string"
+                },
+                "label": {
+                  "type": "string"
+                },
+                "meaning": {
+                  "type": "string"
+                },
+                "path": {
+                  "type": "string"
+                },
+                "unit": {
+                  "type": "string"
+                }
+              },
+              "required": [
+                "path",
+                "family",
+                "label",
+                "unit",
+                "meaning"
+              ],
+              "type": "object"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "metric_families",
+          "metrics",
+          "fields"
+        ],
+        "type": "object"
+      },
       "Links": {
         "additionalProperties": false,
         "properties": {
@@ -2592,7 +2693,7 @@
               },
               "wind_scale": {
                 "default": 1.0,
-                "description": "multiplies W of every wind model (and the paper torque, which follows (88))",
+                "description": "multiplies W of every wind model (and the paper torque, which follows (88)) [×]",
                 "maximum": 100.0,
                 "minimum": 0.0,
                 "type": "number"
@@ -3701,14 +3802,14 @@
               "properties": {
                 "inertia_scale": {
                   "default": 1.0,
-                  "description": "inertias × nominal",
+                  "description": "inertias × nominal [×]",
                   "exclusiveMinimum": 0.0,
                   "maximum": 100.0,
                   "type": "number"
                 },
                 "mass_scale": {
                   "default": 1.0,
-                  "description": "mass × nominal",
+                  "description": "mass × nominal [×]",
                   "exclusiveMinimum": 0.0,
                   "maximum": 100.0,
                   "type": "number"
@@ -4842,6 +4943,61 @@
         },
         "security": [],
         "summary": "liveness, version, workers, queue depth"
+      }
+    },
+    "/api/labels": {
+      "get": {
+        "description": "The table the dashboard labels metrics and sweep axes with, and the README's metric list is rendered from (`octosim labels` prints the same). It changes only with the server's build: it carries an ETag, and a request whose If-None-Match names it is answered 304.",
+        "operationId": "getLabels",
+        "parameters": [
+          {
+            "description": "the ETag of a copy the client has",
+            "in": "header",
+            "name": "If-None-Match",
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Labels"
+                }
+              }
+            },
+            "description": "the labels",
+            "headers": {
+              "Cache-Control": {
+                "schema": {
+                  "const": "no-cache"
+                }
+              },
+              "ETag": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "304": {
+            "description": "the client's copy is current",
+            "headers": {
+              "ETag": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "every metric and config field with its human label and unit"
       }
     },
     "/api/openapi.json": {

@@ -13,6 +13,7 @@
 #include "config/run_config_json.hpp"
 #include "engine/internals.hpp"
 #include "engine/internals_json.hpp"
+#include "engine/labels.hpp"
 #include "engine/run_report.hpp"
 #include "engine/telemetry.hpp"
 #include "export/mcap_export.hpp"
@@ -341,6 +342,11 @@ int cmd_scenarios() {
                    {"description", p.description},
                    {"config", config::to_json(*config::preset(p.name))}});
   std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
+int cmd_labels() {
+  std::cout << engine::labels_json().dump(2) << "\n";
   return kExitOk;
 }
 

@@ -42,5 +42,7 @@ std::string read_text_file(const std::string& path);
 int cmd_run(const RunOptions& opts);
 int cmd_compare(const CompareOptions& opts);
 int cmd_scenarios();
+/// The label table (GET /api/labels): every metric and config field with its label and unit.
+int cmd_labels();
 
 }  // namespace octosim::app

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   auto* scenarios =
       app.add_subcommand("scenarios", "list the scenario presets with their full configs (JSON)");
 
+  auto* labels = app.add_subcommand(
+      "labels",
+      "print every metric and config field with its human label and unit (JSON, as GET /api/labels)");
+
   octosim::app::SweepOptions sweep_opts;
   auto* sweep = octosim::app::add_sweep_command(app, sweep_opts);
 
@@ -78,6 +82,7 @@ int main(int argc, char** argv) {
     if (*run) return octosim::app::cmd_run(run_opts);
     if (*cmp) return octosim::app::cmd_compare(cmp_opts);
     if (*scenarios) return octosim::app::cmd_scenarios();
+    if (*labels) return octosim::app::cmd_labels();
     if (*sweep) return octosim::app::cmd_sweep(sweep_opts);
     if (*serve) return octosim::app::cmd_serve(serve_opts, argc > 0 ? argv[0] : nullptr);
     if (*openapi) return octosim::app::cmd_openapi();

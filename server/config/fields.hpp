@@ -245,7 +245,7 @@ void describe_disturbances(V& v, sim::DisturbanceConfig& d) {
       "W of paper and constant enters as an acceleration (47) or as a force (W/m); dryden is a force");
   v.numbers("wind_accel", d.wind_accel, Range::symmetric(100), "m/s^2", "constant wind vector");
   v.number("wind_start", d.wind_start, Range::closed(0, kMaxDuration), "s", "constant wind starts");
-  v.number("wind_scale", d.wind_scale, Range::non_negative(100), "",
+  v.number("wind_scale", d.wind_scale, Range::non_negative(100), "×",
            "multiplies W of every wind model (and the paper torque, which follows (88))");
   v.number("torque_ratio", d.torque_ratio, Range::symmetric(100), "", "d_i = ratio × W_i");
   v.object("dryden", "Dryden turbulence (MIL-F-8785C low altitude), for wind = dryden",
@@ -361,8 +361,8 @@ void describe_run(V& v, RunConfig& c) {
   v.list("variations", c.variations, "plant changes the controller is not told of",
          [&](V& w, sim::Variation& x) {
            w.number("t", x.t, Range::closed(0, kMaxDuration), "s", "from this time");
-           w.number("mass_scale", x.mass_scale, Range::positive(100), "", "mass × nominal");
-           w.number("inertia_scale", x.inertia_scale, Range::positive(100), "", "inertias × nominal");
+           w.number("mass_scale", x.mass_scale, Range::positive(100), "×", "mass × nominal");
+           w.number("inertia_scale", x.inertia_scale, Range::positive(100), "×", "inertias × nominal");
          });
   v.list("faults", c.faults, "rotor effectiveness losses", [&](V& w, sim::Fault& f) {
     w.number("t", f.t, Range::closed(0, kMaxDuration), "s", "from this time");

@@ -1,9 +1,10 @@
 // What the server is and offers: GET /api/health, /api/scenarios, /api/controllers,
-// /api/telemetry/columns, /api/openapi.json.
+// /api/telemetry/columns, /api/labels, /api/openapi.json.
 #include <nlohmann/json.hpp>
 
 #include "config/presets.hpp"
 #include "config/run_config_json.hpp"
+#include "engine/labels.hpp"
 #include "engine/telemetry.hpp"
 #include "http/api.hpp"
 #include "http/api_support.hpp"
@@ -107,6 +108,7 @@ void add_meta_routes(Router& router, ApiContext& ctx) {
   router.add("GET", "/api/scenarios", fixed_body(scenarios_body()));
   router.add("GET", "/api/controllers", fixed_body(controllers_body()));
   router.add("GET", "/api/telemetry/columns", cacheable_body(telemetry_columns_body()));
+  router.add("GET", "/api/labels", cacheable_body(json_response(200, engine::labels_json()).body));
   router.add("GET", "/api/openapi.json", fixed_body(ctx.openapi_text));
 }
 

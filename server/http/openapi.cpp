@@ -78,6 +78,18 @@ constexpr const char* kSkeleton = R"json({
         "type": "object", "additionalProperties": false, "required": ["columns"],
         "properties": {"columns": {"type": "array", "description": "every column in row (CSV) order; a run without estimates has those with estimates_only false, in the same order; a run without an estimator none with estimator_only true", "items": {"$ref": "#/components/schemas/TelemetryColumn"}}}
       },
+      "Labels": {
+        "type": "object", "additionalProperties": false, "required": ["metric_families", "metrics", "fields"],
+        "description": "the one label table: every metric a run report can hold and every run-config field, with a human label and its unit (\"1\" a fraction, \"\" a plain number or count)",
+        "properties": {
+          "metric_families": {"type": "array", "description": "the README's metric list, a row each", "items": {"type": "object", "additionalProperties": false, "required": ["name", "label", "units", "meaning"],
+            "properties": {"name": {"type": "string"}, "label": {"type": "string"}, "units": {"type": "string", "description": "the units of all its axes, for people"}, "meaning": {"type": "string"}}}},
+          "metrics": {"type": "array", "description": "one per metric path, as a sweep's metrics name them (rmse/x, estimation/nees_mean_bounds/0)", "items": {"type": "object", "additionalProperties": false, "required": ["path", "family", "label", "unit", "meaning"],
+            "properties": {"path": {"type": "string"}, "family": {"type": "string"}, "label": {"type": "string"}, "unit": {"type": "string"}, "meaning": {"type": "string"}}}},
+          "fields": {"type": "array", "description": "every leaf run-config field by its JSON Pointer (a list item's index is *)", "items": {"type": "object", "additionalProperties": false, "required": ["pointer", "label", "unit", "meaning"],
+            "properties": {"pointer": {"type": "string"}, "label": {"type": "string"}, "unit": {"type": "string"}, "meaning": {"type": "string"}}}}
+        }
+      },
       "Event": {
         "type": "object", "required": ["t", "kind"],
         "properties": {"t": {"type": "number", "description": "simulation time [s]"}, "kind": {"type": "string"}, "detail": {"type": "string"}}
@@ -263,6 +275,22 @@ constexpr const char* kSkeleton = R"json({
             "description": "the columns",
             "headers": {"ETag": {"schema": {"type": "string"}}, "Cache-Control": {"schema": {"const": "no-cache"}}},
             "content": {"application/json": {"schema": {"$ref": "#/components/schemas/TelemetryColumns"}}}
+          },
+          "304": {"description": "the client's copy is current", "headers": {"ETag": {"schema": {"type": "string"}}}},
+          "431": {"$ref": "#/components/responses/HeadersTooLarge"}
+        }
+      }
+    },
+    "/api/labels": {
+      "get": {
+        "operationId": "getLabels", "summary": "every metric and config field with its human label and unit", "security": [],
+        "description": "The table the dashboard labels metrics and sweep axes with, and the README's metric list is rendered from (`octosim labels` prints the same). It changes only with the server's build: it carries an ETag, and a request whose If-None-Match names it is answered 304.",
+        "parameters": [{"name": "If-None-Match", "in": "header", "schema": {"type": "string"}, "description": "the ETag of a copy the client has"}],
+        "responses": {
+          "200": {
+            "description": "the labels",
+            "headers": {"ETag": {"schema": {"type": "string"}}, "Cache-Control": {"schema": {"const": "no-cache"}}},
+            "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Labels"}}}
           },
           "304": {"description": "the client's copy is current", "headers": {"ETag": {"schema": {"type": "string"}}}},
           "431": {"$ref": "#/components/responses/HeadersTooLarge"}
