@@ -116,6 +116,9 @@ class LabelWriter {
       context += (context.empty() ? "" : " ") + human(path_[i]);
     }
     f.label = (name.empty() ? human(key) : name) + (context.empty() ? "" : " (" + context + ")");
+    // "type" alone says nothing: the controller's type, the reference's type.
+    if (path_.size() == 1 && implied_block(path_[0]) && std::string(key) == "type")
+      f.label = path_[0] + " type";
     f.unit = people_unit(unit ? unit : "");
     f.meaning = doc ? doc : "";
     out_.push_back(std::move(f));

@@ -59,7 +59,7 @@ await step('replay a finished run: the scrubber moves the view, plots and bars',
 await step('run details: metrics table, config, CSV and MCAP links', async () => {
   await until('details of the run', () => page.$(`#run-details[data-run="${a.id}"] [data-testid="metrics"]`), 5000);
   const rmse = await page.$$eval(`#run-details [data-testid="metrics"] tbody tr`, (trs) => trs[0].textContent);
-  check(/rmse/.test(rmse), `the metrics table has rmse (${rmse.slice(0, 60)}…)`);
+  check(/RMSE/.test(rmse), `the metrics table has the RMSE, by its label (${rmse.slice(0, 60)}…)`);
   const href = await page.getAttribute('#run-details [data-testid="run-csv"]', 'href');
   const r = await fetch(srv.base + href);
   const csv = await r.text();
@@ -82,8 +82,8 @@ await step('compare two runs shows both', async () => {
   check(heads.includes(a.id) && heads.includes(b.id), 'the metrics table has both runs side by side');
   const cmp = await api.get(`/api/compare?ids=${a.id},${b.id}`);
   const shownRmse = await page.$$eval('[data-testid="compare-table"] tbody tr', (trs) =>
-    trs.find((tr) => tr.cells[0].textContent === 'rmse/x')?.textContent ?? '');
-  check(shownRmse.startsWith('rmse/x') && cmp.metrics['rmse/x'].length === 2, `rmse/x side by side (${shownRmse})`);
+    trs.find((tr) => tr.dataset.metric === 'rmse/x')?.textContent ?? '');
+  check(shownRmse.startsWith('RMSE x') && cmp.metrics['rmse/x'].length === 2, `rmse/x side by side, labelled RMSE x (${shownRmse})`);
   const series = await page.$$eval('[data-testid="compare-result"] .plot', (p) => p.length);
   const legends = await page.$$eval('[data-testid="compare-result"] .plot:first-of-type .u-legend .u-series', (s) => s.length);
   check(series >= 5 && legends === 3, `tracking errors and thrusts overlaid (${series} plots, ${legends - 1} runs each)`);

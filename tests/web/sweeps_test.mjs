@@ -104,7 +104,7 @@ await step('box plots: one per controller, the median drawn at the aggregates\' 
   const z = await until('the rmse/z boxes', async () => { const x = await boxes(); return x.length === 2 && x[0].metric === 'rmse/z' ? x : null; });
   check1(z, 'rmse/z');
   const title = await page.$eval('[data-testid="box-metric"]', (s) => s.selectedOptions[0].textContent);
-  check(title === 'rmse/z [m]', `the metric has its unit (${title})`);
+  check(title === 'RMSE z [m]', `the metric has its label and unit (${title})`);
 });
 
 await step('success rates and their intervals are the API\'s', async () => {

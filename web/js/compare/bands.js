@@ -43,10 +43,16 @@ export function bandSection(container, o) {
   const whichSel = el('select', { 'data-testid': 'compare-band-which', 'aria-label': 'estimate whose interval is shown' },
     el('option', { value: 'F' }, 'F̂ (drift)'), el('option', { value: 'g' }, 'ĝ (gain)'));
   const div = el('div', { class: 'plot', 'data-plot': 'band' });
+  // One entry per run (its colour, its name), not uPlot's three per run (value, y_l, y_r): the
+  // shading is the interval, said once.
+  const legend = el('ul', { class: 'band-legend', 'data-testid': 'compare-band-legend' },
+    shown.map((r) => el('li', {}, el('span', { class: 'swatch', style: `background:${r.color}` }), r.short)),
+    el('li', { class: 'muted' }, 'line: the estimate ½(y_l + y_r); shaded: its interval [y_l, y_r]'));
+  const widthsLine = el('p', { class: 'band-widths', 'data-testid': 'compare-band-widths' });
   const section = el('section', { class: 'compare-bands', 'data-testid': 'compare-bands', 'data-runs': shown.map((r) => r.id).join(',') },
     el('h3', {}, 'type-reduced intervals [y_l, y_r] (shaded) around the estimate'),
     el('div', { class: 'actions' }, el('label', {}, 'axis ', axisSel), ' ', el('label', {}, 'estimate ', whichSel)),
-    div, note);
+    legend, div, widthsLine, note);
   container.append(section);
 
   const data = () => {
@@ -80,7 +86,7 @@ export function bandSection(container, o) {
       { label: 't [s]', labelSize: 16, size: 30, font: o.font, labelFont: o.font, values: tickValues },
       { label: yLabel(), labelSize: 18, labelFont: o.font, font: o.font, size: fitAxisSize, values: tickValues },
     ],
-    series, bands, plugins: o.plugins,
+    series, bands, plugins: o.plugins, legend: { show: false },
   }, data(), div);
   // What is drawn, for tests and screen readers: each run's widest band on the grid.
   const describe = (d) => {
@@ -91,6 +97,17 @@ export function bandSection(container, o) {
       return w;
     });
     div.dataset.widths = JSON.stringify(widths);
+    // The interval's mean width over the flight, per run: what the footprint changes, in numbers.
+    const means = shown.map((r, k) => {
+      let sum = 0, n = 0;
+      const lo = d[3 * k + 2], hi = d[3 * k + 3];
+      for (let i = 0; i < lo.length; i++) if (lo[i] != null && hi[i] != null) { sum += Math.abs(hi[i] - lo[i]); n++; }
+      return n ? sum / n : null;
+    });
+    widthsLine.dataset.means = JSON.stringify(means);
+    const unit = kUnits[whichSel.value][axisSel.value];
+    widthsLine.textContent = `${title().replace(' and its interval', '')}: mean interval width ${shown.map((r, k) =>
+      `${r.short} ${means[k] === 0 ? '0 (a line)' : `${fmt(means[k], 3)} ${unit}`}`).join(' · ')}; widest ${shown.map((r, k) => fmt(widths[k], 3)).join(', ')} ${unit}`;
     div.setAttribute('aria-label', `${title()}: widest interval ${shown.map((r, k) => `${r.short} ${fmt(widths[k], 3)}`).join(', ')}`);
   };
   describe(u.data);

@@ -7,11 +7,13 @@
 import uPlot from 'uplot';
 import { api } from '../core/api.js';
 import { fitAxisSize, rangeAtLeast, tickValues } from '../core/axes.js';
-import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, metricShownUnit, shortId } from '../core/format.js';
+import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, shortId } from '../core/format.js';
 import { Trace, wrapAngle } from '../core/telemetry.js';
 import { eventsTable, kPhysicalKinds, kindName } from '../runs/events.js';
 import { ownOrInner, runLabel } from '../runs/list.js';
 import { bandSection } from './bands.js';
+import { fieldInfo, fieldLabel, fieldUnit, labelsReady, metricLabel, metricMeaning, metricUnitShown } from '../runs/labels.js';
+import { numbersSummary } from './summary.js';
 
 const kRunColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
 const kGrid = 1500;       // points of the common time grid
@@ -176,7 +178,7 @@ export class Compare {
     this.view.replaceChildren(el('h2', {}, `comparing ${ids.length} runs…`));
     let cmp, runs;
     try {
-      [cmp, runs] = await Promise.all([api.compare(ids), Promise.all(ids.map(async (id, i) => {
+      [cmp, runs] = await Promise.all([api.compare(ids).then(async (c) => { await labelsReady; return c; }), Promise.all(ids.map(async (id, i) => {
         const run = await api.run(id);
         const every = Math.max(1, Math.ceil((run.telemetry_rows ?? 0) / kMaxRows));
         const tel = await api.telemetry(id, { every });
@@ -207,11 +209,15 @@ export class Compare {
       head,
       this.#legend(runs),
       this.#warnings(runs),
+      numbersSummary(cmp, runs),
       el('div', { class: 'actions' }, el('label', {}, 'thrust plotted ', thrustSel)),
       plots,
       el('div', { class: 'compare-lower' },
         el('section', { class: 'compare-diff' }, el('h3', {}, 'what differs'), this.#configDiff(runs), this.#events(runs)),
-        el('section', { class: 'compare-metrics' }, el('h3', {}, 'metrics'), el('div', { class: 'scroll-x' }, this.#table(cmp, runs)))));
+        el('section', { class: 'compare-metrics' }, el('h3', {}, 'metrics'),
+          el('p', { class: 'hint compare-best-legend', 'data-testid': 'compare-best-legend' },
+            el('span', { class: 'best-sample' }, 'bold green'), ': the best of these runs (the smallest value, for the metrics where less is better)'),
+          el('div', { class: 'scroll-x' }, this.#table(cmp, runs)))));
     this.view.dataset.runs = ids.join(',');
     this.view.removeAttribute('aria-busy');
     this.#plots(plots, runs, thrustSel);
@@ -250,7 +256,7 @@ export class Compare {
       .map((d) => d.path)
       .filter((p) => /^\/(plant|reference|initial_state|sensors|duration|dt_plant|dt_control|seed)(\/|$)/.test(p));
     if (other.length) {
-      lines.push(`Their setups differ too: ${other.slice(0, 4).join(', ')}${other.length > 4 ? ` and ${other.length - 4} more` : ''} (see "what differs").`);
+      lines.push(`Their setups differ too: ${other.slice(0, 4).map(fieldLabel).join(', ')}${other.length > 4 ? ` and ${other.length - 4} more` : ''} (see "what differs").`);
     }
     if (!lines.length) return el('p', { class: 'compare-same hint', 'data-testid': 'compare-warning', 'data-level': 'ok' },
       'Same events and disturbance settings in every run.');
@@ -336,8 +342,8 @@ export class Compare {
       const min = Math.min(...finite);
       const marked = kLowerBetter.test(k) && ids.length > 1 && min < Infinity && new Set(finite).size > 1;
       return el('tr', { 'data-metric': k, class: first ? 'family' : null },
-        el('th', { scope: 'row' }, k),
-        el('td', { class: 'unit' }, metricShownUnit(k) || ''),
+        el('th', { scope: 'row', title: `${k}${metricMeaning(k) ? `: ${metricMeaning(k)}` : ''}` }, metricLabel(k)),
+        el('td', { class: 'unit' }, metricUnitShown(k) || ''),
         vals.map((v, i) => {
           const best = marked && finite[i] === min;
           return el('td', { class: `num${best ? ' best' : ''}`, 'data-value': v === null || v === undefined ? '' : String(v),
@@ -362,7 +368,8 @@ export class Compare {
       el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, 'field'),
         runs.map((r) => el('th', { scope: 'col', 'data-col-run': r.id, style: `--run:${r.color}` }, r.short)))),
       el('tbody', {}, diff.map((d) => el('tr', { 'data-path': d.path },
-        el('th', { scope: 'row', class: 'mono' }, d.path),
+        el('th', { scope: 'row', title: `${d.path}${fieldInfo(d.path)?.meaning ? `: ${fieldInfo(d.path).meaning}` : ''}` },
+          fieldLabel(d.path), fieldUnit(d.path) ? el('span', { class: 'unit' }, ` [${fieldUnit(d.path)}]`) : null),
         d.values.map((v) => el('td', { class: v === undefined ? 'absent' : null }, showValue(v))))))));
   }
 

@@ -98,7 +98,7 @@ export class BandCharts {
       c.line.dataset.value = str(x.value);
       c.line.dataset.t = str(snap.t);
       const sym = c.w === 'F' ? 'F̂' : 'ĝ';
-      c.line.textContent = `${sym} = ${short(x.value, 6)} ∈ [y_l, y_r] = [${short(x.yl, 6)}, ${short(x.yr, 6)}] · switch points k_l = ${x.kl ?? '–'}, k_r = ${x.kr ?? '–'} of 49`;
+      c.line.textContent = `${sym} = ${short(x.value, 6)} ∈ [y_l, y_r] = [${short(x.yl, 6)}, ${short(x.yr, 6)}] · switch points k_l = ${x.kl ?? '–'}, k_r = ${x.kr ?? '–'} of the 49 rules`;
     }
   }
 

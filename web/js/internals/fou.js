@@ -4,6 +4,11 @@
 // else as the run's config says, then opens the compare view on the four (their tracking errors,
 // thrusts and metrics overlaid).
 import { api, kFinished } from '../core/api.js';
+import { fmt, fmtMetric } from '../core/format.js';
+import { spread } from '../compare/summary.js';
+import { metricLabel } from '../runs/labels.js';
+
+const kSummaryMetrics = ['rmse/x', 'rmse/y', 'rmse/z', 'rmse/psi'];
 
 export const kFootprintVariants = [
   { label: 'IT2 scaled', patch: { type: 'it2_adaptive', fou: 'scaled' } },
@@ -44,9 +49,33 @@ export class FootprintCompare {
     this.state.className = 'in-fou-state';
     this.state.setAttribute('role', 'status');
     this.state.setAttribute('data-testid', 'internals-fou-state');
-    this.root.append(this.btn, this.state);
+    // What the four runs' numbers say, once they have flown: each footprint's RMSE per axis and
+    // how far apart they are (their curves in the comparison often lie on one another).
+    this.summary = document.createElement('ul');
+    this.summary.className = 'in-fou-summary';
+    this.summary.setAttribute('data-testid', 'internals-fou-summary');
+    this.summary.hidden = true;
+    this.root.append(this.btn, this.state, this.summary);
     parent.append(this.root);
     this.busy = false;
+  }
+
+  async #summarise(ids) {
+    const cmp = await api.compare(ids);
+    const lines = [];
+    for (const k of kSummaryMetrics) {
+      const v = (cmp.ids ?? ids).map((id) => cmp.metrics?.[k]?.[(cmp.ids ?? ids).indexOf(id)]);
+      const s = spread(v);
+      if (!s) continue;
+      const li = document.createElement('li');
+      li.dataset.metric = k;
+      li.dataset.apart = String(s.apart);
+      li.textContent = `${metricLabel(k)}: ${kFootprintVariants.map((fv, i) => `${fv.label} ${fmtMetric(k, v[i])}`).join(' · ')} ` +
+        `(${s.apart < 0.005 ? 'the same to 0.5 %' : `${fmt(100 * s.apart, 2)} % apart`})`;
+      lines.push(li);
+    }
+    this.summary.replaceChildren(...lines);
+    this.summary.hidden = !lines.length;
   }
 
   setEnabled(on) { this.btn.disabled = !on || this.busy; }
@@ -74,6 +103,7 @@ export class FootprintCompare {
         await new Promise((r) => setTimeout(r, 500));
       }
       this.state.textContent = 'done: comparing the four';
+      await this.#summarise(ids);
       this.on.compare(ids);
     } catch (e) {
       this.state.textContent = `cannot: ${e.message}`;

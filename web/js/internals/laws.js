@@ -3,7 +3,8 @@
 // laws (32)–(35) and their projection), typeset once with KaTeX (vendored: web/vendor/katex),
 // each with the step's numbers beside it. The numbers are the snapshot's; the factors of the laws
 // (γ s, the largest component of ξ) are computed here from it (ξ from the firing intervals at the
-// switch points, math.js basisAt), and y_l, y_r recomputed from ξ are shown as a check.
+// switch points, math.js basisAt); y_l, y_r recomputed from ξ are a check kept in the cell's
+// data-check (and its title), not in the text a student reads.
 import katex from 'katex';
 import { basisAt, short } from './math.js';
 import { kSetNames } from './sets.js';
@@ -70,6 +71,15 @@ export class LawsView {
     if (td && td.textContent !== text) td.textContent = text;
   }
 
+  #check(id, b) {
+    const td = this.rows.get(id);
+    if (!td) return;
+    const text = `${b.yl},${b.yr}`;
+    if (td.dataset.check === text) return;
+    td.dataset.check = text;
+    td.title = `recomputed from ξ at the switch points: y_l ${n(b.yl)}, y_r ${n(b.yr)}`;
+  }
+
   // Typeset on first use (a page that never opens the panel spends nothing on it).
   #typeset() {
     if (this.typeset) return;
@@ -108,8 +118,10 @@ export class LawsView {
     this.#put('s', `= ${n(ed)} + ${n(c)} × ${n(e)} = ${n(s)}`);
     const bF = basisAt(snap.firing, snap.theta_F.left, snap.theta_F.right, F.kl, F.kr);
     const bg = basisAt(snap.firing, snap.theta_g.left, snap.theta_g.right, g.kl, g.kr);
-    this.#put('F', `= ½(${n(F.yl)} + ${n(F.yr)}) = ${n(F.value, 6)}   [ξ check: y_l ${n(bF.yl)}, y_r ${n(bF.yr)}]`);
-    this.#put('g', `= ½(${n(g.yl)} + ${n(g.yr)}) = ${n(g.value, 6)}   [ξ check: y_l ${n(bg.yl)}, y_r ${n(bg.yr)}]`);
+    this.#put('F', `= ½(${n(F.yl)} + ${n(F.yr)}) = ${n(F.value, 6)}`);
+    this.#put('g', `= ½(${n(g.yl)} + ${n(g.yr)}) = ${n(g.value, 6)}`);
+    this.#check('F', bF);
+    this.#check('g', bg);
     this.#put('u', `c ė = ${n(c * ed)}, F̂ = ${n(F.value)}, η T1FLC = ${n(h.term)}, ĝ = ${n(g.value)} → u = ${n(u, 6)}`);
     this.#put('hit', `s/β = ${n(s)}/${n(h.beta)} → T1FLC = ${n(h.t1flc)}; × η = ${n(h.eta)} → ${n(h.term)}`);
     const law = (id, gamma, xi, extra = 1, what = '') => {

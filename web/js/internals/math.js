@@ -109,6 +109,9 @@ export function short(v, digits = 4) {
   if (!Number.isFinite(v)) return v > 0 ? '∞' : '−∞';
   if (v === 0) return '0';
   const a = Math.abs(v);
-  const s = a >= 1e-3 && a < 1e5 ? Number(v.toPrecision(digits)).toString() : v.toExponential(digits - 1);
-  return s.replace('-', '\u2212');
+  if (a >= 1e-3 && a < 1e5) return Number(v.toPrecision(digits)).toString().replace('-', '\u2212');
+  // Outside that range as people write it, 1.5×10⁻⁵, not 1.5e-5.
+  const [m, e] = v.toExponential(digits - 1).split('e');
+  const sup = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+  return `${Number(m)}×10${[...e].map((c) => sup[c]).join('')}`.replace('-', '\u2212');
 }

@@ -26,6 +26,33 @@ const el = (tag, cls, attrs = {}) => {
   return e;
 };
 
+// One line for each word of the panel a student meets first.
+const kExplain = [
+  ['NB … PB', 'the seven fuzzy sets of each input: negative big, negative medium, negative small, zero, positive small, medium, big. ' +
+    'Each is a band (type-2): an upper and a lower membership, μ̄ and μ̲.'],
+  ['rule grid', '7 × 7 rules, one per pair of sets of the two inputs; a cell is how strongly its rule fires now.'],
+  ['type reduction', 'the 49 rules\' firing intervals give the estimate as an interval [y_l, y_r]; the controller uses its middle ½(y_l + y_r).'],
+  ['switch points k_l, k_r of 49', 'where, in the rules sorted by their consequent θ, the left (right) end y_l (y_r) switches from upper to lower firing.'],
+  ['θ', 'the consequents the adaptive laws (32)–(35) learn, one per rule: F̂ is what the controller thinks drives the axis, ĝ how strongly its input acts.'],
+];
+
+function explainer() {
+  const d = el('details', 'in-explain', { 'data-testid': 'internals-explain' });
+  d.open = true;
+  const sum = el('summary');
+  sum.textContent = 'how to read this panel';
+  const dl = el('dl');
+  for (const [term, text] of kExplain) {
+    const dt = el('dt');
+    dt.textContent = term;
+    const dd = el('dd');
+    dd.textContent = text;
+    dl.append(dt, dd);
+  }
+  d.append(sum, dl);
+  return d;
+}
+
 export class InternalsPanel {
   /**
    * @param {HTMLElement} panel  the section.panel[data-panel=internals] (its .pbody is filled)
@@ -77,9 +104,10 @@ export class InternalsPanel {
     this.bands = new BandCharts(bands);
     const laws = el('section', 'in-lawsec', { 'aria-label': 'the adaptive laws with this step\'s numbers' });
     this.laws = new LawsView(laws);
-    this.fuzzyParts = [sets, rules, theta, bands];
+    this.explain = explainer();
+    this.fuzzyParts = [sets, rules, theta, bands, this.explain];
     this.content = el('div', 'in-content');
-    this.content.append(sets, rules, theta, bands, laws);
+    this.content.append(this.explain, sets, rules, theta, bands, laws);
     this.empty = el('p', 'hint in-empty');
     this.empty.textContent = 'Open a run: live, its controller\'s insides stream here; in a replay, they follow the playhead.';
     this.body.replaceChildren(bar, this.empty, this.content);

@@ -7,6 +7,7 @@
 // drawn can be checked against the API; each chart also has a text alternative.
 import { el, fmt, fmtInt, fmtMetric, kMinus, metricShownUnit, metricUnit } from '../core/format.js';
 import { paramTitle, paramUnit } from './form.js';
+import { metricTitle } from '../runs/labels.js';
 
 export const kControllerColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
 export const controllerColor = (i) => kControllerColors[i % kControllerColors.length];
@@ -19,11 +20,8 @@ function svg(tag, attrs = {}, ...children) {
   return e;
 }
 
-/** "rmse/z [m]", "saturation_fraction [%]", "steps". */
-export function metricTitle(m) {
-  const u = metricShownUnit(m);
-  return u && u !== '×' ? `${m} [${u}]` : m;
-}
+/** "RMSE z [m]", "saturation [%]", "control steps": from the server's label table. */
+export { metricTitle };
 
 /** A metric's value as an axis tick: no unit (the axis title has it), fractions as %. */
 function tickText(m, v) {
@@ -224,7 +222,7 @@ export function scatter(host, legendHost, cases, controllers, m, param, on = {})
   }
   root.append(gx);
   const u = param === 'case' ? '' : paramUnit(param);
-  root.append(svg('text', { x: (ml + W - mr) / 2, y: H - 4, 'text-anchor': 'middle', class: 'axis-title' }, param === 'case' ? 'case' : u && u !== '×' ? `${param} [${u}]` : param));
+  root.append(svg('text', { x: (ml + W - mr) / 2, y: H - 4, 'text-anchor': 'middle', class: 'axis-title' }, param === 'case' ? 'case' : paramTitle(param)));
   root.append(svg('text', { x: 12, y: (H - mb + mt) / 2, class: 'axis-title', transform: `rotate(-90 12 ${(H - mb + mt) / 2})`, 'text-anchor': 'middle' }, metricTitle(m)));
   const groups = controllers.map((c, i) => svg('g', { class: 'pts', 'data-controller': c, style: `--c: ${controllerColor(i)}` }));
   const titled = pts.length <= 3000;

@@ -7,6 +7,7 @@
 import { ApiError } from '../core/api.js';
 import { el } from '../core/format.js';
 import { sweepApi } from './api.js';
+import { fieldLabel, fieldUnit } from '../runs/labels.js';
 
 /** Fields commonly varied: pointer, label, unit, a default range. */
 export const kCommonFields = [
@@ -26,12 +27,13 @@ export const kCommonFields = [
 ];
 const kFieldInfo = new Map(kCommonFields.map(([p, label, unit, range]) => [p, { label, unit, range }]));
 
-/** The unit of a varied field, when known ("kg" for /plant/mass). */
-export function paramUnit(pointer) { return kFieldInfo.get(pointer)?.unit ?? ''; }
-/** "/plant/mass [kg]". */
+/** The unit of a varied field: the server's label table's ("kg" for /plant/mass), else the list's. */
+export function paramUnit(pointer) { return fieldUnit(pointer) || (kFieldInfo.get(pointer)?.unit ?? ''); }
+/** "mass [kg]", "wind scale [×]": the field's label from the server's table (its pointer when unknown). */
 export function paramTitle(pointer) {
+  const label = fieldLabel(pointer) !== pointer ? fieldLabel(pointer) : kFieldInfo.get(pointer)?.label ?? pointer;
   const u = paramUnit(pointer);
-  return u && u !== '×' ? `${pointer} [${u}]` : pointer;
+  return u ? `${label} [${u}]` : label;
 }
 
 const kKinds = [
@@ -110,7 +112,7 @@ export class SweepForm {
       this.ctlSet,
       el('fieldset', { class: 'sw-vary' }, el('legend', {}, 'fields to vary (JSON Pointers into the run config)'),
         this.rows, this.addBtn, this.datalist,
-        el('div', { class: 'row2' }, field('random draws n', this.n), field('random seed', this.seed))),
+        this.randomRow = el('div', { class: 'row2', 'data-testid': 'sweep-random' }, field('random draws n', this.n), field('random seed', this.seed))),
       el('div', { class: 'row2' }, field('success: max |error| of x, y, z after 5 s', this.success, 'm'), field('telemetry kept', this.telemetry)),
       el('div', { class: 'field' }, el('label', { for: this.spec.id }, 'spec JSON'), this.spec),
       el('div', { class: 'sw-note' }, this.note, this.rebuild),
@@ -253,6 +255,8 @@ export class SweepForm {
 
   #sync() {
     const spec = this.build();
+    // n and seed are the random draws': with only grid values (or nothing) varied they mean nothing.
+    this.randomRow.hidden = !spec.random;
     this.spec.value = JSON.stringify(spec, null, 2);
     this.#markEdited(false);
     const g = Object.values(spec.grid ?? {}).reduce((a, l) => a * (Array.isArray(l) ? l.length : 1), 1);

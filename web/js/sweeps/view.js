@@ -10,7 +10,8 @@
 import { api } from '../core/api.js';
 import { el, fmt, fmtInt, fmtIso, fmtTime, shortId } from '../core/format.js';
 import { boxPlot, metricTitle, pairedTable, scatter, successRates, successRule } from './charts.js';
-import { SweepForm } from './form.js';
+import { SweepForm, paramTitle } from './form.js';
+import { labelsReady } from '../runs/labels.js';
 import { CaseTable } from './table.js';
 import { allCases, kSweepFinished, sweepApi } from './api.js';
 
@@ -70,7 +71,7 @@ export class Sweeps {
 
   /** Fills the builder's choices (the same lists the launch form uses). */
   async load() {
-    const [s, c] = await Promise.all([api.scenarios(), api.controllers()]);
+    const [s, c] = await Promise.all([api.scenarios(), api.controllers(), labelsReady]);
     this.form.load(s.scenarios ?? [], c.controllers ?? []);
   }
 
@@ -360,7 +361,7 @@ export class Sweeps {
     this.metricSel.value = this.metric ?? '';
     this.scatterMetricSel.replaceChildren(...metrics.map(opt));
     this.scatterMetricSel.value = this.scatterMetric ?? '';
-    this.paramSel.replaceChildren(...params.map((p) => new Option(p === 'case' ? 'case number' : p, p)));
+    this.paramSel.replaceChildren(...params.map((p) => new Option(p === 'case' ? 'case number' : paramTitle(p), p)));
     this.paramSel.value = this.param;
     const done = kSweepFinished.has(d.status);
     // What the results show, for tests and for scripts reading the page.
