@@ -133,7 +133,7 @@ set(octosim_test_costs web.classroom_test 90 web.class_test 90 api.class_test 12
     api.openapi_contract_test 5 api.kill_download_test 4 api.sweeps_test 40 web.sweeps_test 16 node.mcap_test 15
     node.foxglove_ws_test 26 web.internals_test 60 web.estimation_test 12 conformance.rows_test 40
     conformance.events_metrics_test 38 conformance.live_commands_test 10 conformance.errors_test 5
-    conformance.sweeps_test 5 node.classroom_bench_test 12)
+    conformance.sweeps_test 5 node.classroom_bench_test 12 web.labels_test 22 web.insides_test 16 api.labels_test 4)
 while(octosim_test_costs)
   list(POP_FRONT octosim_test_costs name cost)
   if(TEST ${name})

@@ -8,7 +8,7 @@
 // list's actions unclipped at 1280; it hides the single-run Launch panel, and the random draws'
 // n and seed while only grid values are set.
 //   node labels_test.mjs <octosim> <repo-root>
-import { check, finish, info, loadDashboard, openBrowser, rest, screenshot, startServer, step, until } from './lib.mjs';
+import { check, finish, info, openBrowser, rest, screenshot, startServer, step, until } from './lib.mjs';
 
 const srv = await startServer();
 const api = rest(srv);
@@ -38,9 +38,7 @@ const clipped = (sel) => page.$$eval(sel, (es) => es.map((e) => {
 }).filter((x) => x.out));
 
 await step('finding 4: the run details have fault-detection and estimation cards, as the API has them', async () => {
-  await loadDashboard(page, srv);
-  await page.goto(`${srv.base}/#run=${sf.id}`);
-  await page.reload();
+  await page.goto(`${srv.base}/#run=${sf.id}`);   // the page opens the run of its address
   await until('the fdi cards', () => page.$('#run-details [data-testid="fdi-cards"]'), 10000);
   const f = sfRun.metrics.fdi, e = sfRun.metrics.estimation;
   info('fdi', JSON.stringify(f), 'nees', e.nees_mean, JSON.stringify(e.nees_mean_bounds));
@@ -59,22 +57,33 @@ await step('finding 4: the run details have fault-detection and estimation cards
   const dashRows = await page.$$eval('#run-details [data-testid="metrics"] tr[data-metric]', (t) => t.map((x) => x.dataset.metric)
     .filter((k) => k === 'estimation' || k === 'fdi'));
   check(dashRows.length === 0, `no "estimation – – –" or "fdi – – –" rows (${dashRows})`);
+  await page.locator('#run-details .metric-blocks').screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/labels-details-1280.png` });
 });
 
 await step('finding 12: no metric card clips its unit (RMSE ψ) at 1280 × 720 and 390 × 844', async () => {
-  for (const vp of [{ width: 1280, height: 720 }, { width: 390, height: 844 }]) {
-    await page.setViewportSize(vp);
-    await page.waitForTimeout(300);
-    const bad = await page.$$eval('#run-details .card', (cs) => cs.map((c) => {
-      const r = c.getBoundingClientRect();
-      const v = c.querySelector('.card-value');
-      const parts = [...v.querySelectorAll('span')].map((s) => s.getBoundingClientRect());
-      return { label: c.querySelector('.card-label').textContent, out: v.scrollWidth > v.clientWidth + 1 || parts.some((p) => p.right > r.right - 1 || p.width === 0) };
-    }).filter((x) => x.out).map((x) => x.label));
-    const psi = await page.textContent('#run-details [data-testid="card-rmse-psi"] .card-value');
-    check(bad.length === 0 && /RMSE ψ/.test(await page.textContent('#run-details [data-testid="card-rmse-psi"]')) && /\S+\s+\S+/.test(psi),
-      `${vp.width} × ${vp.height}: every card's value and unit inside its card (RMSE ψ ${psi.trim()}; clipped: ${bad})`);
-    await page.locator('#run-details [data-testid="metric-cards"]').screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/labels-cards-${vp.width}.png` });
+  // Two runs: the sensor_fusion one and a short paper one, whose tiny RMSEs read "5.71×10⁻¹⁹ m".
+  for (const id of [sf.id, cmpIds[0]]) {
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await page.click(`[data-testid="runs"] tr[data-run-id="${id}"]`);
+    await until('its details', () => page.$(`#run-details[data-run="${id}"] .card`), 10000);
+    for (const vp of [{ width: 1280, height: 720 }, { width: 390, height: 844 }]) {
+      await page.setViewportSize(vp);
+      await page.waitForTimeout(300);
+      // A card's value text measured as drawn (a Range over it), against the card's own box.
+      const cards = await page.$$eval('#run-details .card', (cs) => cs.map((c) => {
+        const r = c.getBoundingClientRect();
+        const range = document.createRange();
+        range.selectNodeContents(c.querySelector('.card-value'));
+        const t = range.getBoundingClientRect();
+        return { label: c.querySelector('.card-label').textContent, value: c.querySelector('.card-value').textContent.trim(),
+          out: t.right > r.right - 1 || t.left < r.left || t.width === 0 };
+      }));
+      const bad = cards.filter((x) => x.out).map((x) => `${x.label} ${x.value}`);
+      const psi = cards.find((x) => x.label === 'RMSE ψ');
+      check(bad.length === 0 && !!psi && /\S+\s+\S+/.test(psi.value),
+        `${id === sf.id ? 'sensor_fusion' : 'paper'} at ${vp.width} × ${vp.height}: every card's value and unit inside its card (RMSE ψ ${psi?.value}; spilling: ${bad})`);
+      await page.locator('#run-details .cards').first().screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/labels-cards-${vp.width}.png` });
+    }
   }
   await page.setViewportSize({ width: 1280, height: 720 });
 });

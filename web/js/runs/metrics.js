@@ -1,7 +1,7 @@
 // A run's metrics as the run list and the run details show them: the headline position RMSE, the
 // metric cards (with those of the estimator and of fault detection when the run has them) and the
 // full tables, labelled and united from the server's label table (labels.js).
-import { el, fmt, fmtDeg, fmtMetric, fmtUnit, kAxisNames, kPerAxis, kScalars } from '../core/format.js';
+import { el, fmt, fmtDeg, fmtInt, fmtMetric, fmtUnit, kAxisNames, kPerAxis, kScalars } from '../core/format.js';
 import { metricLabel, metricMeaning, metricUnitShown } from './labels.js';
 
 // Blocks of their own (estimator, fault detection): cards, not per-axis rows.
@@ -58,15 +58,15 @@ export function blockCards(m) {
     const p = e.position_rmse ?? {};
     out.push(el('section', { class: 'block-cards', 'data-testid': 'estimation-cards' }, el('h3', {}, 'estimation'),
       el('div', { class: 'cards' },
-        card(metricLabel('estimation/position_rmse_3d'), fmtUnit(e.position_rmse_3d, 'm'),
+        card('position RMSE', fmtUnit(e.position_rmse_3d, 'm'),
           `x ${fmt(p.x, 3)}, y ${fmt(p.y, 3)}, z ${fmt(p.z, 3)} m`, metricMeaning('estimation/position_rmse_3d'), 'card-est-rmse'),
-        card(metricLabel('estimation/attitude_rmse'), fmtDeg(e.attitude_rmse), fmtUnit(e.attitude_rmse, 'rad'),
+        card('attitude RMSE', fmtDeg(e.attitude_rmse), fmtUnit(e.attitude_rmse, 'rad'),
           metricMeaning('estimation/attitude_rmse'), 'card-est-att'),
         card(metricLabel('estimation/nees_mean'), fmt(e.nees_mean, 3),
           typeof lo === 'number' ? `bounds [${fmt(lo, 3)}, ${fmt(hi, 3)}]: ${inside ? 'consistent' : 'outside'}` : null,
           metricMeaning('estimation/nees_mean_bounds'), 'card-est-nees'),
-        card(metricLabel('estimation/nees_in_bounds'), fmtMetric('estimation/nees_in_bounds', e.nees_in_bounds),
-          `of ${fmt(e.nees_samples)} samples (≈ 95 % if consistent)`, metricMeaning('estimation/nees_in_bounds'), 'card-est-in'))));
+        card('NEES in bounds', typeof e.nees_in_bounds === 'number' ? fmtUnit(100 * e.nees_in_bounds, '%') : '–',
+          `of ${fmtInt(e.nees_samples)} samples (≈ 95 % if consistent)`, metricMeaning('estimation/nees_in_bounds'), 'card-est-in'))));
   }
   const f = m.fdi;
   if (f && typeof f === 'object') {
@@ -77,7 +77,7 @@ export function blockCards(m) {
           metricMeaning('fdi/detected_rotor'), 'card-fdi-rotor'),
         card(metricLabel('fdi/detection_delay'), fmtUnit(f.detection_delay, 's'), 'after the first fault', metricMeaning('fdi/detection_delay'), 'card-fdi-delay'),
         card(metricLabel('fdi/lambda_hat'), fmt(f.lambda_hat, 3), 'effectiveness: 1 healthy, 0 lost', metricMeaning('fdi/lambda_hat'), 'card-fdi-lambda'),
-        card(metricLabel('fdi/false_alarms'), String(f.false_alarms ?? '–'), `of ${f.detections ?? '–'} isolations`, metricMeaning('fdi/false_alarms'), 'card-fdi-false'))));
+        card(metricLabel('fdi/false_alarms'), String(f.false_alarms ?? '–'), `of ${fmtInt(f.detections)} ${f.detections === 1 ? 'isolation' : 'isolations'}`, metricMeaning('fdi/false_alarms'), 'card-fdi-false'))));
   }
   return out;
 }
