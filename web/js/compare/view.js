@@ -369,7 +369,9 @@ export class Compare {
         runs.map((r) => el('th', { scope: 'col', 'data-col-run': r.id, style: `--run:${r.color}` }, r.short)))),
       el('tbody', {}, diff.map((d) => el('tr', { 'data-path': d.path },
         el('th', { scope: 'row', title: `${d.path}${fieldInfo(d.path)?.meaning ? `: ${fieldInfo(d.path).meaning}` : ''}` },
-          fieldLabel(d.path), fieldUnit(d.path) ? el('span', { class: 'unit' }, ` [${fieldUnit(d.path)}]`) : null),
+          fieldLabel(d.path), fieldUnit(d.path) ? el('span', { class: 'unit' }, ` [${fieldUnit(d.path)}]`) : null,
+          // The pointer too, small: what a config file or a sweep names the field by.
+          fieldInfo(d.path) ? el('span', { class: 'ptr mono' }, d.path) : null),
         d.values.map((v) => el('td', { class: v === undefined ? 'absent' : null }, showValue(v))))))));
   }
 
