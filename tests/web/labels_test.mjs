@@ -115,6 +115,11 @@ await step('finding 6: Compare labels metrics and fields from the table, says wh
   check(diff.length > 0 && raw.length === 0, `config fields by their labels (${diff.slice(0, 3).map((d) => `${d.p} → ${d.label}`)})`);
   await page.getByTestId('compare-table').scrollIntoViewIfNeeded();
   await screenshot(page, 'labels-compare-1280.png');
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.waitForTimeout(300);
+  await page.getByTestId('compare-summary').scrollIntoViewIfNeeded();
+  await screenshot(page, 'labels-compare-390.png');
+  await page.setViewportSize({ width: 1280, height: 720 });
 });
 
 await step('finding 6: the Sweeps view labels metrics and parameters; "fly ▶" and the list\'s actions on screen', async () => {
