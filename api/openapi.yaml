@@ -1034,195 +1034,104 @@
         ],
         "type": "object"
       },
-      "Lesson": {
+      "Labels": {
         "additionalProperties": false,
+        "description": "the one label table: every metric a run report can hold and every run-config field, with a human label and its unit (\"1\" a fraction, \"\" a plain number or count)",
         "properties": {
-          "goal": {
-            "type": "string"
-          },
-          "id": {
-            "type": "string"
-          },
-          "knobs": {
+          "fields": {
+            "description": "every leaf run-config field by its JSON Pointer (a list item's index is *)",
             "items": {
               "additionalProperties": false,
-              "description": "a number the student may change before launching",
               "properties": {
                 "label": {
+                  "type": "string"
+                },
+                "meaning": {
                   "type": "string"
                 },
                 "pointer": {
-                  "description": "JSON Pointer into the run's config",
                   "type": "string"
                 },
-                "run": {
+                "unit": {
                   "type": "string"
-                },
-                "value": {
-                  "description": "its value in the complete config",
-                  "type": "number"
                 }
               },
               "required": [
-                "run",
                 "pointer",
                 "label",
-                "value"
+                "unit",
+                "meaning"
               ],
               "type": "object"
             },
-            "maxItems": 8,
             "type": "array"
           },
-          "order": {
-            "type": "number"
-          },
-          "questions": {
+          "metric_families": {
+            "description": "the README's metric list, a row each",
             "items": {
               "additionalProperties": false,
               "properties": {
-                "answer": {
-                  "description": "a template over the runs' metrics and events (lessons/README.md), filled in by the dashboard",
+                "label": {
                   "type": "string"
                 },
-                "question": {
+                "meaning": {
+                  "type": "string"
+                },
+                "name": {
+                  "type": "string"
+                },
+                "units": {
+                  "description": "the units of all its axes, for people",
                   "type": "string"
                 }
               },
               "required": [
-                "question",
-                "answer"
+                "name",
+                "label",
+                "units",
+                "meaning"
               ],
               "type": "object"
             },
-            "maxItems": 3,
-            "minItems": 3,
             "type": "array"
           },
-          "runs": {
+          "metrics": {
+            "description": "one per metric path, as a sweep's metrics name them (rmse/x, estimation/nees_mean_bounds/0)",
             "items": {
               "additionalProperties": false,
               "properties": {
-                "complete": {
-                  "$ref": "#/components/schemas/RunConfig",
-                  "description": "the same, complete: what POST /api/runs flies"
-                },
-                "config": {
-                  "description": "the run as the lesson's file gives it: a scenario and the fields it changes (a RunConfig)",
-                  "type": "object"
-                },
-                "key": {
-                  "description": "the run's name in the answers' templates",
+                "family": {
                   "type": "string"
                 },
                 "label": {
                   "type": "string"
+                },
+                "meaning": {
+                  "type": "string"
+                },
+                "path": {
+                  "type": "string"
+                },
+                "unit": {
+                  "type": "string"
                 }
               },
               "required": [
-                "key",
+                "path",
+                "family",
                 "label",
-                "config",
-                "complete"
+                "unit",
+                "meaning"
               ],
               "type": "object"
             },
-            "maxItems": 8,
-            "minItems": 1,
-            "type": "array"
-          },
-          "title": {
-            "type": "string"
-          },
-          "watch": {
-            "description": "the dashboard panels to watch (their data-panel names)",
-            "items": {
-              "type": "string"
-            },
             "type": "array"
           }
         },
         "required": [
-          "id",
-          "title",
-          "goal",
-          "runs",
-          "knobs",
-          "watch",
-          "questions"
-        ],
-        "type": "object"
-      },
-      "LessonList": {
-        "additionalProperties": false,
-        "properties": {
-          "lessons": {
-            "items": {
-              "$ref": "#/components/schemas/LessonSummary"
-            },
-            "type": "array"
-          },
-          "problems": {
-            "items": {
-              "$ref": "#/components/schemas/LessonProblem"
-            },
-            "type": "array"
-          }
-        },
-        "required": [
-          "lessons",
-          "problems"
-        ],
-        "type": "object"
-      },
-      "LessonProblem": {
-        "additionalProperties": false,
-        "description": "why a lesson file was left out",
-        "properties": {
-          "detail": {
-            "type": "string"
-          },
-          "file": {
-            "description": "its name in the lessons folder",
-            "type": "string"
-          },
-          "pointer": {
-            "description": "the field (JSON Pointer in the file), empty for the whole file",
-            "type": "string"
-          }
-        },
-        "required": [
-          "file",
-          "pointer",
-          "detail"
-        ],
-        "type": "object"
-      },
-      "LessonSummary": {
-        "additionalProperties": false,
-        "properties": {
-          "goal": {
-            "description": "what the student learns, in two sentences",
-            "type": "string"
-          },
-          "id": {
-            "description": "the lesson file's name without .json",
-            "pattern": "^[a-z0-9][a-z0-9_-]{0,63}$",
-            "type": "string"
-          },
-          "order": {
-            "description": "its place in the list (lessons are listed by order, then id)",
-            "type": "number"
-          },
-          "title": {
-            "type": "string"
-          }
-        },
-        "required": [
-          "id",
-          "title",
-          "goal",
-          "order"
+          "metric_families",
+          "metrics",
+          "fields"
         ],
         "type": "object"
       },
@@ -2784,7 +2693,7 @@
               },
               "wind_scale": {
                 "default": 1.0,
-                "description": "multiplies W of every wind model (and the paper torque, which follows (88))",
+                "description": "multiplies W of every wind model (and the paper torque, which follows (88)) [×]",
                 "maximum": 100.0,
                 "minimum": 0.0,
                 "type": "number"
@@ -3893,14 +3802,14 @@
               "properties": {
                 "inertia_scale": {
                   "default": 1.0,
-                  "description": "inertias × nominal",
+                  "description": "inertias × nominal [×]",
                   "exclusiveMinimum": 0.0,
                   "maximum": 100.0,
                   "type": "number"
                 },
                 "mass_scale": {
                   "default": 1.0,
-                  "description": "mass × nominal",
+                  "description": "mass × nominal [×]",
                   "exclusiveMinimum": 0.0,
                   "maximum": 100.0,
                   "type": "number"
@@ -5036,36 +4945,15 @@
         "summary": "liveness, version, workers, queue depth"
       }
     },
-    "/api/lessons": {
+    "/api/labels": {
       "get": {
-        "operationId": "listLessons",
-        "responses": {
-          "200": {
-            "content": {
-              "application/json": {
-                "schema": {
-                  "$ref": "#/components/schemas/LessonList"
-                }
-              }
-            },
-            "description": "the lessons"
-          },
-          "431": {
-            "$ref": "#/components/responses/HeadersTooLarge"
-          }
-        },
-        "security": [],
-        "summary": "the lessons of the server's lessons folder (serve --lessons), and the files left out with why"
-      }
-    },
-    "/api/lessons/{id}": {
-      "get": {
-        "operationId": "getLesson",
+        "description": "The table the dashboard labels metrics and sweep axes with, and the README's metric list is rendered from (`octosim labels` prints the same). It changes only with the server's build: it carries an ETag, and a request whose If-None-Match names it is answered 304.",
+        "operationId": "getLabels",
         "parameters": [
           {
-            "in": "path",
-            "name": "id",
-            "required": true,
+            "description": "the ETag of a copy the client has",
+            "in": "header",
+            "name": "If-None-Match",
             "schema": {
               "type": "string"
             }
@@ -5076,21 +4964,40 @@
             "content": {
               "application/json": {
                 "schema": {
-                  "$ref": "#/components/schemas/Lesson"
+                  "$ref": "#/components/schemas/Labels"
                 }
               }
             },
-            "description": "the lesson"
+            "description": "the labels",
+            "headers": {
+              "Cache-Control": {
+                "schema": {
+                  "const": "no-cache"
+                }
+              },
+              "ETag": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
           },
-          "404": {
-            "$ref": "#/components/responses/Problem"
+          "304": {
+            "description": "the client's copy is current",
+            "headers": {
+              "ETag": {
+                "schema": {
+                  "type": "string"
+                }
+              }
+            }
           },
           "431": {
             "$ref": "#/components/responses/HeadersTooLarge"
           }
         },
         "security": [],
-        "summary": "one lesson: its runs, knobs, panels to watch and questions with their answers' templates"
+        "summary": "every metric and config field with its human label and unit"
       }
     },
     "/api/openapi.json": {
