@@ -1135,6 +1135,198 @@
         ],
         "type": "object"
       },
+      "Lesson": {
+        "additionalProperties": false,
+        "properties": {
+          "goal": {
+            "type": "string"
+          },
+          "id": {
+            "type": "string"
+          },
+          "knobs": {
+            "items": {
+              "additionalProperties": false,
+              "description": "a number the student may change before launching",
+              "properties": {
+                "label": {
+                  "type": "string"
+                },
+                "pointer": {
+                  "description": "JSON Pointer into the run's config",
+                  "type": "string"
+                },
+                "run": {
+                  "type": "string"
+                },
+                "value": {
+                  "description": "its value in the complete config",
+                  "type": "number"
+                }
+              },
+              "required": [
+                "run",
+                "pointer",
+                "label",
+                "value"
+              ],
+              "type": "object"
+            },
+            "maxItems": 8,
+            "type": "array"
+          },
+          "order": {
+            "type": "number"
+          },
+          "questions": {
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "answer": {
+                  "description": "a template over the runs' metrics and events (lessons/README.md), filled in by the dashboard",
+                  "type": "string"
+                },
+                "question": {
+                  "type": "string"
+                }
+              },
+              "required": [
+                "question",
+                "answer"
+              ],
+              "type": "object"
+            },
+            "maxItems": 3,
+            "minItems": 3,
+            "type": "array"
+          },
+          "runs": {
+            "items": {
+              "additionalProperties": false,
+              "properties": {
+                "complete": {
+                  "$ref": "#/components/schemas/RunConfig",
+                  "description": "the same, complete: what POST /api/runs flies"
+                },
+                "config": {
+                  "description": "the run as the lesson's file gives it: a scenario and the fields it changes (a RunConfig)",
+                  "type": "object"
+                },
+                "key": {
+                  "description": "the run's name in the answers' templates",
+                  "type": "string"
+                },
+                "label": {
+                  "type": "string"
+                }
+              },
+              "required": [
+                "key",
+                "label",
+                "config",
+                "complete"
+              ],
+              "type": "object"
+            },
+            "maxItems": 8,
+            "minItems": 1,
+            "type": "array"
+          },
+          "title": {
+            "type": "string"
+          },
+          "watch": {
+            "description": "the dashboard panels to watch (their data-panel names)",
+            "items": {
+              "type": "string"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "id",
+          "title",
+          "goal",
+          "runs",
+          "knobs",
+          "watch",
+          "questions"
+        ],
+        "type": "object"
+      },
+      "LessonList": {
+        "additionalProperties": false,
+        "properties": {
+          "lessons": {
+            "items": {
+              "$ref": "#/components/schemas/LessonSummary"
+            },
+            "type": "array"
+          },
+          "problems": {
+            "items": {
+              "$ref": "#/components/schemas/LessonProblem"
+            },
+            "type": "array"
+          }
+        },
+        "required": [
+          "lessons",
+          "problems"
+        ],
+        "type": "object"
+      },
+      "LessonProblem": {
+        "additionalProperties": false,
+        "description": "why a lesson file was left out",
+        "properties": {
+          "detail": {
+            "type": "string"
+          },
+          "file": {
+            "description": "its name in the lessons folder",
+            "type": "string"
+          },
+          "pointer": {
+            "description": "the field (JSON Pointer in the file), empty for the whole file",
+            "type": "string"
+          }
+        },
+        "required": [
+          "file",
+          "pointer",
+          "detail"
+        ],
+        "type": "object"
+      },
+      "LessonSummary": {
+        "additionalProperties": false,
+        "properties": {
+          "goal": {
+            "description": "what the student learns, in two sentences",
+            "type": "string"
+          },
+          "id": {
+            "description": "the lesson file's name without .json",
+            "pattern": "^[a-z0-9][a-z0-9_-]{0,63}$",
+            "type": "string"
+          },
+          "order": {
+            "description": "its place in the list (lessons are listed by order, then id)",
+            "type": "number"
+          },
+          "title": {
+            "type": "string"
+          }
+        },
+        "required": [
+          "id",
+          "title",
+          "goal",
+          "order"
+        ],
+        "type": "object"
+      },
       "Links": {
         "additionalProperties": false,
         "properties": {
@@ -4998,6 +5190,63 @@
         },
         "security": [],
         "summary": "every metric and config field with its human label and unit"
+      }
+    },
+    "/api/lessons": {
+      "get": {
+        "operationId": "listLessons",
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/LessonList"
+                }
+              }
+            },
+            "description": "the lessons"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "the lessons of the server's lessons folder (serve --lessons), and the files left out with why"
+      }
+    },
+    "/api/lessons/{id}": {
+      "get": {
+        "operationId": "getLesson",
+        "parameters": [
+          {
+            "in": "path",
+            "name": "id",
+            "required": true,
+            "schema": {
+              "type": "string"
+            }
+          }
+        ],
+        "responses": {
+          "200": {
+            "content": {
+              "application/json": {
+                "schema": {
+                  "$ref": "#/components/schemas/Lesson"
+                }
+              }
+            },
+            "description": "the lesson"
+          },
+          "404": {
+            "$ref": "#/components/responses/Problem"
+          },
+          "431": {
+            "$ref": "#/components/responses/HeadersTooLarge"
+          }
+        },
+        "security": [],
+        "summary": "one lesson: its runs, knobs, panels to watch and questions with their answers' templates"
       }
     },
     "/api/openapi.json": {
