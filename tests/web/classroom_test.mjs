@@ -182,7 +182,7 @@ await step('presentation at 1280 × 720: the 3D view, two plots and the thrust b
   check(boxes.pressed === 'true' && boxes.side === 'none', 'presentation is on and the sidebar hidden');
   check(inside(boxes.view), `the 3D view is inside the viewport (${JSON.stringify(boxes.view)})`);
   check(inside(boxes.thrusts), `the thrust bars are inside the viewport (${JSON.stringify(boxes.thrusts)})`);
-  check(boxes.plots.length === 2 && boxes.plots.every(inside), `two plots, both inside the viewport (${JSON.stringify(boxes.plots)})`);
+  check(boxes.plots.length === 3 && boxes.plots.every(inside), `three plots (position, tracking error, attitude), all inside the viewport (${JSON.stringify(boxes.plots)})`);
   await page.getByTestId('scrubber').fill('30');
   await page.evaluate(() => window.scrollTo(0, 0));
   await sleep(700);
