@@ -135,7 +135,7 @@ set(octosim_test_costs web.classroom_test 90 web.class_test 90 api.class_test 12
     conformance.events_metrics_test 38 conformance.live_commands_test 10 conformance.errors_test 5
     conformance.sweeps_test 5 node.classroom_bench_test 12 web.lessons_test 60 api.lessons_test 3
     web.plots_test 35 web.a11y_test 50 web.presentation_test 30 web.backrow_test 40
-    web.labels_test 22 web.insides_test 16 api.labels_test 4)
+    web.labels_test 22 web.insides_test 16 api.labels_test 4 web.degrees_test 20)
 while(octosim_test_costs)
   list(POP_FRONT octosim_test_costs name cost)
   if(TEST ${name})

@@ -115,6 +115,7 @@ async function choose(page, id) {
 const { lessons: list } = await get('/api/lessons');
 const lessons = [];
 for (const l of list) lessons.push(await get(`/api/lessons/${l.id}`));
+const fieldUnits = new Map((await get('/api/labels')).fields.map((f) => [f.pointer, f.unit]));
 const b = await openBrowser(srv, { viewport: { width: 1280, height: 720 }, webgl: false });
 const { page } = b;
 const first = {};
@@ -164,20 +165,24 @@ for (const lesson of lessons) {
     await choose(page, lesson.id);
     const knob = page.getByTestId('lesson-knob').first();
     const k = lesson.knobs[0];
-    check(Number(await knob.inputValue()) === k.value, `${lesson.id}: the knob shows what the last runs flew (${await knob.inputValue()})`);
-    const value = k.value === 0 ? 0.5 : Number((k.value * 1.5).toPrecision(6));
-    await knob.fill(String(value));
+    // An angle's knob (rad in the label table) is shown and entered in degrees; the run gets radians.
+    const f = /^rad/.test(fieldUnits.get(k.pointer) ?? '') ? 180 / Math.PI : 1;
+    const near = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
+    check(near(Number(await knob.inputValue()), k.value * f), `${lesson.id}: the knob shows what the last runs flew (${await knob.inputValue()}, ${k.value} × ${f})`);
+    const shown = k.value === 0 ? 0.5 : Number((k.value * f * 1.5).toPrecision(6));
+    const value = shown / f;
+    await knob.fill(String(shown));
     const ids = await launchAndWait(page, lesson);
     const changed = await get(`/api/runs/${ids[lesson.runs.findIndex((r) => r.key === k.run)]}`);
     const at = k.pointer.split('/').slice(1).reduce((v, s) => v[s], changed.config);
-    check(at === value, `${lesson.id}: the ${k.run} run flew ${k.pointer} = ${at} (was ${k.value})`);
+    check(near(at, value), `${lesson.id}: the ${k.run} run flew ${k.pointer} = ${at} (was ${k.value}; ${shown} entered)`);
     check(ids.every((id) => !Object.values(first[lesson.id].runs).some((r) => r.id === id)), `${lesson.id}: the answers read the new runs`);
     const again = await checkAnswers(page, lesson, `${lesson.id} after ${k.pointer} = ${value}`);
     const moved = again.texts.filter((t, i) => t !== first[lesson.id].texts[i]).length;
     check(moved > 0, `${lesson.id}: ${moved} of the values shown changed with the knob`);
     await choose(page, lessons.find((l) => l.id !== lesson.id).id);
     await choose(page, lesson.id);
-    check(Number(await knob.inputValue()) === value, `${lesson.id}: chosen again, the knob shows what its runs flew (${await knob.inputValue()})`);
+    check(near(Number(await knob.inputValue()), shown), `${lesson.id}: chosen again, the knob shows what its runs flew (${await knob.inputValue()})`);
   });
 }
 

@@ -6,13 +6,17 @@
 // and left out.
 import uPlot from 'uplot';
 import { fitAxisSize, rangeAtLeast, tickValues } from '../core/axes.js';
-import { el, fmt } from '../core/format.js';
+import { el, fmt, kDegPerRad } from '../core/format.js';
 
 export const kBandAxes = [['x', 'x'], ['y', 'y'], ['z', 'z'], ['phi', 'φ'], ['theta', 'θ'], ['psi', 'ψ']];
+// The angles' F̂ in degrees (the API's rad/s² × 180/π), as on the Live plot; ĝ's in the metrics' units.
 const kUnits = {
-  F: { x: 'm/s²', y: 'm/s²', z: 'm/s²', phi: 'rad/s²', theta: 'rad/s²', psi: 'rad/s²' },
+  F: { x: 'm/s²', y: 'm/s²', z: 'm/s²', phi: '°/s²', theta: '°/s²', psi: '°/s²' },
   g: { x: 'm/s²', y: 'm/s²', z: '1/kg', phi: '1/(kg m²)', theta: '1/(kg m²)', psi: '1/(kg m²)' },
 };
+const kAngle = new Set(['phi', 'theta', 'psi']);
+/** The factor from the API's value to the one shown. */
+export const bandScale = (which, axis) => (which === 'F' && kAngle.has(axis) ? kDegPerRad : 1);
 
 /** The columns of one estimate: crisp value and the two ends. */
 export function bandColumns(which, axis) {
@@ -59,8 +63,12 @@ export function bandSection(container, o) {
     const out = [o.grid];
     for (const r of shown) {
       const c = bandColumns(whichSel.value, axisSel.value);
+      const k = bandScale(whichSel.value, axisSel.value);
       const t = r.tr.column('t');
-      for (const name of [c.value, c.yl, c.yr]) out.push(o.resample(t, r.tr.column(name), o.grid));
+      for (const name of [c.value, c.yl, c.yr]) {
+        const v = o.resample(t, r.tr.column(name), o.grid);
+        out.push(k === 1 ? v : v.map((x) => (x == null ? x : k * x)));
+      }
     }
     return out;
   };

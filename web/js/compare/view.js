@@ -7,12 +7,12 @@
 import uPlot from 'uplot';
 import { api } from '../core/api.js';
 import { fitAxisSize, rangeAtLeast, tickValues } from '../core/axes.js';
-import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kMetricAxes, kMinus, kPerAxis, kScalars, shortId } from '../core/format.js';
+import { el, fmt, fmtIso, fmtMetric, fmtTime, fmtUnit, kDegPerRad, kMetricAxes, kMinus, kPerAxis, kScalars, shortId } from '../core/format.js';
 import { Trace, wrapAngle } from '../core/telemetry.js';
 import { eventsTable, kPhysicalKinds, kindName } from '../runs/events.js';
 import { ownOrInner, runLabel } from '../runs/list.js';
 import { bandSection } from './bands.js';
-import { fieldInfo, fieldLabel, fieldUnit, labelsReady, metricLabel, metricMeaning, metricUnitShown } from '../runs/labels.js';
+import { fieldInfo, fieldLabel, fieldShownValue, fieldUnitShown, labelsReady, metricLabel, metricMeaning, metricUnitShown } from '../runs/labels.js';
 import { numbersSummary } from './summary.js';
 
 const kRunColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
@@ -109,6 +109,11 @@ export function configDiff(configs) {
     .filter((d) => new Set(d.values.map((v) => (v === undefined ? '\u0000absent' : JSON.stringify(v)))).size > 1);
 }
 
+// A field's value in its shown unit (an angle in degrees, 6 digits: 0.5236 rad reads 30, not 29.999999999999996).
+const shownField = (path, v, config) => {
+  if (Array.isArray(v)) return v.every((x) => typeof x !== 'number') ? v : `[${v.map((x, i) => showValue(shownField(`${path}/${i}`, x, config))).join(', ')}]`;
+  return typeof v === 'number' && fieldShownValue(path, v, config) !== v ? fmt(fieldShownValue(path, v, config), 6, { trim: true }) : v;
+};
 const showValue = (v) => (v === undefined ? '—' : typeof v === 'string' ? v : JSON.stringify(v).replace(/,/g, ', '));
 
 /** "2 gusts (at 3.08 s and 5.13 s), a rotor fault at 5.17 s" or "none", from a run's events. */
@@ -271,7 +276,8 @@ export class Compare {
     const err = (a) => (tr) => {
       const m = tr.column(a), d = tr.column(`${a}_d`);
       const out = new Float64Array(tr.length);
-      for (let i = 0; i < tr.length; i++) out[i] = a === 'psi' ? wrapAngle(m[i] - d[i]) : m[i] - d[i];
+      // ψ's in degrees (the API's radians converted here), as everywhere in the dashboard.
+      for (let i = 0; i < tr.length; i++) out[i] = a === 'psi' ? kDegPerRad * wrapAngle(m[i] - d[i]) : m[i] - d[i];
       return out;
     };
     const thrust = (which) => (tr) => {
@@ -300,8 +306,8 @@ export class Compare {
       this.charts.push({ u, div });
       return u;
     };
-    for (const [a, sym, unit] of [['x', 'x', 'm'], ['y', 'y', 'm'], ['z', 'z', 'm'], ['psi', 'ψ', 'rad']]) {
-      mk(`error-${a}`, `tracking error ${sym} − ${sym}_d`, `${sym} − ${sym}_d [${unit}]`, series(err(a)), rangeAtLeast(1e-6));
+    for (const [a, sym, unit] of [['x', 'x', 'm'], ['y', 'y', 'm'], ['z', 'z', 'm'], ['psi', 'ψ', '°']]) {
+      mk(`error-${a}`, `tracking error ${sym} − ${sym}_d`, `${sym} − ${sym}_d [${unit}]`, series(err(a)), rangeAtLeast(a === 'psi' ? 1e-4 : 1e-6));
     }
     const tu = mk('thrust', 'thrust Σ F', 'Σ F [N]', series(thrust(0)), (u, min, max) => uPlot.rangeNum(Math.min(0, min), max, 0.1, true));
     const band = bandSection(container, {
@@ -369,10 +375,11 @@ export class Compare {
         runs.map((r) => el('th', { scope: 'col', 'data-col-run': r.id, style: `--run:${r.color}` }, r.short)))),
       el('tbody', {}, diff.map((d) => el('tr', { 'data-path': d.path },
         el('th', { scope: 'row', title: `${d.path}${fieldInfo(d.path)?.meaning ? `: ${fieldInfo(d.path).meaning}` : ''}` },
-          fieldLabel(d.path), fieldUnit(d.path) ? el('span', { class: 'unit' }, ` [${fieldUnit(d.path)}]`) : null,
+          fieldLabel(d.path), fieldUnitShown(d.path, runs[0].run.config) ? el('span', { class: 'unit' }, ` [${fieldUnitShown(d.path, runs[0].run.config)}]`) : null,
           // The pointer too, small: what a config file or a sweep names the field by.
           fieldInfo(d.path) ? el('span', { class: 'ptr mono' }, d.path) : null),
-        d.values.map((v) => el('td', { class: v === undefined ? 'absent' : null }, showValue(v))))))));
+        d.values.map((v) => el('td', { class: v === undefined ? 'absent' : null, 'data-value': v === undefined ? null : JSON.stringify(v) },
+          showValue(shownField(d.path, v, runs[0].run.config)))))))));
   }
 
   #events(runs) {

@@ -120,10 +120,20 @@ export const kMetricUnits = {
   compute_time_s: 's',
   cpu_time_s: 's',
   realtime_factor: '×',
+  // The estimator's block (runs with one), until the server's table has arrived.
+  estimation: { position_rmse_3d: 'm', position_max_error: 'm', velocity_rmse_3d: 'm/s', attitude_rmse: 'rad', attitude_max_error: 'rad' },
 };
+
+// The server's label table (GET /api/labels) by metric path, once it has arrived: its units win
+// over kMetricUnits, so the unit a table shows and the factor its values are scaled by come from
+// one place (estimation/attitude_rmse is in rad there and nowhere in kMetricUnits).
+const servedUnits = new Map();
+export function useServedUnits(entries) { for (const [path, unit] of entries) servedUnits.set(path, unit); }
 
 /** The unit of a metric as the API gives it (radians for angles): metricUnit('rmse', 'x'), metricUnit('rmse/psi'), metricUnit('energy'). */
 export function metricUnit(name, axis) {
+  const path = axis === undefined ? name : `${name}/${axis}`;
+  if (servedUnits.has(path)) return servedUnits.get(path);
   if (axis === undefined && name.includes('/')) [name, axis] = name.split('/');
   const u = kMetricUnits[name];
   if (u === undefined) return '';
@@ -150,7 +160,6 @@ export function metricShownUnit(name, axis) {
 
 /** A metric's value in the unit it is shown in (metricShownUnit): fractions × 100, radians as degrees. */
 export function metricShownValue(name, v, axis) {
-  if (axis === undefined && name.includes('/')) [name, axis] = name.split('/');
   if (typeof v !== 'number') return v;
   const u = metricUnit(name, axis);
   return u === '1' ? 100 * v : v * shownUnit(u).k;
@@ -161,11 +170,9 @@ export function metricShownValue(name, v, axis) {
  * `digits` significant digits ("0.00230 m", "0.560 %", "20000", "252×").
  */
 export function fmtMetric(name, v, digits = 3, { unit = true } = {}) {
-  let axis;
-  if (name.includes('/')) [name, axis] = name.split('/');
   if (typeof v !== 'number') return fmt(v);
   if (name === 'steps') return fmtInt(v);
-  const u = metricUnit(name, axis);
+  const u = metricUnit(name);
   if (u === '1') return unit ? fmtUnit(100 * v, '%', digits) : fmt(100 * v, digits);
   const { unit: su, k } = shownUnit(u);
   return unit ? fmtUnit(v * k, su, digits) : fmt(v * k, digits);

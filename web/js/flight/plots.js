@@ -61,8 +61,9 @@ export function chartSpecs() {
     // ĝ multiplies the control in ÿ = F̂ + ĝ·u (docs/model.md §7): a gain, in the controller's own
     // units, which differ by axis (u is a tilt for x, y, a thrust for z, a torque for the angles).
     { id: 'plot-ghat', title: 'Input gain ĝ learnt (θ_g)', unit: 'accel. per unit u', dec: 2,
+      // The angles' as the metrics and Compare give them, 1/(kg m²): the angular acceleration per N·m.
       note: 'ĝ is the controller\'s estimate of g in ÿ = F + g·u: the acceleration one unit of its control u gives ' +
-        '(x, y: m/s² per unit tilt; z: m/s² per N; φ, θ, ψ: rad/s² per N·m).',
+        '(x, y: m/s² per unit tilt; z: m/s² per N; φ, θ, ψ: 1/(kg m²), the angular acceleration per N·m).',
       series: kAxes.map((a) => ({ col: `ghat_${a}`, label: `ĝ_${kSym[a]}`, stroke: kAxisColors[a], width: 2 })),
       hint: 'the adaptive controller\'s input gains ĝ' },
     { id: 'plot-Fhat', title: 'Drift F̂ learnt (θ_F)', unit: 'm/s²', unit2: '°/s²', unit2Of: 'angles',

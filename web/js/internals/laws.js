@@ -40,6 +40,7 @@ export class LawsView {
     this.table.className = 'in-laws-table';
     const cap = document.createElement('caption');
     cap.textContent = 'the laws, with this step\'s numbers';
+    this.cap = cap;
     this.table.append(cap);
     const body = document.createElement('tbody');
     this.rows = new Map();
@@ -111,6 +112,11 @@ export class LawsView {
       }));
       return;
     }
+    // The laws' arithmetic is the controller's, in its SI units: an angle's e, ė and s stay in
+    // rad and rad/s here (in degrees, s = ė + c e and θ̇ = γ s ξ would not add up as printed).
+    const ang = ['phi', 'theta', 'psi'].includes(snap.axis);
+    const capText = `the laws, with this step's numbers (${ang ? 'e in rad, ė in rad/s: the controller computes in radians' : 'e in m, ė in m/s'})`;
+    if (this.cap.textContent !== capText) this.cap.textContent = capText;
     const { e, e_dot: ed, s, c, u } = snap;
     const F = snap.type_reduced?.F ?? {}, g = snap.type_reduced?.g ?? {};
     const h = snap.hitting ?? {};

@@ -3,6 +3,7 @@
 // the snapshot's fou, centres and σ), the input's current value as a moving marker, and its
 // grades in each set. The marker (data-testid mf-marker-<input>) carries the server's numbers:
 // data-value, data-lower-<k>, data-upper-<k> (String(number), full precision) and data-t.
+import { shownUnit } from '../core/format.js';
 import { sampleSets, setsRange, short } from './math.js';
 
 export const kSetNames = ['NB', 'NM', 'NS', 'ZE', 'PS', 'PM', 'PB'];
@@ -61,7 +62,10 @@ export class SetsView {
     }
     this.input = input;
     this.fou = fou;
-    const key = `${fou?.kind} ${fou?.delta} ${input.centers?.join(',')} ${input.sigma} ${this.base.width}x${this.base.height}`;
+    // An angle's sets read in degrees, like every angle in the dashboard: the grades depend on
+    // (x − c)/σ only (δ scales σ), so x, the centres and σ scaled alike are the same sets.
+    this.shown = shownUnit(input.unit);
+    const key = `${fou?.kind} ${fou?.delta} ${input.centers?.join(',')} ${input.sigma} ${input.unit} ${this.base.width}x${this.base.height}`;
     if (key !== this.shape) { this.shape = key; this.#drawSets(); }
     const m = this.marker.dataset;
     m.t = str(t);
@@ -76,10 +80,13 @@ export class SetsView {
       this.lowerRow.cells[k].classList.toggle('hot', l >= 0.1);
     }
     this.fig.dataset.t = str(t);
-    const unit = input.unit ? ` ${input.unit}` : '';
-    this.cap.textContent = `${input.name} = ${short(input.value, 5)}${unit}`;
+    const { unit: su, k: ks } = this.shown;
+    const unit = su ? (su.startsWith('°') ? su : ` ${su}`) : '';
+    const shownValue = Number.isFinite(input.value) ? short(input.value * ks, 5) : short(input.value, 5);
+    this.cap.textContent = `${input.name} = ${shownValue}${unit}`;
+    this.cap.dataset.unit = su;
     const best = (input.grades?.upper ?? []).map((u, k) => [u, k]).sort((a, b) => b[0] - a[0])[0];
-    this.plot.setAttribute('aria-label', `${input.name} is ${short(input.value, 5)}${unit}` +
+    this.plot.setAttribute('aria-label', `${input.name} is ${shownValue}${unit}` +
       (best ? `, most in set ${kSetNames[best[1]]} (upper grade ${short(best[0], 3)})` : ''));
     this.#drawMarker();
   }
@@ -131,11 +138,15 @@ export class SetsView {
     ctx.textAlign = 'center';
     ctx.textBaseline = 'bottom';
     for (let k = 0; k < 7; k += 1) ctx.fillText(kSetNames[k], this.#xToPx(centers[k], W), H);
-    // The range drawn, at the two ends.
+    // The range drawn, at the two ends, in the unit shown (with it, so the axis says what it is in).
+    const { unit, k } = this.shown ?? { unit: '', k: 1 };
+    const end = (v) => `${short(v * k, 2)}${unit ? (unit.startsWith('°') ? unit : ` ${unit}`) : ''}`;
+    this.ends = [end(this.range[0]), end(this.range[1])];
+    this.fig.dataset.ends = this.ends.join(' … ');
     ctx.textAlign = 'left';
-    ctx.fillText(short(this.range[0], 2), 2, H);
+    ctx.fillText(this.ends[0], 2, H);
     ctx.textAlign = 'right';
-    ctx.fillText(short(this.range[1], 2), W - 2, H);
+    ctx.fillText(this.ends[1], W - 2, H);
   }
 
   #drawMarker() {

@@ -7,6 +7,10 @@ import { ApiError, request } from '../core/api.js';
 import { session } from '../core/session.js';
 import { launchRun, setPointer } from './launch.js';
 import { render } from './template.js';
+import { fieldShown, labelsReady } from '../runs/labels.js';
+
+/** A knob's API value in the unit it is shown in (k: the factor): an angle's 0.5236 rad reads "30". */
+const knobText = (v, k) => (k === 1 ? String(v) : String(Number((v * k).toPrecision(12))));
 
 const kFinished = new Set(['completed', 'diverged', 'cancelled', 'failed', 'interrupted']);
 
@@ -91,6 +95,7 @@ export class LessonsView {
     let lesson;
     try {
       lesson = await request('GET', `/api/lessons/${encodeURIComponent(id)}`);
+      await labelsReady;  // the knobs' units (an angle's in degrees) come from the label table
     } catch (e) {
       this.hooks.report(`cannot load lesson ${id}: ${e.message}`, 'bad');
       return;
@@ -114,7 +119,7 @@ export class LessonsView {
     for (const input of this.knobInputs) {
       const config = this.runs[input.dataset.run]?.config;
       const v = config && input.dataset.pointer.split('/').slice(1).reduce((o, k) => o?.[k.replace(/~1/g, '/').replace(/~0/g, '~')], config);
-      if (typeof v === 'number') input.value = String(v);
+      if (typeof v === 'number') input.value = knobText(v, Number(input.dataset.k));
     }
     this.detail.dataset.loaded = 'true';
     this.#update();
@@ -125,8 +130,10 @@ export class LessonsView {
     const panelName = (p) => document.querySelector(`.panel[data-panel="${p}"] h2`)?.textContent ?? p;
     this.knobInputs = [];
     const knobs = l.knobs.map((k, i) => {
-      const input = el('input', { type: 'number', step: 'any', id: `ls-knob-${i}`, value: String(k.value),
-        dataset: { run: k.run, pointer: k.pointer, testid: 'lesson-knob' } });
+      // The factor to the unit shown, fixed with the field: what it shows and what it sends agree.
+      const f = fieldShown(k.pointer).k;
+      const input = el('input', { type: 'number', step: 'any', id: `ls-knob-${i}`, value: typeof k.value === 'number' ? knobText(k.value, f) : String(k.value),
+        dataset: { run: k.run, pointer: k.pointer, testid: 'lesson-knob', k: String(f) } });
       this.knobInputs.push(input);
       return el('div', { className: 'field' }, el('label', { htmlFor: `ls-knob-${i}` }, k.label), input);
     });
@@ -203,7 +210,8 @@ export class LessonsView {
         for (const input of this.knobInputs.filter((k) => k.dataset.run === r.key)) {
           const v = Number(input.value);
           if (input.value.trim() === '' || !Number.isFinite(v)) throw new Error(`${input.labels[0]?.textContent}: must be a number`);
-          setPointer(config, input.dataset.pointer, v);
+          // Entered in the unit shown (an angle's in degrees), flown in the API's (radians).
+          setPointer(config, input.dataset.pointer, v / Number(input.dataset.k));
         }
         config.name = `${l.title.slice(0, 100)} · ${r.label}`;
         this.launchMsg.textContent = `launching ${r.label}…`;

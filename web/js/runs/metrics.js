@@ -1,7 +1,7 @@
 // A run's metrics as the run list and the run details show them: the headline position RMSE, the
 // metric cards (with those of the estimator and of fault detection when the run has them) and the
 // full tables, labelled and united from the server's label table (labels.js).
-import { el, fmt, fmtDeg, fmtInt, fmtMetric, fmtUnit, kAxisNames, kPerAxis, kScalars } from '../core/format.js';
+import { el, fmt, fmtInt, fmtMetric, fmtUnit, kAxisNames, kPerAxis, kScalars } from '../core/format.js';
 import { metricLabel, metricMeaning, metricUnitShown } from './labels.js';
 
 // Blocks of their own (estimator, fault detection): cards, not per-axis rows.
@@ -37,7 +37,7 @@ export function metricCards(m) {
     c('rmse/x'), c('rmse/y'), c('rmse/z'),
     card('RMSE position', pos === null ? '–' : fmtMetric('rmse/x', pos), '√(x² + y² + z²)', null, 'card-rmse-position'),
     c('rmse/psi'),
-    card(metricLabel('max_tilt'), fmtDeg(m.max_tilt), fmtMetric('max_tilt', m.max_tilt), 'acos(cos φ cos θ), the largest over the run', 'card-max_tilt'),
+    c('max_tilt', 'acos(cos φ cos θ)', 'acos(cos φ cos θ), the largest over the run'),
     c('min_thrust', 'a rotor, t ≥ 1 s'), c('max_thrust', 'a rotor, t ≥ 1 s'),
     c('saturation_fraction', 'at a thrust limit'), c('energy', '∫ΣF^1.5 dt'), c('realtime_factor', 'sim s per wall s'),
   ];
@@ -60,7 +60,8 @@ export function blockCards(m) {
       el('div', { class: 'cards' },
         card('position RMSE', fmtUnit(e.position_rmse_3d, 'm'),
           `x ${fmt(p.x, 3)}, y ${fmt(p.y, 3)}, z ${fmt(p.z, 3)} m`, metricMeaning('estimation/position_rmse_3d'), 'card-est-rmse'),
-        card('attitude RMSE', fmtDeg(e.attitude_rmse), fmtUnit(e.attitude_rmse, 'rad'),
+        card('attitude RMSE', fmtMetric('estimation/attitude_rmse', e.attitude_rmse),
+          typeof e.attitude_max_error === 'number' ? `max ${fmtMetric('estimation/attitude_max_error', e.attitude_max_error)}` : null,
           metricMeaning('estimation/attitude_rmse'), 'card-est-att'),
         card(metricLabel('estimation/nees_mean'), fmt(e.nees_mean, 3),
           typeof lo === 'number' ? `bounds [${fmt(lo, 3)}, ${fmt(hi, 3)}]: ${inside ? 'consistent' : 'outside'}` : null,
@@ -120,8 +121,7 @@ export function metricsTables(m) {
     el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, 'metric'), el('th', { scope: 'col', class: 'num' }, 'value'))),
     el('tbody', {}, scalars.map((k) => el('tr', { 'data-metric': k },
       el('th', { scope: 'row', title: `${k}: ${metricMeaning(k)}` }, metricLabel(k)),
-      el('td', { class: 'num', 'data-value': String(m[k]) }, fmtMetric(k, m[k]),
-        k === 'max_tilt' && typeof m[k] === 'number' ? el('span', { class: 'alt' }, ` (${fmtDeg(m[k])})`) : null)))));
+      el('td', { class: 'num', 'data-value': String(m[k]) }, fmtMetric(k, m[k]))))));
   return el('div', { class: 'metrics-tables' }, el('div', { class: 'scroll-x' }, lin, ang), el('div', { class: 'scroll-x' }, scalarTable));
 }
 

@@ -5,8 +5,8 @@
 // a metric against a varied parameter, one colour per controller. Each mark carries its values as
 // data attributes, each chart its value-to-pixel scale (data-domain / data-range), so what is
 // drawn can be checked against the API; each chart also has a text alternative.
-import { el, fmt, fmtInt, fmtMetric, kMinus, metricShownUnit, metricUnit } from '../core/format.js';
-import { paramTitle, paramUnit } from './form.js';
+import { el, fmt, fmtInt, fmtMetric, kMinus, metricShownValue } from '../core/format.js';
+import { fmtParam, paramShownValue, paramTitle } from './form.js';
 import { metricTitle } from '../runs/labels.js';
 
 export const kControllerColors = ['#3182ce', '#e53e3e', '#38a169', '#805ad5', '#dd6b20', '#319795', '#d53f8c', '#718096'];
@@ -23,10 +23,14 @@ function svg(tag, attrs = {}, ...children) {
 /** "RMSE z [m]", "saturation [%]", "control steps": from the server's label table. */
 export { metricTitle };
 
-/** A metric's value as an axis tick: no unit (the axis title has it), fractions as %. */
+/** A metric's value as an axis tick: no unit (the axis title has it), in the unit it names (fractions as %, angles in degrees). */
 function tickText(m, v) {
-  const t = metricUnit(m) === '1' ? fmt(100 * v, 3, { trim: true }) : fmt(v, 3, { trim: true });
-  return t;
+  return fmt(metricShownValue(m, v), 3, { trim: true });
+}
+
+/** Round ticks in the unit shown (k: the factor from the API's unit), as API values to place them. */
+function shownTicks([lo, hi], k, n) {
+  return niceTicks(lo * k, hi * k, n).map((t) => t / k);
 }
 
 /** Round tick values covering [lo, hi]. */
@@ -66,7 +70,7 @@ const px = (v) => Math.round(v * 100) / 100;
 
 function yAxis(y, m, x0, x1) {
   const g = svg('g', { class: 'axis y' });
-  for (const t of niceTicks(...y.domain)) {
+  for (const t of shownTicks(y.domain, metricShownValue(m, 1))) {
     const yy = px(y(t));
     g.append(svg('line', { x1: x0, x2: x1, y1: yy, y2: yy, class: 'grid' }),
       svg('text', { x: x0 - 4, y: yy, 'text-anchor': 'end', 'dominant-baseline': 'middle' }, tickText(m, t)));
@@ -214,14 +218,14 @@ export function scatter(host, legendHost, cases, controllers, m, param, on = {})
       `${cases.length > pts.length ? `; ${cases.length - pts.length} flights without a value are not drawn` : ''}` });
   root.append(yAxis(y, m, ml, W - mr));
   const gx = svg('g', { class: 'axis x' });
-  const xt = numeric ? niceTicks(...x.domain, Math.max(2, Math.floor((W - ml) / 80))) : cats.map((_, i) => i);
+  const kx = param === 'case' ? 1 : paramShownValue(param, 1);
+  const xt = numeric ? shownTicks(x.domain, kx, Math.max(2, Math.floor((W - ml) / 80))) : cats.map((_, i) => i);
   for (const t of xt) {
     const xx = px(x(t));
     gx.append(svg('line', { x1: xx, x2: xx, y1: mt, y2: H - mb, class: 'grid' }),
-      svg('text', { x: xx, y: H - mb + 14, 'text-anchor': 'middle' }, numeric ? fmt(t, 3, { trim: true }) : String(JSON.parse(cats[t]))));
+      svg('text', { x: xx, y: H - mb + 14, 'text-anchor': 'middle' }, numeric ? fmt(t * kx, 3, { trim: true }) : String(JSON.parse(cats[t]))));
   }
   root.append(gx);
-  const u = param === 'case' ? '' : paramUnit(param);
   root.append(svg('text', { x: (ml + W - mr) / 2, y: H - 4, 'text-anchor': 'middle', class: 'axis-title' }, param === 'case' ? 'case' : paramTitle(param)));
   root.append(svg('text', { x: 12, y: (H - mb + mt) / 2, class: 'axis-title', transform: `rotate(-90 12 ${(H - mb + mt) / 2})`, 'text-anchor': 'middle' }, metricTitle(m)));
   const groups = controllers.map((c, i) => svg('g', { class: 'pts', 'data-controller': c, style: `--c: ${controllerColor(i)}` }));
@@ -232,7 +236,7 @@ export function scatter(host, legendHost, cases, controllers, m, param, on = {})
     const cx = px(x(xval(c) + jitter(c))), cy = px(y(c.metrics[m]));
     const dot = svg('circle', { cx, cy, r: 3, class: `pt${c.success === false ? ' fail' : ''}`, 'data-case': c.case, 'data-controller-index': c.controller_index,
       'data-x': xOf(c), 'data-y': c.metrics[m] });
-    if (titled) dot.append(svg('title', {}, `case ${c.case}, ${c.controller}: ${metricTitle(m)} ${fmtMetric(m, c.metrics[m])}, ${param} ${JSON.stringify(xOf(c))}, ${c.status} (click: show in the case table)`));
+    if (titled) dot.append(svg('title', {}, `case ${c.case}, ${c.controller}: ${metricTitle(m)} ${fmtMetric(m, c.metrics[m])}, ${param === 'case' ? 'case' : paramTitle(param).replace(/ \[[^\]]*\]$/, '')} ${param === 'case' ? c.case : fmtParam(param, xOf(c))}, ${c.status} (click: show in the case table)`));
     (groups[c.controller_index] ?? groups[0])?.append(dot);
   }
   root.append(...groups);

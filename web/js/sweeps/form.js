@@ -5,9 +5,9 @@
 // the server judges) to POST /api/sweeps; a 400's errors [{pointer, detail}] are listed under the
 // spec, each naming its JSON Pointer, and the form field a pointer names is marked.
 import { ApiError } from '../core/api.js';
-import { el } from '../core/format.js';
+import { el, fmt } from '../core/format.js';
 import { sweepApi } from './api.js';
-import { fieldLabel, fieldUnit } from '../runs/labels.js';
+import { fieldLabel, fieldShownValue, fieldUnitShown } from '../runs/labels.js';
 
 /** Fields commonly varied: pointer, label, unit, a default range. */
 export const kCommonFields = [
@@ -27,8 +27,25 @@ export const kCommonFields = [
 ];
 const kFieldInfo = new Map(kCommonFields.map(([p, label, unit, range]) => [p, { label, unit, range }]));
 
-/** The unit of a varied field: the server's label table's ("kg" for /plant/mass), else the list's. */
-export function paramUnit(pointer) { return fieldUnit(pointer) || (kFieldInfo.get(pointer)?.unit ?? ''); }
+/**
+ * The unit a varied field is shown and entered in: the server's label table's ("kg" for
+ * /plant/mass; "°" for an angle, which the API takes in rad), else the list's.
+ */
+export function paramUnit(pointer) { return fieldUnitShown(pointer) || (kFieldInfo.get(pointer)?.unit ?? ''); }
+
+/** A field's API value in the unit it is shown in (angles: rad → °); paramShownValue(p, 1) is the factor. */
+export function paramShownValue(pointer, v) { return fieldShownValue(pointer, v); }
+
+/** A parameter's value for people: numbers with 4 digits and the shown unit (angles in degrees), the rest as JSON. */
+export function fmtParam(pointer, v) {
+  if (typeof v === 'number') {
+    const u = paramUnit(pointer);
+    const sv = paramShownValue(pointer, v);
+    const n = Number.isInteger(sv) ? String(sv) : fmt(sv, 4);
+    return u ? `${n}${u === '×' || u === '°' ? u : ` ${u}`}` : n;
+  }
+  return v === undefined ? '–' : JSON.stringify(v);
+}
 /** "mass [kg]", "wind scale [×]": the field's label from the server's table (its pointer when unknown). */
 export function paramTitle(pointer) {
   const label = fieldLabel(pointer) !== pointer ? fieldLabel(pointer) : kFieldInfo.get(pointer)?.label ?? pointer;
@@ -177,7 +194,7 @@ export class SweepForm {
         p.querySelector('label').firstChild.textContent = name === 'values' ? 'values, comma-separated' : opt ? `${name} (optional)` : name;
       }
       const u = paramUnit(ptr.value.trim());
-      for (const s of row.querySelectorAll('.sw-u')) s.textContent = u && u !== '×' && !s.closest('.sw-p-values') ? ` [${u}]` : '';
+      for (const s of row.querySelectorAll('.sw-u')) s.textContent = u && u !== '×' ? ` [${u}]` : '';
     };
     ptr.addEventListener('change', () => {
       // A common field picked into an empty row gets its usual range.
@@ -213,12 +230,15 @@ export class SweepForm {
       if (!pointer) continue;
       const kind = row.querySelector('[data-testid="vary-kind"]').value;
       const v = (p) => row.querySelector(`input[data-param="${p}"]`).value;
-      if (kind === 'grid') { grid[pointer] = parseList(v('values')); continue; }
+      // Entered in the unit shown (an angle in degrees), sent in the API's (radians).
+      const k = paramShownValue(pointer, 1);
+      const api = (x) => (typeof x === 'number' && k !== 1 ? x / k : x);
+      if (kind === 'grid') { grid[pointer] = parseList(v('values')).map(api); continue; }
       const dist = { dist: kind };
-      if (kind === 'choice') dist.values = parseList(v('values'));
+      if (kind === 'choice') dist.values = parseList(v('values')).map(api);
       else {
         for (const p of kParams[kind]) {
-          const x = num(v(p));
+          const x = api(num(v(p)));
           if (x !== '' || !(kOptional[kind] ?? []).includes(p)) dist[p] = x;
         }
       }

@@ -3,22 +3,14 @@
 // header sorts by it, a second click reverses), filtered by controller and status, a page at a
 // time. Each row's "fly" button flies that flight again as an ordinary run, with full telemetry.
 import { fillPaceSelect } from '../core/pace.js';
-import { el, fmt, fmtInt, fmtMetric, fmtSeconds } from '../core/format.js';
+import { el, fmtInt, fmtMetric, fmtSeconds } from '../core/format.js';
 import { metricTitle } from './charts.js';
-import { paramTitle, paramUnit } from './form.js';
+import { fmtParam, paramTitle } from './form.js';
 import { sweepApi } from './api.js';
 
 const kStatuses = ['completed', 'diverged', 'crashed'];
 
-/** A parameter's value for people: numbers with 4 digits and the field's unit, the rest as JSON. */
-export function fmtParam(pointer, v) {
-  if (typeof v === 'number') {
-    const u = paramUnit(pointer);
-    const n = Number.isInteger(v) ? String(v) : fmt(v, 4);
-    return u ? `${n}${u === '×' ? '×' : ` ${u}`}` : n;
-  }
-  return v === undefined ? '–' : JSON.stringify(v);
-}
+export { fmtParam };
 
 export class CaseTable {
   /**
