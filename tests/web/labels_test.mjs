@@ -96,8 +96,10 @@ await step('finding 6: Compare labels metrics and fields from the table, says wh
   await page.click('[data-testid="compare"]');
   await until('the comparison', async () => (await page.getAttribute('[data-testid="compare-result"]', 'data-runs')) === cmpIds.join(','), 15000);
   const rows = await page.$$eval('[data-testid="compare-table"] tbody tr', (t) => t.map((r) => ({ k: r.dataset.metric, label: r.cells[0].textContent, unit: r.cells[1].textContent })));
+  // The table's unit as the dashboard shows it: fractions as %, angles in degrees (rad → °, rad²·s → °²·s).
+  const shownUnit = (u) => (u === '1' ? '%' : u.replace(/^rad/, '°'));
   const wrong = rows.filter((r) => !metricLabel.has(r.k) || r.label !== metricLabel.get(r.k).label ||
-    r.unit !== (metricLabel.get(r.k).unit === '1' ? '%' : metricLabel.get(r.k).unit));
+    r.unit !== shownUnit(metricLabel.get(r.k).unit));
   check(rows.length > 40 && wrong.length === 0, `every metric row reads the table's label and unit (${rows.length} rows; wrong: ${wrong.slice(0, 3).map((r) => `${r.k}=${r.label} ${r.unit}`)})`);
   const byK = new Map(rows.map((r) => [r.k, r]));
   check(byK.get('itae/psi')?.label === 'ITAE ψ' && byK.get('ghat/x')?.unit === 'm/s²', `itae/psi → ${byK.get('itae/psi')?.label}, ghat/x in ${byK.get('ghat/x')?.unit}`);
