@@ -80,7 +80,8 @@ await step('finding 12: no metric card clips its unit (RMSE ψ) at 1280 × 720 a
       }));
       const bad = cards.filter((x) => x.out).map((x) => `${x.label} ${x.value}`);
       const psi = cards.find((x) => x.label === 'RMSE ψ');
-      check(bad.length === 0 && !!psi && /\S+\s+\S+/.test(psi.value),
+      // Its unit beside the number: "0.129°" (degrees sit on the number) or "5.71×10⁻¹⁹ m".
+      check(bad.length === 0 && !!psi && /^\S+(\s+\S+|°)$/.test(psi.value),
         `${id === sf.id ? 'sensor_fusion' : 'paper'} at ${vp.width} × ${vp.height}: every card's value and unit inside its card (RMSE ψ ${psi?.value}; spilling: ${bad})`);
       await page.locator('#run-details .cards').first().screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/labels-cards-${vp.width}.png` });
     }
