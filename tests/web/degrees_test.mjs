@@ -114,6 +114,23 @@ await step('Compare: the metric table, the config diff and the ψ error plot in 
     }
     check(cmp >= 3 && worst < 1e-9, `${cmp} of its points equal the API's (ψ − ψ_d) × 180/π, worst relative difference ${worst}`);
   }
+  // F̂ of an angle, in °/s²: the band plot's crisp line is the API's Fhat_phi × 180/π (run a, IT2).
+  if (await page.$('[data-testid="compare-band-axis"]')) {
+    await page.selectOption('[data-testid="compare-band-axis"]', 'phi');
+    await page.selectOption('[data-testid="compare-band-which"]', 'F');
+    const band = await page.evaluate(() => {
+      const c = window.octosim.compare.charts.find((x) => x.div?.dataset.plot === 'band');
+      return { label: c.u.axes[1].label, t: Array.from(c.u.data[0]), v: Array.from(c.u.data[1]), widths: document.querySelector('[data-testid="compare-band-widths"]').textContent };
+    });
+    const tel = await api.telemetry(a.id);
+    const col = Object.fromEntries(tel.columns.map((c, i) => [c, i]));
+    const i = band.t.findIndex((t) => t > 2);
+    const j = tel.rows.findIndex((x) => x[col.t] > band.t[i]);
+    const r0 = tel.rows[j - 1], r1 = tel.rows[j];
+    const want = kDeg * (r0[col.Fhat_phi] + ((band.t[i] - r0[col.t]) / (r1[col.t] - r0[col.t])) * (r1[col.Fhat_phi] - r0[col.Fhat_phi]));
+    check(band.label === 'F̂ [°/s²]' && Math.abs(band.v[i] - want) <= 1e-9 * Math.max(1e-9, Math.abs(want)) && /°\/s²/.test(band.widths),
+      `F̂_φ's band in °/s² (${band.label}; ${band.v[i]} for the API's ${want / kDeg} rad/s²)`);
+  }
   const bad = await radText('#compare-result');
   check(bad.length === 0, `no "rad" in Compare (${bad.slice(0, 4).join(' | ')})`);
   await screenshot(page, 'degrees-compare-1280.png');
