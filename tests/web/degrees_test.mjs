@@ -73,6 +73,24 @@ await step('Replay: the run details show angle metrics in ° equal to the API ×
   await screenshot(page, 'degrees-details-1280.png', page.locator('#run-details'));
 });
 
+await step('Replay: the controller panel shows an angle subsystem\'s inputs and their sets in °', async () => {
+  await page.locator('[data-testid="internals"]').scrollIntoViewIfNeeded();
+  await page.selectOption('[data-testid="internals-axis"]', 'phi');
+  await page.evaluate(() => window.octosim.playhead.seek(1.3));  // in the gust: φ away from 0
+  const sets = await until('the φ sets', () => page.$$eval('[data-testid="internals"] figure.in-set', (fs) => fs.map((f) => ({
+    cap: f.querySelector('.in-set-cap').textContent, ends: f.dataset.ends ?? '',
+    value: f.querySelector('[data-testid^="mf-marker-"]')?.dataset.value, name: f.querySelector('[data-testid^="mf-marker-"]')?.dataset.testid })))
+    .then((f) => (f.length === 2 && f.every((x) => x.name?.startsWith('mf-marker-phi') && x.value !== '' && Number(x.value) !== 0) ? f : null)), 10000);
+  const units = ['°', '°/s'];
+  sets.forEach((f, i) => {
+    const v = Number(f.value) * kDeg;
+    check(f.cap.endsWith(units[i]) && Math.abs(num(f.cap.split('=')[1]) - v) <= 1e-4 * Math.max(1, Math.abs(v)) && f.ends.split(' … ').every((e) => e.endsWith(units[i])),
+      `${f.name.slice(10)}: "${f.cap}" for the API's ${f.value} (the sets drawn over ${f.ends})`);
+  });
+  const caption = await page.textContent('[data-testid="internals-laws"] caption');
+  check(/rad/.test(caption) && /radians/.test(caption), `the laws keep the controller's radians and say so: "${caption}"`);
+});
+
 await step('Compare: the metric table, the config diff and the ψ error plot in degrees', async () => {
   for (const id of [a.id, b.id]) await page.check(`[data-testid="runs"] tr[data-run-id="${id}"] [data-testid="compare-pick"]`);
   await page.click('[data-testid="compare"]');
