@@ -7,7 +7,7 @@
 import { ApiError } from '../core/api.js';
 import { el, fmt } from '../core/format.js';
 import { sweepApi } from './api.js';
-import { fieldLabel, fieldShownValue, fieldUnitShown } from '../runs/labels.js';
+import { fieldLabel, fieldShownValue, fieldUnitShown, labelsReady } from '../runs/labels.js';
 
 /** Fields commonly varied: pointer, label, unit, a default range. */
 export const kCommonFields = [
@@ -95,6 +95,12 @@ export class SweepForm {
     this.controllers = [];
     this.edited = false;   // the spec text was edited by hand: the form no longer writes it
     this.#build();
+    // The units shown (an angle's in degrees) and the factor the spec is written with come from
+    // the label table: once it is here, the rows say them and the spec is written again.
+    labelsReady.then(() => {
+      for (const row of this.rows.querySelectorAll('.sw-row')) row.update?.();
+      this.#changed();
+    });
   }
 
   #build() {
