@@ -147,6 +147,9 @@ export const kDegPerRad = 180 / Math.PI;
  * factor from one to the other ('rad' → '°' × 57.3, 'rad²·s' → '°²·s' × 57.3², 'rad/s²' → '°/s²').
  */
 export function shownUnit(u) {
+  // Per angular rate (a rotor's drag K4: N/(rad/s)): per °/s, so the number shrinks by 180/π.
+  const per = /^(.+)\/\(rad\/s\)$/.exec(u ?? '');
+  if (per) return { unit: `${per[1]}/(°/s)`, k: 1 / kDegPerRad };
   const m = /^rad(²)?(.*)$/.exec(u ?? '');
   if (!m) return { unit: u ?? '', k: 1 };
   return { unit: `°${m[1] ?? ''}${m[2]}`, k: m[1] ? kDegPerRad * kDegPerRad : kDegPerRad };

@@ -45,7 +45,7 @@ export class BandCharts {
       line.setAttribute('aria-live', 'off');
       fig.append(cap, box, line);
       this.root.append(fig);
-      return { w, fig, box, line, u: null };
+      return { w, fig, cap, box, line, u: null };
     });
     parent.append(this.root);
   }
@@ -54,6 +54,13 @@ export class BandCharts {
   setTrace(trace, axis) {
     this.trace = trace;
     this.axis = axis;
+    // In the controller's units, as the laws beside them (an angle's F̂ in rad/s², not degrees: the
+    // laws' ½(y_l + y_r) must read the same numbers).
+    const ang = ['phi', 'theta', 'psi'].includes(axis);
+    const unit = { F: ang ? 'rad/s², as the laws' : 'm/s²', g: ang ? '1/(kg m²)' : axis === 'z' ? '1/kg' : 'm/s² per unit tilt' };
+    for (const c of this.charts) {
+      c.cap.textContent = `${c.w === 'F' ? 'F̂' : 'ĝ'} [${unit[c.w]}]: band [y_l, y_r] around ½(y_l + y_r)`;
+    }
     this.dirty = true;
   }
 
