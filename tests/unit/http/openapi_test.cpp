@@ -154,7 +154,7 @@ TEST(OpenApiTest, EveryOperationIsNamedSecuredAndHasA4xxAnswer) {
                      "deleteSweep",     "cancelSweep",         "listSweepCases", "getSweepFlight",
                      "getSweepCsv",     "streamSweepProgress", "openFoxglove",   "openFoxgloveAll",
                      "getClass",        "broadcastCommand",    "getSession",     "createSession",
-                     "deleteSession"}));
+                     "deleteSession",   "getLabels",           "listLessons",    "getLesson"}));
 }
 
 TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
