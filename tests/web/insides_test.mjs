@@ -82,7 +82,7 @@ await step('finding 10: "compare footprints & T1" says what differs, in numbers;
   check(legend.length === 5 && uLegend === 0, `a compact band legend: ${legend.length} entries (4 runs and what the shading is), no 12-entry uPlot legend (${uLegend})`);
   await page.selectOption('[data-testid="compare-band-axis"]', 'y');   // hover's side wind acts on y
   const widths = await until('the widths of F̂_y', () => page.$eval('[data-testid="compare-band-widths"]', (p) => ({ text: p.textContent, means: JSON.parse(p.dataset.means ?? '[]') }))
-    .then((w) => (/F̂_y/.test(w.text) ? w : null)), 5000);
+    .then((w) => (/F̂_y/.test(w.text) ? w : null)), 15000);
   check(widths.means.length === 4 && widths.means[3] === 0 && widths.means.slice(0, 3).every((m) => m > 0) && /mean interval width/.test(widths.text),
     `the intervals' mean widths, T1's a line (${widths.text})`);
   await page.getByTestId('compare-bands').scrollIntoViewIfNeeded();

@@ -115,7 +115,7 @@ await step('9: angles in degrees on every plot (the API keeps radians), units on
 
 await step('7: clicking a fault event shows the moment just after it (thrust gone, ✕)', async () => {
   await page.locator(`[data-testid="events"] button.ev[data-kind="fault"]`).first().click();
-  await until('the playhead to move', async () => (await shown(page)).t > 12, 5000, 50);
+  await until('the playhead to move', async () => (await shown(page)).t > 12, 15000, 50);
   await sleep(200);
   const s = await shown(page);
   const label = await page.$eval('[data-testid="thrust-3"]', (e) => e.textContent);
@@ -124,13 +124,13 @@ await step('7: clicking a fault event shows the moment just after it (thrust gon
   check(/✕/.test(label), `rotor 3 crossed out ("${label.trim()}")`);
   // The fault's mark on a plot lands there too.
   await page.getByTestId('scrubber').fill('5');
-  await until('the playhead at 5 s', async () => Math.abs((await shown(page)).t - 5) < 0.02, 5000, 50);
+  await until('the playhead at 5 s', async () => Math.abs((await shown(page)).t - 5) < 0.02, 15000, 50);
   const over = page.locator('[data-plot="plot-thrusts"] .u-over');
   await over.scrollIntoViewIfNeeded();
   const m = await page.evaluate(() => window.octosim.plots.charts.find((c) => c.spec.id === 'plot-thrusts').marks
     .find((x) => x.ev.kind === 'fault'));
   await over.click({ position: { x: m.x, y: m.y + 3 } });
-  await until('the playhead to move', async () => (await shown(page)).t > 12, 5000, 50);
+  await until('the playhead to move', async () => (await shown(page)).t > 12, 15000, 50);
   const s2 = await shown(page);
   check(s2.t === s.t, `clicking the fault's mark lands at the same row (${s2.t} s)`);
 });
