@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -77,16 +76,48 @@ struct Checker {
   }
 };
 
-const std::regex kId("^[a-z0-9][a-z0-9_-]{0,63}$");
-const std::regex kKey("^[a-z][a-z0-9_]{0,31}$");
-const std::regex kPanel("^[a-z][a-zA-Z0-9-]{0,63}$");
+// A name: a first character `first` accepts, then up to max - 1 that `rest` accepts. Plain
+// character tests rather than <regex>: GCC 12 warns falsely inside std::regex at -O1 (ASan build).
+bool is_name(std::string_view s, std::size_t max, bool (*first)(char), bool (*rest)(char)) {
+  if (s.empty() || s.size() > max || !first(s[0])) return false;
+  for (char ch : s.substr(1))
+    if (!rest(ch)) return false;
+  return true;
+}
+bool lower(char ch) {
+  return ch >= 'a' && ch <= 'z';
+}
+bool digit(char ch) {
+  return ch >= '0' && ch <= '9';
+}
+bool id_first(char ch) {
+  return lower(ch) || digit(ch);
+}
+bool id_rest(char ch) {
+  return lower(ch) || digit(ch) || ch == '_' || ch == '-';
+}
+bool key_rest(char ch) {
+  return lower(ch) || digit(ch) || ch == '_';
+}
+bool panel_rest(char ch) {
+  return lower(ch) || (ch >= 'A' && ch <= 'Z') || digit(ch) || ch == '-';
+}
+bool is_id(std::string_view s) {
+  return is_name(s, 64, id_first, id_rest);
+}
+bool is_key(std::string_view s) {
+  return is_name(s, 32, lower, key_rest);
+}
+bool is_panel(std::string_view s) {
+  return is_name(s, 64, lower, panel_rest);
+}
 
 }  // namespace
 
 std::vector<FieldError> check_lesson(const json& doc, std::string_view id, json* complete) {
   Checker c;
   if (!c.only(doc, "", {"title", "order", "goal", "runs", "knobs", "watch", "questions"})) return c.errors;
-  if (!std::regex_match(std::string(id), kId))
+  if (!is_id(id))
     c.add("",
           "the file's name (without .json) is the lesson's id: lower-case letters, digits, - and _, got \"" +
               std::string(id) + "\"");
@@ -106,7 +137,7 @@ std::vector<FieldError> check_lesson(const json& doc, std::string_view id, json*
       if (!c.only(run, at, {"key", "label", "config"})) continue;
       if (const json* k = c.text(run, at, "key", 32)) {
         const auto& key = k->get_ref<const std::string&>();
-        if (!std::regex_match(key, kKey))
+        if (!is_key(key))
           c.add(at + "/key",
                 "must start with a lower-case letter, then letters, digits or _, got \"" + key + "\"");
         else if (!keys.insert(key).second)
@@ -161,7 +192,7 @@ std::vector<FieldError> check_lesson(const json& doc, std::string_view id, json*
   if (const json* watch = c.list(doc, "", "watch", 1, kMaxWatch)) {
     for (std::size_t i = 0; i < watch->size(); ++i) {
       const json& w = (*watch)[i];
-      if (!w.is_string() || !std::regex_match(w.get<std::string>(), kPanel))
+      if (!w.is_string() || !is_panel(w.get<std::string>()))
         c.add("/watch/" + std::to_string(i),
               "must be a dashboard panel's name (plot-position, details, ...), got " +
                   config::describe_json(w));
