@@ -6,6 +6,11 @@
 export const kMinus = '\u2212';
 const kSup = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
 
+/** "×10⁻⁵" from the exponent of toExponential ("-5", "+12"): how every view writes a power of ten. */
+export function timesTenTo(exponent) {
+  return `×10${String(Number(exponent)).replace(/./g, (c) => kSup[c] ?? c)}`;
+}
+
 /**
  * The one number formatter: `digits` significant digits, trailing zeros kept (so a column of
  * values reads alike: 0.0100, 0.00230), plain decimals from 10⁻⁴ up to 10⁶ (values of 10^digits
@@ -23,7 +28,7 @@ export function fmt(v, digits = 4, { trim = false } = {}) {
   let s;
   if (a < 1e-4 || a >= 1e6) {
     const [m, e] = a.toExponential(Math.max(0, digits - 1)).split('e');
-    s = `${m}×10${String(Number(e)).replace(/./g, (c) => kSup[c] ?? c)}`;
+    s = m + timesTenTo(e);
   } else if (a >= 10 ** digits) {
     s = String(Math.round(a));
   } else {

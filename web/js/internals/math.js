@@ -4,6 +4,8 @@
 // with numbers), and the colour scales of the heat maps. The server's numbers are what the panel
 // shows and its data- attributes carry; these are only for drawing and for the laws' factors.
 
+import { timesTenTo } from '../core/format.js';
+
 /** The height of the lower set of the paper's `scaled` footprint, (21). */
 export const kScaledLowerHeight = 0.8;
 
@@ -112,6 +114,5 @@ export function short(v, digits = 4) {
   if (a >= 1e-3 && a < 1e5) return Number(v.toPrecision(digits)).toString().replace('-', '\u2212');
   // Outside that range as people write it, 1.5×10⁻⁵, not 1.5e-5.
   const [m, e] = v.toExponential(digits - 1).split('e');
-  const sup = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
-  return `${Number(m)}×10${[...e].map((c) => sup[c]).join('')}`.replace('-', '\u2212');
+  return `${Number(m)}${timesTenTo(e)}`.replace('-', '\u2212');
 }

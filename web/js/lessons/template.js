@@ -3,8 +3,7 @@
 // placeholder is a path, optionally a function of paths, optionally a unit, looked up by hand.
 // The server checks the same grammar when it loads a lesson (server/service/lesson_template.cpp).
 
-const kMinus = '\u2212';
-const kSup = { '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+import { kMinus, timesTenTo } from '../core/format.js';
 
 /** Each unit: the factor from the API's SI value, and the text after the number. */
 export const kUnits = {
@@ -21,7 +20,7 @@ export function formatNumber(v) {
   let s;
   if (a !== 0 && (a < 1e-4 || a >= 1e6)) {
     const [m, e] = a.toExponential(2).split('e');
-    s = `${m.replace(/\.?0+$/, '')}×10${String(Number(e)).replace(/./g, (c) => kSup[c] ?? c)}`;
+    s = m.replace(/\.?0+$/, '') + timesTenTo(e);
   } else {
     s = String(Number(a.toPrecision(3)));
     if (s.includes('e')) s = a.toFixed(0);
