@@ -2,31 +2,18 @@
 // gust, fail rotor N, mass ×, step the setpoint) in projector type, over the live commands panel
 // (live/commands.js), which sends them, checks them and says what became of them; the strip
 // mirrors its state (enabled, paused, pace, the last result) after every change.
+import { el } from '../core/format.js';
 import { fillPaceSelect } from '../core/pace.js';
 
 const kMassScales = [0.5, 0.8, 1.2, 1.5, 2];
-
-function el(tag, props = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) {
-    if (k === 'text') e.textContent = v;
-    else if (k === 'class') e.className = v;
-    else e.setAttribute(k, v);
-  }
-  e.append(...children);
-  return e;
-}
 
 export class CommandStrip {
   /** root: an empty element; commands: the page's Commands panel. */
   constructor(root, commands) {
     this.root = root;
     this.commands = commands;
-    const button = (testid, text, title, fn) => {
-      const b = el('button', { type: 'button', class: 'cs-act', 'data-testid': testid, title, text });
-      b.addEventListener('click', fn);
-      return b;
-    };
+    const button = (testid, text, title, fn) =>
+      el('button', { type: 'button', class: 'cs-act', 'data-testid': testid, title, onclick: fn }, text);
     this.pause = button('strip-pause', 'pause', 'pause or resume the run (space)', () => commands.togglePause());
     this.pace = el('select', { id: 'cs-pace', class: 'cs-act', 'data-testid': 'strip-pace' });
     fillPaceSelect(this.pace, 1);
@@ -49,10 +36,10 @@ export class CommandStrip {
     this.result = el('span', { class: 'cs-result', 'data-testid': 'strip-result', role: 'status' });
     const group = (label, ...items) => el('span', { class: 'cs-group', role: 'group', 'aria-label': label }, ...items);
     root.replaceChildren(
-      group('run', this.pause, el('label', { for: 'cs-pace', text: 'pace' }), this.pace),
+      group('run', this.pause, el('label', { for: 'cs-pace' }, 'pace'), this.pace),
       group('gust', this.gust),
-      group('rotor fault', el('label', { for: 'cs-rotor', text: 'rotor' }), this.rotor, this.fault),
-      group('mass', el('label', { for: 'cs-mass', text: 'mass' }), this.mass, this.massBtn),
+      group('rotor fault', el('label', { for: 'cs-rotor' }, 'rotor'), this.rotor, this.fault),
+      group('mass', el('label', { for: 'cs-mass' }, 'mass'), this.mass, this.massBtn),
       group('setpoint', this.step),
       this.result);
     commands.watch(() => this.#render());
