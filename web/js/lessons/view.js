@@ -5,6 +5,7 @@
 // from the student's newest runs of it once they have finished.
 import { ApiError, request } from '../core/api.js';
 import { session } from '../core/session.js';
+import { el } from '../core/format.js';
 import { launchRun, setPointer } from './launch.js';
 import { render } from './template.js';
 import { fieldShown, labelsReady } from '../runs/labels.js';
@@ -13,17 +14,6 @@ import { fieldShown, labelsReady } from '../runs/labels.js';
 const knobText = (v, k) => (k === 1 ? String(v) : String(Number((v * k).toPrecision(12))));
 
 const kFinished = new Set(['completed', 'diverged', 'cancelled', 'failed', 'interrupted']);
-
-function el(tag, props = {}, ...children) {
-  const n = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) {
-    if (k === 'dataset') Object.assign(n.dataset, v);
-    else if (k in n) n[k] = v;
-    else n.setAttribute(k, v);
-  }
-  n.append(...children);
-  return n;
-}
 
 export class LessonsView {
   /**
@@ -38,10 +28,10 @@ export class LessonsView {
     this.runs = {};          // its runs: key → the run's GET /api/runs/{id} body
     this.poll = null;
     this.cache = {};         // lessons read, by id
-    this.nav = el('nav', { className: 'ls-list', 'aria-label': 'lessons' });
-    this.detail = el('article', { className: 'ls-detail', dataset: { testid: 'lesson' } });
-    this.root.append(el('h2', { className: 'ls-title', id: 'ls-heading' }, 'Lessons'), this.nav, this.detail);
-    this.bar = el('div', { className: 'lesson-bar', hidden: true, dataset: { testid: 'lesson-bar' } });
+    this.nav = el('nav', { class: 'ls-list', 'aria-label': 'lessons' });
+    this.detail = el('article', { class: 'ls-detail', dataset: { testid: 'lesson' } });
+    this.root.append(el('h2', { class: 'ls-title', id: 'ls-heading' }, 'Lessons'), this.nav, this.detail);
+    this.bar = el('div', { class: 'lesson-bar', hidden: true, dataset: { testid: 'lesson-bar' } });
   }
 
   /** The bar over the panels that says which lesson a run belongs to and what to watch. */
@@ -57,22 +47,22 @@ export class LessonsView {
     try {
       body = await request('GET', '/api/lessons');
     } catch (e) {
-      this.nav.replaceChildren(el('p', { className: 'hint' }, `cannot load the lessons: ${e.message}`));
+      this.nav.replaceChildren(el('p', { class: 'hint' }, `cannot load the lessons: ${e.message}`));
       return;
     }
     this.list = body.lessons ?? [];
     const items = this.list.map((l, i) => el('li', {}, el('button', {
-      type: 'button', className: 'ls-pick', dataset: { lesson: l.id, testid: 'lesson-pick' },
+      type: 'button', class: 'ls-pick', dataset: { lesson: l.id, testid: 'lesson-pick' },
       onclick: async () => {
         await this.select(l.id);
         // One column (a phone): the lesson is below the list, bring it into view.
         if (matchMedia('(max-width: 760px)').matches) this.detail.scrollIntoView({ block: 'start' });
       },
-    }, el('span', { className: 'ls-num' }, `${i + 1}`), ` ${l.title}`)));
+    }, el('span', { class: 'ls-num' }, `${i + 1}`), ` ${l.title}`)));
     this.nav.replaceChildren(el('ol', {}, ...items));
-    if (!this.list.length) this.nav.append(el('p', { className: 'hint' }, 'This server has no lessons (octosim serve --lessons DIR).'));
+    if (!this.list.length) this.nav.append(el('p', { class: 'hint' }, 'This server has no lessons (octosim serve --lessons DIR).'));
     for (const p of body.problems ?? []) {
-      this.nav.append(el('p', { className: 'ls-problem', dataset: { testid: 'lesson-problem' } },
+      this.nav.append(el('p', { class: 'ls-problem', dataset: { testid: 'lesson-problem' } },
         `left out: ${p.file}${p.pointer ? ` ${p.pointer}` : ''}: ${p.detail}`));
     }
     if (!this.lesson && this.list.length) await this.select(this.list[0].id);
@@ -135,32 +125,32 @@ export class LessonsView {
       const input = el('input', { type: 'number', step: 'any', id: `ls-knob-${i}`, value: typeof k.value === 'number' ? knobText(k.value, f) : String(k.value),
         dataset: { run: k.run, pointer: k.pointer, testid: 'lesson-knob', k: String(f) } });
       this.knobInputs.push(input);
-      return el('div', { className: 'field' }, el('label', { htmlFor: `ls-knob-${i}` }, k.label), input);
+      return el('div', { class: 'field' }, el('label', { for: `ls-knob-${i}` }, k.label), input);
     });
-    this.launchBtn = el('button', { type: 'button', className: 'primary', dataset: { testid: 'lesson-launch' },
+    this.launchBtn = el('button', { type: 'button', class: 'primary', dataset: { testid: 'lesson-launch' },
       onclick: () => this.launch() }, `Launch this lesson's ${l.runs.length} runs`);
-    this.launchMsg = el('span', { className: 'ls-msg', role: 'status' });
-    this.runList = el('ul', { className: 'ls-runs', dataset: { testid: 'lesson-runs' } });
+    this.launchMsg = el('span', { class: 'ls-msg', role: 'status' });
+    this.runList = el('ul', { class: 'ls-runs', dataset: { testid: 'lesson-runs' } });
     this.answers = l.questions.map((q, i) => {
-      const a = el('p', { className: 'ls-answer', dataset: { testid: 'lesson-answer' } });
-      return { q, node: a, li: el('li', {}, el('p', { className: 'ls-q', id: `ls-q-${i}` }, q.question), a) };
+      const a = el('p', { class: 'ls-answer', dataset: { testid: 'lesson-answer' } });
+      return { q, node: a, li: el('li', {}, el('p', { class: 'ls-q', id: `ls-q-${i}` }, q.question), a) };
     });
     this.detail.replaceChildren(
       el('h3', {}, l.title),
-      el('p', { className: 'ls-goal', dataset: { testid: 'lesson-goal' } }, l.goal),
-      el('section', { className: 'ls-box', 'aria-labelledby': 'ls-h-runs' },
+      el('p', { class: 'ls-goal', dataset: { testid: 'lesson-goal' } }, l.goal),
+      el('section', { class: 'ls-box', 'aria-labelledby': 'ls-h-runs' },
         el('h4', { id: 'ls-h-runs' }, 'Runs'),
         this.runList,
-        knobs.length ? el('fieldset', { className: 'ls-knobs' }, el('legend', {}, 'change before launching'), ...knobs) : '',
-        el('div', { className: 'actions' }, this.launchBtn, this.launchMsg)),
-      el('section', { className: 'ls-box', 'aria-labelledby': 'ls-h-watch' },
+        knobs.length ? el('fieldset', { class: 'ls-knobs' }, el('legend', {}, 'change before launching'), ...knobs) : '',
+        el('div', { class: 'actions' }, this.launchBtn, this.launchMsg)),
+      el('section', { class: 'ls-box', 'aria-labelledby': 'ls-h-watch' },
         el('h4', { id: 'ls-h-watch' }, 'Panels to watch'),
-        el('p', { className: 'hint' }, 'Open a run of this lesson (Live or Replay): these panels are outlined.'),
-        el('ul', { className: 'ls-watch', dataset: { testid: 'lesson-watch' } },
+        el('p', { class: 'hint' }, 'Open a run of this lesson (Live or Replay): these panels are outlined.'),
+        el('ul', { class: 'ls-watch', dataset: { testid: 'lesson-watch' } },
           ...l.watch.map((p) => el('li', { dataset: { panel: p } }, panelName(p))))),
-      el('section', { className: 'ls-box', 'aria-labelledby': 'ls-h-q' },
+      el('section', { class: 'ls-box', 'aria-labelledby': 'ls-h-q' },
         el('h4', { id: 'ls-h-q' }, 'Questions'),
-        el('ol', { className: 'ls-questions', 'aria-live': 'polite' }, ...this.answers.map((a) => a.li))));
+        el('ol', { class: 'ls-questions', 'aria-live': 'polite' }, ...this.answers.map((a) => a.li))));
   }
 
   /** The runs' list and, once every run has finished, the answers from them. */
@@ -173,7 +163,7 @@ export class LessonsView {
       const open = run ? el('button', { type: 'button', dataset: { testid: 'lesson-open' }, 'aria-label': `${verb}: ${r.label}`,
         onclick: () => this.hooks.open(run) }, verb) : '';
       return el('li', { dataset: { key: r.key, run: run?.id ?? '', status } },
-        el('span', { className: 'ls-label' }, r.label), ' ', el('span', { className: 'ls-status' }, status), ' ', open);
+        el('span', { class: 'ls-label' }, r.label), ' ', el('span', { class: 'ls-status' }, status), ' ', open);
     }));
     const labelled = Object.fromEntries(l.runs.map((r) => [r.key, { run: this.runs[r.key], label: r.label }]));
     const done = l.runs.every((r) => kFinished.has(this.runs[r.key]?.status));
