@@ -30,12 +30,14 @@ import { Commands } from '/js/live/commands.js';
 const q = new URLSearchParams(location.search);
 const runId = q.get('run');
 if (q.get('w')) document.getElementById('commands').style.setProperty('--w', q.get('w') + 'px');
-Object.assign(window, { sent: [], targets: [], pausedChanges: [], reports: [], tamper: (b) => b });
+Object.assign(window, { sent: [], targets: [], pausedChanges: [], reports: [], tamper: (b) => b, holdAcks: false, heldAcks: [] });
 async function send(body) {
   window.sent.push(body);
   const r = await fetch('/api/runs/' + runId + '/commands', { method: 'POST',
     headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(window.tamper(body)) });
   const j = await r.json().catch(() => null);
+  // A slow connection: the server acted, its ack is still on the way.
+  if (window.holdAcks) await new Promise((release) => window.heldAcks.push(release));
   if (!r.ok) throw Object.assign(new Error(j?.detail ?? 'HTTP ' + r.status), { status: r.status, errors: j?.errors ?? [] });
   return j;
 }
@@ -257,6 +259,25 @@ await step('pause: PAUSED shows, pause disables itself, resume is the one enable
   const changes = await until('the resume ack', () => page.evaluate(() => (window.pausedChanges.length === 4 ? window.pausedChanges : null)), 5000)
     .catch(() => page.evaluate(() => window.pausedChanges));
   check(JSON.stringify(changes) === '[true,false,true,false]', `onPausedChange followed every ack (${JSON.stringify(changes)})`);
+});
+
+await step('a late ack: the run\'s pause event came first, so the next space resumes and the old ack changes nothing', async () => {
+  await page.evaluate(() => { document.activeElement.blur(); window.holdAcks = true; window.sent.length = 0; });
+  await page.keyboard.press(' ');
+  await until('the server paused', async () => (await api.run(runId)).paused === true, 5000);
+  await until('the pause ack held', () => page.evaluate(() => window.heldAcks.length === 1), 5000);
+  await page.evaluate(() => window.cmds.setPaused(true));  // as the page's stream delivers the pause event
+  await page.keyboard.press(' ');
+  const sent = await until('the resume sent', () => page.evaluate(() => (window.sent.length === 2 ? window.sent.map((b) => b.command) : null)), 5000)
+    .catch(() => page.evaluate(() => window.sent.map((b) => b.command)));
+  check(JSON.stringify(sent) === '["pause","resume"]', `space during the late ack sent resume (${JSON.stringify(sent)})`);
+  await until('the server resumed', async () => (await api.run(runId)).paused === false, 5000);
+  await page.evaluate(() => window.cmds.setPaused(false));  // the resume event
+  await page.evaluate(() => { window.holdAcks = false; for (const release of window.heldAcks.splice(0)) release(); });
+  await sleep(300);
+  check(await page.evaluate(() => window.cmds.paused) === false && await tid('cmd-paused').isHidden(),
+    'the late pause ack did not mark the running run paused');
+  check(!(await tid('cmd-pause').isDisabled()), 'pause is enabled: the next press pauses');
 });
 
 await step('g sends the gust form; the presets; pace', async () => {

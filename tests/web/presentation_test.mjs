@@ -18,7 +18,8 @@ let runId = '';
 const events = async (kind) => (await api.run(runId)).events.filter((e) => e.kind === kind);
 const paused = async () => (await api.run(runId)).paused === true;
 // The page knows (its PAUSED badge) as well as the server.
-const pageKnows = (p) => until(`the page to show ${p ? 'PAUSED' : 'running'}`, async () => (await page.getByTestId('paused').isVisible()) === p, 20000).catch(() => {});
+const pageKnows = async (p) => check(await until(`the page to show ${p ? 'PAUSED' : 'running'}`,
+  async () => (await page.getByTestId('paused').isVisible()) === p, 20000).then(() => true, () => false), `the page shows ${p ? 'PAUSED' : 'it running'}`);
 
 await step('launch form: no empty box, the FOU choice not cut; launching keeps the header on screen, its status whole', async () => {
   await loadDashboard(page, srv);
@@ -67,9 +68,11 @@ await step('space pauses and resumes whatever has focus; a focused command butto
   await page.getByTestId('cmd-fault').focus();
   await page.keyboard.press('Space');
   await until('paused', paused, 20000).catch(() => {});
+  check(await paused(), 'space with "fail rotor" focused paused the run');
   await pageKnows(true);
   await page.keyboard.press('Space');
   await until('resumed', async () => !(await paused()), 20000).catch(() => {});
+  check(!(await paused()), 'space again resumed it');
   await pageKnows(false);
   check((await events('fault')).length === 0, 'space on "fail rotor" failed no rotor');
   await page.press('#c-gust-dur', 'Enter');

@@ -106,7 +106,8 @@ export class Commands {
     this.onPausedChange = opts.onPausedChange ?? (() => {});
     this.enabled = false;
     this.paused = false;
-    this.toggling = false;     // a pause or resume is on its way
+    this.toggling = null;      // 'pause' or 'resume' while one is on its way
+    this.toggleSeq = 0;        // which toggle's ack may still change the state
     this.reference = null;     // {x, y, z, psi} the run follows now, from the page
     this.forms = new Map();    // command name -> {form, fields: [{spec, input, error}]}
     this.watchers = [];        // called after every change of state (the presentation strip)
@@ -128,6 +129,12 @@ export class Commands {
   /** The run's paused state as the page learned it (stream, status). */
   setPaused(paused) {
     this.paused = !!paused;
+    // The run's own event (sent before the ack) says the toggle in flight took effect: the next
+    // space or click acts on the new state, and the late ack changes nothing.
+    if (this.toggling && (this.toggling === 'pause') === this.paused) {
+      this.toggling = null;
+      this.toggleSeq++;
+    }
     this.#render();
   }
 
@@ -395,10 +402,12 @@ export class Commands {
   #toggle(which) {
     if (!this.enabled || this.toggling) return;
     if ((which === 'pause') === this.paused) return;
-    this.toggling = true;
+    this.toggling = which;
+    const seq = ++this.toggleSeq;
     this.#render();
     this.#dispatch({ command: which }, null).then((ok) => {
-      this.toggling = false;
+      if (seq !== this.toggleSeq) return;
+      this.toggling = null;
       if (ok) {
         this.paused = which === 'pause';
         this.onPausedChange(this.paused);
