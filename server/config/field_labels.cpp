@@ -38,7 +38,12 @@ std::string human(const std::string& key) {
                                                                {"i_limit", "integral limit"},
                                                                {"kp", "k_p"},
                                                                {"ki", "k_i"},
-                                                               {"kd", "k_d"}};
+                                                               {"kd", "k_d"},
+                                                               {"rotor_tau", "rotor τ"},
+                                                               {"omega_min", "Ω_min"},
+                                                               {"omega_max", "Ω_max"},
+                                                               {"omega_rate_max", "Ω̇ limit"},
+                                                               {"esc_rate_hz", "ESC rate"}};
   for (const auto& [k, g] : kGreek)
     if (key == k) return g;
   std::string s = key;

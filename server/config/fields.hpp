@@ -145,6 +145,22 @@ void describe_plant(V& v, sim::PlantParams& p) {
                 "signs of a6, a9 as printed, or derived from ω × H (§3)");
   v.number("thrust_max", p.thrust_max, Range::positive(1e3), "N", "per-rotor thrust limit");
   v.number("motor_tau", p.motor_tau, Range::non_negative(1.0), "s", "first-order motor lag (0: ideal)");
+  // The rotor-speed model and the ESC (sim/rotor_speed.hpp, sim/esc.hpp): all off by default.
+  using sim::RotorModel;
+  v.enumeration("rotor_model", p.rotor_model,
+                EnumNames<RotorModel>{{"thrust", RotorModel::thrust}, {"speed", RotorModel::speed}},
+                "a rotor's state: its thrust (lagged by motor_tau), or its speed Ω with F = b Ω² (§3)");
+  v.number("rotor_tau", p.rotor_tau, Range::non_negative(1.0), "s",
+           "rotor_model speed: first-order lag of Ω (0: the speed follows the command at once)");
+  v.number("omega_min", p.omega_min, Range::non_negative(1e5), "rad/s",
+           "rotor_model speed: idle speed, the least speed commanded");
+  v.number("omega_max", p.omega_max, Range::non_negative(1e5), "rad/s",
+           "rotor_model speed: top speed, the most commanded (0: none)");
+  v.number("omega_rate_max", p.omega_rate_max, Range::non_negative(1e7), "rad/s^2",
+           "rotor_model speed: limit on |dΩ/dt| (0: none; needs rotor_tau > 0)");
+  v.number("esc_rate_hz", p.esc_rate_hz, Range::non_negative(1e5), "Hz",
+           "ESC update rate: the command reaches the rotors at its ticks and is held between them (0: "
+           "every plant step)");
 }
 
 template <class V>

@@ -1,5 +1,7 @@
 #include "config/presets.hpp"
 
+#include <cmath>
+
 namespace octosim::config {
 
 namespace {
@@ -71,6 +73,51 @@ RunConfig sensor_fusion() {
   return c;
 }
 
+/// The `realistic` family: the vehicle of Table 2 on motors as they are (docs/model.md §3,
+/// "rotor-speed model"), flown on a flight controller's sensors and the EKF.
+///   - thrust from speed, F = b Ω², b the plant's K_p;
+///   - top speed Ω_max = √(thrust_max / b) (448 rad/s for 6 N), so the motor's limit is the
+///     allocator's; idle Ω_min = 15 % of it (0.135 N), the armed-spin floor of a multirotor
+///     firmware (ArduPilot's MOT_SPIN_MIN default, 0.15 of the throttle range);
+///   - a first-order lag of Ω with τ = 0.03 s, within the 0.02-0.05 s measured for motors and
+///     propellers of this ~1.6 kg class;
+///   - |dΩ/dt| ≤ 5000 rad/s²: what a peak motor torque of about 0.14 N m gives on the rotor
+///     inertia J_H = 2.84e-5 kg m² of the plant;
+///   - an ESC updated at 400 Hz (PX4's default PWM_MAIN_RATE), the plant stepped at 0.5 ms so
+///     that each ESC tick (2.5 ms) falls on a plant step.
+RunConfig realistic_vehicle(RunConfig c) {
+  sim::PlantParams& p = c.plant;
+  p.rotor_model = sim::RotorModel::speed;
+  p.omega_max = std::sqrt(p.thrust_max / p.lift);
+  p.omega_min = 0.15 * p.omega_max;
+  p.rotor_tau = 0.03;
+  p.omega_rate_max = 5000.0;
+  p.esc_rate_hz = 400.0;
+  c.dt_plant = 0.0005;
+  c.sensors.model = sim::SensorSuiteModel::imu_mocap;
+  c.estimator.type = estimation::EstimatorType::ekf;
+  return c;
+}
+
+/// FLIGHT STACK (issue 24, part 1): the place where the realistic presets switch on the flight
+/// stack's filters and loop rates (controller.* fields of the flight-stack work). Empty until
+/// then: today the realistic presets fly the paper's idealised controller path.
+void realistic_flight_stack(RunConfig& /*c*/) {}
+
+RunConfig realistic_hover() {
+  RunConfig c = realistic_vehicle(hover());
+  c.scenario = "realistic_hover";
+  realistic_flight_stack(c);
+  return c;
+}
+
+RunConfig realistic_paper() {
+  RunConfig c = realistic_vehicle(paper());
+  c.scenario = "realistic_paper";
+  realistic_flight_stack(c);
+  return c;
+}
+
 }  // namespace
 
 const std::vector<PresetInfo>& preset_list() {
@@ -85,6 +132,14 @@ const std::vector<PresetInfo>& preset_list() {
       {"sensor_fusion",
        "rotor_failure on IMU + motion capture and the EKF, the allocator not informed: fault detection finds "
        "rotor 3; 60 s"},
+      {"realistic_hover",
+       "hover on real motors (rotor speed with lag, idle and top speed, rate limit, 400 Hz ESC), IMU + "
+       "motion "
+       "capture and the EKF; 20 s"},
+      {"realistic_paper",
+       "the paper's test 2 on real motors (rotor speed with lag, idle and top speed, rate limit, 400 Hz "
+       "ESC), "
+       "IMU + motion capture and the EKF; 120 s"},
   };
   return list;
 }
@@ -97,6 +152,8 @@ std::optional<RunConfig> preset(std::string_view name) {
   if (name == "figure8") return figure8();
   if (name == "rotor_failure") return rotor_failure();
   if (name == "sensor_fusion") return sensor_fusion();
+  if (name == "realistic_hover") return realistic_hover();
+  if (name == "realistic_paper") return realistic_paper();
   return std::nullopt;
 }
 

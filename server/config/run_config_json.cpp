@@ -351,6 +351,36 @@ void validate_sensors(const RunConfig& c, std::vector<FieldError>& errors) {
   if (s.mag.enabled) check_whole_periods(1.0 / s.mag.rate, dt, "/sensors/mag/rate", "period", errors);
 }
 
+/// The rotor-speed model's fields need it, and exclude the thrust model's lag.
+void validate_rotors(const sim::PlantParams& p, std::vector<FieldError>& errors) {
+  using sim::RotorModel;
+  if (p.rotor_model == RotorModel::thrust) {
+    const std::pair<const char*, double> speed_only[] = {{"rotor_tau", p.rotor_tau},
+                                                         {"omega_min", p.omega_min},
+                                                         {"omega_max", p.omega_max},
+                                                         {"omega_rate_max", p.omega_rate_max}};
+    for (const auto& [key, value] : speed_only)
+      if (value != 0.0)
+        errors.push_back({std::string("/plant/") + key,
+                          "needs plant.rotor_model \"speed\" (the thrust model has no rotor speed), got " +
+                              shortest(value)});
+    return;
+  }
+  if (p.motor_tau != 0.0)
+    errors.push_back({"/plant/motor_tau",
+                      "is the thrust model's lag on thrust; with rotor_model \"speed\" the lag of Ω is "
+                      "plant.rotor_tau: set motor_tau to 0, got " +
+                          shortest(p.motor_tau) + " s"});
+  if (p.omega_rate_max > 0.0 && p.rotor_tau == 0.0)
+    errors.push_back({"/plant/omega_rate_max",
+                      "needs plant.rotor_tau > 0 (a speed that follows its command at once has no rate "
+                      "to limit), got " +
+                          shortest(p.omega_rate_max) + " rad/s²"});
+  if (p.omega_max > 0.0 && p.omega_min > p.omega_max)
+    errors.push_back({"/plant/omega_min", "must be <= omega_max (" + shortest(p.omega_max) + " rad/s), got " +
+                                              shortest(p.omega_min) + " rad/s"});
+}
+
 }  // namespace
 
 std::vector<FieldError> validate(const RunConfig& c) {
@@ -383,6 +413,7 @@ std::vector<FieldError> validate(const RunConfig& c) {
                                                  shortest(a.theta_f_init)});
   }
   validate_sensors(c, errors);
+  validate_rotors(c.plant, errors);
   if (c.fdi.enabled && c.estimator.type != estimation::EstimatorType::ekf)
     errors.push_back({"/fdi/enabled",
                       "fault detection reads the IMU's rates through the estimator: it needs estimator "

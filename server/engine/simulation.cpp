@@ -54,11 +54,15 @@ Simulation::Simulation(const config::RunConfig& config)
       dt_control_(config.dt_control),
       dt_plant_(config.dt_control / config.plant_steps_per_control()),
       substeps_(config.plant_steps_per_control()),
-      total_steps_(config.control_steps()) {
+      total_steps_(config.control_steps()),
+      esc_(config.plant.esc_rate_hz) {
   config_.variations = sorted_by_time(config_.variations);
   config_.faults = sorted_by_time(config_.faults);
   state_.setZero();
   for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
+  // Armed rotors turn at idle: the rotor-speed model's speeds start at omega_min.
+  if (config.plant.rotor_model == sim::RotorModel::speed && config.plant.rotor_tau > 0.0)
+    state_.tail<sim::kRotors>().setConstant(config.plant.omega_min);
   events_.reserve(config_.variations.size() + config_.faults.size() + 256);
   if (config.fdi.enabled) {
     if (!nav_.filter()) throw std::invalid_argument("fdi needs estimator ekf (validated at parse time)");
@@ -122,8 +126,11 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     last_ghat_ = out.g_hat;
     if (fdi_) detect_faults(t, alloc.thrust);
 
-    const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
-    if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
+    // What the rotors see: the allocator's command, or the ESC's held one between its ticks.
+    const sim::Thrusts& commanded = alloc.thrust;
+    const sim::Thrusts& seen = esc_.holds() ? esc_.update(t, commanded) : commanded;
+    const sim::Thrusts applied = plant_.applied_thrust(state_, seen, lambda_, params_);
+    if (step_ % config_.record_every == 0) record(t, applied, commanded, out, ref, sink);
 
     sim::StepSample sample{t,
                            {truth[sim::kX], truth[sim::kY], truth[sim::kZ], truth[sim::kPsi],
@@ -132,13 +139,16 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
                             ref.pos[sim::kRefPsi], out.phi_d, out.theta_d},
                            std::cos(truth[sim::kPhi]) * std::cos(truth[sim::kTheta]),
                            &applied,
-                           alloc.saturated};
+                           alloc.saturated,
+                           &commanded,
+                           params_.mass * params_.g / sim::kRotors};
     metrics_acc_.add(sample);
 
     for (int i = 0; i < substeps_; ++i) {
       const double ts = t + i * dt_plant_;
       disturbances_.advance_to(ts);
-      state_ = plant_.step(ts, dt_plant_, state_, alloc.thrust, lambda_, params_, disturbances_);
+      const sim::Thrusts& u = esc_.holds() ? esc_.update(ts, commanded) : commanded;
+      state_ = plant_.step(ts, dt_plant_, state_, u, lambda_, params_, disturbances_);
       // The last substep ends on the control grid, as the server's step count reads it: the same
       // double whichever output reports the end.
       const double t_after =
@@ -189,8 +199,9 @@ bool Simulation::check_divergence(double t) {
   return false;
 }
 
-void Simulation::record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
-                        const sim::ReferenceSample& ref, TelemetrySink* sink) {
+void Simulation::record(double t, const sim::Thrusts& applied, const sim::Thrusts& commanded,
+                        const control::ControlOutput& out, const sim::ReferenceSample& ref,
+                        TelemetrySink* sink) {
   if (!sink) return;
   auto& v = row_.v;
   int k = 0;
@@ -229,6 +240,7 @@ void Simulation::record(double t, const sim::Thrusts& applied, const control::Co
     }
   }
   if (nav_.estimating()) k += nav_.write_columns(&v[k]);
+  for (int j = 0; j < sim::kRotors; ++j) v[k++] = commanded[j];  // last: the older columns keep their places
   row_.size = k;
   sink->row(row_);
 }

@@ -17,6 +17,7 @@
 #include "engine/telemetry.hpp"
 #include "estimation/fault_detector.hpp"
 #include "sim/disturbances.hpp"
+#include "sim/esc.hpp"
 #include "sim/metrics.hpp"
 #include "sim/octorotor_plant.hpp"
 #include "sim/reference.hpp"
@@ -83,8 +84,8 @@ class Simulation {
 
  private:
   void apply_scheduled(double t);
-  void record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
-              const sim::ReferenceSample& ref, TelemetrySink* sink);
+  void record(double t, const sim::Thrusts& applied, const sim::Thrusts& commanded,
+              const control::ControlOutput& out, const sim::ReferenceSample& ref, TelemetrySink* sink);
   bool check_divergence(double t);
   void detect_faults(double t, const sim::Thrusts& commanded);
   void note_fault(double t, double effectiveness);
@@ -105,6 +106,7 @@ class Simulation {
   int substeps_;
   long long step_ = 0;
   long long total_steps_;
+  sim::Esc esc_;  // plant.esc_rate_hz: holds the command between its ticks
   std::size_t next_variation_ = 0, next_fault_ = 0;
   RunOutcome outcome_;
   std::vector<FlightEvent> events_;

@@ -206,6 +206,30 @@ constexpr std::array<TelemetryColumn, kNavigationColumns> kNavigation{{
     {"meas_dz", "m/s", "velocity z of the last GNSS fix delivered (imu_gnss only)", "measurement", false},
 }};
 
+// Every run's, last (engine/simulation.cpp record() writes them after the navigation columns).
+constexpr std::array<TelemetryColumn, kCommandedColumns> kCommanded{{
+    {"F_cmd1", "N", "thrust of rotor 1 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd2", "N", "thrust of rotor 2 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd3", "N", "thrust of rotor 3 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd4", "N", "thrust of rotor 4 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd5", "N", "thrust of rotor 5 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd6", "N", "thrust of rotor 6 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd7", "N", "thrust of rotor 7 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+    {"F_cmd8", "N", "thrust of rotor 8 as the allocator commanded (before the ESC, motor and fault)",
+     "thrust_commanded", false},
+}};
+
+void append_commanded(std::vector<std::string>& c) {
+  for (const TelemetryColumn& col : kCommanded) c.emplace_back(col.name);
+}
+
 // The row layout of TelemetryRow: the estimate columns come last, after every base column.
 constexpr bool estimates_last() {
   for (int i = 0; i < kMaxColumns; ++i)
@@ -224,12 +248,28 @@ std::span<const TelemetryColumn, kNavigationColumns> navigation_column_table() {
   return kNavigation;
 }
 
+std::span<const TelemetryColumn, kCommandedColumns> commanded_column_table() {
+  return kCommanded;
+}
+
+namespace {
+std::vector<std::string> base_and_estimate_columns(bool with_estimates) {
+  std::vector<std::string> c;
+  c.reserve(kRowCapacity);
+  for (const TelemetryColumn& col : kColumns)
+    if (with_estimates || !col.estimates_only) c.emplace_back(col.name);
+  return c;
+}
+}  // namespace
+
 std::vector<std::string> telemetry_columns(bool with_estimates, const config::RunConfig& config) {
-  std::vector<std::string> c = telemetry_columns(with_estimates);
-  if (config.estimator.type == estimation::EstimatorType::none) return c;
-  const int n = kNavigationColumns -
-                (config.sensors.model == sim::SensorSuiteModel::imu_gnss ? 0 : kGnssVelocityColumns);
-  for (int i = 0; i < n; ++i) c.emplace_back(kNavigation[static_cast<std::size_t>(i)].name);
+  std::vector<std::string> c = base_and_estimate_columns(with_estimates);
+  if (config.estimator.type != estimation::EstimatorType::none) {
+    const int n = kNavigationColumns -
+                  (config.sensors.model == sim::SensorSuiteModel::imu_gnss ? 0 : kGnssVelocityColumns);
+    for (int i = 0; i < n; ++i) c.emplace_back(kNavigation[static_cast<std::size_t>(i)].name);
+  }
+  append_commanded(c);
   return c;
 }
 
@@ -244,10 +284,8 @@ std::string csv_header(const std::vector<std::string>& columns) {
 }
 
 std::vector<std::string> telemetry_columns(bool with_estimates) {
-  std::vector<std::string> c;
-  c.reserve(kMaxColumns);
-  for (const TelemetryColumn& col : kColumns)
-    if (with_estimates || !col.estimates_only) c.emplace_back(col.name);
+  std::vector<std::string> c = base_and_estimate_columns(with_estimates);
+  append_commanded(c);
   return c;
 }
 

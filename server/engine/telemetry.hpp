@@ -22,8 +22,12 @@ inline constexpr int kMaxColumns = kBaseColumns + kEstimateColumns;
 /// kGnssVelocityColumns (the GNSS velocity fix) with the imu_gnss sensors only.
 inline constexpr int kNavigationColumns = 50;
 inline constexpr int kGnssVelocityColumns = 3;
+/// Every run's last columns, after all the others (so that the older columns keep their
+/// places): F_cmd1..F_cmd8, the allocator's commanded thrusts, before the ESC, the motors and
+/// the faults make them the applied F1..F8.
+inline constexpr int kCommandedColumns = 8;
 /// The most columns a row can have.
-inline constexpr int kRowCapacity = kMaxColumns + kNavigationColumns;
+inline constexpr int kRowCapacity = kMaxColumns + kNavigationColumns + kCommandedColumns;
 
 /// One telemetry column: what the CSV header, the JSON `columns` and GET /api/telemetry/columns
 /// name, and what the README's "Telemetry columns" table documents.
@@ -45,7 +49,10 @@ std::span<const TelemetryColumn, kMaxColumns> telemetry_column_table();
 /// The columns of runs with an estimator, in row order (engine/navigation.cpp writes them).
 std::span<const TelemetryColumn, kNavigationColumns> navigation_column_table();
 
-/// The column names of a run's rows, in row order.
+/// The commanded-thrust columns every run ends its rows with.
+std::span<const TelemetryColumn, kCommandedColumns> commanded_column_table();
+
+/// The column names of a run's rows, in row order (a run without an estimator).
 std::vector<std::string> telemetry_columns(bool with_estimates);
 /// The same, for a run that may fly on an estimator: the base columns, the estimates of an
 /// adaptive controller, then the navigation columns of a run with an estimator. A run without an

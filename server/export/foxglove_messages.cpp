@@ -112,7 +112,11 @@ const std::vector<GroupDef>& group_defs() {
        "The plant state",
        {"position", "velocity", "attitude", "angular_rate"}},
       {Topic::reference, "/reference", "octosim.Reference", "The references", {"reference"}},
-      {Topic::thrusts, "/thrusts", "octosim.Thrusts", "The rotor thrusts as applied", {"thrust"}},
+      {Topic::thrusts,
+       "/thrusts",
+       "octosim.Thrusts",
+       "The rotor thrusts as applied, and as the allocator commanded them",
+       {"thrust", "thrust_commanded"}},
       {Topic::disturbance, "/disturbance", "octosim.Disturbance", "The disturbances", {"disturbance"}},
       {Topic::plant, "/plant", "octosim.Plant", "The plant parameters in force", {"plant"}},
       {Topic::controller,
@@ -193,6 +197,7 @@ FoxgloveMessages::FoxgloveMessages(const std::vector<std::string>& columns, cons
                                              engine::telemetry_column_table().end());
   table.insert(table.end(), engine::navigation_column_table().begin(),
                engine::navigation_column_table().end());
+  table.insert(table.end(), engine::commanded_column_table().begin(), engine::commanded_column_table().end());
   for (const GroupDef& d : group_defs()) {
     Group g{d.topic, {i_t_}};
     ojson props = {{"t", {{"type", "number"}, {"description", "simulated time [s]"}}}};

@@ -37,7 +37,8 @@ std::string controllers_body() {
 }
 
 // Every telemetry column, in row order, from the one table of them (engine/telemetry.hpp): those
-// of every run and of controllers with estimates, then those of runs with an estimator.
+// of every run and of controllers with estimates, then those of runs with an estimator, then the
+// commanded thrusts every run ends with.
 std::string telemetry_columns_body() {
   json list = json::array();
   auto add = [&](const engine::TelemetryColumn& c, bool estimator_only) {
@@ -50,6 +51,7 @@ std::string telemetry_columns_body() {
   };
   for (const engine::TelemetryColumn& c : engine::telemetry_column_table()) add(c, false);
   for (const engine::TelemetryColumn& c : engine::navigation_column_table()) add(c, true);
+  for (const engine::TelemetryColumn& c : engine::commanded_column_table()) add(c, false);
   return json_response(200, {{"columns", list}}).body;
 }
 

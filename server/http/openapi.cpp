@@ -54,7 +54,7 @@ constexpr const char* kSkeleton = R"json({
           "id": {"type": "string", "description": "the command id, for a refused command"}
         }
       },
-      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi"},
+      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, chattering_commanded, chattering_applied, thrust_mean, thrust_rms_from_hover, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi"},
       "Links": {
         "type": "object", "additionalProperties": false,
         "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}

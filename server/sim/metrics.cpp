@@ -58,11 +58,16 @@ void MetricsAccumulator::add(const StepSample& s) {
       max_thrust_ = std::max(max_thrust_, f.maxCoeff());
     }
   }
+  const Thrusts& fc = s.commanded ? *s.commanded : f;
   if (steps_n_ > 0) {
     chatter_sum_ += (f - prev_).cwiseAbs().sum();
+    chatter_cmd_sum_ += (fc - prev_cmd_).cwiseAbs().sum();
     chatter_n_ += kRotors;
   }
   prev_ = f;
+  prev_cmd_ = fc;
+  thrust_sum_ += f.sum();
+  hover_dev_sq_ += (f.array() - s.hover_thrust).square().sum();
   if (s.saturated) ++saturated_steps_;
   effort_ += f.squaredNorm() * dt_;
   const auto positive = f.cwiseMax(0.0).array();
@@ -92,6 +97,10 @@ Metrics MetricsAccumulator::finish() const {
   m.min_thrust = min_thrust_;
   m.max_thrust = max_thrust_;
   m.chattering = chatter_n_ > 0 ? chatter_sum_ / static_cast<double>(chatter_n_) : 0.0;
+  m.chattering_applied = m.chattering;
+  m.chattering_commanded = chatter_n_ > 0 ? chatter_cmd_sum_ / static_cast<double>(chatter_n_) : 0.0;
+  m.thrust_mean = thrust_sum_ / n;
+  m.thrust_rms_from_hover = std::sqrt(hover_dev_sq_ / (n * kRotors));
   m.saturation_fraction = static_cast<double>(saturated_steps_) / n;
   m.effort = effort_;
   m.energy = energy_;

@@ -48,8 +48,14 @@ struct Metrics {
   std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
   std::array<std::optional<double>, kMetricAxes> settling_time{}, overshoot{};
   double max_tilt = 0.0;
-  double min_thrust = 0.0, max_thrust = 0.0;    // over t >= 1 s
-  double chattering = 0.0;                      // mean |F_j(k) − F_j(k−1)| [N]
+  double min_thrust = 0.0, max_thrust = 0.0;  // over t >= 1 s
+  double chattering = 0.0;                    // mean |F_j(k) − F_j(k−1)| [N], applied F
+  // Where the chattering starts and what reaches the air: of the allocator's commanded thrusts
+  // and of the applied ones (the same value as `chattering`, named for the pair).
+  double chattering_commanded = 0.0;            // mean |F_c,j(k) − F_c,j(k−1)| [N]
+  double chattering_applied = 0.0;              // mean |F_j(k) − F_j(k−1)| [N]
+  double thrust_mean = 0.0;                     // mean over steps of Σ F_j, applied [N] (hovering: m g)
+  double thrust_rms_from_hover = 0.0;           // √(mean over steps and rotors of (F_j − m g / 8)²) [N]
   double saturation_fraction = 0.0;             // fraction of steps with a rotor at a limit
   double effort = 0.0;                          // ∫ΣF² dt [N² s]
   double energy = 0.0;                          // ∫ΣF^{3/2} dt
@@ -74,6 +80,8 @@ struct StepSample {
   double cos_tilt;        // cos φ cos θ: the tilt is its arccosine (taken once, for the largest)
   const Thrusts* thrust;  // applied
   bool saturated;
+  const Thrusts* commanded = nullptr;  // the allocator's; null: the applied
+  double hover_thrust = 0.0;           // m g / 8 of the mass in force [N]
 };
 
 class MetricsAccumulator {
@@ -92,11 +100,12 @@ class MetricsAccumulator {
   std::array<bool, kRefAxes> reached_{}, inside_{};
   double min_cos_tilt_ = 1.0, min_thrust_ = 0.0, max_thrust_ = 0.0;
   bool have_thrust_window_ = false;
-  double chatter_sum_ = 0.0;
+  double chatter_sum_ = 0.0, chatter_cmd_sum_ = 0.0;
   long long chatter_n_ = 0;
+  double thrust_sum_ = 0.0, hover_dev_sq_ = 0.0;
   long long saturated_steps_ = 0;
   double effort_ = 0.0, energy_ = 0.0;
-  Thrusts prev_ = Thrusts::Zero();
+  Thrusts prev_ = Thrusts::Zero(), prev_cmd_ = Thrusts::Zero();
   long long steps_n_ = 0;
 };
 

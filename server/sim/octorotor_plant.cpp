@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/rotor_speed.hpp"
+
 namespace octosim::sim {
 
 OctorotorPlant::OctorotorPlant(const PlantParams& nominal)
@@ -9,6 +11,10 @@ OctorotorPlant::OctorotorPlant(const PlantParams& nominal)
 
 Thrusts OctorotorPlant::applied_thrust(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
                                        const PlantParams& p) const {
+  if (p.rotor_model == RotorModel::speed) {
+    const Thrusts omega = p.rotor_tau > 0.0 ? Thrusts(s.tail<kRotors>()) : speed_command(commanded, p);
+    return lambda.cwiseProduct(speed_thrust(omega, p));
+  }
   const Thrusts rotor = p.motor_tau > 0.0 ? Thrusts(s.tail<kRotors>()) : commanded;
   return lambda.cwiseProduct(rotor);
 }
@@ -63,7 +69,13 @@ PlantState OctorotorPlant::derivative(const PlantState& s, const Thrusts& comman
   d[kDpsi] =
       (p.Ix - p.Iy) / p.Iz * dphi * dtheta - p.K6 / p.Iz * drag_sq(dpsi) + u[3] / p.Iz + dist.torque[2];
   if (p.motor_tau > 0.0) d.tail<kRotors>() = (commanded - s.tail<kRotors>()) / p.motor_tau;
+  if (p.rotor_model == RotorModel::speed && p.rotor_tau > 0.0)
+    d.tail<kRotors>() = speed_derivative(s.tail<kRotors>(), speed_command(commanded, p), p);
   return d;
+}
+
+bool OctorotorPlant::rotor_states_integrated(const PlantParams& p) {
+  return p.motor_tau > 0.0 || (p.rotor_model == RotorModel::speed && p.rotor_tau > 0.0);
 }
 
 PlantState OctorotorPlant::step(double t, double h, const PlantState& s, const Thrusts& commanded,
@@ -75,8 +87,8 @@ PlantState OctorotorPlant::step(double t, double h, const PlantState& s, const T
   // disturbance window starting exactly at t + h does not leak into this step.
   const DisturbanceSample d1 = dist.at(std::nextafter(t + h, t));
   // Without a motor lag the thrusts are held over the step (ZOH), and so is what the rotors
-  // produce; with one, the rotor thrusts are states that change from stage to stage.
-  const bool lag = p.motor_tau > 0.0;
+  // produce; with one, the rotor thrusts (or speeds) are states that change from stage to stage.
+  const bool lag = rotor_states_integrated(p);
   const RotorOutput held = lag ? RotorOutput{} : rotor_output(applied_thrust(s, commanded, lambda, p), p);
   const auto stage = [&](const PlantState& x, const DisturbanceSample& d) {
     return lag ? derivative(x, commanded, lambda, p, d) : derivative(x, commanded, held, p, d);

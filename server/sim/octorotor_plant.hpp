@@ -48,11 +48,16 @@ class OctorotorPlant {
                   const PlantParams& p, const DisturbanceSource& dist) const;
 
   /// The thrusts the rotors actually apply at state s (λ times the rotor thrust, which is the
-  /// command without a motor lag and the integrated rotor state with one).
+  /// command without a motor lag and the integrated rotor state with one; in the rotor-speed
+  /// model b Ω² of the integrated speed, or of the clamped speed command without a lag).
   Thrusts applied_thrust(const PlantState& s, const Thrusts& commanded, const Thrusts& lambda,
                          const PlantParams& p) const;
 
   const Effectiveness& effectiveness() const { return a_; }
+
+  /// Whether the state's rotor entries are integrated: thrusts with motor_tau > 0, speeds Ω
+  /// [rad/s] in the rotor-speed model with rotor_tau > 0 (validated exclusive at parse time).
+  static bool rotor_states_integrated(const PlantParams& p);
 
  private:
   /// What the rotors produce at one stage: the applied thrusts, u3..u6 of (49) and Ω̄.

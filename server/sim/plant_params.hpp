@@ -8,6 +8,9 @@ namespace octosim::sim {
 enum class Gyroscopic { paper, physical };
 /// Form of the rotational drag terms a5 φ̇², a8 θ̇², a11 ψ̇² (§3 `plant.rotational_drag`).
 enum class RotationalDrag { paper, signed_ };
+/// What a rotor's state is (§3 `plant.rotor_model`): its thrust, commanded directly (with
+/// `motor_tau`, a first-order lag on thrust), or its speed Ω, with F = b Ω².
+enum class RotorModel { thrust, speed };
 
 struct PlantParams {
   double mass = 1.6;        // m [kg]
@@ -29,6 +32,17 @@ struct PlantParams {
   Gyroscopic gyroscopic = Gyroscopic::paper;
   double thrust_max = 6.0;  // per rotor [N]
   double motor_tau = 0.0;   // first-order motor lag [s]; 0 = ideal rotors
+  // The rotor-speed model (rotor_model = speed): the ESC turns the commanded thrust into a speed
+  // command Ω_c = √(F/b), clamped to [omega_min, omega_max]; the rotor follows it with
+  // dΩ/dt = (Ω_c − Ω)/rotor_tau, at most omega_rate_max in magnitude; the thrust is b Ω².
+  RotorModel rotor_model = RotorModel::thrust;
+  double rotor_tau = 0.0;       // first-order lag of Ω [s]; 0 = the speed follows at once
+  double omega_min = 0.0;       // idle speed [rad/s]
+  double omega_max = 0.0;       // top speed [rad/s]; 0 = none
+  double omega_rate_max = 0.0;  // |dΩ/dt| limit [rad/s²]; 0 = none (needs rotor_tau > 0)
+  // The ESC's update rate, in either model: the command reaches the rotors only at its ticks
+  // (k / esc_rate_hz), held in between. 0 = every plant step sees the allocator's command.
+  double esc_rate_hz = 0.0;  // [Hz]
 };
 
 }  // namespace octosim::sim

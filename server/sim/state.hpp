@@ -6,7 +6,8 @@
 namespace octosim::sim {
 
 /// x, ẋ, y, ẏ, z, ż, φ, φ̇, θ, θ̇, ψ, ψ̇ (docs/model.md §1), then the eight rotor
-/// thrusts, which are integrated only with a motor lag (plant.motor_tau > 0).
+/// thrusts, which are integrated only with a motor lag (plant.motor_tau > 0), or in the
+/// rotor-speed model with a lag (plant.rotor_tau > 0) the eight rotor speeds Ω [rad/s].
 enum StateIndex : int {
   kX = 0,
   kDx,

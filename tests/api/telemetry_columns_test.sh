@@ -3,7 +3,7 @@
 # those of a run's CSV header and JSON `columns`, in order (all of them for a controller with
 # estimates, the estimates_only ones left out for one without), and the README's "Every column"
 # tables say the same, column by column (name, unit, description; the second table is the
-# estimates_only columns). The answer carries an ETag and is 304 to a matching If-None-Match.
+# estimates_only columns, the third the estimator's, the fourth the commanded thrusts every run ends with). The answer carries an ETag and is 304 to a matching If-None-Match.
 source "$(dirname "$0")/lib.sh"
 
 readme="$ROOT/README.md"
@@ -12,20 +12,21 @@ start_server
 req GET /api/telemetry/columns
 expect 200 "GET /api/telemetry/columns"
 cp "$TMP/body" "$TMP/columns.json"
-check "every column has name, unit, description, group, estimates_only and estimator_only" jq -e '(.columns | length) == 135
+check "every column has name, unit, description, group, estimates_only and estimator_only" jq -e '(.columns | length) == 143
   and all(.columns[]; (.name|type) == "string" and (.unit|length) > 0 and (.description|length) > 0
     and (.group|type) == "string" and (.estimates_only|type) == "boolean" and (.estimator_only|type) == "boolean")' "$TMP/columns.json"
-check "43 of every run, 42 estimates (18 values, 24 interval ends), then 50 of an estimator" jq -e '
+check "43 of every run, 42 estimates (18 values, 24 interval ends), 50 of an estimator, then every run's 8 commanded thrusts" jq -e '
   [.columns[] | .estimates_only] as $e | [.columns[] | .estimator_only] as $n
   | ($e[:43] | all(. == false)) and ($e[43:85] | all(.)) and ($e[85:] | all(. == false))
-    and ($n[:85] | all(. == false)) and ($n[85:] | all(.)) and ($n | length) == 135
+    and ($n[:85] | all(. == false)) and ($n[85:135] | all(.)) and ($n[135:] | all(. == false)) and ($n | length) == 143
+    and ([.columns[135:][] | .name] == ["F_cmd1","F_cmd2","F_cmd3","F_cmd4","F_cmd5","F_cmd6","F_cmd7","F_cmd8"])
     and ([.columns[43:85][] | select(.group == "estimate_interval")] | length) == 24' "$TMP/columns.json"
 check "units as the spec gives them" jq -e '[.columns[] | {(.name): .unit}] | add
   | .t == "s" and .x == "m" and .dz == "m/s" and .psi == "rad" and .dphi == "rad/s" and .u1 == "1"
     and .u3 == "N" and .u6 == "N m" and .F8 == "N" and .W1 == "m/s²" and .d3 == "rad/s²" and .m == "kg"
     and .Iz == "kg m²" and .s_z == "m/s" and .s_phi == "rad/s" and .Fhat_psi == "rad/s²" and .ghat_z == "1/kg"
     and .Fhat_yl_z == "m/s²" and .ghat_yr_z == "1/kg" and .ghat_yl_theta == "1/(kg m²)" and .est_x == "m"
-    and .var_att_x == "rad²" and .nees == "1"' \
+    and .var_att_x == "rad²" and .nees == "1" and .F_cmd1 == "N"' \
   "$TMP/columns.json"
 etag=$(header ETag)
 check "an ETag" [ -n "$etag" ]
@@ -72,7 +73,7 @@ awk '/^#### Every column, its unit and what it holds/ { on = 1; next }
      on && /^#/ { exit }
      on && /^\| `/ { print n + 0 "\t" $0; intable = 1; next }
      on && intable && !/^\|/ { n++; intable = 0 }' "$readme" >"$TMP/readme.rows"
-jq -r '.columns[] | "\(if .estimator_only then 2 elif .estimates_only then 1 else 0 end)\t| `\(.name)` | \(.unit) | \(.description) |"' \
+jq -r '.columns[] | "\(if .group == "thrust_commanded" then 3 elif .estimator_only then 2 elif .estimates_only then 1 else 0 end)\t| `\(.name)` | \(.unit) | \(.description) |"' \
   "$TMP/columns.json" >"$TMP/served.rows"
 check "the README has the section with its tables" [ -s "$TMP/readme.rows" ]
 if ! diff "$TMP/readme.rows" "$TMP/served.rows" >"$TMP/rows.diff"; then

@@ -36,6 +36,13 @@ export const SCENARIOS = [
     events: ['fault', 'fault_detected', 'fault_estimate'],
   },
   {
+    name: 'realistic (rotor speed, 400 Hz ESC, EKF)',
+    // real motors: the commanded thrusts F_cmd1..8 differ from the applied F1..8 (issue 24)
+    config: { scenario: 'realistic_hover', duration: 6, pace: 3, record_every: 40, ...STREAM },
+    slice: { from: 1, to: 4 },
+    events: [], // the side wind from 5 s is configured, no event
+  },
+  {
     name: 'paced (figure8 at pace 1)',
     config: { scenario: 'figure8', duration: 4, pace: 1, record_every: 20, ...STREAM },
     slice: { from: 1, to: 2.5 },

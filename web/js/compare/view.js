@@ -21,7 +21,7 @@ const kMaxRows = 3000;    // rows fetched per run
 const kPlotHeight = 200;
 const kFont = '11px system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif';
 // Lower is better for these (the best run's value is marked).
-const kLowerBetter = /^(rmse|iae|ise|itae|max_abs_error|settling_time|overshoot)\/|^(chattering|saturation_fraction|effort|energy|max_tilt)$/;
+const kLowerBetter = /^(rmse|iae|ise|itae|max_abs_error|settling_time|overshoot)\/|^(chattering|chattering_commanded|chattering_applied|thrust_rms_from_hover|saturation_fraction|effort|energy|max_tilt)$/;
 
 /** Linear interpolation of (t, v) at the grid; null past the run's end. */
 function resample(t, v, grid) {

@@ -94,7 +94,8 @@ export function toDate(iso) {
 export const kMetricAxes = ['x', 'y', 'z', 'phi', 'theta', 'psi'];
 export const kAxisNames = { x: 'x', y: 'y', z: 'z', phi: 'φ', theta: 'θ', psi: 'ψ' };
 export const kPerAxis = ['rmse', 'iae', 'ise', 'itae', 'max_abs_error', 'settling_time', 'overshoot', 'ghat'];
-export const kScalars = ['max_tilt', 'min_thrust', 'max_thrust', 'chattering', 'saturation_fraction', 'effort',
+export const kScalars = ['max_tilt', 'min_thrust', 'max_thrust', 'chattering', 'chattering_commanded',
+  'chattering_applied', 'thrust_mean', 'thrust_rms_from_hover', 'saturation_fraction', 'effort',
   'energy', 'steps', 'wall_time_s', 'compute_time_s', 'cpu_time_s', 'realtime_factor'];
 
 const byAxis = (lin, ang) => ({ x: lin, y: lin, z: lin, phi: ang, theta: ang, psi: ang });
@@ -117,6 +118,10 @@ export const kMetricUnits = {
   min_thrust: 'N',
   max_thrust: 'N',
   chattering: 'N',
+  chattering_commanded: 'N',
+  chattering_applied: 'N',
+  thrust_mean: 'N',
+  thrust_rms_from_hover: 'N',
   saturation_fraction: '1',
   effort: 'N²·s',
   energy: 'N¹·⁵·s',
