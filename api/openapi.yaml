@@ -1349,7 +1349,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi",
+        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, chattering_commanded, chattering_applied, thrust_mean, thrust_rms_from_hover, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi",
         "type": "object"
       },
       "NumberOrNull": {
@@ -3213,6 +3213,13 @@
                 "maximum": 1.0,
                 "type": "number"
               },
+              "esc_rate_hz": {
+                "default": 0.0,
+                "description": "ESC update rate: the command reaches the rotors at its ticks and is held between them (0: every plant step) [Hz]",
+                "maximum": 100000.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
               "g": {
                 "default": 9.81,
                 "description": "gravity [m/s^2]",
@@ -3250,6 +3257,27 @@
                 "minimum": 0.0,
                 "type": "number"
               },
+              "omega_max": {
+                "default": 0.0,
+                "description": "rotor_model speed: top speed, the most commanded (0: none) [rad/s]",
+                "maximum": 100000.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "omega_min": {
+                "default": 0.0,
+                "description": "rotor_model speed: idle speed, the least speed commanded [rad/s]",
+                "maximum": 100000.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "omega_rate_max": {
+                "default": 0.0,
+                "description": "rotor_model speed: limit on |dΩ/dt| (0: none; needs rotor_tau > 0) [rad/s^2]",
+                "maximum": 10000000.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
               "rotational_drag": {
                 "default": "paper",
                 "description": "a5 φ̇² as printed, or φ̇|φ̇| opposing motion (§3)",
@@ -3262,6 +3290,22 @@
               "rotor_inertia": {
                 "default": 2.8385e-05,
                 "description": "rotor inertia J_H [kg m^2]",
+                "maximum": 1.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
+              "rotor_model": {
+                "default": "thrust",
+                "description": "a rotor's state: its thrust (lagged by motor_tau), or its speed Ω with F = b Ω² (§3)",
+                "enum": [
+                  "thrust",
+                  "speed"
+                ],
+                "type": "string"
+              },
+              "rotor_tau": {
+                "default": 0.0,
+                "description": "rotor_model speed: first-order lag of Ω (0: the speed follows the command at once) [s]",
                 "maximum": 1.0,
                 "minimum": 0.0,
                 "type": "number"
@@ -3553,7 +3597,9 @@
               "helix",
               "figure8",
               "rotor_failure",
-              "sensor_fusion"
+              "sensor_fusion",
+              "realistic_hover",
+              "realistic_paper"
             ],
             "type": "string"
           },

@@ -17,7 +17,7 @@ inline constexpr int kBaseColumns = 43;
 /// type-reduced ends Fhat_yl_<axis>, Fhat_yr_<axis>, ghat_yl_<axis>, ghat_yr_<axis>.
 inline constexpr int kEstimateColumns = 18 + 24;
 inline constexpr int kMaxColumns = kBaseColumns + kEstimateColumns;
-/// Runs with an estimator (estimator.type = ekf) only, after all the others: what the controller
+/// Runs with an estimator (estimator.type = ekf) only, after the estimates: what the controller
 /// received from the sensors, the estimated state, its covariance diagonal and the NEES; the last
 /// kGnssVelocityColumns (the GNSS velocity fix) with the imu_gnss sensors only.
 inline constexpr int kNavigationColumns = 50;
@@ -36,7 +36,7 @@ struct TelemetryColumn {
   std::string_view unit;  // SI; "1" for a dimensionless value
   std::string_view description;
   std::string_view group;  // time, position, velocity, attitude, angular_rate, reference, control,
-                           // thrust, disturbance, plant, sliding, estimate,
+                           // thrust, thrust_commanded, disturbance, plant, sliding, estimate,
                            // estimate_interval, and the navigation groups
   bool estimates_only;     // recorded only for controllers with estimates (the adaptive ones)
 };

@@ -69,9 +69,9 @@ constexpr const char* kSkeleton = R"json({
           "name": {"type": "string", "description": "as in the CSV header and the JSON columns"},
           "unit": {"type": "string", "description": "SI unit; 1 for a dimensionless value"},
           "description": {"type": "string"},
-          "group": {"type": "string", "enum": ["time", "position", "velocity", "attitude", "angular_rate", "reference", "control", "thrust", "disturbance", "plant", "sliding", "estimate", "estimate_interval", "measurement", "estimated_state", "covariance"]},
+          "group": {"type": "string", "enum": ["time", "position", "velocity", "attitude", "angular_rate", "reference", "control", "thrust", "disturbance", "plant", "sliding", "estimate", "estimate_interval", "measurement", "estimated_state", "covariance", "thrust_commanded"]},
           "estimates_only": {"type": "boolean", "description": "recorded only by controllers with estimates (it2_adaptive, t1_adaptive)"},
-          "estimator_only": {"type": "boolean", "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only"}
+          "estimator_only": {"type": "boolean", "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column but the commanded thrusts F_cmd1..F_cmd8 every run ends with; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only"}
         }
       },
       "TelemetryColumns": {

@@ -92,7 +92,7 @@ check "fdi without the ekf exits 2" 2 $?
 grep -q '/fdi/enabled' "$tmp/err"; check "the error names /fdi/enabled" 0 $?
 
 "$bin" scenarios >"$tmp/s.json"; check "scenarios" 0 $?
-jq -e 'map(.name) == ["hover","paper_nominal","paper","helix","figure8","rotor_failure","sensor_fusion"]' "$tmp/s.json" >/dev/null
+jq -e 'map(.name) == ["hover","paper_nominal","paper","helix","figure8","rotor_failure","sensor_fusion","realistic_hover","realistic_paper"]' "$tmp/s.json" >/dev/null
 check "scenario list" 0 $?
 
 exit $fail

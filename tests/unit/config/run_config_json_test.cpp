@@ -73,7 +73,7 @@ TEST(RunConfigJsonTest, ErrorsNameTheFieldAndTheReason) {
             "/name: must be at most 200 bytes (UTF-8), got 201 bytes");
   EXPECT_EQ(only_error(json{{"scenario", "moon"}}),
             "/scenario: must be one of \"hover\", \"paper_nominal\", \"paper\", \"helix\", \"figure8\", "
-            "\"rotor_failure\", \"sensor_fusion\", got \"moon\"");
+            "\"rotor_failure\", \"sensor_fusion\", \"realistic_hover\", \"realistic_paper\", got \"moon\"");
   EXPECT_EQ(only_error(json{{"scenario", 5}}), "/scenario: must be a string, got 5");
   EXPECT_EQ(only_error(json::array()), "the run config must be a JSON object, got an empty array");
 }

@@ -48,7 +48,7 @@ TEST_F(RotorSpeedTest, FirstOrderStepReachesOneMinusInverseEAtTau) {
   for (int j = 0; j < kRotors; ++j) EXPECT_NEAR(s[kRigidBodyStates + j], want, 1e-9) << "rotor " << j + 1;
   // and the thrust it gives is b Ω² of that speed, not a lag of the thrust
   const Thrusts f = plant.applied_thrust(s, Thrusts::Constant(thrust_for(w1)), healthy, p);
-  EXPECT_NEAR(f[0], thrust_for(want), 1e-12);
+  EXPECT_NEAR(f[0], thrust_for(want), 2.0 * p.lift * want * 1e-9);  // dF = 2 b Ω dΩ
 }
 
 TEST_F(RotorSpeedTest, RateLimitMakesARampOfItsSlope) {
