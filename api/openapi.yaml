@@ -4833,7 +4833,7 @@
             "type": "boolean"
           },
           "estimator_only": {
-            "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only",
+            "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column but the commanded thrusts F_cmd1..F_cmd8 every run ends with; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only",
             "type": "boolean"
           },
           "group": {
@@ -4853,7 +4853,8 @@
               "estimate_interval",
               "measurement",
               "estimated_state",
-              "covariance"
+              "covariance",
+              "thrust_commanded"
             ],
             "type": "string"
           },
