@@ -65,7 +65,7 @@ TEST(NavigationTest, RowsCarryTheNavigationColumns) {
   Simulation sim(c);
   sim.advance(sim.total_steps(), &sink);
   EXPECT_EQ(sink.size, static_cast<int>(run_telemetry_columns(c).size()));
-  EXPECT_EQ(sink.size, kMaxColumns + kNavigationColumns - kGnssVelocityColumns);
+  EXPECT_EQ(sink.size, kMaxColumns + kNavigationColumns - kGnssVelocityColumns + kCommandedColumns);
   c.sensors.model = sim::SensorSuiteModel::imu_gnss;
   EXPECT_EQ(run_telemetry_columns(c).size(), static_cast<std::size_t>(kRowCapacity));
 }

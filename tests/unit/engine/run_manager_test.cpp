@@ -165,7 +165,7 @@ TEST(RunManagerTest, ViewerGetsHelloFramesEventsAndEnd) {
   const auto msgs = viewer->copy();
   ASSERT_GE(msgs.size(), 3u);
   EXPECT_EQ(msgs.front()["type"], "hello");
-  EXPECT_EQ(msgs.front()["columns"].size(), static_cast<std::size_t>(kBaseColumns));
+  EXPECT_EQ(msgs.front()["columns"].size(), static_cast<std::size_t>(kBaseColumns + kCommandedColumns));
   EXPECT_EQ(msgs.back()["type"], "end");
   EXPECT_EQ(msgs.back()["status"], "completed");
   int frames = 0, events = 0;

@@ -175,11 +175,17 @@ TEST(OpenApiTest, TelemetryColumnsAreDescribedByTheirTable) {
       base.push_back(name);
   }
   EXPECT_EQ(estimates, engine::kEstimateColumns);
+  for (const engine::TelemetryColumn& c : engine::commanded_column_table()) {  // every run's, last
+    EXPECT_NE(std::find(groups.begin(), groups.end(), json(std::string(c.group))), groups.end()) << c.name;
+    all.emplace_back(c.name);
+    base.emplace_back(c.name);
+  }
   EXPECT_EQ(engine::telemetry_columns(true), all);
   EXPECT_EQ(engine::telemetry_columns(false), base);
-  EXPECT_EQ(base.size(), static_cast<std::size_t>(engine::kBaseColumns));
+  EXPECT_EQ(base.size(), static_cast<std::size_t>(engine::kBaseColumns + engine::kCommandedColumns));
   EXPECT_EQ(all.front(), "t");
-  EXPECT_EQ(all.back(), "ghat_yr_psi");
+  EXPECT_EQ(all[engine::kMaxColumns - 1], "ghat_yr_psi");
+  EXPECT_EQ(all.back(), "F_cmd8");
   EXPECT_EQ(engine::csv_header(false).substr(0, 9), "t,x,y,z,d");
   for (const engine::TelemetryColumn& c : engine::navigation_column_table()) {
     const std::string name(c.name);

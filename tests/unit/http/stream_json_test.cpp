@@ -62,7 +62,7 @@ TEST_F(JsonStreamEncoderTest, HelloShowsEveryNthRowOfAThinnedHistory) {
   const std::vector<std::string> all = engine::telemetry_columns(false);
   const engine::HelloData wide{id_, config_, RunStatus::queued, false, 0, 0, all, {}, {}};
   const json j = json::parse(*encoder_.hello(wide));
-  EXPECT_EQ(j["columns"].size(), static_cast<std::size_t>(engine::kBaseColumns));
+  EXPECT_EQ(j["columns"].size(), static_cast<std::size_t>(engine::kBaseColumns + engine::kCommandedColumns));
   EXPECT_EQ(j["history"], json::array());
   EXPECT_EQ(j["events"], json::array());
 }
