@@ -54,7 +54,7 @@ constexpr const char* kSkeleton = R"json({
           "id": {"type": "string", "description": "the command id, for a refused command"}
         }
       },
-      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi"},
+      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, chattering_commanded, chattering_applied, thrust_mean, thrust_rms_from_hover, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi"},
       "Links": {
         "type": "object", "additionalProperties": false,
         "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}
@@ -69,9 +69,9 @@ constexpr const char* kSkeleton = R"json({
           "name": {"type": "string", "description": "as in the CSV header and the JSON columns"},
           "unit": {"type": "string", "description": "SI unit; 1 for a dimensionless value"},
           "description": {"type": "string"},
-          "group": {"type": "string", "enum": ["time", "position", "velocity", "attitude", "angular_rate", "reference", "control", "thrust", "disturbance", "plant", "sliding", "estimate", "estimate_interval", "measurement", "estimated_state", "covariance"]},
+          "group": {"type": "string", "enum": ["time", "position", "velocity", "attitude", "angular_rate", "reference", "control", "thrust", "disturbance", "plant", "sliding", "estimate", "estimate_interval", "measurement", "estimated_state", "covariance", "thrust_commanded"]},
           "estimates_only": {"type": "boolean", "description": "recorded only by controllers with estimates (it2_adaptive, t1_adaptive)"},
-          "estimator_only": {"type": "boolean", "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only"}
+          "estimator_only": {"type": "boolean", "description": "recorded only by runs with an estimator (estimator.type ekf), after every other column but the commanded thrusts F_cmd1..F_cmd8 every run ends with; meas_dx, meas_dy, meas_dz with sensors.model imu_gnss only"}
         }
       },
       "TelemetryColumns": {
