@@ -355,6 +355,9 @@ void describe_run(V& v, RunConfig& c) {
              "(an inertia the prior does not know)");
     w.number("refine_after", c.fdi.refine_after, Range::closed(0, 10), "s",
              "from an isolation to the refinement of its λ̂ (0: never)");
+    w.number("motor_tau_prior", c.fdi.motor_tau_prior, Range::closed(0, 10), "s",
+             "the motors' time constant the detector assumes: the commanded thrusts pass through this "
+             "first-order lag before predicting (0: no lag; a prior, not plant.motor_tau)");
   });
   v.object("reference", "the trajectory to track", [&](V& w) { describe_reference(w, c.reference); });
   v.object("disturbances", "wind, torque and gusts", [&](V& w) { describe_disturbances(w, c.disturbances); });

@@ -28,9 +28,31 @@ FaultDetector::FaultDetector(const FdiConfig& config, const Mixer& mixer, const 
   coupling_ = {(iy - iz) / ix, (iz - ix) / iy, (ix - iy) / iz};           // a4, a7, a10 of (47)
   for (int i = 0; i < 3; ++i) b_.row(i) = mixer.row(i + 1) / inertia[i];  // u4, u5, u6 of (49) over J
   persist_steps_ = std::max<long long>(1, std::llround(config.persistence / dt));
-  refine_steps_ =
-      config.refine_after > 0.0 ? std::max<long long>(1, std::llround(config.refine_after / dt)) : 0;
+  if (!(config.motor_tau_prior >= 0.0))
+    throw std::invalid_argument("FaultDetector: motor_tau_prior must be >= 0");
+  // A lagged rotor the allocator has just stopped keeps giving (and being predicted to give) a
+  // decaying e^(−t/τ) thrust: the refinement waits until that memory too is down to the 0.5 %
+  // refine_after leaves of the filters', ln 200 τ more. Fitted on that tail, the pair's small yaw
+  // difference drowns in the yaw noise and the isolation could move to the healthy partner.
+  const double refine_after =
+      config.refine_after + (config.motor_tau_prior > 0.0 ? std::log(200.0) * config.motor_tau_prior : 0.0);
+  refine_steps_ = config.refine_after > 0.0 ? std::max<long long>(1, std::llround(refine_after / dt)) : 0;
   forget_ = std::min(1.0, dt / config.inertia_time);
+  lagged_ = config.motor_tau_prior > 0.0;
+  if (lagged_) {
+    lag_decay_ = std::exp(-dt / config.motor_tau_prior);
+    lag_mean_ = config.motor_tau_prior / dt * (1.0 - lag_decay_);
+  }
+}
+
+const RotorVector& FaultDetector::thrust_over_last_period() {
+  if (!lagged_) return prev_cmd_;
+  // τ Ḟ = F_cmd − F with F_cmd held over the period, solved exactly: the mean over the period
+  // (what the change of rate integrates) and the value at its end.
+  const RotorVector gap = rotor_ - prev_cmd_;
+  mean_thrust_ = prev_cmd_ + lag_mean_ * gap;
+  rotor_ = prev_cmd_ + lag_decay_ * gap;
+  return mean_thrust_;
 }
 
 FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector& commanded,
@@ -45,7 +67,8 @@ FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector&
   // The acceleration the last period's command predicts, (47) with the prior, at the last rates.
   const Eigen::Vector3d& w = prev_rates_;
   const Eigen::Vector3d c(coupling_[0] * w[1] * w[2], coupling_[1] * w[0] * w[2], coupling_[2] * w[0] * w[1]);
-  const Eigen::Vector3d torque = b_ * lambda_.cwiseProduct(prev_cmd_);
+  const RotorVector& thrust = thrust_over_last_period();
+  const Eigen::Vector3d torque = b_ * lambda_.cwiseProduct(thrust);
   // Momentum observer, forward Euler: r1 ← r1 + K (Δη̇ − (a_pred + r1) dt), and its second stage.
   const double gain = config_.bandwidth;
   r1_ += gain * (rates - prev_rates_ - (torque + c + r1_) * dt_);
@@ -53,7 +76,7 @@ FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector&
   // The same two filters on what the rotors were predicted to do, all together and each alone.
   q1_ += k_dt_ * (torque - q1_);
   q2_ += k_dt_ * (q1_ - q2_);
-  s1_ += k_dt_ * (b_ * prev_cmd_.asDiagonal() - s1_);
+  s1_ += k_dt_ * (b_ * thrust.asDiagonal() - s1_);
   s2_ += k_dt_ * (s1_ - s2_);
   prev_rates_ = rates;
   prev_cmd_ = commanded;

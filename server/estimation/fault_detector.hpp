@@ -123,6 +123,9 @@ class FaultDetector {
   double fit_rotor(int k, double& delta) const;
   double rise_corrected(int k, double delta) const;
   void shift(int k, double delta);
+  /// The thrusts the rotors are predicted to have given over the last period: the command, or
+  /// with a motor_tau_prior the command through that lag (advances the lag's state).
+  const RotorVector& thrust_over_last_period();
 
   FdiConfig config_;
   double dt_, k_dt_;
@@ -145,6 +148,11 @@ class FaultDetector {
   long long refine_in_ = -1;    // steps left until the refinement; −1 when none is pending
   int refining_ = -1;           // the rotor being refined
   double lambda_before_ = 1.0;  // its λ̂ before the isolation
+  bool lagged_ = false;         // a motor_tau_prior > 0
+  double lag_decay_ = 0.0;      // e^(−dt/τ)
+  double lag_mean_ = 1.0;       // τ/dt (1 − e^(−dt/τ)): the share of the gap left on average
+  RotorVector rotor_ = RotorVector::Zero();  // the predicted rotor thrusts (from rest)
+  RotorVector mean_thrust_ = RotorVector::Zero();
 };
 
 }  // namespace octosim::estimation

@@ -12,6 +12,9 @@ struct FdiConfig {
   double min_explained = 0.8;  // the share of |e|² one rotor's signature must explain
   double inertia_time = 0.3;   // [s] memory of the inertia-ratio estimate γ̂
   double refine_after = 0.15;  // [s] from an isolation to the refinement of its λ̂; 0: never refined
+  // [s] the motors' first-order time constant as the detector assumes it (a prior, never the
+  // plant's motor_tau); 0: the rotors give what is commanded at once
+  double motor_tau_prior = 0.0;
 };
 
 }  // namespace octosim::estimation
