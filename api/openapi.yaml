@@ -3004,6 +3004,13 @@
                 "maximum": 1.0,
                 "type": "number"
               },
+              "motor_tau_prior": {
+                "default": 0.0,
+                "description": "the motors' time constant the detector assumes: the commanded thrusts pass through this first-order lag before predicting (0: no lag; a prior, not plant.motor_tau) [s]",
+                "maximum": 10.0,
+                "minimum": 0.0,
+                "type": "number"
+              },
               "persistence": {
                 "default": 0.02,
                 "description": "|e| above the threshold this long before isolating [s]",

@@ -26,6 +26,7 @@ TEST(FdiConfigTest, OffByDefaultAndEchoedWithItsDefaults) {
   const json echo = to_json(*r.config);
   EXPECT_EQ(echo["fdi"]["enabled"], false);
   EXPECT_DOUBLE_EQ(echo["fdi"]["threshold"].get<double>(), estimation::FdiConfig{}.threshold);
+  EXPECT_EQ(echo["fdi"]["motor_tau_prior"].get<double>(), 0.0);  // no lag model unless asked
   EXPECT_EQ(error_of(fdi_on()), "ok");
 }
 
@@ -52,6 +53,9 @@ TEST(FdiConfigTest, BadParametersNameTheirField) {
   d = fdi_on();
   d["fdi"]["persistence"] = -0.01;
   EXPECT_EQ(error_of(d).substr(0, 18), "/fdi/persistence: ");
+  d = fdi_on();
+  d["fdi"]["motor_tau_prior"] = -0.03;
+  EXPECT_EQ(error_of(d), "/fdi/motor_tau_prior: must be in [0, 10] s, got -0.03 s");
   d = fdi_on();
   d["fdi"]["trheshold"] = 2;
   EXPECT_EQ(error_of(d), "/fdi/trheshold: unknown field");

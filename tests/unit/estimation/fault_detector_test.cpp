@@ -33,6 +33,7 @@ Mixer mixer() {
 /// stepped by forward Euler, a disturbance d(t) [rad/s²] and an optional gyro noise; the detector's
 /// decisions are passed to the "allocator" (its known λ̂), as the engine does.
 struct Flight {
+  explicit Flight(FdiConfig c = {}) : config(c) {}
   FdiConfig config;
   FaultDetector fdi{config, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt};
   Mixer a = mixer();
@@ -41,6 +42,10 @@ struct Flight {
   RotorVector thrust = RotorVector::Constant(kHover);
   double inertia_scale = 1.0;
   double noise = 0.0;  // σ of the rate per sample [rad/s]
+  // [s] the rotors' first-order lag, integrated here by forward Euler over 20 substeps (not the
+  // detector's exact discretisation); 0: the commanded thrust at once
+  double motor_tau = 0.0;
+  RotorVector rotor = RotorVector::Constant(kHover);  // the lagged rotors' thrusts
   Eigen::Vector3d rates = Eigen::Vector3d::Zero();
   std::mt19937_64 rng{7};
   std::normal_distribution<double> n01{0.0, 1.0};
@@ -68,11 +73,21 @@ struct Flight {
       }
       // (47): the true plant's accelerations over the coming period, from the applied thrusts.
       const double ix = kIx * inertia_scale, iy = kIy * inertia_scale, iz = kIz * inertia_scale;
-      const Eigen::Vector4d u = a * lambda.cwiseProduct(thrust);
-      const Eigen::Vector3d acc((iy - iz) / ix * rates[1] * rates[2] + u[1] / ix + d[0],
-                                (iz - ix) / iy * rates[0] * rates[2] + u[2] / iy + d[1],
-                                (ix - iy) / iz * rates[0] * rates[1] + u[3] / iz + d[2]);
-      rates += acc * kDt;
+      const auto acc = [&](const RotorVector& applied) {
+        const Eigen::Vector4d u = a * lambda.cwiseProduct(applied);
+        return Eigen::Vector3d((iy - iz) / ix * rates[1] * rates[2] + u[1] / ix + d[0],
+                               (iz - ix) / iy * rates[0] * rates[2] + u[2] / iy + d[1],
+                               (ix - iy) / iz * rates[0] * rates[1] + u[3] / iz + d[2]);
+      };
+      if (motor_tau > 0.0) {
+        constexpr int kSub = 20;
+        for (int i = 0; i < kSub; ++i) {
+          rotor += (thrust - rotor) * (kDt / kSub / motor_tau);
+          rates += acc(rotor) * (kDt / kSub);
+        }
+      } else {
+        rates += acc(thrust) * kDt;
+      }
     }
   }
   void fly(double t_end) {
@@ -162,11 +177,72 @@ TEST(FaultDetectorTest, AFaultTheAllocatorIsToldOfLeavesNoResidual) {
   EXPECT_LT(f.fdi.residual().norm(), 1e-9);
 }
 
+/// A hovering vehicle whose rotors lag by 30 ms, from rest, behind a command that chatters as the
+/// controller's hitting terms make it on the EKF's states: roll and pitch torques of ±2.3 rad/s²
+/// switching sign at random (every 20 ms on average), and every rotor ±0.05 N of white noise.
+Flight chattering_lagged_flight(double prior) {
+  FdiConfig c;
+  c.motor_tau_prior = prior;
+  Flight f(c);
+  f.noise = kGyroNoise;
+  f.motor_tau = 0.03;
+  f.rotor.setZero();
+  return f;
+}
+
+template <class Loss>
+void fly_chattering(Flight& f, double t_end, Loss loss) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  std::bernoulli_distribution flip(0.05);
+  double roll = 1.0, pitch = 1.0;
+  // The signs of each rotor's roll and pitch arm in (49).
+  constexpr double kRoll[kFdiRotors] = {-1, -1, -1, -1, 1, 1, 1, 1};
+  constexpr double kPitch[kFdiRotors] = {-1, -1, 1, 1, 1, 1, -1, -1};
+  f.fly(t_end, [&](double t, Eigen::Vector3d&) {
+    if (flip(rng)) roll = -roll;
+    if (flip(rng)) pitch = -pitch;
+    for (int k = 0; k < kFdiRotors; ++k)
+      f.thrust[k] = kHover + 0.075 * (roll * kRoll[k] + pitch * kPitch[k]) + u(rng);
+    loss(t);
+  });
+}
+
+TEST(FaultDetectorTest, AChatteringCommandThroughAMotorLagIsPredictedWithTheLagPrior) {
+  Flight lagged = chattering_lagged_flight(0.03);
+  fly_chattering(lagged, 10.0, [](double) {});
+  EXPECT_EQ(lagged.detections, 0);
+  EXPECT_LT(lagged.fdi.residual().norm(), 0.5);
+  // Predicting from the command as it is, the same flight isolates healthy rotors.
+  Flight unaware = chattering_lagged_flight(0.0);
+  fly_chattering(unaware, 10.0, [](double) {});
+  EXPECT_GT(unaware.detections, 0);
+}
+
+TEST(FaultDetectorTest, ALostRotorBehindAMotorLagIsIsolatedForEachRotor) {
+  for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
+    Flight f = chattering_lagged_flight(0.03);
+    fly_chattering(f, 1.6, [&](double t) {
+      if (t >= 1.0) f.lambda[rotor] = 0.0;
+    });
+    const std::string what = "rotor " + std::to_string(rotor + 1);
+    EXPECT_EQ(f.detections, 1) << what;
+    EXPECT_EQ(f.first_rotor, rotor) << what;
+    EXPECT_GT(f.first_t, 1.0) << what;
+    EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+    EXPECT_EQ(f.refinements, 1) << what;
+    EXPECT_NEAR(f.known[rotor], 0.0, 0.05) << what;
+  }
+}
+
 TEST(FaultDetectorTest, ImpossibleParametersThrow) {
   FdiConfig c;
   EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(0.0, kIy, kIz), kDt), std::invalid_argument);
   EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(kIx, kIy, kIz), 0.0), std::invalid_argument);
   c.bandwidth = 2000.0;  // bandwidth × dt = 2
+  EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt), std::invalid_argument);
+  c = FdiConfig{};
+  c.motor_tau_prior = -0.01;
   EXPECT_THROW(FaultDetector(c, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt), std::invalid_argument);
 }
 
