@@ -67,6 +67,14 @@
 ///      then set as if the final λ̂ had been predicted with all along, so e is ≈ 0 at once.
 ///      Detection is held off meanwhile, then resumes: a λ̂ still wrong leaves a residual along
 ///      the same column and is estimated again.
+/// Motor lag: with `motor_tau_prior` τ̂ > 0 the rotors are taken to follow τ̂ Ḟ = F_cmd − F (a
+/// prior, never the plant's motor_tau), from rest. F_cmd held over the period, the mean thrust
+/// F̄ = F_cmd + (F − F_cmd) τ̂/dt (1 − e^−dt/τ̂), exact, takes the command's place in a_pred and in the
+/// signatures; without it every fast change of the command is an unexplained torque (on paper with
+/// τ = 30 ms and the EKF: 12-26 false alarms a flight). A loss still enters as a step (the plant
+/// scales the lagged thrust). The refinement then waits ln 200 τ̂ more: a rotor just stopped keeps
+/// giving its decaying lagged thrust, a tail too small for the pair's yaw difference to show.
+/// τ̂ = 0 predicts from the command itself, bit for bit as without the lag model.
 /// A fault the allocator is told of by other means (the run's config, a live command) enters
 /// a_pred from the step it is known, as it enters the plant, and leaves no residual.
 
