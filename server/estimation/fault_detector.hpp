@@ -67,6 +67,14 @@
 ///      then set as if the final λ̂ had been predicted with all along, so e is ≈ 0 at once.
 ///      Detection is held off meanwhile, then resumes: a λ̂ still wrong leaves a residual along
 ///      the same column and is estimated again.
+/// Motor lag: with `motor_tau_prior` τ̂ > 0 the rotors are taken to follow τ̂ Ḟ = F_cmd − F (a
+/// prior, never the plant's motor_tau), from rest. F_cmd held over the period, the mean thrust
+/// F̄ = F_cmd + (F − F_cmd) τ̂/dt (1 − e^−dt/τ̂), exact, takes the command's place in a_pred and in the
+/// signatures; without it every fast change of the command is an unexplained torque (on paper with
+/// τ = 30 ms and the EKF: 12-26 false alarms a flight). A loss still enters as a step (the plant
+/// scales the lagged thrust). The refinement then waits ln 200 τ̂ more: a rotor just stopped keeps
+/// giving its decaying lagged thrust, a tail too small for the pair's yaw difference to show.
+/// τ̂ = 0 predicts from the command itself, bit for bit as without the lag model.
 /// A fault the allocator is told of by other means (the run's config, a live command) enters
 /// a_pred from the step it is known, as it enters the plant, and leaves no residual.
 
@@ -123,6 +131,9 @@ class FaultDetector {
   double fit_rotor(int k, double& delta) const;
   double rise_corrected(int k, double delta) const;
   void shift(int k, double delta);
+  /// The thrusts the rotors are predicted to have given over the last period: the command, or
+  /// with a motor_tau_prior the command through that lag (advances the lag's state).
+  const RotorVector& thrust_over_last_period();
 
   FdiConfig config_;
   double dt_, k_dt_;
@@ -145,6 +156,11 @@ class FaultDetector {
   long long refine_in_ = -1;    // steps left until the refinement; −1 when none is pending
   int refining_ = -1;           // the rotor being refined
   double lambda_before_ = 1.0;  // its λ̂ before the isolation
+  bool lagged_ = false;         // a motor_tau_prior > 0
+  double lag_decay_ = 0.0;      // e^(−dt/τ)
+  double lag_mean_ = 1.0;       // τ/dt (1 − e^(−dt/τ)): the share of the gap left on average
+  RotorVector rotor_ = RotorVector::Zero();  // the predicted rotor thrusts (from rest)
+  RotorVector mean_thrust_ = RotorVector::Zero();
 };
 
 }  // namespace octosim::estimation
