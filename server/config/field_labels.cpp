@@ -38,7 +38,9 @@ std::string human(const std::string& key) {
                                                                {"i_limit", "integral limit"},
                                                                {"kp", "k_p"},
                                                                {"ki", "k_i"},
-                                                               {"kd", "k_d"}};
+                                                               {"kd", "k_d"},
+                                                               {"dterm_cutoff", "D-term cutoff"},
+                                                               {"boundary_scale", "boundary layer scale"}};
   for (const auto& [k, g] : kGreek)
     if (key == k) return g;
   std::string s = key;

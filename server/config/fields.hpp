@@ -105,6 +105,29 @@ void describe_controller(V& v, control::ControllerConfig& c) {
         a.number("beta", c.smc.axes[i].beta, Range::positive(1e6), "axis rate", "boundary layer of sat(s/β)");
       });
   });
+  v.object(
+      "stack", "the flight stack between the measured state and the law: filters, boundary layer (§11)",
+      [&](V& w) {
+        control::FlightStackConfig& f = c.stack;
+        w.boolean("enabled", f.enabled,
+                  "fly the stack; off: the law sees the measurement untouched (the paper's path)");
+        w.number("gyro_cutoff", f.gyro_cutoff, Range::non_negative(1e4), "Hz",
+                 "2nd-order Butterworth low-pass on the angular rates (PX4 IMU_GYRO_CUTOFF); 0: off");
+        w.number("gyro_notch_freq", f.gyro_notch_freq, Range::non_negative(1e4), "Hz",
+                 "notch centre on the angular rates (PX4 IMU_GYRO_NF0_FRQ); 0: off");
+        w.number("gyro_notch_bandwidth", f.gyro_notch_bandwidth, Range::positive(1e4), "Hz",
+                 "the notch's -3 dB width (PX4 IMU_GYRO_NF0_BW)");
+        w.number(
+            "dterm_cutoff", f.dterm_cutoff, Range::non_negative(1e4), "Hz",
+            "second low-pass on the rates the law's derivative terms use (PX4 IMU_DGYRO_CUTOFF); 0: off");
+        w.number("yaw_cutoff", f.yaw_cutoff, Range::non_negative(1e4), "Hz",
+                 "a further low-pass on the yaw rate alone (Betaflight yaw_lowpass_hz); 0: off");
+        w.number("velocity_cutoff", f.velocity_cutoff, Range::non_negative(1e4), "Hz",
+                 "2nd-order Butterworth low-pass on the velocities; 0: off");
+        w.numbers(
+            "boundary_scale", f.boundary_scale, Range::positive(1e6), "x, y, z, φ, θ, ψ",
+            "boundary layer Φ = scale × β of each axis's hitting term; smc's sign(s) flies as sat(s/Φ)");
+      });
   v.object("pid", "cascaded PID baseline gains (§9)", [&](V& w) {
     for (std::size_t i = 0; i < control::kAxes; ++i)
       w.object(control::kAxisNames[i], "", [&](V& a) {

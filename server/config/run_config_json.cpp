@@ -351,6 +351,23 @@ void validate_sensors(const RunConfig& c, std::vector<FieldError>& errors) {
   if (s.mag.enabled) check_whole_periods(1.0 / s.mag.rate, dt, "/sensors/mag/rate", "period", errors);
 }
 
+/// The flight stack's filters are discrete at the control rate: a frequency must lie below its
+/// Nyquist frequency (0 switches a filter off).
+void validate_stack(const RunConfig& c, std::vector<FieldError>& errors) {
+  const control::FlightStackConfig& f = c.controller.stack;
+  if (!f.enabled) return;
+  const double nyquist = 0.5 / c.dt_control;
+  for (const auto& [key, hz] :
+       {std::pair{"gyro_cutoff", f.gyro_cutoff}, std::pair{"gyro_notch_freq", f.gyro_notch_freq},
+        std::pair{"dterm_cutoff", f.dterm_cutoff}, std::pair{"yaw_cutoff", f.yaw_cutoff},
+        std::pair{"velocity_cutoff", f.velocity_cutoff}})
+    if (!(hz < nyquist))
+      errors.push_back({std::string("/controller/stack/") + key,
+                        "must be below the control rate's Nyquist frequency (" + shortest(nyquist) +
+                            " Hz, dt_control " + shortest(c.dt_control) + " s), got " + shortest(hz) +
+                            " Hz"});
+}
+
 }  // namespace
 
 std::vector<FieldError> validate(const RunConfig& c) {
@@ -383,6 +400,7 @@ std::vector<FieldError> validate(const RunConfig& c) {
                                                  shortest(a.theta_f_init)});
   }
   validate_sensors(c, errors);
+  validate_stack(c, errors);
   if (c.fdi.enabled && c.estimator.type != estimation::EstimatorType::ekf)
     errors.push_back({"/fdi/enabled",
                       "fault detection reads the IMU's rates through the estimator: it needs estimator "

@@ -105,6 +105,25 @@ struct PidConfig {
   std::array<PidAxisConfig, kAxes> axes = default_pid_axes();
 };
 
+/// The flight stack between the measured state and the law (docs/model.md §11): what a real
+/// flight controller does to its gyro and velocity estimates before its control law sees them,
+/// and the boundary layer it flies instead of a hard switch. Off (the default) the law sees the
+/// measurement untouched: the paper's idealised path, bit for bit. A cutoff or centre of 0
+/// switches that one filter off; the other defaults are the settings tuned on `paper` with the
+/// imu_mocap + ekf and imu_gnss + ekf suites (docs/model.md §11).
+struct FlightStackConfig {
+  bool enabled = false;
+  double gyro_cutoff = 0.0;            // [Hz] 2nd-order Butterworth on φ̇, θ̇, ψ̇ (PX4 IMU_GYRO_CUTOFF)
+  double gyro_notch_freq = 0.0;        // [Hz] notch on the same rates (PX4 IMU_GYRO_NF0_FRQ)
+  double gyro_notch_bandwidth = 20.0;  // [Hz] its −3 dB width (PX4 IMU_GYRO_NF0_BW)
+  double dterm_cutoff = 0.0;           // [Hz] second stage on the rates the law differentiates with
+                                       // (PX4 IMU_DGYRO_CUTOFF, Betaflight dterm_lpf1)
+  double yaw_cutoff = 0.0;             // [Hz] a further low-pass on ψ̇ alone (Betaflight yaw_lowpass_hz)
+  double velocity_cutoff = 0.0;        // [Hz] 2nd-order Butterworth on ẋ, ẏ, ż
+  /// Φ = scale × β of each axis's hitting term (x, y, z, φ, θ, ψ); smc's sign(s) flies as sat(s/Φ).
+  std::array<double, kAxes> boundary_scale = {1.0, 1.0, 1.0, 1.0, 1.0, 1.0};
+};
+
 /// The `controller` block of a run config.
 struct ControllerConfig {
   ControllerType type = ControllerType::it2_adaptive;
@@ -114,6 +133,7 @@ struct ControllerConfig {
   AdaptiveConfig adaptive;  // it2_adaptive and t1_adaptive (JSON: fou, ..., x, y, z, phi, theta, psi)
   SmcConfig smc;            // JSON: controller.smc
   PidConfig pid;            // JSON: controller.pid
+  FlightStackConfig stack;  // JSON: controller.stack
 };
 
 }  // namespace octosim::control

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "control/boundary_layer.hpp"
 #include "control/nominal_model.hpp"
 #include "control/subsystem_internals.hpp"
 
@@ -21,7 +22,7 @@ SubsystemOutput SmcSubsystem::compute(const SubsystemInput& in) {
   const NominalTerms nominal = nominal_terms(axis_, *in.measurement, in.u3, prior_);
   SubsystemOutput out;
   out.s = in.e_dot + config_.c * in.e;
-  const double sw = switching_ == Switching::sat ? std::clamp(out.s / config_.beta, -1.0, 1.0)
+  const double sw = switching_ == Switching::sat ? boundary_layer(out.s, config_.beta)
                                                  : (out.s > 0.0 ? 1.0 : (out.s < 0.0 ? -1.0 : 0.0));
   out.f_hat = nominal.f;
   out.g_hat = nominal.g;
