@@ -10,6 +10,7 @@
 
 #include "control/adaptive_controller.hpp"
 #include "control/adaptive_subsystem.hpp"
+#include "control/controller_factory.hpp"
 #include "control/fuzzy/brute_force_reducer.hpp"
 #include "control/fuzzy/fixed_point_reducer.hpp"
 #include "control/fuzzy/it2_tsk_fls.hpp"
@@ -109,12 +110,14 @@ void BM_FlsFire(benchmark::State& state) {
 BENCHMARK(BM_FlsFire);
 
 /// One control step of the paper's controller: compute (six FLS firings, 24 type reductions,
-/// the cascade) and adapt (the laws (32)-(35) on 6 × 4 × 49 consequents).
+/// the cascade) and adapt (the laws (32)-(35) on 6 × 4 × 49 consequents); with `stack`, wrapped in
+/// the flight stack at its defaults (docs/model.md §11: six biquads more a step).
 void BM_It2AdaptiveStep(benchmark::State& state) {
   ControllerConfig config;
   config.type = ControllerType::it2_adaptive;
   config.adaptive.type_reduction = state.range(0) == 0 ? TypeReduction::fast : TypeReduction::km;
-  auto controller = make_adaptive_controller(config, 1e-3);
+  config.stack.enabled = state.range(1) != 0;
+  auto controller = make_controller(config, 1e-3);
   int n = 0;
   for (auto _ : state) {
     const double t = 1e-3 * n;
@@ -133,6 +136,6 @@ void BM_It2AdaptiveStep(benchmark::State& state) {
     n = (n + 1) % 100000;
   }
 }
-BENCHMARK(BM_It2AdaptiveStep)->Arg(0)->Arg(1)->ArgName("km");
+BENCHMARK(BM_It2AdaptiveStep)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"km", "stack"});
 
 }  // namespace
