@@ -2298,6 +2298,79 @@
                 },
                 "type": "object"
               },
+              "stack": {
+                "additionalProperties": false,
+                "description": "the flight stack between the measured state and the law: filters, boundary layer (§11)",
+                "properties": {
+                  "boundary_scale": {
+                    "default": [
+                      1.0,
+                      1.0,
+                      1.0,
+                      2.5,
+                      2.5,
+                      4.0
+                    ],
+                    "description": "boundary layer Φ = scale × β of each axis's hitting term; smc's sign(s) flies as sat(s/Φ) [x, y, z, φ, θ, ψ]",
+                    "items": {
+                      "exclusiveMinimum": 0.0,
+                      "maximum": 1000000.0,
+                      "type": "number"
+                    },
+                    "maxItems": 6,
+                    "minItems": 6,
+                    "type": "array"
+                  },
+                  "dterm_cutoff": {
+                    "default": 0.0,
+                    "description": "second low-pass on the rates the law's derivative terms use (PX4 IMU_DGYRO_CUTOFF); 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "enabled": {
+                    "default": false,
+                    "description": "fly the stack; off: the law sees the measurement untouched (the paper's path)",
+                    "type": "boolean"
+                  },
+                  "gyro_cutoff": {
+                    "default": 12.0,
+                    "description": "2nd-order Butterworth low-pass on the angular rates (PX4 IMU_GYRO_CUTOFF); 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "gyro_notch_bandwidth": {
+                    "default": 20.0,
+                    "description": "the notch's -3 dB width (PX4 IMU_GYRO_NF0_BW) [Hz]",
+                    "exclusiveMinimum": 0.0,
+                    "maximum": 10000.0,
+                    "type": "number"
+                  },
+                  "gyro_notch_freq": {
+                    "default": 0.0,
+                    "description": "notch centre on the angular rates (PX4 IMU_GYRO_NF0_FRQ); 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "velocity_cutoff": {
+                    "default": 10.0,
+                    "description": "2nd-order Butterworth low-pass on the velocities; 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "yaw_cutoff": {
+                    "default": 5.0,
+                    "description": "a further low-pass on the yaw rate alone (Betaflight yaw_lowpass_hz); 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  }
+                },
+                "type": "object"
+              },
               "switching": {
                 "default": "sat",
                 "description": "smc switching function: sat(s/β) or sign(s) (chatters)",

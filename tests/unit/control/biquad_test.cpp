@@ -50,8 +50,9 @@ TEST(BiquadTest, LowpassMatchesTheButterworthResponse) {
       const std::complex<double> want = butterworth(f, fc);
       const std::complex<double> got = measured(Biquad::lowpass(fc, kFs), f);
       EXPECT_NEAR(std::abs(got), std::abs(want), 1e-6 + 1e-4 * std::abs(want)) << "fc=" << fc << " f=" << f;
-      if (std::abs(want) > 1e-4)
+      if (std::abs(want) > 1e-4) {
         EXPECT_NEAR(std::arg(got), std::arg(want), 1e-4) << "fc=" << fc << " f=" << f;
+      }
     }
   }
 }
@@ -75,8 +76,9 @@ TEST(BiquadTest, NotchMatchesItsAnalogPrototype) {
       const std::complex<double> want = notch(f, f0, bw);
       const std::complex<double> got = measured(Biquad::notch(f0, bw, kFs), f);
       EXPECT_NEAR(std::abs(got), std::abs(want), 1e-6 + 1e-4 * std::abs(want)) << "f0=" << f0 << " f=" << f;
-      if (std::abs(want) > 1e-3)
+      if (std::abs(want) > 1e-3) {
         EXPECT_NEAR(std::arg(got), std::arg(want), 1e-4) << "f0=" << f0 << " f=" << f;
+      }
     }
   }
 }
