@@ -113,13 +113,13 @@ struct PidConfig {
 /// imu_mocap + ekf and imu_gnss + ekf suites (docs/model.md §11).
 struct FlightStackConfig {
   bool enabled = false;
-  double gyro_cutoff = 12.0;            // [Hz] 2nd-order Butterworth on φ̇, θ̇, ψ̇ (PX4 IMU_GYRO_CUTOFF)
+  double gyro_cutoff = 12.0;           // [Hz] 2nd-order Butterworth on φ̇, θ̇, ψ̇ (PX4 IMU_GYRO_CUTOFF)
   double gyro_notch_freq = 0.0;        // [Hz] notch on the same rates (PX4 IMU_GYRO_NF0_FRQ)
   double gyro_notch_bandwidth = 20.0;  // [Hz] its −3 dB width (PX4 IMU_GYRO_NF0_BW)
   double dterm_cutoff = 0.0;           // [Hz] second stage on the rates the law differentiates with
                                        // (PX4 IMU_DGYRO_CUTOFF, Betaflight dterm_lpf1)
   double yaw_cutoff = 5.0;             // [Hz] a further low-pass on ψ̇ alone (Betaflight yaw_lowpass_hz)
-  double velocity_cutoff = 10.0;        // [Hz] 2nd-order Butterworth on ẋ, ẏ, ż
+  double velocity_cutoff = 10.0;       // [Hz] 2nd-order Butterworth on ẋ, ẏ, ż
   /// Φ = scale × β of each axis's hitting term (x, y, z, φ, θ, ψ); smc's sign(s) flies as sat(s/Φ).
   std::array<double, kAxes> boundary_scale = {1.0, 1.0, 1.0, 2.5, 2.5, 4.0};
 };

@@ -80,6 +80,7 @@ TEST(FlightStackTest, OnWithEveryOptionOffGivesTheLawsOutputsBitForBit) {
     stacked.stack = {};
     stacked.stack.enabled = true;  // every filter 0 (off), boundary_scale 1
     stacked.stack.gyro_cutoff = stacked.stack.dterm_cutoff = stacked.stack.velocity_cutoff = 0.0;
+    stacked.stack.yaw_cutoff = 0.0;
     stacked.stack.gyro_notch_freq = 0.0;
     stacked.stack.boundary_scale.fill(1.0);
     auto a = make_controller(stacked, kDt), b = make_controller(law, kDt);
