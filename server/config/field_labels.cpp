@@ -43,7 +43,9 @@ std::string human(const std::string& key) {
                                                                {"omega_min", "Ω_min"},
                                                                {"omega_max", "Ω_max"},
                                                                {"omega_rate_max", "Ω̇ limit"},
-                                                               {"esc_rate_hz", "ESC rate"}};
+                                                               {"esc_rate_hz", "ESC rate"},
+                                                               {"dterm_cutoff", "D-term cutoff"},
+                                                               {"boundary_scale", "boundary layer scale"}};
   for (const auto& [k, g] : kGreek)
     if (key == k) return g;
   std::string s = key;
