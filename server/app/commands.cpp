@@ -166,7 +166,7 @@ json result_json(const config::RunConfig& cfg, const engine::HeadlessResult& r) 
           {"events", events}};
 }
 
-/// "diverged at t = 2.08 s: tilt exceeded 80 deg", for stderr.
+/// "diverged at t = 2.08 s: tilt exceeded 80 deg; unstable: ...", for stderr.
 std::string outcome_line(const engine::RunOutcome& o) {
   return std::string(octosim::to_string(o.status)) + " at t = " + config::shortest(o.t) + " s: " + o.reason;
 }
@@ -261,9 +261,9 @@ int cmd_run(const RunOptions& opts) {
     m.flush();
     if (!m) throw io_error(opts.metrics_path, "write", errno);
   }
-  if (r.outcome.status == RunStatus::diverged) {
+  if (r.outcome.status == RunStatus::diverged || r.outcome.status == RunStatus::grounded) {
     std::fprintf(stderr, "octosim: %s\n", outcome_line(r.outcome).c_str());
-    return kExitDiverged;
+    return r.outcome.status == RunStatus::diverged ? kExitDiverged : kExitGrounded;
   }
   return kExitOk;
 }
@@ -283,13 +283,17 @@ int cmd_compare(const CompareOptions& opts) {
     return bad_config(e);
   }
   for (const auto& cfg : configs) results.emplace_back(cfg, engine::run_headless(cfg, nullptr));
-  // Exit 3 as `run` does, once the comparison is out: every diverged run named on stderr.
+  // Exit 3 (or 6) as `run` does, once the comparison is out: every diverged or grounded run named
+  // on stderr; a divergence outranks a grounding.
   int code = kExitOk;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const engine::RunOutcome& o = results[i].second.outcome;
-    if (o.status != RunStatus::diverged) continue;
+    if (o.status != RunStatus::diverged && o.status != RunStatus::grounded) continue;
     std::fprintf(stderr, "octosim: %s %s\n", opts.controllers[i].c_str(), outcome_line(o).c_str());
-    code = kExitDiverged;
+    if (o.status == RunStatus::diverged)
+      code = kExitDiverged;
+    else if (code == kExitOk)
+      code = kExitGrounded;
   }
 
   if (opts.json) {

@@ -1,5 +1,6 @@
 #pragma once
 /// The command-line subcommands. Exit codes: 0 completed, 3 diverged (compare: any of its runs),
+/// 6 grounded (ran to the end resting on the ground; compare: any of its runs, none diverged),
 /// 2 bad config, arguments or environment (one line on stderr naming the field, flag or
 /// variable), 1 any other failure (a file that cannot be read or written among them).
 
@@ -13,6 +14,7 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadConfig = 2;
 inline constexpr int kExitDiverged = 3;
+inline constexpr int kExitGrounded = 6;  // 4 and 5 are sweep's (app/sweep_commands.hpp)
 
 struct RunOptions {
   std::string config_path;

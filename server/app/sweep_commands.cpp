@@ -250,16 +250,17 @@ int cmd_sweep_run(const SweepOptions& o) {
   std::fprintf(
       stderr,
       "octosim: sweep %s%s: %lld of %lld cases, %lld of %lld flights recorded (%lld completed, %lld "
-      "diverged, %lld crashed; %lld successes); this invocation flew %lld in %s s, %lld were "
+      "diverged, %lld grounded, %lld crashed; %lld successes); this invocation flew %lld in %s s, %lld were "
       "recorded already: %s (%s)\n",
       plan->hash().c_str(),
       sharded ? (", shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count)).c_str() : "",
       static_cast<long long>(p.cases_done), static_cast<long long>(p.cases_total),
       static_cast<long long>(totals.recorded()), static_cast<long long>(p.flights_total),
       static_cast<long long>(totals.completed), static_cast<long long>(totals.diverged),
-      static_cast<long long>(totals.crashed), static_cast<long long>(totals.successes),
-      static_cast<long long>(flown), config::shortest(elapsed_ms / 1000.0).c_str(),
-      static_cast<long long>(p.flights_resumed), path.c_str(), to_string(summary.status));
+      static_cast<long long>(totals.grounded), static_cast<long long>(totals.crashed),
+      static_cast<long long>(totals.successes), static_cast<long long>(flown),
+      config::shortest(elapsed_ms / 1000.0).c_str(), static_cast<long long>(p.flights_resumed), path.c_str(),
+      to_string(summary.status));
   json out = {{"sweep", record.id},
               {"spec_hash", plan->hash()},
               {"db", path.string()},
@@ -271,6 +272,7 @@ int cmd_sweep_run(const SweepOptions& o) {
               {"flights_recorded", totals.recorded()},
               {"completed", totals.completed},
               {"diverged", totals.diverged},
+              {"grounded", totals.grounded},
               {"crashed", totals.crashed},
               {"successes", totals.successes},
               {"this_invocation",
@@ -278,6 +280,7 @@ int cmd_sweep_run(const SweepOptions& o) {
                 {"flights_flown", flown},
                 {"completed", p.completed},
                 {"diverged", p.diverged},
+                {"grounded", p.grounded},
                 {"crashed", p.crashed},
                 {"successes", p.successes},
                 {"elapsed_s", p.elapsed_s},

@@ -12,6 +12,8 @@ const char* to_string(RunStatus s) {
       return "completed";
     case RunStatus::diverged:
       return "diverged";
+    case RunStatus::grounded:
+      return "grounded";
     case RunStatus::cancelled:
       return "cancelled";
     case RunStatus::failed:

@@ -9,11 +9,13 @@
 
 namespace octosim {
 
-enum class RunStatus { queued, running, completed, diverged, cancelled, failed, interrupted };
+/// `grounded`: the flight ran to its end but rests on the ground with the reference above it
+/// (engine/flight_verdict.hpp), an outcome of its own rather than `completed`.
+enum class RunStatus { queued, running, completed, diverged, grounded, cancelled, failed, interrupted };
 
-inline constexpr std::array<RunStatus, 7> kAllRunStatuses = {
-    RunStatus::queued,    RunStatus::running, RunStatus::completed,  RunStatus::diverged,
-    RunStatus::cancelled, RunStatus::failed,  RunStatus::interrupted};
+inline constexpr std::array<RunStatus, 8> kAllRunStatuses = {
+    RunStatus::queued,   RunStatus::running,   RunStatus::completed, RunStatus::diverged,
+    RunStatus::grounded, RunStatus::cancelled, RunStatus::failed,    RunStatus::interrupted};
 
 /// "queued", "running", ... as on the wire and in the database.
 const char* to_string(RunStatus s);

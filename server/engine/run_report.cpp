@@ -71,6 +71,21 @@ json metrics_to_json(const sim::Metrics& m) {
                   {"detections", f.detections},
                   {"false_alarms", f.false_alarms}};
   }
+  if (m.verdict) {
+    const sim::VerdictMetrics& v = *m.verdict;
+    const auto opt = [](const auto& x) { return x ? json(*x) : json(nullptr); };
+    out["verdict"] = {
+        {"cause", v.cause == sim::VerdictCause::none ? json(nullptr) : json(sim::to_string(v.cause))},
+        {"judged_on", "true plant"},
+        {"infeasible_at", opt(v.infeasible_at)},
+        {"margin_at_infeasible", opt(v.margin_at_infeasible)},
+        {"capacity_at_infeasible", opt(v.capacity_at_infeasible)},
+        {"min_margin", v.min_margin},
+        {"min_margin_at", v.min_margin_at},
+        {"longest_saturation", v.longest_saturation},
+        {"saturated_at", opt(v.saturated_at)},
+        {"saturated_for", sim::kSaturatedFor}};
+  }
   return out;
 }
 
@@ -95,6 +110,7 @@ const std::vector<std::string>& metric_paths() {
     sim::Metrics full;
     full.estimation.emplace();
     full.fdi.emplace();
+    full.verdict.emplace();
     std::vector<std::string> out;
     collect_metric_paths(metrics_to_json(full), "", out);
     return out;

@@ -54,7 +54,9 @@ Simulation::Simulation(const config::RunConfig& config)
       dt_control_(config.dt_control),
       dt_plant_(config.dt_control / config.plant_steps_per_control()),
       substeps_(config.plant_steps_per_control()),
-      total_steps_(config.control_steps()) {
+      total_steps_(config.control_steps()),
+      capacity_(plant_.effectiveness(), config.plant.thrust_max),
+      judge_(config.dt_control) {
   config_.variations = sorted_by_time(config_.variations);
   config_.faults = sorted_by_time(config_.faults);
   state_.setZero();
@@ -81,6 +83,7 @@ void Simulation::apply_scheduled(double t) {
   while (next_fault_ < config_.faults.size() && config_.faults[next_fault_].t <= t) {
     const sim::Fault& f = config_.faults[next_fault_++];
     lambda_[f.rotor - 1] = f.effectiveness;
+    capacity_.set_lambda(lambda_);
     note_fault(t, f.effectiveness);
     if (f.known_to_allocator) allocator_.set_known_effectiveness(f.rotor - 1, f.effectiveness);
     events_.push_back({t, "fault",
@@ -122,6 +125,8 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     last_ghat_ = out.g_hat;
     if (fdi_) detect_faults(t, alloc.thrust);
 
+    judge(t, ref, alloc.saturated);
+
     const sim::Thrusts applied = plant_.applied_thrust(state_, alloc.thrust, lambda_, params_);
     if (step_ % config_.record_every == 0) record(t, applied, out, ref, sink);
 
@@ -151,6 +156,7 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     outcome_.t = time();
     if (step_ >= total_steps_) outcome_.status = RunStatus::completed;
   }
+  judge_end();
   return outcome_;
 }
 
@@ -242,6 +248,7 @@ sim::Metrics Simulation::metrics() const {
     m.fdi = fdi_metrics_;
     if (m.fdi->detected_rotor) m.fdi->lambda_hat = fdi_->lambda_hat()[*m.fdi->detected_rotor - 1];
   }
+  m.verdict = judge_.finish(outcome_.status);
   return m;
 }
 
@@ -299,6 +306,7 @@ void Simulation::command_gust(const std::array<double, 3>& accel, double duratio
 
 void Simulation::command_fault(int rotor, double effectiveness, bool known_to_allocator) {
   lambda_[rotor - 1] = effectiveness;
+  capacity_.set_lambda(lambda_);
   note_fault(time(), effectiveness);
   if (known_to_allocator) allocator_.set_known_effectiveness(rotor - 1, effectiveness);
   events_.push_back(

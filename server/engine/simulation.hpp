@@ -17,6 +17,8 @@
 #include "engine/telemetry.hpp"
 #include "estimation/fault_detector.hpp"
 #include "sim/disturbances.hpp"
+#include "sim/feasibility.hpp"
+#include "sim/flight_verdict.hpp"
 #include "sim/metrics.hpp"
 #include "sim/octorotor_plant.hpp"
 #include "sim/reference.hpp"
@@ -25,17 +27,19 @@
 
 namespace octosim::engine {
 
-/// How a flight ends by itself: running until then, completed or diverged (never another status).
+/// How a flight ends by itself: running until then, completed, diverged or grounded (never another
+/// status).
 struct RunOutcome {
   RunStatus status = RunStatus::running;
   double t = 0.0;      // simulated time reached [s]
-  std::string reason;  // why a run diverged
+  std::string reason;  // why a run diverged or was grounded, with the verdict's cause
 };
 
 /// Something that happened in flight, with its simulation time.
 struct FlightEvent {
   double t;
-  std::string kind;    // "variation", "fault", "gust", "mass", "setpoint", "fault_detected", "fault_estimate"
+  std::string kind;  // "variation", "fault", "gust", "mass", "setpoint", "fault_detected", "fault_estimate",
+                     // "infeasible"
   std::string detail;  // human-readable
 };
 
@@ -86,6 +90,9 @@ class Simulation {
   void record(double t, const sim::Thrusts& applied, const control::ControlOutput& out,
               const sim::ReferenceSample& ref, TelemetrySink* sink);
   bool check_divergence(double t);
+  // The judge (sim/flight_verdict.hpp), with the plant's truth: simulation_verdict.cpp.
+  void judge(double t, const sim::ReferenceSample& ref, bool saturated);
+  void judge_end();
   void detect_faults(double t, const sim::Thrusts& commanded);
   void note_fault(double t, double effectiveness);
 
@@ -113,6 +120,9 @@ class Simulation {
   std::optional<estimation::FaultDetector> fdi_;  // fdi.enabled
   sim::FdiMetrics fdi_metrics_;
   std::optional<double> first_fault_t_;  // when a rotor first lost effectiveness
+  sim::WrenchCapacity capacity_;         // of the true plant: A, λ, thrust_max
+  sim::FlightJudge judge_;
+  bool judged_end_ = false;  // the verdict is in outcome_.reason
 };
 
 }  // namespace octosim::engine

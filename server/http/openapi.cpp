@@ -35,7 +35,7 @@ constexpr const char* kSkeleton = R"json({
     },
     "schemas": {
       "RunId": {"type": "string", "pattern": "^[0-9a-hjkmnp-tv-z]{16}$", "description": "16 characters of lowercase Crockford base32, time-sortable"},
-      "Status": {"type": "string", "enum": ["queued", "running", "completed", "diverged", "cancelled", "failed", "interrupted"]},
+      "Status": {"type": "string", "description": "grounded: ran to its end resting on the ground with the reference above it (not completed)", "enum": ["queued", "running", "completed", "diverged", "grounded", "cancelled", "failed", "interrupted"]},
       "FieldError": {
         "type": "object", "additionalProperties": false, "required": ["detail"],
         "description": "one bad input: a field of the request body (pointer) or a query parameter (parameter), never both",
@@ -54,7 +54,7 @@ constexpr const char* kSkeleton = R"json({
           "id": {"type": "string", "description": "the command id, for a refused command"}
         }
       },
-      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi"},
+      "Metrics": {"type": "object", "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi; and verdict, the judge's (true plant): cause (infeasible, saturated, grounded, unstable or null), infeasible_at, margin_at_infeasible, capacity_at_infeasible, min_margin, min_margin_at, longest_saturation, saturated_at, saturated_for"},
       "Links": {
         "type": "object", "additionalProperties": false,
         "properties": {"self": {"type": "string"}, "telemetry": {"type": "string"}, "stream": {"type": "string"}, "commands": {"type": "string"}, "cancel": {"type": "string"}}

@@ -23,13 +23,13 @@ constexpr const char* kSweeps = R"json({
     },
     "SweepProgress": {
       "type": "object", "additionalProperties": false,
-      "required": ["status", "flights_done", "flights_total", "fraction", "cases_done", "cases_total", "completed", "diverged", "crashed", "rate_flights_per_s", "elapsed_s", "eta_s", "queue_position"],
+      "required": ["status", "flights_done", "flights_total", "fraction", "cases_done", "cases_total", "completed", "diverged", "grounded", "crashed", "rate_flights_per_s", "elapsed_s", "eta_s", "queue_position"],
       "properties": {
         "status": {"$ref": "#/components/schemas/Status"},
         "flights_done": {"type": "integer", "minimum": 0}, "flights_total": {"type": "integer", "minimum": 0},
         "fraction": {"type": "number", "minimum": 0, "maximum": 1},
         "cases_done": {"type": "integer", "minimum": 0}, "cases_total": {"type": "integer", "minimum": 0},
-        "completed": {"type": "integer", "minimum": 0}, "diverged": {"type": "integer", "minimum": 0}, "crashed": {"type": "integer", "minimum": 0},
+        "completed": {"type": "integer", "minimum": 0}, "diverged": {"type": "integer", "minimum": 0}, "grounded": {"type": "integer", "minimum": 0}, "crashed": {"type": "integer", "minimum": 0},
         "rate_flights_per_s": {"type": "number", "minimum": 0, "description": "flights per second [1/s]: while running, of this flying; once over, flights recorded / elapsed_s"},
         "elapsed_s": {"type": "number", "minimum": 0, "description": "[s] while running, since this flying began; once over, finished_at - started_at, which span the flying only: a resumed sweep's include the pause, a sweep merged or imported from files runs from the earliest start to the latest finish of the files that brought its flights, and an import that adds no flight changes neither (0 when unknown)"},
         "eta_s": {"type": ["number", "null"], "description": "time left at the current rate [s], while running"},
@@ -68,7 +68,8 @@ constexpr const char* kSweeps = R"json({
           "type": "object", "description": "absent with ?aggregates=false",
           "properties": {
             "controllers": {"type": "array", "items": {"type": "object", "required": ["label", "flights", "success_rate", "success_ci95", "metrics"],
-              "properties": {"label": {"type": "string"}, "flights": {"type": "integer"}, "completed": {"type": "integer"}, "diverged": {"type": "integer"}, "crashed": {"type": "integer"}, "successes": {"type": "integer"},
+              "properties": {"label": {"type": "string"}, "flights": {"type": "integer"}, "completed": {"type": "integer"}, "diverged": {"type": "integer"}, "grounded": {"type": "integer"}, "crashed": {"type": "integer"}, "successes": {"type": "integer"},
+                "causes": {"type": "object", "description": "the diverged and grounded flights by the judge's cause (true plant): infeasible, saturated, grounded, unstable", "additionalProperties": {"type": "integer"}},
                 "success_rate": {"type": ["number", "null"]}, "success_ci95": {"type": "array"}, "metrics": {"type": "object", "additionalProperties": {"$ref": "#/components/schemas/Quantiles"}}}}},
             "paired": {"type": "array", "description": "controller a minus controller b on the same cases, per metric: n, mean, sd, ci95"},
             "worst": {"type": "array"}
@@ -80,7 +81,7 @@ constexpr const char* kSweeps = R"json({
       "type": "object", "required": ["case", "controller", "controller_index", "params", "status", "success", "sim_time", "metrics", "error", "run_id"],
       "properties": {
         "case": {"type": "integer", "minimum": 0}, "controller": {"type": "string"}, "controller_index": {"type": "integer", "minimum": 0},
-        "params": {"type": "object", "description": "pointer -> value"}, "status": {"type": "string", "enum": ["completed", "diverged", "crashed"]},
+        "params": {"type": "object", "description": "pointer -> value"}, "status": {"type": "string", "enum": ["completed", "diverged", "grounded", "crashed"]},
         "success": {"type": "boolean"}, "sim_time": {"type": "number", "description": "[s]"}, "metrics": {"type": "object", "additionalProperties": {"type": ["number", "null"]}},
         "error": {"type": ["string", "null"]}, "run_id": {"type": ["string", "null"], "description": "the run of its kept telemetry"},
         "config": {"type": "object", "description": "its run config: POST it to /api/runs to fly it again with full telemetry"}
@@ -144,7 +145,7 @@ constexpr const char* kSweeps = R"json({
           {"name": "sort", "in": "query", "schema": {"type": "string"}, "description": "case (default) or one of the sweep's metrics; undefined values last"},
           {"name": "order", "in": "query", "schema": {"type": "string", "enum": ["asc", "desc"]}},
           {"name": "controller", "in": "query", "schema": {"type": "string"}, "description": "one controller's flights: its label (as in the sweep's controllers, e.g. pid or pid#2) or its index (0, 1, ...)"},
-          {"name": "status", "in": "query", "schema": {"type": "string", "enum": ["completed", "diverged", "crashed"]}},
+          {"name": "status", "in": "query", "schema": {"type": "string", "enum": ["completed", "diverged", "grounded", "crashed"]}},
           {"name": "limit", "in": "query", "schema": {"type": "integer", "minimum": 1, "maximum": 1000}},
           {"name": "offset", "in": "query", "schema": {"type": "integer", "minimum": 0}}
         ],

@@ -106,10 +106,10 @@ void list_runs(ApiContext& ctx, const Request& req, Done done) {
   if (auto s = query_value(*q, "status"); s && !s->empty()) {
     lq.status = parse_run_status(*s);
     if (!lq.status)
-      return done(query_problem(
-          "status",
-          "must be one of queued, running, completed, diverged, cancelled, failed, interrupted, got " +
-              quote_input(*s)));
+      return done(query_problem("status",
+                                "must be one of queued, running, completed, diverged, grounded, cancelled, "
+                                "failed, interrupted, got " +
+                                    quote_input(*s)));
   }
   if (auto l = query_value(*q, "limit")) {
     auto v = parse_int(*l);

@@ -39,6 +39,7 @@ json sweep_progress_json(const service::SweepProgressView& p) {
           {"cases_total", p.cases_total},
           {"completed", p.completed},
           {"diverged", p.diverged},
+          {"grounded", p.grounded},
           {"crashed", p.crashed},
           {"rate_flights_per_s", p.rate},
           {"elapsed_s", p.elapsed_s},

@@ -11,7 +11,7 @@ namespace octosim::http {
 
 nlohmann::json sweep_links(const std::string& id);
 /// {status, flights_done, flights_total, fraction, cases_done, cases_total, completed,
-///  diverged, crashed, rate_flights_per_s, elapsed_s, eta_s, queue_position}.
+///  diverged, grounded, crashed, rate_flights_per_s, elapsed_s, eta_s, queue_position}.
 nlohmann::json sweep_progress_json(const service::SweepProgressView& p);
 /// A sweep in a list: the stored record without its spec, its progress, links.
 nlohmann::json sweep_summary_json(const service::SweepView& v);

@@ -127,7 +127,7 @@ void list_cases(service::SweepService& sweeps, const std::string& id, const Requ
   if (auto c = query_value(*q, "controller")) controller = *c;
   if (auto s = query_value(*q, "status"); s && !s->empty()) {
     fq.status = sweep::parse_flight_status(*s);
-    if (!fq.status) return done(bad_param("status", "must be completed, diverged or crashed"));
+    if (!fq.status) return done(bad_param("status", "must be completed, diverged, grounded or crashed"));
   }
   if (auto l = query_value(*q, "limit")) {
     auto v = parse_int(*l);

@@ -18,6 +18,7 @@ SweepProgressView stored_progress(sweep::SweepRepository& repo, const sweep::Swe
   const sweep::FlightCounts counts = repo.count_outcomes(rec.id);
   v.completed = counts.completed;
   v.diverged = counts.diverged;
+  v.grounded = counts.grounded;
   v.crashed = counts.crashed;
   if (rec.started_at && rec.finished_at && *rec.finished_at > *rec.started_at) {
     v.elapsed_s = *rec.finished_at - *rec.started_at;

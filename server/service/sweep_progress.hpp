@@ -23,7 +23,7 @@ struct SweepProgressView {
   RunStatus status = RunStatus::queued;
   std::int64_t flights_total = 0, flights_done = 0;
   std::int64_t cases_total = 0, cases_done = 0;
-  std::int64_t completed = 0, diverged = 0, crashed = 0;
+  std::int64_t completed = 0, diverged = 0, grounded = 0, crashed = 0;
   double rate = 0.0;            // flights per second: while running, this flying's; once over, the whole's
   std::optional<double> eta_s;  // while running, once a rate is known
   double elapsed_s = 0.0;       // while running, since this flying began; once over, finished − started

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 
+#include "sim/flight_verdict.hpp"
 #include "sim/reference.hpp"
 #include "sim/state.hpp"
 
@@ -56,6 +57,7 @@ struct Metrics {
   std::array<std::optional<double>, 6> ghat{};  // final ĝ per subsystem (x, y, z, φ, θ, ψ)
   std::optional<EstimationMetrics> estimation;  // runs with an estimator only
   std::optional<FdiMetrics> fdi;                // runs with fdi.enabled only
+  std::optional<VerdictMetrics> verdict;        // the judge's (sim/flight_verdict.hpp), every flight
   long long steps = 0;
   // The timing figures, filled by whoever flew the run (engine/), each under one name in every
   // output. A paced or paused run spends most of its wall time waiting: the wall clock and the

@@ -111,8 +111,11 @@ Database Database::open(const std::filesystem::path& path, const std::filesystem
   const std::string mode = db.query_text("PRAGMA journal_mode = WAL").value_or("");
   if (mode != "wal" && !is_memory(path))
     throw StoreError(-1, "cannot set WAL mode on " + path.string() + ": " + mode);
-  db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON; PRAGMA journal_size_limit = 67108864");
+  // Migrations run with foreign keys off, as SQLite's table rebuild needs (a DROP of the old table
+  // would cascade to its children otherwise); migrate() checks them before each commit.
+  db.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = OFF; PRAGMA journal_size_limit = 67108864");
   db.migrate(migrations_dir);
+  db.exec("PRAGMA foreign_keys = ON");
   return db;
 }
 
@@ -140,6 +143,8 @@ void Database::migrate(const std::filesystem::path& migrations_dir) {
     } catch (const StoreError& e) {
       throw StoreError(e.code(), "migration " + m.path.filename().string() + ": " + e.what());
     }
+    if (query_text("PRAGMA foreign_key_check"))
+      throw StoreError(-1, "migration " + m.path.filename().string() + " leaves a broken foreign key");
     // PRAGMA takes no parameters; the value is an integer parsed from the file name.
     exec(("PRAGMA user_version = " + std::to_string(m.version)).c_str());
     tx.commit();

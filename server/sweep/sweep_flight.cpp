@@ -118,7 +118,9 @@ FlownFlight FlightInFlight::land() {
     sim::Metrics m = sim.metrics();
     engine::set_timings(m, sim.end_time(), std::chrono::duration<double>(Clock::now() - s.start).count(),
                         s.compute_s, s.cpu_s);
-    f.status = outcome.status == RunStatus::completed ? FlightStatus::completed : FlightStatus::diverged;
+    f.status = outcome.status == RunStatus::completed  ? FlightStatus::completed
+               : outcome.status == RunStatus::grounded ? FlightStatus::grounded
+                                                       : FlightStatus::diverged;
     f.sim_time = outcome.t;
     f.error = engine::run_error(outcome.reason);
     const json metrics = engine::metrics_to_json(m);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "config/run_config_json.hpp"
+#include "sim/flight_verdict.hpp"
 
 namespace octosim::sweep {
 
@@ -14,7 +15,39 @@ using nlohmann::json;
 namespace {
 
 int rank_class(FlightStatus s) {
-  return s == FlightStatus::crashed ? 0 : s == FlightStatus::diverged ? 1 : 2;
+  return s == FlightStatus::crashed    ? 0
+         : s == FlightStatus::diverged ? 1
+         : s == FlightStatus::grounded ? 2
+                                       : 3;
+}
+
+void count_cause(CauseCounts& c, const std::optional<std::string>& error) {
+  switch (sim::cause_in_reason(error ? std::string_view(*error) : std::string_view())) {
+    case sim::VerdictCause::infeasible:
+      ++c.infeasible;
+      break;
+    case sim::VerdictCause::saturated:
+      ++c.saturated;
+      break;
+    case sim::VerdictCause::grounded:
+      ++c.grounded;
+      break;
+    case sim::VerdictCause::unstable:
+      ++c.unstable;
+      break;
+    case sim::VerdictCause::none:  // flown by a build without the judge
+      ++c.unknown;
+      break;
+  }
+}
+
+json causes_json(const CauseCounts& c) {
+  json out = {{"infeasible", c.infeasible},
+              {"saturated", c.saturated},
+              {"grounded", c.grounded},
+              {"unstable", c.unstable}};
+  if (c.unknown > 0) out["unknown"] = c.unknown;
+  return out;
 }
 
 /// True when a is a worse flight than b.
@@ -178,6 +211,11 @@ SweepAggregates aggregate_sweep(SweepRepository& repo, const SweepRecord& sweep,
         break;
       case FlightStatus::diverged:
         ++agg.diverged;
+        count_cause(agg.causes, f.error);
+        break;
+      case FlightStatus::grounded:
+        ++agg.grounded;
+        count_cause(agg.causes, f.error);
         break;
       case FlightStatus::crashed:
         ++agg.crashed;
@@ -245,7 +283,9 @@ json to_json(const SweepAggregates& a, const SweepPlan& plan) {
                            {"flights", c.flights},
                            {"completed", c.completed},
                            {"diverged", c.diverged},
+                           {"grounded", c.grounded},
                            {"crashed", c.crashed},
+                           {"causes", causes_json(c.causes)},
                            {"successes", c.successes},
                            {"success_rate", number_or_null(c.success_rate)},
                            {"success_ci95", interval_json(c.success_ci)},
@@ -321,10 +361,18 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
 
   for (const auto& c : a.controllers) {
     out += "\n" + c.label + ": " + std::to_string(c.flights) + " flights, " + std::to_string(c.completed) +
-           " completed, " + std::to_string(c.diverged) + " diverged, " + std::to_string(c.crashed) +
-           " crashed; success " + percent(c.success_rate) + " % [" + percent(c.success_ci.lo) + ", " +
-           percent(c.success_ci.hi) + "] (95 % Wilson; " + std::to_string(c.successes) + " of " +
-           std::to_string(c.flights) + ")\n";
+           " completed, " + std::to_string(c.diverged) + " diverged, " + std::to_string(c.grounded) +
+           " grounded, " + std::to_string(c.crashed) + " crashed; success " + percent(c.success_rate) +
+           " % [" + percent(c.success_ci.lo) + ", " + percent(c.success_ci.hi) + "] (95 % Wilson; " +
+           std::to_string(c.successes) + " of " + std::to_string(c.flights) + ")\n";
+    if (c.diverged + c.grounded > 0) {
+      const CauseCounts& k = c.causes;
+      out += "  why the " + std::to_string(c.diverged + c.grounded) +
+             " diverged or grounded were lost (judged on the true plant): " + std::to_string(k.infeasible) +
+             " infeasible, " + std::to_string(k.saturated) + " saturated, " + std::to_string(k.grounded) +
+             " grounded, " + std::to_string(k.unstable) + " unstable" +
+             (k.unknown > 0 ? ", " + std::to_string(k.unknown) + " not judged (an older build)" : "") + "\n";
+    }
     out += "  " + pad("metric", w, true) + pad("n", 7);
     for (const char* h : {"mean", "sd", "min", "p5", "p50", "p95", "max"}) out += pad(h, 12);
     out += "\n";

@@ -27,9 +27,16 @@
 
 namespace octosim::sweep {
 
+/// The diverged and grounded flights by the judge's cause (sim/flight_verdict.hpp, true plant),
+/// read from each flight's error (its status reason).
+struct CauseCounts {
+  std::int64_t infeasible = 0, saturated = 0, grounded = 0, unstable = 0, unknown = 0;
+};
+
 struct ControllerAggregate {
   std::string label;
-  std::int64_t flights = 0, completed = 0, diverged = 0, crashed = 0, successes = 0;
+  std::int64_t flights = 0, completed = 0, diverged = 0, grounded = 0, crashed = 0, successes = 0;
+  CauseCounts causes;
   double success_rate = 0.0;
   Interval success_ci{0.0, 0.0};  // Wilson 95 %
   std::vector<Summary> metrics;   // in the spec's metric order
@@ -65,7 +72,7 @@ struct SweepAggregates {
   std::vector<ControllerAggregate> controllers;
   std::vector<PairAggregate> pairs;
   int worst_metric = 0;
-  /// Crashed flights first, then diverged (earliest first), then completed by the metric,
+  /// Crashed flights first, then diverged (earliest first), then grounded, then completed by the metric,
   /// largest first; ties by case, controller.
   std::vector<WorstFlight> worst;
   std::int64_t flights_recorded = 0;

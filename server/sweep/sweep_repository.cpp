@@ -86,6 +86,8 @@ const char* to_string(FlightStatus s) {
       return "completed";
     case FlightStatus::diverged:
       return "diverged";
+    case FlightStatus::grounded:
+      return "grounded";
     case FlightStatus::crashed:
       return "crashed";
   }
@@ -93,7 +95,8 @@ const char* to_string(FlightStatus s) {
 }
 
 std::optional<FlightStatus> parse_flight_status(std::string_view name) {
-  for (FlightStatus s : {FlightStatus::completed, FlightStatus::diverged, FlightStatus::crashed})
+  for (FlightStatus s :
+       {FlightStatus::completed, FlightStatus::diverged, FlightStatus::grounded, FlightStatus::crashed})
     if (name == to_string(s)) return s;
   return std::nullopt;
 }
@@ -270,8 +273,10 @@ std::int64_t SweepRepository::count_flights(const std::string& sweep_id) {
 }
 
 std::map<FlightStatus, std::int64_t> SweepRepository::count_by_status(const std::string& sweep_id) {
-  std::map<FlightStatus, std::int64_t> out = {
-      {FlightStatus::completed, 0}, {FlightStatus::diverged, 0}, {FlightStatus::crashed, 0}};
+  std::map<FlightStatus, std::int64_t> out = {{FlightStatus::completed, 0},
+                                              {FlightStatus::diverged, 0},
+                                              {FlightStatus::grounded, 0},
+                                              {FlightStatus::crashed, 0}};
   Statement s = db_.prepare("SELECT status, COUNT(*) FROM sweep_flights WHERE sweep_id = ?1 GROUP BY status");
   s.bind(1, sweep_id);
   while (s.step())
@@ -289,6 +294,7 @@ FlightCounts SweepRepository::count_outcomes(const std::string& sweep_id) {
     if (!st) continue;
     (*st == FlightStatus::completed  ? out.completed
      : *st == FlightStatus::diverged ? out.diverged
+     : *st == FlightStatus::grounded ? out.grounded
                                      : out.crashed) += s.column_int(1);
     out.successes += s.column_int(2);
   }

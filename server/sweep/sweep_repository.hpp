@@ -22,9 +22,9 @@
 
 namespace octosim::sweep {
 
-/// How a flight ended: it completed, diverged (a result, like a run's `diverged`), or crashed
-/// (an exception: it could not be flown; the message is its error).
-enum class FlightStatus { completed, diverged, crashed };
+/// How a flight ended: it completed, diverged or was grounded (results, like a run's `diverged`
+/// and `grounded`), or crashed (an exception: it could not be flown; the message is its error).
+enum class FlightStatus { completed, diverged, grounded, crashed };
 const char* to_string(FlightStatus s);
 std::optional<FlightStatus> parse_flight_status(std::string_view name);
 
@@ -67,9 +67,9 @@ struct FlightRecord {
 
 /// A sweep's recorded flights by outcome.
 struct FlightCounts {
-  std::int64_t completed = 0, diverged = 0, crashed = 0;
+  std::int64_t completed = 0, diverged = 0, grounded = 0, crashed = 0;
   std::int64_t successes = 0;  // of the completed
-  std::int64_t recorded() const { return completed + diverged + crashed; }
+  std::int64_t recorded() const { return completed + diverged + grounded + crashed; }
 };
 
 /// What set_status does to a sweep's times. A sweep's elapsed time is finished_at − started_at,

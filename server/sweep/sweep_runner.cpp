@@ -195,6 +195,7 @@ RunSummary run_sweep(const SweepPlan& plan, const std::string& sweep_id, store::
           }
           ++(l.status == FlightStatus::completed  ? progress.completed
              : l.status == FlightStatus::diverged ? progress.diverged
+             : l.status == FlightStatus::grounded ? progress.grounded
                                                   : progress.crashed);
           if (l.success) ++progress.successes;
         }

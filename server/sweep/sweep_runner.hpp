@@ -59,7 +59,7 @@ struct SweepProgress {
   std::int64_t flights_resumed = 0;  // found recorded at the start (not flown again)
   std::int64_t cases_total = 0;      // this shard's
   std::int64_t cases_done = 0;       // with every controller's flight recorded
-  std::int64_t completed = 0, diverged = 0, crashed = 0, successes = 0;  // flown by this call
+  std::int64_t completed = 0, diverged = 0, grounded = 0, crashed = 0, successes = 0;  // flown by this call
   double elapsed_s = 0.0;
   double rate = 0.0;  // flights flown per second by this call
 };

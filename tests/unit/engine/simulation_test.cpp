@@ -326,7 +326,9 @@ TEST(SimulationTest, RestingOnTheGroundHoldsUntilThrustLifts) {
                                          {"duration", 3.0}});
   RowCollector rows;
   const HeadlessResult r = run_headless(c, &rows);
-  EXPECT_EQ(r.outcome.status, RunStatus::completed);  // 5 kg cannot lift off with 48 N: it rests
+  // 5 kg cannot lift off with 48 N: it rests, and ends grounded (infeasible from the start).
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded);
+  EXPECT_EQ(r.metrics.verdict->cause, sim::VerdictCause::infeasible);
   for (const auto& row : rows.rows) EXPECT_EQ(row.v[column("z")], 0.0);
 }
 

@@ -90,4 +90,4 @@ export const api = {
 };
 
 /** The statuses after which a run never changes again. */
-export const kFinished = new Set(['completed', 'diverged', 'cancelled', 'failed', 'interrupted']);
+export const kFinished = new Set(['completed', 'diverged', 'grounded', 'cancelled', 'failed', 'interrupted']);

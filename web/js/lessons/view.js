@@ -13,7 +13,7 @@ import { fieldShown, labelsReady } from '../runs/labels.js';
 /** A knob's API value in the unit it is shown in (k: the factor): an angle's 0.5236 rad reads "30". */
 const knobText = (v, k) => (k === 1 ? String(v) : String(Number((v * k).toPrecision(12))));
 
-const kFinished = new Set(['completed', 'diverged', 'cancelled', 'failed', 'interrupted']);
+const kFinished = new Set(['completed', 'diverged', 'grounded', 'cancelled', 'failed', 'interrupted']);
 
 export class LessonsView {
   /**

@@ -155,7 +155,11 @@ export function successRates(host, controllers, rule) {
       has && lo !== null ? el('div', { class: 'sw-sr-ci', style: `left: ${100 * lo}%; width: ${100 * Math.max(0, hi - lo)}%` }) : null),
     el('div', { class: 'sw-sr-counts muted' },
       `${fmtInt(c.successes ?? 0)} of ${fmtInt(c.flights ?? 0)} flights a success · completed ${fmtInt(c.completed ?? 0)}, ` +
-      `diverged ${fmtInt(c.diverged ?? 0)}, crashed ${fmtInt(c.crashed ?? 0)}`)));
+      `diverged ${fmtInt(c.diverged ?? 0)}, grounded ${fmtInt(c.grounded ?? 0)}, crashed ${fmtInt(c.crashed ?? 0)}` +
+      (c.causes && (c.diverged ?? 0) + (c.grounded ?? 0) > 0
+        ? ` · why lost (true plant): infeasible ${fmtInt(c.causes.infeasible ?? 0)}, saturated ${fmtInt(c.causes.saturated ?? 0)}, ` +
+          `grounded ${fmtInt(c.causes.grounded ?? 0)}, unstable ${fmtInt(c.causes.unstable ?? 0)}`
+        : ''))));
   });
   host.replaceChildren(list, el('p', { class: 'hint' }, `A success: ${rule}.`));
 }

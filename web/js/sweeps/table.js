@@ -8,7 +8,7 @@ import { metricTitle } from './charts.js';
 import { fmtParam, paramTitle } from './form.js';
 import { sweepApi } from './api.js';
 
-const kStatuses = ['completed', 'diverged', 'crashed'];
+const kStatuses = ['completed', 'diverged', 'grounded', 'crashed'];
 
 export { fmtParam };
 

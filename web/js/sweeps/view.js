@@ -294,6 +294,7 @@ export class Sweeps {
       el('div', { class: 'sw-outcomes', 'data-testid': 'progress-outcomes' },
         el('span', { class: 'st st-completed' }, `completed ${fmtInt(p.completed ?? 0)}`), ' ',
         el('span', { class: 'st st-diverged' }, `diverged ${fmtInt(p.diverged ?? 0)}`), ' ',
+        el('span', { class: 'st st-grounded' }, `grounded ${fmtInt(p.grounded ?? 0)}`), ' ',
         el('span', { class: 'st st-failed' }, `crashed ${fmtInt(p.crashed ?? 0)}`)),
       ...(s?.error ? [el('p', { class: 'err' }, s.error)] : []));
   }

@@ -1,0 +1,126 @@
+// The judge on built flights, one of each cause (sim/flight_verdict.hpp), flown whole.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/run_report.hpp"
+#include "engine/simulation.hpp"
+#include "engine_test_util.hpp"
+
+namespace octosim::engine {
+namespace {
+
+using nlohmann::json;
+using testing::parse;
+
+const sim::VerdictMetrics& verdict(const HeadlessResult& r) {
+  if (!r.metrics.verdict) throw std::runtime_error("no verdict");
+  return *r.metrics.verdict;
+}
+
+TEST(FlightVerdictTest, FortyKilogramsOnEightSixNewtonRotorsIsGroundedAndInfeasibleFromTheStart) {
+  const HeadlessResult r = run_headless(parse(json{{"scenario", "hover"},
+                                                   {"controller", {{"type", "pid"}}},
+                                                   {"plant", {{"mass", 40.0}}},
+                                                   {"duration", 3.0}}),
+                                        nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::infeasible);
+  ASSERT_TRUE(v.infeasible_at);
+  EXPECT_EQ(*v.infeasible_at, 0.0);
+  // By hand: at t = 0 the reference is at rest (a quintic climb) and no wind blows yet, so the
+  // need is 40 kg × 9.81 m/s² = 392.4 N, and all eight rotors at 6 N give 48 N with no torque.
+  EXPECT_NEAR(*v.margin_at_infeasible, 48.0 - 392.4, 1e-9);
+  EXPECT_NEAR(*v.capacity_at_infeasible, 48.0 / 392.4, 1e-12);
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_EQ(r.events[0].kind, "infeasible");
+  EXPECT_EQ(r.events[0].t, 0.0);
+  EXPECT_NE(r.events[0].detail.find("thrust margin " + config::shortest(*v.margin_at_infeasible) + " N of " +
+                                    config::shortest(40.0 * 9.81) + " N needed"),
+            std::string::npos)
+      << r.events[0].detail;
+  EXPECT_NE(r.outcome.reason.find("resting on the ground"), std::string::npos) << r.outcome.reason;
+  EXPECT_NE(r.outcome.reason.find("; infeasible: from t = 0 s"), std::string::npos) << r.outcome.reason;
+  EXPECT_NE(r.outcome.reason.find("judged on the true plant"), std::string::npos);
+  const json m = metrics_to_json(r.metrics);
+  EXPECT_EQ(m["verdict"]["cause"], "infeasible");
+  EXPECT_EQ(m["verdict"]["judged_on"], "true plant");
+}
+
+TEST(FlightVerdictTest, AThrustTooLowForTheTrueMassIsGroundedThoughFeasible) {
+  // No z feedback and a prior of 1 kg: the PID asks 9.81 N of a 1.6 kg vehicle that needs 15.7 N
+  // and has 48 N. It never leaves the ground, no rotor near a limit: the cause is `grounded`.
+  const HeadlessResult r = run_headless(parse(json{{"scenario", "hover"},
+                                                   {"controller",
+                                                    {{"type", "pid"},
+                                                     {"prior", {{"mass", 1.0}}},
+                                                     {"pid", {{"z", {{"kp", 0}, {"ki", 0}, {"kd", 0}}}}}}},
+                                                   {"duration", 4.0}}),
+                                        nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::grounded);
+  EXPECT_FALSE(v.infeasible_at);
+  EXPECT_GT(v.min_margin, 30.0);  // 48 N against at most 1.6 × 9.81 plus the climb
+  EXPECT_LT(v.longest_saturation, sim::kSaturatedFor);
+  EXPECT_NE(r.outcome.reason.find("; grounded: feasible throughout"), std::string::npos) << r.outcome.reason;
+}
+
+TEST(FlightVerdictTest, AStrongGustSaturatesAFeasibleFlightUntilItIsLost) {
+  // 22 m/s² sideways and 5 m/s² down for 2 s: holding the reference needs
+  // 1.6 × |(−22, 0, 9.81 + 5)| = 42.4 N of 48 N, feasible throughout, but the PID, allowed to tilt
+  // 1.3 rad, drives rotors to their limits for over a second and tips over.
+  const HeadlessResult r = run_headless(
+      parse(json{{"scenario", "hover"},
+                 {"controller", {{"type", "pid"}, {"tilt_max", 1.3}}},
+                 {"disturbances",
+                  {{"gusts", json::array({{{"t", 6.0}, {"duration", 2.0}, {"accel", {22.0, 0.0, -5.0}}}})}}},
+                 {"duration", 10.0}}),
+      nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::diverged) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::saturated);
+  EXPECT_FALSE(v.infeasible_at);
+  EXPECT_GT(v.min_margin, 0.0);
+  EXPECT_NEAR(v.min_margin, 48.0 - 1.6 * std::hypot(22.0, 9.81 + 5.0), 0.05);  // drag at rest: none
+  EXPECT_GE(v.longest_saturation, sim::kSaturatedFor);
+  ASSERT_TRUE(v.saturated_at);
+  EXPECT_GT(*v.saturated_at, 6.0);
+  EXPECT_LT(*v.saturated_at, r.outcome.t);
+  EXPECT_NE(r.outcome.reason.find("; saturated: feasible throughout"), std::string::npos) << r.outcome.reason;
+}
+
+TEST(FlightVerdictTest, AnUndampedPositionLoopIsUnstableThoughFeasibleAndUnsaturated) {
+  // No derivative gain on x and a stiff proportional one, in the air with 1.4 rad of tilt allowed:
+  // the x oscillation grows until the tilt passes 80°, with the rotors well within their limits.
+  const HeadlessResult r = run_headless(
+      parse(json{
+          {"scenario", "hover"},
+          {"initial_state", {{"z", 1.5}}},
+          {"controller", {{"type", "pid"}, {"tilt_max", 1.4}, {"pid", {{"x", {{"kp", 100}, {"kd", 0}}}}}}},
+          {"duration", 20.0}}),
+      nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::diverged) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::unstable);
+  EXPECT_FALSE(v.infeasible_at);
+  EXPECT_GT(v.min_margin, 30.0);
+  EXPECT_LT(v.longest_saturation, sim::kSaturatedFor);
+  EXPECT_NE(r.outcome.reason.find("tilt exceeded 80 deg; unstable: feasible throughout"), std::string::npos)
+      << r.outcome.reason;
+}
+
+TEST(FlightVerdictTest, ANominalHoverCompletesWithNoCause) {
+  const HeadlessResult r = run_headless(
+      parse(json{{"scenario", "hover"}, {"controller", {{"type", "pid"}}}, {"duration", 6.0}}), nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::completed);
+  EXPECT_TRUE(r.outcome.reason.empty());
+  EXPECT_EQ(verdict(r).cause, sim::VerdictCause::none);
+  EXPECT_GT(verdict(r).min_margin, 30.0);
+  EXPECT_EQ(metrics_to_json(r.metrics)["verdict"]["cause"], nullptr);
+}
+
+}  // namespace
+}  // namespace octosim::engine
