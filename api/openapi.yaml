@@ -637,6 +637,7 @@
             "enum": [
               "completed",
               "diverged",
+              "grounded",
               "crashed"
             ],
             "type": "string"
@@ -1349,7 +1350,7 @@
         "type": "object"
       },
       "Metrics": {
-        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi",
+        "description": "The run's metrics (docs/model.md §10, README \"Metrics\"): rmse, iae, ise, itae, max_abs_error, settling_time, overshoot (per axis), max_tilt, min_thrust, max_thrust, chattering, saturation_fraction, effort, energy, ghat, steps, wall_time_s (wall clock from start to end, pacing included), compute_time_s (stepping), cpu_time_s, realtime_factor (simulated time / wall_time_s); with an estimator, estimation; with fault detection, fdi; and verdict, the judge's (true plant): cause (infeasible, saturated, grounded, unstable or null), infeasible_at, margin_at_infeasible, capacity_at_infeasible, min_margin, min_margin_at, longest_saturation, saturated_at, saturated_for",
         "type": "object"
       },
       "NumberOrNull": {
@@ -4400,11 +4401,13 @@
         "type": "array"
       },
       "Status": {
+        "description": "grounded: ran to its end resting on the ground with the reference above it (not completed)",
         "enum": [
           "queued",
           "running",
           "completed",
           "diverged",
+          "grounded",
           "cancelled",
           "failed",
           "interrupted"
@@ -4429,6 +4432,13 @@
               "controllers": {
                 "items": {
                   "properties": {
+                    "causes": {
+                      "additionalProperties": {
+                        "type": "integer"
+                      },
+                      "description": "the diverged and grounded flights by the judge's cause (true plant): infeasible, saturated, grounded, unstable",
+                      "type": "object"
+                    },
                     "completed": {
                       "type": "integer"
                     },
@@ -4439,6 +4449,9 @@
                       "type": "integer"
                     },
                     "flights": {
+                      "type": "integer"
+                    },
+                    "grounded": {
                       "type": "integer"
                     },
                     "label": {
@@ -4589,6 +4602,10 @@
             "minimum": 0,
             "type": "number"
           },
+          "grounded": {
+            "minimum": 0,
+            "type": "integer"
+          },
           "queue_position": {
             "description": "while queued: 1 is next; else 0",
             "minimum": 0,
@@ -4612,6 +4629,7 @@
           "cases_total",
           "completed",
           "diverged",
+          "grounded",
           "crashed",
           "rate_flights_per_s",
           "elapsed_s",
@@ -6382,6 +6400,7 @@
               "enum": [
                 "completed",
                 "diverged",
+                "grounded",
                 "crashed"
               ],
               "type": "string"

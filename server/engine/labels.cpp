@@ -152,7 +152,13 @@ constexpr Family kFamilies[] = {
      "the detector's last estimate of that rotor's effectiveness (1 healthy, 0 lost)"},
     {"fdi/detections", "detections", {""}, false, "isolations made (refinements not counted)"},
     {"fdi/false_alarms", "false alarms", {""}, false, "isolations that named a rotor healthy then"},
-    // The judge's verdict (sim/flight_verdict.hpp), from the true plant; its `cause` is a word.
+    // The judge's verdict (sim/flight_verdict.hpp), from the true plant.
+    {"verdict/cause",
+     "cause",
+     {""},
+     false,
+     "why a diverged or grounded flight was lost: infeasible, saturated, grounded or unstable (a word; "
+     "`null` for a completed flight)"},
     {"verdict/infeasible_at",
      "infeasible at",
      {"s"},

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# octosim run: exit codes 0 / 2 / 3, one-line reasons on stderr, byte-identical CSV for one seed.
+# octosim run: exit codes 0 / 2 / 3 / 6, one-line reasons on stderr, byte-identical CSV for one seed.
 set -u
 bin=$1
 tmp=$(mktemp -d)
@@ -78,9 +78,19 @@ grep -q 'tilt' "$tmp/err"; check "divergence reason on stderr" 0 $?
 # The time in the message is the shortest text of the run's t_end, with its unit.
 "$bin" run --scenario hover --controller pid --set initial_state.z=5 --set initial_state.phi=1.45 >"$tmp/out.json" 2>"$tmp/err"
 t_end=$(jq -r '.t_end' "$tmp/out.json")
-grep -qxF "octosim: diverged at t = $t_end s: tilt exceeded 80 deg" "$tmp/err"; check "stderr: diverged at t = $t_end s: the reason" 0 $?
-jq -e '.status == "diverged" and .error == "tilt exceeded 80 deg"' "$tmp/out.json" >/dev/null
-check "the JSON's error is the reason" 0 $?
+# The reason ends with the judge's cause: feasible and never saturated, so unstable.
+grep -qF "octosim: diverged at t = $t_end s: tilt exceeded 80 deg; unstable: feasible throughout" "$tmp/err"
+check "stderr: diverged at t = $t_end s: the reason and its cause" 0 $?
+jq -e '.status == "diverged" and (.error | startswith("tilt exceeded 80 deg; unstable: ")) and
+       .metrics.verdict.cause == "unstable" and .metrics.verdict.judged_on == "true plant"' "$tmp/out.json" >/dev/null
+check "the JSON's error is the reason, its verdict the cause" 0 $?
+# 40 kg on eight 6 N rotors never lifts off: grounded (exit 6), not completed, and infeasible.
+"$bin" run --scenario hover --controller pid --set plant.mass=40 --set duration=2 >"$tmp/out.json" 2>"$tmp/err"
+check "grounded exits 6" 6 $?
+grep -qF "octosim: grounded at t = 2 s: resting on the ground at the end" "$tmp/err"; check "stderr: grounded and why" 0 $?
+jq -e '.status == "grounded" and .metrics.verdict.cause == "infeasible" and .metrics.verdict.infeasible_at == 0 and
+       .events[0].kind == "infeasible"' "$tmp/out.json" >/dev/null
+check "grounded, infeasible from t = 0 with an event" 0 $?
 
 echo '{"scenario": "hover", "duration": 2, "controller": {"type": "pid"}}' >"$tmp/c.json"
 "$bin" run "$tmp/c.json" --set duration=3 >"$tmp/out.json" 2>/dev/null

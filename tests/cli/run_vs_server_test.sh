@@ -12,7 +12,7 @@ rc=0
 "$OCTOSIM" run "$TMP/diverge.json" >"$TMP/cli.json" 2>"$TMP/cli.err" || rc=$?
 check "the CLI's run diverges, exit 3 (got $rc)" [ "$rc" -eq 3 ]
 cli_error=$(jq -r .error "$TMP/cli.json")
-check "the CLI's JSON names the error (got $cli_error)" [ "$cli_error" = "tilt exceeded 80 deg" ]
+check "the CLI's JSON names the error and its cause (got $cli_error)" [ "${cli_error%%; unstable: feasible throughout*}" = "tilt exceeded 80 deg" -a "$cli_error" != "tilt exceeded 80 deg" ]
 check "the CLI's stderr says the same" grep -qF "$cli_error" "$TMP/cli.err"
 "$OCTOSIM" run --scenario hover --controller pid --set duration=1 >"$TMP/ok.json"
 check "a completed run's error is null" jq -e '.error == null and .status == "completed"' "$TMP/ok.json"

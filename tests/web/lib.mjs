@@ -148,7 +148,7 @@ export function rest(srv) {
     launch: (cfg) => j('POST', '/api/runs', cfg),
     waitFinished: async (id, timeoutMs = 60000) => until(`run ${id} to finish`, async () => {
       const r = await j('GET', `/api/runs/${id}`);
-      return ['completed', 'diverged', 'cancelled', 'failed', 'interrupted'].includes(r.status) ? r : null;
+      return ['completed', 'diverged', 'grounded', 'cancelled', 'failed', 'interrupted'].includes(r.status) ? r : null;
     }, timeoutMs, 200),
   };
 }

@@ -48,7 +48,10 @@ TEST(RunReportTest, TheErrorIsTheEnginesReason) {
                                          {"initial_state", {{"z", 5.0}, {"phi", 1.45}}}});
   const HeadlessResult r = run_headless(c, nullptr);
   ASSERT_EQ(r.outcome.status, RunStatus::diverged);
-  EXPECT_EQ(run_error(r.outcome.reason), std::optional<std::string>("tilt exceeded 80 deg"));
+  // The reason, then the judge's cause: feasible and never saturated for long, so unstable.
+  EXPECT_EQ(run_error(r.outcome.reason), std::optional<std::string>(r.outcome.reason));
+  EXPECT_EQ(r.outcome.reason.rfind("tilt exceeded 80 deg; unstable: feasible throughout", 0), 0u)
+      << r.outcome.reason;
 }
 
 TEST(EngineMessagesTest, EventTextsQuoteNumbersInTheirShortestFullText) {

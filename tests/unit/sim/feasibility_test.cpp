@@ -94,7 +94,9 @@ TEST(FeasibilityTest, RandomRotorThrustsAreFeasibleAndSupportPointsAreOnTheBound
     Thrusts support;
     for (int j = 0; j < kRotors; ++j) support[j] = b.col(j).dot(d) > 0 ? kMax : 0.0;
     const Vec4 w = b * support;
-    if (w.norm() > 1e-6) EXPECT_NEAR(c.check(w).capacity, 1.0, 1e-9) << trial;
+    if (w.norm() > 1e-6) {
+      EXPECT_NEAR(c.check(w).capacity, 1.0, 1e-9) << trial;
+    }
   }
 }
 

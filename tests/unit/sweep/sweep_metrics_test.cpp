@@ -50,6 +50,7 @@ TEST(SweepMetricsTest, EveryKnownMetricIsInTheRunReport) {
   m.estimation->nees_mean = 15.5;
   m.fdi.emplace();
   m.fdi->detections = 2;
+  m.verdict.emplace();  // a completed flight's: cause null
   m.settling_time[0] = 3.25;
   const json report = engine::metrics_to_json(m);
   for (const auto& p : known_metrics()) {

@@ -90,6 +90,58 @@ TEST_F(SweepReportTest, PerControllerAggregatesByHand) {
   EXPECT_EQ(smc.successes, 2);
 }
 
+TEST_F(SweepReportTest, LostFlightsAreCountedByTheJudgesCausePerController) {
+  SweepRepository repo(db_);
+  EXPECT_EQ(aggregate_sweep(repo, sweep(), *plan_).controllers[1].causes.unknown, 1);  // no cause named
+  SweepRecord s = sweep();
+  s.id.clear();
+  const std::string other = repo.create_sweep(s);
+  const auto put = [&](std::int64_t k, int c, FlightStatus status, const char* error) {
+    FlightRecord f;
+    f.case_index = k;
+    f.controller_index = c;
+    f.params = plan_->params(k);
+    f.status = status;
+    f.metrics = {1.0, 0.1};
+    if (error) f.error = error;
+    ASSERT_TRUE(repo.insert_flight(other, f, plan_->spec().metrics));
+  };
+  put(0, 0, FlightStatus::diverged, "tilt exceeded 80 deg; saturated: feasible throughout");
+  put(1, 0, FlightStatus::grounded, "resting on the ground at the end; infeasible: from t = 0 s");
+  put(2, 0, FlightStatus::diverged, "crashed: touched the ground at 3 m/s; infeasible: from t = 61 s");
+  put(3, 0, FlightStatus::completed, nullptr);
+  put(0, 1, FlightStatus::grounded, "resting on the ground at the end; grounded: feasible throughout");
+  put(1, 1, FlightStatus::diverged, "tilt exceeded 80 deg; unstable: feasible throughout");
+  put(2, 1, FlightStatus::completed, nullptr);
+  put(3, 1, FlightStatus::completed, nullptr);
+  const SweepRecord rec = *repo.get_sweep(other);
+  const SweepAggregates a = aggregate_sweep(repo, rec, *plan_);
+  const CauseCounts& pid = a.controllers[0].causes;
+  EXPECT_EQ(a.controllers[0].diverged, 2);
+  EXPECT_EQ(a.controllers[0].grounded, 1);
+  EXPECT_EQ(a.controllers[0].completed, 1);
+  EXPECT_EQ(pid.infeasible, 2);
+  EXPECT_EQ(pid.saturated, 1);
+  EXPECT_EQ(pid.grounded + pid.unstable + pid.unknown, 0);
+  const CauseCounts& smc = a.controllers[1].causes;
+  EXPECT_EQ(smc.grounded, 1);
+  EXPECT_EQ(smc.unstable, 1);
+  EXPECT_EQ(smc.infeasible + smc.saturated + smc.unknown, 0);
+  const json j = to_json(a, *plan_);
+  EXPECT_EQ(j["controllers"][0]["causes"],
+            (json{{"infeasible", 2}, {"saturated", 1}, {"grounded", 0}, {"unstable", 0}}));
+  EXPECT_EQ(j["controllers"][1]["grounded"], 1);
+  const std::string text = format_report(rec, *plan_, a);
+  EXPECT_NE(text.find("pid: 4 flights, 1 completed, 2 diverged, 1 grounded, 0 crashed"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("why the 3 diverged or grounded were lost (judged on the true plant): 2 infeasible, 1 "
+                      "saturated, 0 grounded, 0 unstable"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(repo.count_outcomes(other).grounded, 2);
+  EXPECT_EQ(repo.count_by_status(other).at(FlightStatus::grounded), 2);
+}
+
 TEST_F(SweepReportTest, PairedDifferencesOverCasesBothCompleted) {
   SweepRepository repo(db_);
   const SweepAggregates a = aggregate_sweep(repo, sweep(), *plan_);
