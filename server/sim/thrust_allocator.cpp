@@ -7,12 +7,7 @@
 namespace octosim::sim {
 
 namespace {
-// Rows normalised, a demand the rotors cannot meet is paid for in yaw first, then in thrust, and in
-// roll and pitch last: the attitude is what keeps the vehicle flying (a thrust short by a newton
-// sinks it slowly; a roll short by as much tips it over, and the position loops then ask for
-// still more tilt). PX4's mixer orders them the same way.
-constexpr double kThrustWeight = 1e3;     // thrust against yaw
-constexpr double kAttitudeWeight = 1e5;   // roll and pitch against yaw
+constexpr double kPriorityWeight = 1e3;   // thrust, roll, pitch against yaw (rows normalised)
 constexpr double kRegularisation = 1e-6;  // picks small thrusts among equal fits
 constexpr int kMaxActiveSetIterations = 64;
 constexpr double kPartnerWeight = 0.2;  // cost of the partner of a lost rotor, relative to 1
@@ -60,7 +55,7 @@ AllocationResult ThrustAllocator::allocate(const Vec4& u) const {
 
   if (!inside) {
     // Rows scaled to unit norm first, so that the weights alone set the priority.
-    Vec4 w(kThrustWeight, kAttitudeWeight, kAttitudeWeight, 1.0);
+    Vec4 w(kPriorityWeight, kPriorityWeight, kPriorityWeight, 1.0);
     for (int i = 0; i < 4; ++i) w[i] /= std::max(a_.row(i).norm(), 1e-300);
     const Effectiveness wa = w.asDiagonal() * a_;
     const Eigen::Matrix<double, kRotors, kRotors> h =

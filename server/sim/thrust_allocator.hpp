@@ -8,10 +8,8 @@
 /// solution is within the limits it is returned as is, so A·F = u exactly. Otherwise a small
 /// box-constrained weighted least-squares problem is solved exactly by an active-set method:
 ///   min ‖W(A F − u)‖² + ε‖F‖²  subject to 0 ≤ F ≤ thrust_max,
-/// with A's rows scaled to unit norm and W = diag(w_T, w_A, w_A, 1): thrust weighs w_T = 1e3 and
-/// roll and pitch w_A = 1e5 times more than yaw, so a demand the rotors cannot meet is paid for in
-/// yaw first, then in thrust, and in attitude last (saturation-aware: it acts only when the
-/// minimum-norm solution leaves the limits).
+/// with A's rows scaled to unit norm and W = diag(w, w, w, 1): thrust, roll and pitch weigh
+/// w = 1e3 times more than yaw, so a demand the rotors cannot meet is paid for in yaw first.
 /// With that active set fixed, an exact minimum-norm solution on the free rotors replaces the
 /// QP's when one exists, so a demand the rotors can meet is met exactly. We chose the QP over a redistributed
 /// pseudo-inverse because redistribution has no priority order and can stop short of a
