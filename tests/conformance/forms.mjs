@@ -19,7 +19,7 @@ const BLOCKERS = {
   batch: { scenario: 'hover', name: 'conformance blocker (pace 0)', duration: 3600, pace: 0, record_every: 100000, stream_hz: 1 },
 };
 const classOf = (config) => ((config.pace ?? 0) > 0 ? 'paced' : 'batch');
-const FINAL = ['completed', 'diverged', 'cancelled', 'failed', 'interrupted'];
+const FINAL = ['completed', 'diverged', 'grounded', 'cancelled', 'failed', 'interrupted'];
 
 /** A REST call: {status, json, text}; `raw` sends a body as it is (bad JSON, empty). */
 export async function call(base, method, p, body, { raw = false } = {}) {
