@@ -80,7 +80,6 @@ json metrics_to_json(const sim::Metrics& m) {
     const auto opt = [](const auto& x) { return x ? json(*x) : json(nullptr); };
     out["verdict"] = {
         {"cause", v.cause == sim::VerdictCause::none ? json(nullptr) : json(sim::to_string(v.cause))},
-        {"judged_on", "true plant"},
         {"infeasible_at", opt(v.infeasible_at)},
         {"margin_at_infeasible", opt(v.margin_at_infeasible)},
         {"capacity_at_infeasible", opt(v.capacity_at_infeasible)},

@@ -245,7 +245,7 @@ for _ in $(seq 1 600); do
   sleep 0.1
 done
 check "the resumed sweep completed with every flight once" jq -e '.status == "completed" and .flights_recorded == 60
-  and .progress.completed + .progress.diverged + .progress.crashed == 60' "$TMP/body"
+  and .progress.completed + .progress.diverged + .progress.grounded + .progress.crashed == 60' "$TMP/body"
 req GET "/api/sweeps/$big_id/results.csv"
 cp "$TMP/body" "$TMP/resumed.csv"
 echo "$big" >"$TMP/big.json"

@@ -82,7 +82,7 @@ t_end=$(jq -r '.t_end' "$tmp/out.json")
 grep -qF "octosim: diverged at t = $t_end s: tilt exceeded 80 deg; unstable: feasible throughout" "$tmp/err"
 check "stderr: diverged at t = $t_end s: the reason and its cause" 0 $?
 jq -e '.status == "diverged" and (.error | startswith("tilt exceeded 80 deg; unstable: ")) and
-       .metrics.verdict.cause == "unstable" and .metrics.verdict.judged_on == "true plant"' "$tmp/out.json" >/dev/null
+       .metrics.verdict.cause == "unstable"' "$tmp/out.json" >/dev/null
 check "the JSON's error is the reason, its verdict the cause" 0 $?
 # 40 kg on eight 6 N rotors never lifts off: grounded (exit 6), not completed, and infeasible.
 "$bin" run --scenario hover --controller pid --set plant.mass=40 --set duration=2 >"$tmp/out.json" 2>"$tmp/err"

@@ -152,7 +152,7 @@ export function metricPaths(m, prefix = '') {
   for (const [k, v] of Object.entries(m)) {
     const p = prefix ? `${prefix}/${k}` : k;
     if (v !== null && typeof v === 'object') out.push(...metricPaths(v, p));
-    else if (typeof v === 'number' || v === null) out.push(p);
+    else if (typeof v === 'number' || typeof v === 'string' || v === null) out.push(p);  // verdict/cause is a word
   }
   return out;
 }

@@ -46,7 +46,6 @@ TEST(FlightVerdictTest, FortyKilogramsOnEightSixNewtonRotorsIsGroundedAndInfeasi
   EXPECT_NE(r.outcome.reason.find("judged on the true plant"), std::string::npos);
   const json m = metrics_to_json(r.metrics);
   EXPECT_EQ(m["verdict"]["cause"], "infeasible");
-  EXPECT_EQ(m["verdict"]["judged_on"], "true plant");
 }
 
 TEST(FlightVerdictTest, AThrustTooLowForTheTrueMassIsGroundedThoughFeasible) {
