@@ -9,6 +9,7 @@
 #include "engine/run_report.hpp"
 #include "engine/simulation.hpp"
 #include "engine_test_util.hpp"
+#include "fdi_expectations.hpp"
 
 namespace octosim::engine {
 namespace {
@@ -44,12 +45,8 @@ TEST_P(LostRotorWithMotorLag, IsIsolatedWithinAQuarterSecondWithoutAFalseAlarm) 
     ASSERT_EQ(r.outcome.status, RunStatus::completed) << what << ": " << r.outcome.reason;
     ASSERT_TRUE(r.metrics.fdi) << what;
     const sim::FdiMetrics& f = *r.metrics.fdi;
-    EXPECT_EQ(f.false_alarms, 0) << what;
-    EXPECT_EQ(f.detections, 1) << what;
-    ASSERT_EQ(f.detected_rotor, rotor) << what;
-    ASSERT_TRUE(f.detection_delay) << what;
-    EXPECT_GT(*f.detection_delay, 0.0) << what;
-    EXPECT_LE(*f.detection_delay, 0.25) << what;
+    testing::expect_isolated_once(f, rotor, what);
+    if (::testing::Test::HasFatalFailure()) return;
     // Mostly 0 to 0.06; 0.23 once (rotor 6, seed 5), where the refinement fits the residual's noise
     // to the little thrust the allocator still commands: the rotor is still taken for mostly lost.
     EXPECT_LE(*f.lambda_hat, 0.25) << what;

@@ -10,6 +10,7 @@
 #include "engine/run_report.hpp"
 #include "engine/simulation.hpp"
 #include "engine_test_util.hpp"
+#include "fdi_expectations.hpp"
 
 namespace octosim::engine {
 namespace {
@@ -40,12 +41,8 @@ void expect_isolated(int rotor, double lambda, double lambda_tol, bool compare) 
   ASSERT_EQ(found.outcome.status, RunStatus::completed) << what << ": " << found.outcome.reason;
   ASSERT_TRUE(found.metrics.fdi) << what;
   const sim::FdiMetrics& f = *found.metrics.fdi;
-  EXPECT_EQ(f.detections, 1) << what;
-  EXPECT_EQ(f.false_alarms, 0) << what;
-  ASSERT_EQ(f.detected_rotor, rotor) << what;
-  ASSERT_TRUE(f.detection_delay) << what;
-  EXPECT_GT(*f.detection_delay, 0.0) << what;
-  EXPECT_LE(*f.detection_delay, 0.25) << what;
+  testing::expect_isolated_once(f, rotor, what);
+  if (::testing::Test::HasFatalFailure()) return;
   EXPECT_NEAR(*f.lambda_hat, lambda, lambda_tol) << what;
   if (!compare) return;
   const HeadlessResult informed = fly_fault(rotor, lambda, true);
