@@ -1,7 +1,9 @@
 """octosim.sweep: the CLI's sweep, flown in this process."""
 
+import io
 import json
 import subprocess
+import sys
 
 import numpy as np
 
@@ -46,35 +48,52 @@ def test_spec_errors_name_the_pointer():
         raise AssertionError("no error")
 
 
-def test_cases_are_a_dataframe_when_pandas_is_there(monkeypatch):
-    import sys
-    import types
+def test_cases_are_a_pandas_dataframe():
+    import pandas  # Debian's python3-pandas (scripts/install-deps.sh python, test)
 
-    from octosim import sweeps
+    r = octosim.sweep(SPEC, workers=2)
+    cases = r.cases
+    assert isinstance(cases, pandas.DataFrame)
+    # The table is the CSV's, value for value, as pandas itself reads it (shortest round-trip text).
+    read = pandas.read_csv(io.BytesIO(r.csv), float_precision="round_trip")
+    # pandas guesses int64 for a metric column that happens to hold only whole numbers; the table
+    # keeps every metric float64, whatever its values.
+    pandas.testing.assert_frame_equal(cases, read, check_dtype=False)
+    assert {c: str(t) for c, t in cases.dtypes.items()} == dict(
+        {c: "float64" for c in cases.columns}, case="int64", success="int64", controller="object", status="object")
+    # What a study does with it: per controller, the paired cases side by side.
+    wide = cases.pivot(index="case", columns="controller", values="rmse/z")
+    assert list(wide.columns) == ["it2_adaptive", "pid"] and len(wide) == 4
+    rates = cases.groupby("controller")["success"].mean()
+    by_report = {c["label"]: c["success_rate"] for c in r.report["controllers"]}
+    assert rates.to_dict() == by_report
 
-    made = []
 
-    class DataFrame(dict):  # a stand-in: pandas is not a Debian package this project installs
-        def __init__(self, cols):
-            super().__init__(cols)
-            made.append(self)
+# In a fresh interpreter where `import pandas` fails (None in sys.modules is how Python itself
+# marks a module as unimportable), the same sweep gives {column: NumPy array}.
+_WITHOUT_PANDAS = """
+import json, sys
+sys.modules["pandas"] = None
+import numpy as np
+import octosim
+r = octosim.sweep(json.loads(sys.argv[1]), workers=2)
+t = r.cases
+assert "pandas" not in sys.modules or sys.modules["pandas"] is None
+print(json.dumps({"type": type(t).__name__,
+                  "arrays": all(isinstance(v, np.ndarray) for v in t.values()),
+                  "dtypes": {k: str(v.dtype) for k, v in t.items()},
+                  "values": {k: [None if isinstance(x, float) and x != x else x for x in v.tolist()] for k, v in t.items()}}))
+"""
 
-    monkeypatch.setitem(sys.modules, "pandas", types.SimpleNamespace(DataFrame=DataFrame))
-    table = sweeps._table("case,controller,status,success,rmse/z,error\n0,pid,completed,1,0.5,\n")
-    assert made == [table] and isinstance(table, DataFrame)
-    assert table["case"].tolist() == [0] and table["rmse/z"].tolist() == [0.5]
-    monkeypatch.delitem(sys.modules, "pandas")
-    monkeypatch.setattr("builtins.__import__", _refusing("pandas"))
-    assert type(sweeps._table("case,rmse/z\n0,0.5\n")) is dict
 
-
-def _refusing(name):
-    import builtins
-    real = builtins.__import__
-
-    def imp(n, *a, **k):
-        if n == name:
-            raise ImportError(n)
-        return real(n, *a, **k)
-
-    return imp
+def test_cases_are_numpy_arrays_without_pandas():
+    p = subprocess.run([sys.executable, "-c", _WITHOUT_PANDAS, json.dumps(SPEC)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    got = json.loads(p.stdout)
+    assert got["type"] == "dict" and got["arrays"]
+    frame = octosim.sweep(SPEC, workers=2).cases
+    assert list(got["values"]) == list(frame.columns)
+    for name in frame.columns:
+        assert got["dtypes"][name] == str(frame[name].dtype), name
+        want = [None if isinstance(x, float) and x != x else x for x in frame[name].tolist()]
+        assert got["values"][name] == want, name
