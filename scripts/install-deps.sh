@@ -5,10 +5,11 @@
 #   build    compiler, cmake, ccache and the -dev libraries (pybind11, python3-dev and NumPy: the
 #            Python module, python/)
 #   python   what the module's users want beside it: pandas (octosim.sweep's per-case table as a
-#            DataFrame) and matplotlib (the notebooks' plots, docs/notebooks/); scripts/run.sh and
-#            scripts/install-python.sh install it, the Docker image's build stage does not
+#            DataFrame), matplotlib (the notebooks' plots, docs/notebooks/) and websockets
+#            (octosim.Client.stream); scripts/run.sh and scripts/install-python.sh install it, the
+#            Docker image's build stage does not
 #   runtime  the shared libraries the octosim binary links (for a slim image)
-#   test     build + python + test tools (GoogleTest, Benchmark, pytest, websockets, nbclient and
+#   test     build + python + test tools (GoogleTest, Benchmark, pytest, nbclient and
 #            ipykernel (the notebooks run as tests), curl, jq, wrk, chromium, node, ...; Slurm
 #            and munge: tests/deploy/slurm_test.sh starts its own cluster, not their services)
 set -euo pipefail
@@ -18,10 +19,10 @@ profiles=("$@")
 
 build_pkgs=(g++ make cmake ccache git pkg-config libboost1.81-dev nlohmann-json3-dev libeigen3-dev
   libsqlite3-dev libcli11-dev zlib1g-dev libzstd-dev libssl-dev pybind11-dev python3-dev python3-numpy)
-python_pkgs=(python3-pandas python3-matplotlib)
+python_pkgs=(python3-pandas python3-matplotlib python3-websockets)
 runtime_pkgs=(libsqlite3-0 zlib1g libzstd1 libssl3 libstdc++6 ca-certificates curl)
 test_pkgs=(libgtest-dev libgmock-dev googletest libbenchmark-dev curl jq wrk sqlite3 chromium
-  mmdebstrap iproute2 valgrind gnuplot-nox clang-format python3 python3-yaml python3-pytest python3-websockets
+  mmdebstrap iproute2 valgrind gnuplot-nox clang-format python3 python3-yaml python3-pytest
   python3-nbclient python3-nbformat python3-ipykernel
   slurmctld slurmd slurm-client munge)
 

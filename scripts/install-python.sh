@@ -15,6 +15,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build}
 python=${PYTHON:-/usr/bin/python3}
+# A relative PYTHON (.venv/bin/python) made absolute, its symlink kept: the import is checked from /,
+# and the venv is known by the path it is called by.
+case $python in
+  /*) ;;
+  */*) python=$(cd "$(dirname "$python")" && pwd)/$(basename "$python") ;;
+esac
 if [ "${OCTOSIM_PY_BUILT:-0}" != 1 ]; then
   "$root/scripts/install-deps.sh" build python
   OCTOSIM_TARGETS=_octosim "$root/scripts/build.sh" "$dir"
