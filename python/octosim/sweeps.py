@@ -13,8 +13,10 @@ from . import _octosim
 class SweepResult:
     """report: the aggregates (`octosim sweep report --json`'s, without the cases) with the sweep's
     record under "sweep"; cases: one row per flight (the columns of `sweep report --csv`), a pandas
-    DataFrame when pandas is installed, else {column: NumPy array}; csv: those bytes; text: the text
-    report; db: the sweep file (None when it was a temporary one)."""
+    DataFrame when pandas is installed, else {column: NumPy array}, with the same types either way
+    (case and success int64, draws and metrics float64 even when every value is whole, text
+    object); csv: those bytes; text: the text report; db: the sweep file (None when it was a
+    temporary one)."""
 
     def __init__(self, raw, keep_db):
         self.report = raw["report"]
