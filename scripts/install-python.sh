@@ -11,6 +11,9 @@
 #     /usr/bin/python3 -m venv --system-site-packages .venv   (NumPy from Debian's python3-numpy)
 #   OCTOSIM_PY_BUILT=1: the packages are installed and the module is built already (scripts/run.sh
 #     has done both); only the .pth is written and the import checked.
+#   OCTOSIM_PY_KEEP=1 (scripts/run.sh): a .pth naming another build that holds the module is left
+#     as it is, so that serving from a second checkout (a clone the slow tests make and delete)
+#     does not take `import octosim` away from the first.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/build}
@@ -32,7 +35,10 @@ if ! ls "$pkg"/octosim/_octosim*.so >/dev/null 2>&1; then
   exit 1
 fi
 site=$("$python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
-if [ "$(cat "$site/octosim.pth" 2>/dev/null)" != "$pkg" ]; then
+old=$(cat "$site/octosim.pth" 2>/dev/null || true)
+if [ "$old" != "$pkg" ] && [ "${OCTOSIM_PY_KEEP:-0}" = 1 ] && ls "$old"/octosim/_octosim*.so >/dev/null 2>&1; then
+  echo "install-python: $site/octosim.pth names $old, kept (scripts/install-python.sh names this build)"
+elif [ "$old" != "$pkg" ]; then
   SUDO=""
   if [ ! -w "$site" ] && [ ! -w "$(dirname "$site")" ] && [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
   $SUDO mkdir -p "$site"
