@@ -4,6 +4,7 @@ Needs nothing but the standard library, NumPy and, for stream(), Debian's python
 """
 
 import asyncio
+import threading
 import json
 import time
 import urllib.error
@@ -197,8 +198,9 @@ class Client:
 
 
 class Stream:
-    """An iterator over a run's WebSocket messages, on python3-websockets' asyncio client driven
-    one message at a time (no thread, no event loop left running between messages)."""
+    """An iterator over a run's WebSocket messages, on python3-websockets' asyncio client. The
+    client's event loop runs on a private thread, so the stream reads the same from a plain
+    script and from inside a running event loop (a Jupyter kernel's)."""
 
     def __init__(self, client, run_id, internals=None):
         import websockets  # python3-websockets; only the stream needs it
@@ -209,12 +211,28 @@ class Stream:
         if internals:
             url += "?internals=" + urllib.parse.quote(internals)
         headers = {k: v for k, v in client._headers().items() if k in ("Authorization", "Cookie")}
+        self._loop = asyncio.new_event_loop()
+        self._thread = threading.Thread(target=self._loop.run_forever, name="octosim-stream", daemon=True)
+        self._thread.start()
+        self._ended = False
+        self._ws = None
+
         async def connect():  # websockets 10 binds a connection to the loop running it
             return await websockets.connect(url, extra_headers=headers, max_size=None, open_timeout=client.timeout)
 
-        self._loop = asyncio.new_event_loop()
-        self._ws = self._loop.run_until_complete(connect())
-        self._ended = False
+        try:
+            self._ws = self._call(connect())
+        except BaseException:
+            self._stop_loop()
+            raise
+
+    def _call(self, coroutine):
+        return asyncio.run_coroutine_threadsafe(coroutine, self._loop).result()
+
+    def _stop_loop(self):
+        self._loop.call_soon_threadsafe(self._loop.stop)
+        self._thread.join()
+        self._loop.close()
 
     def __iter__(self):
         return self
@@ -223,7 +241,7 @@ class Stream:
         if self._ended:
             raise StopIteration
         try:
-            msg = json.loads(self._loop.run_until_complete(self._ws.recv()))
+            msg = json.loads(self._call(self._ws.recv()))
         except self._websockets.ConnectionClosed:
             self.close()
             raise StopIteration from None
@@ -233,13 +251,16 @@ class Stream:
 
     def send(self, message):
         """Sends one message ({"type": "command", "id": ..., "command": ..., ...})."""
-        self._loop.run_until_complete(self._ws.send(json.dumps(message)))
+        self._call(self._ws.send(json.dumps(message)))
 
     def close(self):
         if self._loop.is_closed():
             return
-        self._loop.run_until_complete(self._ws.close())
-        self._loop.close()
+        try:
+            if self._ws is not None:
+                self._call(self._ws.close())
+        finally:
+            self._stop_loop()
 
     def __enter__(self):
         return self

@@ -1,5 +1,8 @@
 """octosim.Client against real servers that the tests start (octosim serve, a free port)."""
 
+import asyncio
+import threading
+
 import numpy as np
 import pytest
 
@@ -48,6 +51,21 @@ def test_stream_with_a_live_command(server_factory):
                 acked = msg["id"] == "g1"
     assert kinds[0] == "hello" and kinds[-1] == "end" and "frame" in kinds and acked
     assert any(e["kind"] == "gust" for e in c.get_run(rid)["events"])
+
+
+def test_stream_inside_a_running_event_loop(server_factory):
+    # A Jupyter kernel's main thread runs an asyncio loop: the stream must read there as in a script.
+    s = server_factory()
+    c = octosim.Client(s.url)
+    rid = c.create_run({"scenario": "hover", "duration": 0.5})
+
+    async def read_inside_a_loop():
+        with c.stream(rid) as st:
+            return [m["type"] for m in st]
+
+    kinds = asyncio.run(read_inside_a_loop())
+    assert kinds[0] == "hello" and kinds[-1] == "end"
+    assert all(t.name != "octosim-stream" for t in threading.enumerate())  # closed: its thread joined
 
 
 def test_sweep_on_the_server_equals_the_local_one(server_factory):
