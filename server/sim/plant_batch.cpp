@@ -134,6 +134,18 @@ void fill(Group& g, int lane, const BatchItem& it, double h) {
   put_sample(g, 2, lane, dist.at(std::nextafter(it.t + h, it.t)));
 }
 
+/// What fill() reads of an item, asked for some items ahead: a batch of a thousand vehicles'
+/// states, parameters and plants does not fit in L2, and the loads would wait on memory.
+constexpr std::size_t kAhead = 4;
+void prefetch(const BatchItem& it) {
+  const auto lines = [](const void* p, std::size_t bytes) {
+    for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(static_cast<const char*>(p) + b);
+  };
+  lines(it.state->data(), sizeof(PlantState));
+  lines(it.params, sizeof(PlantParams));
+  lines(it.plant->effectiveness().data(), sizeof(Effectiveness));
+}
+
 /// A group being filled: its vehicles' states, written back once it is stepped.
 struct Pending {
   Group group;
@@ -193,7 +205,9 @@ void step_batch(double h, std::span<const BatchItem> items, BatchWidth width) {
   Pending pending[2];
   pending[0].group.lag = false;
   pending[1].group.lag = true;
-  for (const BatchItem& it : items) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i + kAhead < items.size()) prefetch(items[i + kAhead]);
+    const BatchItem& it = items[i];
     if (!batch_vectorisable(*it.params)) {
       *it.state = it.plant->step(it.t, h, *it.state, it.commanded, it.lambda, *it.params, *it.dist);
       continue;
