@@ -40,8 +40,6 @@ struct Sqrt<D2> {
 
 namespace {
 
-using Kernel2 = void (*)(Group&, double);
-
 void step_portable(Group& g, double h) {
   Kernel<D2>{g}.step(h, g);
 }
@@ -152,11 +150,32 @@ struct Pending {
   PlantState* states[kMaxLanes];
 };
 
-void run(Pending& pending, int lanes, Kernel2 kernel, double h) {
+/// The narrowest width at most `w` whose vector holds `filled` vehicles: a group that the batch's
+/// end leaves part-filled costs what its vehicles need (every width gives the same bits).
+BatchWidth narrowest(BatchWidth w, int filled) {
+  if (filled <= 2) return BatchWidth::portable;
+  if (filled <= 4 && w == BatchWidth::avx512) return BatchWidth::avx2;
+  return w;
+}
+
+int lanes_of(BatchWidth w) {
+  return w == BatchWidth::avx512 ? 8 : w == BatchWidth::avx2 ? 4 : 2;
+}
+
+void run(Pending& pending, BatchWidth w, double h) {
   Group& g = pending.group;
+  const BatchWidth at = narrowest(w, g.filled);
+  const int lanes = lanes_of(at);
   for (int r = 0; r < kRows; ++r)  // idle lanes copy lane 0: finite inputs, no libm calls for them
     for (int i = g.filled; i < lanes; ++i) g.v[r][i] = g.v[r][0];
-  kernel(g, h);
+#if defined(__x86_64__)
+  if (at == BatchWidth::avx512)
+    step_avx512(g, h);
+  else if (at == BatchWidth::avx2)
+    step_avx2(g, h);
+  else
+#endif
+    step_portable(g, h);
   for (int i = 0; i < g.filled; ++i)
     for (int k = 0; k < kStates; ++k) (*pending.states[i])[k] = g.v[kRowState + k][i];
   g.filled = 0;
@@ -174,14 +193,7 @@ bool batch_width_available(BatchWidth width) {
 }
 
 int batch_lanes(BatchWidth width) {
-  switch (batch::resolve(width)) {
-    case BatchWidth::avx512:
-      return 8;
-    case BatchWidth::avx2:
-      return 4;
-    default:
-      return 2;
-  }
+  return batch::lanes_of(batch::resolve(width));
 }
 
 void step_batch(double h, std::span<const BatchItem> items) {
@@ -194,12 +206,12 @@ void step_batch(double h, std::span<const BatchItem> items, BatchWidth width) {
     throw std::invalid_argument(std::string("step_batch: this CPU lacks the width asked for (") +
                                 (width == BatchWidth::avx2 ? "avx2" : "avx512") + ")");
   const BatchWidth w = resolve(width);
-  const int lanes = batch_lanes(w);
-  Kernel2 kernel = step_portable;
-#if defined(__x86_64__)
-  if (w == BatchWidth::avx2) kernel = step_avx2;
-  if (w == BatchWidth::avx512) kernel = step_avx512;
-#endif
+  const int lanes = lanes_of(w);
+  if (items.size() == 1) {  // one vehicle: the scalar step is the cheapest way to its bits
+    const BatchItem& it = items[0];
+    *it.state = it.plant->step(it.t, h, *it.state, it.commanded, it.lambda, *it.params, *it.dist);
+    return;
+  }
   // Two groups fill at once, without and with a motor lag, so that a group's lanes share the
   // branch between held and integrated rotors.
   Pending pending[2];
@@ -216,10 +228,10 @@ void step_batch(double h, std::span<const BatchItem> items, BatchWidth width) {
     const int lane = p.group.filled;
     fill(p.group, lane, it, h);
     p.states[lane] = it.state;
-    if (++p.group.filled == lanes) run(p, lanes, kernel, h);
+    if (++p.group.filled == lanes) run(p, w, h);
   }
   for (Pending& p : pending)
-    if (p.group.filled > 0) run(p, lanes, kernel, h);
+    if (p.group.filled > 0) run(p, w, h);
 }
 
 }  // namespace octosim::sim
