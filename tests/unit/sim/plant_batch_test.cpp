@@ -286,7 +286,8 @@ TEST(PlantBatch, TwoThousandStepsInARowStayBitForBitTheScalarTrajectory) {
       step_batch(h, items, width);
       ASSERT_TRUE(same_bits(batch, scalar)) << "width " << static_cast<int>(width) << ", step " << k;
     }
-    for (std::size_t i = 0; i < batch.size(); ++i) ASSERT_TRUE(batch[i].allFinite()) << i << ' ' << hex(batch[i]);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      ASSERT_TRUE(batch[i].allFinite()) << i << ' ' << hex(batch[i]);
   }
 }
 
