@@ -42,8 +42,9 @@ bool batch_width_available(BatchWidth width);
 int batch_lanes(BatchWidth width);
 
 /// One RK4 step of length h for every item, in place: bit for bit
-/// *state = plant->step(t, h, *state, commanded, lambda, *params, *dist).
-/// Each item's disturbance is asked at its three stage times in the scalar step's order.
+/// *state = plant->step(t, h, *state, commanded, lambda, *params, *dist) (a NaN stays a NaN; its
+/// payload bits are the CPU's). Each item's disturbance is asked at its three stage times in the
+/// scalar step's order. Allocates nothing; safe to call from several threads on distinct items.
 void step_batch(double h, std::span<const BatchItem> items);
 
 /// The same at a given width; std::invalid_argument if the CPU lacks it (batch_width_available).

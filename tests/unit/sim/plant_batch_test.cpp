@@ -291,6 +291,44 @@ TEST(PlantBatch, TwoThousandStepsInARowStayBitForBitTheScalarTrajectory) {
   }
 }
 
+/// Remembers the times it was asked at.
+struct RecordingSource final : DisturbanceSource {
+  mutable std::vector<double> times;
+  DisturbanceSample at(double t) const override {
+    times.push_back(t);
+    DisturbanceSample d;
+    d.wind = Vec3(t, -t, 0.5 * t);
+    return d;
+  }
+};
+
+TEST(PlantBatch, EachDisturbanceIsAskedAtTheScalarStepsTimesInItsOrder) {
+  Random r(6);
+  for (BatchWidth width : widths()) {
+    std::vector<Vehicle> vs;
+    std::vector<const RecordingSource*> sources;
+    for (int i = 0; i < 11; ++i) {
+      Vehicle v = make_vehicle(r, kModes[i % 3]);
+      auto source = std::make_unique<RecordingSource>();
+      sources.push_back(source.get());
+      v.dist = std::move(source);
+      vs.push_back(std::move(v));
+    }
+    std::vector<std::vector<double>> scalar_times;
+    for (const Vehicle& v : vs) {
+      v.plant->step(v.t, 1e-3, v.s, v.commanded, v.lambda, v.p, *v.dist);
+      scalar_times.push_back(sources[scalar_times.size()]->times);
+      sources[scalar_times.size() - 1]->times.clear();
+    }
+    ASSERT_TRUE(one_step(vs, 1e-3, width));  // steps each scalar once more, then the batch
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      std::vector<double> twice = scalar_times[i];
+      twice.insert(twice.end(), scalar_times[i].begin(), scalar_times[i].end());
+      EXPECT_EQ(sources[i]->times, twice) << "vehicle " << i;
+    }
+  }
+}
+
 TEST(PlantBatch, AnEmptyBatchDoesNothing) {
   EXPECT_NO_THROW(step_batch(1e-3, std::span<const BatchItem>{}));
 }
