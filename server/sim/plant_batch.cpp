@@ -27,9 +27,8 @@ struct Sqrt<D4> {
 };
 template <>
 struct Sqrt<D8> {
-  [[gnu::target("avx512f")]] static D8 of(D8 x) {
-    return _mm512_mask_sqrt_pd(x, 0xFF, x);
-  }  // not _mm512_sqrt_pd: GCC 12 warns on its undefined source
+  // The masked form with every lane set: GCC 12 warns that _mm512_sqrt_pd's source is undefined.
+  [[gnu::target("avx512f")]] static D8 of(D8 x) { return _mm512_mask_sqrt_pd(x, 0xFF, x); }
 };
 #else
 template <>
@@ -40,8 +39,8 @@ struct Sqrt<D2> {
 
 namespace {
 
-void step_portable(Group& g, double h) {
-  Kernel<D2>{g}.step(h, g);
+[[gnu::flatten]] void step_portable(Group& g, double h) {
+  Kernel<D2>(g).step(h, g);
 }
 #if defined(__x86_64__)
 // flatten: the kernel's helpers are built for the default target; the width's square root only
