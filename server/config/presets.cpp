@@ -142,6 +142,15 @@ void estimated_flight_stack(RunConfig& c) {
   // chattering on motion capture, seeds 1-3, with no position RMSE worse (docs/model.md §11).
   c.controller.stack.boundary_scale[3] = c.controller.stack.boundary_scale[4] = 4.0;
   c.estimator.output = {0.75, 0.3, 0.5};
+  if (c.sensors.model == sim::SensorSuiteModel::imu_gnss) {
+    // RTK's 10 Hz fixes leave the estimate 4 mm off and step it at each: a slower position loop
+    // (c 6 on x and y) turns less of that into thrust, which leaves room to let the position
+    // corrections through quicker (τ 0.5 s): 5.22e-4 N commanded at about the x RMSE of the
+    // motion-capture settings (6.98 against 6.89 mm), which command 5.71e-4 N (docs/model.md §11).
+    c.controller.adaptive.axes[control::idx(control::Axis::x)].c = 6.0;
+    c.controller.adaptive.axes[control::idx(control::Axis::y)].c = 6.0;
+    c.estimator.output.position = 0.5;
+  }
 }
 
 const std::vector<PresetInfo>& preset_list() {

@@ -1,8 +1,9 @@
 // What the flight stack achieves on `paper` (docs/model.md §11), asserted on the deterministic
 // metrics of whole runs. At its defaults (the first two tests) the aim, 10 × the
 // true-state figure (5.4e-4 N), is not reached; with the profile config::estimated_flight_stack
-// (the output predictor and retuned cutoffs) it is on motion capture, and the realistic presets
-// fly their motors' lag with the stack on.
+// (the output predictor and retuned cutoffs) it is on motion capture and RTK GNSS (there at a
+// position RMSE 25 % over the unfiltered law's), and the realistic presets fly their motors' lag
+// with the stack on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,6 +55,36 @@ TEST(FlightStackTargetsTest, MotionCaptureMeetsTheCommandedChatteringTargetWithT
   EXPECT_LE(r.metrics.chattering_commanded, 5.4e-4);  // [N]: 10 × the true-state 5.44e-5 N
   for (int a : {sim::kMx, sim::kMy, sim::kMz}) EXPECT_LE(r.metrics.rmse[a], 2e-3) << sim::kMetricAxisNames[a];
   EXPECT_LE(max_position_error(r.metrics), 20e-3);
+}
+
+// RTK GNSS: the profile meets the chattering half of the target; the accuracy half (the RMSE of
+// the law flying the estimate unfiltered, x 5.61 mm) it does not, and the next test shows why.
+TEST(FlightStackTargetsTest, RtkGnssMeetsTheCommandedChatteringTargetWithTheEstimatedProfile) {
+  config::RunConfig c = paper_with(sim::SensorSuiteModel::imu_gnss, true);
+  config::estimated_flight_stack(c);
+  ASSERT_EQ(c.controller.adaptive.axes[control::idx(control::Axis::x)].c, 6.0);  // the GNSS variant
+  const HeadlessResult r = run_headless(c, nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed) << r.outcome.reason;
+  EXPECT_LE(r.metrics.chattering_commanded, 5.4e-4);  // [N]; 5.22e-4 when this was written
+  // The price (6.98, 7.52, 5.67 mm when this was written): 25 % over the unfiltered law's x.
+  EXPECT_LE(r.metrics.rmse[sim::kMx], 7.2e-3);
+  EXPECT_LE(r.metrics.rmse[sim::kMy], 7.8e-3);
+  EXPECT_LE(r.metrics.rmse[sim::kMz], 6.0e-3);
+  EXPECT_LE(max_position_error(r.metrics), 32e-3);
+}
+
+// The same stack letting the EKF's position and velocity corrections through as steps, with the
+// law's own x and y surfaces: the unfiltered law's accuracy, at more than 5 × the chattering target.
+TEST(FlightStackTargetsTest, OnRtkGnssTheUnsmoothedEstimatesAccuracyCostsFiveTimesTheChatteringTarget) {
+  config::RunConfig c = paper_with(sim::SensorSuiteModel::imu_gnss, true);
+  config::estimated_flight_stack(c);
+  for (control::Axis a : {control::Axis::x, control::Axis::y})
+    c.controller.adaptive.axes[control::idx(a)].c = control::AdaptiveAxisConfig{}.c;
+  c.estimator.output.position = c.estimator.output.velocity = 0.0;
+  const HeadlessResult r = run_headless(c, nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed) << r.outcome.reason;
+  EXPECT_LE(r.metrics.rmse[sim::kMx], 5.7e-3);              // 5.61 mm; the unfiltered law 5.61
+  EXPECT_GE(r.metrics.chattering_commanded, 5.0 * 5.4e-4);  // [N]; 3.09e-3 when this was written
 }
 
 TEST(FlightStackTargetsTest, TheRealisticPresetFliesItsMotorsLagWithTheStackOn) {
