@@ -6,7 +6,9 @@
 #      it from a clean clone, so the suite is not run a second time here);
 #   2. the run command, run as written in the clone, in the background, builds and serves:
 #      GET /api/health answers ok on :8080 with the clone's commit, GET / is the dashboard,
-#      data/octosim.db is made; then SIGTERM, and it must exit 0.
+#      data/octosim.db is made, `import octosim` works in Debian's python3 (run.sh installs the
+#      module); then SIGTERM, and it must exit 0. The octosim.pth the run command writes into
+#      python3's site-packages is put back as it was (or removed) at the end.
 # Usage: tests/slow/fresh_clone_test.sh [SOURCE_TREE]
 # Env: OCTOSIM_SLOW=0 skips. The clone shares ccache with the source tree (scripts/build.sh sets
 # CCACHE_BASEDIR), so its build mostly hits the cache.
@@ -24,9 +26,21 @@ netns=""
 log() { printf '[fresh_clone %4ss] %s\n' "$(($(date +%s) - t0))" "$*"; }
 die() { log "FAIL: $*"; exit 1; }
 
+# The run command makes the module importable through site-packages' octosim.pth (scripts/
+# install-python.sh): what was there before is restored, so the deleted clone is not left named.
+site=$(/usr/bin/python3 -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+pth="$site/octosim.pth"
+pth_before=""
+[ -f "$pth" ] && pth_before=$(cat "$pth")
+
 cleanup() {
   local rc=$?
   set +e
+  if [ -n "$pth_before" ]; then
+    printf '%s\n' "$pth_before" >"$pth"
+  else
+    rm -f "$pth"
+  fi
   if [ -n "$pgid" ]; then
     kill -KILL -- "-$pgid" 2>/dev/null
     wait 2>/dev/null
@@ -105,6 +119,9 @@ if ! grep -q '<title>octosim dashboard</title>' <<<"$page" || ! grep -q 'data-te
 fi
 log "GET / is the dashboard"
 [ -f "$tmp/octosim/data/octosim.db" ] || die "no data/octosim.db in the clone"
+# From /, so that no source tree's python/ can stand in for the installed module.
+mod=$(cd / && /usr/bin/python3 -c 'import octosim; print(octosim.__file__)') || die "import octosim fails after the run command"
+log "import octosim after the run command: $mod"
 kill -TERM -- "-$pgid"
 rc=0
 wait "$pgid" || rc=$?
