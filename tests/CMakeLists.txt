@@ -109,7 +109,12 @@ if(octosim_python)
     get_filename_component(n ${t} NAME_WE)
     string(REGEX REPLACE "^test_" "" n ${n})
     add_test(NAME python.${n} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
-    set_tests_properties(python.${n} PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
+    # The notebooks (docs/notebooks/, every one executed) fly studies and train a policy: minutes.
+    set(py_timeout 300)
+    if(n STREQUAL "notebooks")
+      set(py_timeout 900)
+    endif()
+    set_tests_properties(python.${n} PROPERTIES LABELS python TIMEOUT ${py_timeout} ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;OCTOSIM_CLI=$<TARGET_FILE:octosim>;OCTOSIM_SOURCE=${CMAKE_SOURCE_DIR}")
   endforeach()
 endif()
