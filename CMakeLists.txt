@@ -136,6 +136,11 @@ target_link_libraries(octosim_service PUBLIC octosim_engine octosim_store octosi
 octosim_layer(octosim_sweep sweep)
 target_link_libraries(octosim_sweep PUBLIC octosim_engine octosim_store Threads::Threads)
 
+# The learning environment: episodes of one vehicle and batches of them, over sim, control,
+# engine's navigation and the sweep's draws; nothing of Python (python/src/env*.cpp binds it).
+octosim_layer(octosim_learning learning)
+target_link_libraries(octosim_learning PUBLIC octosim_sweep octosim_engine Threads::Threads)
+
 # Export: a run as an MCAP file (our own writer) of Foxglove-schema JSON messages; no HTTP.
 # Chunks are zstd-compressed when Debian's libzstd-dev is present (scripts/install-deps.sh build).
 find_package(zstd CONFIG QUIET)

@@ -5,7 +5,7 @@ file(GLOB octosim_py_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*
 # NO_EXTRAS: no LTO and no strip. The engine's code comes from the layer libraries, compiled
 # without LTO, so LTO would only re-optimise the binding's glue, and it doubled the link time.
 pybind11_add_module(_octosim MODULE NO_EXTRAS ${octosim_py_sources})
-target_link_libraries(_octosim PRIVATE octosim_sweep octosim_engine octosim_store)
+target_link_libraries(_octosim PRIVATE octosim_learning octosim_sweep octosim_engine octosim_store)
 target_include_directories(_octosim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(_octosim PRIVATE OCTOSIM_VERSION="${PROJECT_VERSION}"
                            OCTOSIM_GIT_COMMIT="${OCTOSIM_GIT_COMMIT}")

@@ -30,6 +30,7 @@ octosim_unit_tests(service octosim_service)
 octosim_unit_tests(http octosim_http)
 octosim_unit_tests(identity octosim_identity)
 octosim_unit_tests(sweep octosim_sweep)
+octosim_unit_tests(learning octosim_learning)
 octosim_unit_tests(export octosim_export)
 octosim_unit_tests(foxglove octosim_foxglove)
 
