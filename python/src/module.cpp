@@ -1,6 +1,7 @@
 /// The compiled part of the Python package `octosim` (python/octosim/__init__.py wraps it).
 
 #include "common.hpp"
+#include "env.hpp"
 #include "run.hpp"
 #include "simulation.hpp"
 #include "sweep.hpp"
@@ -11,6 +12,7 @@ PYBIND11_MODULE(_octosim, m) {
   octosim::python::register_run(m);
   octosim::python::register_simulation(m);
   octosim::python::register_sweep(m);
+  octosim::python::register_env(m);
   m.attr("__version__") = OCTOSIM_VERSION;
   m.attr("git_commit") = OCTOSIM_GIT_COMMIT;
 }
