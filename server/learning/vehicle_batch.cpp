@@ -68,7 +68,6 @@ void VehicleBatch::step(const double* actions) {
 
 void VehicleBatch::step_range(int begin, int end, const double* actions) {
   const int na = setup_->action_size();
-  const int control_steps = setup_->options().control_steps;
   int* live = live_.data() + begin;
   int n_live = 0;
   for (int i = begin; i < end; ++i) {
@@ -81,34 +80,10 @@ void VehicleBatch::step_range(int begin, int end, const double* actions) {
     episodes_[u].begin(actions + u * static_cast<std::size_t>(na));
     live[n_live++] = i;
   }
-  if (n_live == 0) return;
-  // Every vehicle of a setup steps on the same clock (EnvSetup refuses draws of dt).
-  const int substeps = episodes_[static_cast<std::size_t>(live[0])].substeps();
-  const double h = episodes_[static_cast<std::size_t>(live[0])].dt_plant();
-  PlantStepItem* items = items_.data() + begin;
-  for (int c = 0; c < control_steps; ++c) {
-    for (int k = 0; k < n_live; ++k) {
-      Episode& ep = episodes_[static_cast<std::size_t>(live[k])];
-      if (ep.running()) ep.control();
-    }
-    for (int s = 0; s < substeps; ++s) {
-      int m = 0;
-      for (int k = 0; k < n_live; ++k) {
-        Episode& ep = episodes_[static_cast<std::size_t>(live[k])];
-        if (ep.running()) items[m++] = ep.substep_item(s);
-      }
-      if (m == 0) break;
-      step_plants(h, std::span<const PlantStepItem>(items, static_cast<std::size_t>(m)));
-      for (int k = 0; k < n_live; ++k) {
-        Episode& ep = episodes_[static_cast<std::size_t>(live[k])];
-        if (ep.running()) ep.after_substep();
-      }
-    }
-    for (int k = 0; k < n_live; ++k) {
-      Episode& ep = episodes_[static_cast<std::size_t>(live[k])];
-      if (ep.running()) ep.end_control();
-    }
-  }
+  // A tile at a time through the whole step: its vehicles stay in cache from one control step to
+  // the next, and still hand their plant steps over together.
+  for (int k = 0; k < n_live; k += kTile)
+    step_tile(live + k, std::min(kTile, n_live - k), items_.data() + begin);
   for (int k = 0; k < n_live; ++k) {
     const auto u = static_cast<std::size_t>(live[k]);
     bool term = false, trunc = false;
@@ -116,6 +91,29 @@ void VehicleBatch::step_range(int begin, int end, const double* actions) {
     terminated_[u] = term;
     truncated_[u] = trunc;
     needs_reset_[u] = term || trunc;
+  }
+}
+
+void VehicleBatch::step_tile(const int* tile, int n, PlantStepItem* items) {
+  const int control_steps = setup_->options().control_steps;
+  // Every vehicle of a setup steps on the same clock (EnvSetup refuses draws of dt).
+  const int substeps = episodes_[static_cast<std::size_t>(tile[0])].substeps();
+  const double h = episodes_[static_cast<std::size_t>(tile[0])].dt_plant();
+  auto ep = [&](int k) -> Episode& { return episodes_[static_cast<std::size_t>(tile[k])]; };
+  for (int c = 0; c < control_steps; ++c) {
+    for (int k = 0; k < n; ++k)
+      if (ep(k).running()) ep(k).control();
+    for (int s = 0; s < substeps; ++s) {
+      int m = 0;
+      for (int k = 0; k < n; ++k)
+        if (ep(k).running()) items[m++] = ep(k).substep_item(s);
+      if (m == 0) return;
+      step_plants(h, std::span<const PlantStepItem>(items, static_cast<std::size_t>(m)));
+      for (int k = 0; k < n; ++k)
+        if (ep(k).running()) ep(k).after_substep();
+    }
+    for (int k = 0; k < n; ++k)
+      if (ep(k).running()) ep(k).end_control();
   }
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 /// n vehicles stepped together: one call steps them all, split over a fixed pool of threads
-/// (each thread its own contiguous vehicles), every plant step of a thread's vehicles in one
-/// step_plants call. The observations, rewards and flags live in arrays the batch owns (n × 16,
-/// n, n, n), written in place. A vehicle whose episode ended at the last step is reset at the next
-/// one instead of stepped (Gymnasium 1.x's next-step autoreset): its action is ignored, its
-/// observation is the new episode's first, its reward 0 and its flags false.
+/// (each thread its own contiguous vehicles), and there a tile of kTile vehicles at a time, each
+/// plant step of a tile's vehicles in one step_plants call. The observations, rewards and flags live in
+/// arrays the batch owns (n × 16, n, n, n), written in place. A vehicle whose episode ended at the last step
+/// is reset at the next one instead of stepped (Gymnasium 1.x's next-step autoreset): its action is ignored,
+/// its observation is the new episode's first, its reward 0 and its flags false.
 ///
 /// Vehicle i's episodes are those of a single environment reset with seeds[i]: episode k has
 /// episode_seed(seeds[i], k). Vehicles share nothing but the setup, so a batch is bit for bit
@@ -42,7 +42,11 @@ class VehicleBatch {
   std::uint64_t current_seed(int i) const;
 
  private:
+  /// Vehicles per plant-step call: what one batched RK4 call takes (SIMD lanes), few enough that
+  /// their state stays in cache over a step.
+  static constexpr int kTile = 8;
   void step_range(int begin, int end, const double* actions);
+  void step_tile(const int* tile, int n, PlantStepItem* items);
   void reset_vehicle(int i);
   int chunks() const;
   template <class F>
