@@ -1,7 +1,6 @@
 """octosim.env (README "The environment"): Gymnasium's API contract checked as its environment
 checker checks it, seeding, VectorEnv against single environments bit for bit, the GIL, bad options."""
 
-import threading
 import time
 
 import numpy as np
@@ -10,6 +9,7 @@ import pytest
 import octosim
 from octosim import spaces
 from octosim.env import OBSERVATION_NAMES, OctorotorEnv, VectorEnv
+from test_threads import _check
 
 HOVER = 1.6 * 9.81 / 8  # [N] per rotor, the nominal plant's hover thrust
 
@@ -144,25 +144,6 @@ def test_vector_env_seeds_and_views():
         venv.step(np.zeros((3, 7)))
 
 
-def _turns_while(work):
-    span = {}
-
-    def target():
-        span["start"] = time.perf_counter()
-        work()
-        span["end"] = time.perf_counter()
-
-    th = threading.Thread(target=target)
-    turns = []
-    th.start()
-    while th.is_alive():
-        turns.append(time.perf_counter())
-    th.join()
-    inside = [t for t in turns if span["start"] <= t <= span["end"]]
-    edges = [span["start"]] + inside + [span["end"]]
-    return span["end"] - span["start"], len(inside), max(b - a for a, b in zip(edges, edges[1:]))
-
-
 def test_vector_env_step_releases_the_gil():
     venv = VectorEnv(512, threads=2, action="position", control_steps=50)
     venv.reset(seed=0)
@@ -171,10 +152,7 @@ def test_vector_env_step_releases_the_gil():
     venv.step(actions)
     one = time.perf_counter() - t0
     calls = max(2, int(0.4 / max(one, 1e-4)))
-    span, turns, gap = _turns_while(lambda: [venv.step(actions) for _ in range(calls)])
-    assert span > 0.15, "the work is too short to tell"
-    assert turns > 1000, f"this thread turned {turns} times in {span:.3f} s of stepping"
-    assert gap < span / 3, f"this thread stalled {gap:.3f} s of {span:.3f} s"
+    _check(lambda: [venv.step(actions) for _ in range(calls)])  # test_threads.py's: the loop keeps turning
 
 
 def test_bad_options_and_configs_name_the_field():
