@@ -37,7 +37,7 @@ class EnvSetup {
   /// @throws SetupError when a draw leaves a config the parser refuses.
   config::RunConfig episode_config(std::uint64_t seed) const;
 
-  /// The observation's size: the 12 rigid-body states, then the error to the target (4).
+  /// The observation's size: the 12 rigid-body states, then the 4 errors to the target.
   static constexpr int kObservation = 16;
   int action_size() const;
   /// Each action element's bounds, as the action space's low and high.
