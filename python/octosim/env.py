@@ -135,6 +135,13 @@ class OctorotorEnv(_Base):
         return (f"t={self._core.time(0):.3f} s  x={s[0]:+.3f} y={s[2]:+.3f} z={s[4]:+.3f} m  "
                 f"phi={s[6]:+.3f} theta={s[8]:+.3f} psi={s[10]:+.3f} rad  reward={self._last_reward:.4f}")
 
+    if _gym is None:  # gymnasium.Env has these
+        spec = None
+
+        @property
+        def unwrapped(self):
+            return self
+
     @property
     def state(self):
         """The plant's true state (x, dx, …, psi, dpsi, then the eight rotor states)."""

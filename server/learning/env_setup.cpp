@@ -32,6 +32,37 @@ std::string first_message(const std::vector<config::FieldError>& c,
   return "bad environment";
 }
 
+std::vector<double> action_low_of(const EnvOptions& o, const config::RunConfig& base) {
+  constexpr double pi = std::numbers::pi;
+  switch (o.action) {
+    case ActionLevel::thrusts:
+      return std::vector<double>(sim::kRotors, 0.0);
+    case ActionLevel::attitude: {
+      const double tilt = base.controller.tilt_max;
+      return {0.0, -tilt, -tilt, -pi};
+    }
+    case ActionLevel::position:
+      return {-1000.0, -1000.0, 0.0, -pi};
+  }
+  return {};
+}
+
+std::vector<double> action_high_of(const EnvOptions& o, const config::RunConfig& base) {
+  constexpr double pi = std::numbers::pi;
+  const double fmax = base.plant.thrust_max;
+  switch (o.action) {
+    case ActionLevel::thrusts:
+      return std::vector<double>(sim::kRotors, fmax);
+    case ActionLevel::attitude: {
+      const double tilt = base.controller.tilt_max;
+      return {sim::kRotors * fmax, tilt, tilt, pi};
+    }
+    case ActionLevel::position:
+      return {1000.0, 1000.0, 1000.0, pi};
+  }
+  return {};
+}
+
 }  // namespace
 
 SetupError::SetupError(std::vector<config::FieldError> config_errors,
@@ -52,6 +83,8 @@ EnvSetup::EnvSetup(const json& config_doc, const json& options_doc) {
   config::ParseResult cr = config::parse_run_config(config_doc);
   if (!cr.ok()) throw SetupError{cr.errors, {}};
   base_ = *cr.config;
+  low_ = action_low_of(options_, base_);
+  high_ = action_high_of(options_, base_);
   const auto type = base_.controller.type;
   if (options_.action == ActionLevel::attitude && type != control::ControllerType::it2_adaptive &&
       type != control::ControllerType::t1_adaptive)
@@ -100,37 +133,6 @@ config::RunConfig EnvSetup::episode_config(std::uint64_t seed) const {
 
 int EnvSetup::action_size() const {
   return options_.action == ActionLevel::thrusts ? sim::kRotors : 4;
-}
-
-std::vector<double> EnvSetup::action_low() const {
-  constexpr double pi = std::numbers::pi;
-  switch (options_.action) {
-    case ActionLevel::thrusts:
-      return std::vector<double>(sim::kRotors, 0.0);
-    case ActionLevel::attitude: {
-      const double tilt = base_.controller.tilt_max;
-      return {0.0, -tilt, -tilt, -pi};
-    }
-    case ActionLevel::position:
-      return {-1000.0, -1000.0, 0.0, -pi};
-  }
-  return {};
-}
-
-std::vector<double> EnvSetup::action_high() const {
-  constexpr double pi = std::numbers::pi;
-  const double fmax = base_.plant.thrust_max;
-  switch (options_.action) {
-    case ActionLevel::thrusts:
-      return std::vector<double>(sim::kRotors, fmax);
-    case ActionLevel::attitude: {
-      const double tilt = base_.controller.tilt_max;
-      return {sim::kRotors * fmax, tilt, tilt, pi};
-    }
-    case ActionLevel::position:
-      return {1000.0, 1000.0, 1000.0, pi};
-  }
-  return {};
 }
 
 }  // namespace octosim::learning

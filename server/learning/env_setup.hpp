@@ -40,14 +40,16 @@ class EnvSetup {
   /// The observation's size: the 12 rigid-body states, then the 4 errors to the target.
   static constexpr int kObservation = 16;
   int action_size() const;
-  /// Each action element's bounds, as the action space's low and high.
-  std::vector<double> action_low() const;
-  std::vector<double> action_high() const;
+  /// Each action element's bounds, the action space's low and high: an action is clipped to
+  /// them (NaN to low) before it flies, thrusts then to the episode's own thrust_max.
+  const std::vector<double>& action_low() const { return low_; }
+  const std::vector<double>& action_high() const { return high_; }
 
  private:
   EnvOptions options_;
   config::RunConfig base_;
   std::optional<sweep::SweepPlan> draws_;
+  std::vector<double> low_, high_;
 };
 
 /// The seed of episode k after a reset with `seed` (k = 0: `seed` itself), as every vehicle of a

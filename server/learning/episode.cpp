@@ -128,7 +128,11 @@ void Episode::reset(std::uint64_t seed, double* obs) {
 
 void Episode::begin(const double* action) {
   const int n = setup_->action_size();
-  for (int i = 0; i < n; ++i) v_->action[static_cast<std::size_t>(i)] = action[i];
+  const auto &lo = setup_->action_low(), &hi = setup_->action_high();
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    v_->action[u] = std::isnan(action[i]) ? lo[u] : std::clamp(action[i], lo[u], hi[u]);
+  }
 }
 
 void Episode::control() {
@@ -139,16 +143,16 @@ void Episode::control() {
   v.dist.advance_to(t);
   const double fmax = v.params.thrust_max;
   const auto& a = v.action;
-  const auto clip = [](double x, double lo, double hi) { return std::isnan(x) ? lo : std::clamp(x, lo, hi); };
+  // Within the action space already (begin); the thrusts within this episode's own limit too.
+  const auto clip = [](double x, double lo, double hi) { return std::clamp(x, lo, hi); };
   switch (setup_->options().action) {
     case ActionLevel::thrusts:
       for (int j = 0; j < sim::kRotors; ++j) v.to_rotors[j] = clip(a[static_cast<std::size_t>(j)], 0.0, fmax);
       break;
     case ActionLevel::attitude: {
-      const double tilt = v.config.controller.tilt_max;
       const control::Measurement& m = v.measurement();
-      const auto u = v.attitude->compute(m, clip(a[1], -tilt, tilt), clip(a[2], -tilt, tilt), a[3]);
-      const double u3 = clip(a[0], 0.0, sim::kRotors * fmax);
+      const auto u = v.attitude->compute(m, a[1], a[2], a[3]);
+      const double u3 = std::min(a[0], sim::kRotors * fmax);
       const sim::AllocationResult r = v.allocator.allocate(sim::Vec4(u3, u[0], u[1], u[2]));
       v.attitude->adapt({r.achieved[1], r.achieved[2], r.achieved[3]},
                         {r.limited[1], r.limited[2], r.limited[3]});

@@ -40,7 +40,7 @@ def test_reset_and_step_return_what_the_checker_checks(action):
     _check_space(env.observation_space)
     assert env.action_space.shape == ((8,) if action == "thrusts" else (4,))
     assert env.observation_space.shape == (16,) and len(OBSERVATION_NAMES) == 16
-    assert "render_modes" in env.metadata and env.render_mode is None
+    assert "render_modes" in env.metadata and env.render_mode is None and env.unwrapped is env
     obs, info = env.reset(seed=11)
     assert isinstance(obs, np.ndarray) and obs.dtype == np.float64 and obs.shape == (16,)
     assert obs in env.observation_space
@@ -81,6 +81,19 @@ def test_seeding_is_deterministic_and_seeds_differ():
     assert not np.array_equal(first, a[0])
     # The constructor's seed is the first reset's.
     assert np.array_equal(OctorotorEnv(RICH, seed=7, **RICH_OPTIONS).reset()[0], a[0])
+
+
+def test_estimated_observations_are_the_navigations_not_the_truth():
+    truth = OctorotorEnv(RICH)
+    est = OctorotorEnv(RICH, observation="estimated")
+    truth.reset(seed=2)
+    est.reset(seed=2)
+    for _ in range(50):
+        o_true = truth.step(np.full(8, HOVER))[0]
+        o_est = est.step(np.full(8, HOVER))[0]
+    assert np.array_equal(o_true[:12], est.state[:12])  # the same flight: thrusts do not see the sensors
+    assert not np.array_equal(o_est, o_true)
+    assert np.all(np.abs(o_est - o_true)[[0, 2, 4]] < 0.5)  # the EKF's position is near the truth
 
 
 def test_step_after_the_end_needs_a_reset():

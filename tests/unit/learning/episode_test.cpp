@@ -127,3 +127,24 @@ TEST(Episode, ThePositionLevelFliesTheCascadeToTheSetpoint) {
 
 }  // namespace
 }  // namespace octosim::learning
+
+namespace octosim::learning {
+namespace {
+
+TEST(Episode, ActionsAreClippedToTheActionSpace) {
+  // 100 N and NaN fly as thrust_max (6 N) and 0 N: bit for bit the clipped action's flight.
+  const auto s = testing::setup(testing::calm_hover(10.0), {{"termination", {{"max_position_error", 1e3}}}});
+  testing::One wild(s, 1), tame(s, 1);
+  std::vector<double> a(8, 100.0), b(8, 6.0);
+  a[3] = std::nan("");
+  b[3] = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    wild.step(a);
+    tame.step(b);
+  }
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(wild.obs()[i], tame.obs()[i]) << i;
+  EXPECT_NE(wild.obs()[sim::kZ], 10.0);
+}
+
+}  // namespace
+}  // namespace octosim::learning
