@@ -1,6 +1,9 @@
 """octosim.env (README "The environment"): Gymnasium's API contract checked as its environment
 checker checks it, seeding, VectorEnv against single environments bit for bit, the GIL, bad options."""
 
+import os
+import subprocess
+import sys
 import time
 
 import numpy as np
@@ -203,3 +206,23 @@ def test_our_box():
     assert not b.contains(np.zeros(3))
     u = spaces.Box(-np.inf, np.inf, shape=(4,), seed=1)
     assert u.contains(u.sample())
+
+
+def test_with_gymnasium_installed_it_registers_and_uses_its_spaces(tmp_path):
+    # A stand-in for Gymnasium (not a Debian package), in a fresh interpreter: what octosim.env
+    # asks of it is register(), Env and spaces.Box.
+    pkg = tmp_path / "gymnasium"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text(
+        "from . import spaces\nregistry = {}\nclass Env:\n    pass\n"
+        "def register(id, entry_point, **kw):\n    registry[id] = entry_point\n")
+    (pkg / "spaces.py").write_text("from octosim.spaces import Box as _B\nclass Box(_B):\n    pass\n")
+    code = ("import gymnasium, octosim.env as e\n"
+            "assert gymnasium.registry == {'octosim/Octorotor-v0': 'octosim.env:OctorotorEnv'}, gymnasium.registry\n"
+            "env = e.OctorotorEnv()\n"
+            "assert isinstance(env, gymnasium.Env)\n"
+            "assert type(env.action_space) is gymnasium.spaces.Box\n"
+            "assert type(e.VectorEnv(2).single_observation_space) is gymnasium.spaces.Box\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")]))
+    r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
