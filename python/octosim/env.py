@@ -219,8 +219,8 @@ class VectorEnv:
         return a.copy() if self.copy else a
 
     def states(self):
-        """Each vehicle's true plant state, n × 20."""
-        return np.stack([self._core.state(i) for i in range(self.num_envs)])
+        """Every vehicle's true plant state, n × 20 (x, dx, …, psi, dpsi, then the eight rotor states)."""
+        return self._core.states()
 
     def close(self):
         self._core = None

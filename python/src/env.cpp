@@ -1,5 +1,6 @@
 #include "env.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "learning/vehicle_batch.hpp"
@@ -191,6 +192,15 @@ void register_env(py::module_& m) {
             return c.batch().current_seed(i);
           },
           py::arg("i"))
+      .def("states",
+           [](const EnvCore& c) {  // every vehicle's true state, n × 20, in one array
+             py::array_t<double> out(
+                 {static_cast<py::ssize_t>(c.n()), static_cast<py::ssize_t>(sim::kStates)});
+             double* p = out.mutable_data();
+             for (int i = 0; i < c.n(); ++i, p += sim::kStates)
+               std::copy_n(c.batch().episode(i).state().data(), sim::kStates, p);
+             return out;
+           })
       .def(
           "state",
           [](const EnvCore& c, int i) {

@@ -144,10 +144,9 @@ void Episode::control() {
   const double fmax = v.params.thrust_max;
   const auto& a = v.action;
   // Within the action space already (begin); the thrusts within this episode's own limit too.
-  const auto clip = [](double x, double lo, double hi) { return std::clamp(x, lo, hi); };
   switch (setup_->options().action) {
     case ActionLevel::thrusts:
-      for (int j = 0; j < sim::kRotors; ++j) v.to_rotors[j] = clip(a[static_cast<std::size_t>(j)], 0.0, fmax);
+      for (int j = 0; j < sim::kRotors; ++j) v.to_rotors[j] = std::min(a[static_cast<std::size_t>(j)], fmax);
       break;
     case ActionLevel::attitude: {
       const control::Measurement& m = v.measurement();

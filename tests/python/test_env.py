@@ -147,6 +147,7 @@ def test_vector_env_is_n_single_envs_bit_for_bit_across_autoresets(action):
                 o, r, te, tr, _ = e.step(actions[k][i])
             assert np.array_equal(obs[i], o), (k, i)
             assert rew[i] == r and term[i] == te and trunc[i] == tr, (k, i)
+            assert np.array_equal(venv.states()[i], e.state), (k, i)
             done[i] = te or tr
     assert autoresets >= n  # every vehicle autoreset at least once (6-step episodes)
 
