@@ -121,7 +121,7 @@ void Episode::reset(std::uint64_t seed, double* obs) {
   substeps_ = v_->config.plant_steps_per_control();
   dt_plant_ = v_->config.dt_control / substeps_;
   ended_ = false;
-  reason_.clear();
+  reason_ = "";
   env_steps_ = 0;
   observe(obs);
 }

@@ -50,7 +50,7 @@ class Episode {
   double time() const;
   long long steps() const { return env_steps_; }
   /// Why the last episode ended ("" while it runs, "truncated" at max_episode_steps).
-  const std::string& reason() const { return reason_; }
+  const char* reason() const { return reason_; }
   /// The true rigid-body state and the rotor states (sim/state.hpp).
   const sim::PlantState& state() const;
 
@@ -66,7 +66,7 @@ class Episode {
   int substeps_ = 1;
   double dt_plant_ = 0.0;
   bool ended_ = false;
-  std::string reason_;
+  const char* reason_ = "";  // a literal: ending an episode allocates nothing
   long long env_steps_ = 0;
 };
 

@@ -49,7 +49,7 @@ TEST(Episode, TruncatesAfterMaxEpisodeSteps) {
   v.step(std::vector<double>(8, kMass * kG / 8.0));
   EXPECT_TRUE(v.truncated());
   EXPECT_FALSE(v.terminated());
-  EXPECT_EQ(v.batch.episode(0).reason(), "truncated");
+  EXPECT_STREQ(v.batch.episode(0).reason(), "truncated");
 }
 
 TEST(Episode, TerminatesOnTheGround) {
@@ -60,7 +60,7 @@ TEST(Episode, TerminatesOnTheGround) {
     ++k;
   }
   ASSERT_TRUE(v.terminated());
-  EXPECT_EQ(v.batch.episode(0).reason(), "ground");
+  EXPECT_STREQ(v.batch.episode(0).reason(), "ground");
   // Free fall from 0.5 m takes sqrt(2 h / g) = 0.32 s: the 32nd or 33rd step of 10 ms.
   EXPECT_GE(k, 32);
   EXPECT_LE(k, 33);
@@ -79,7 +79,7 @@ TEST(Episode, TerminatesOnTiltAndOnPositionError) {
   int k = 0;
   while (!v.terminated() && k < 200) v.step(lopsided), ++k;
   ASSERT_TRUE(v.terminated());
-  EXPECT_EQ(v.batch.episode(0).reason(), "tilt");
+  EXPECT_STREQ(v.batch.episode(0).reason(), "tilt");
   const double tilt = std::acos(std::cos(v.state()[sim::kPhi]) * std::cos(v.state()[sim::kTheta]));
   EXPECT_GT(tilt, 0.3);
   EXPECT_LT(tilt, 0.45);  // it ends on the step that passes the limit
@@ -88,7 +88,7 @@ TEST(Episode, TerminatesOnTiltAndOnPositionError) {
   k = 0;
   while (!p.terminated() && k < 200) p.step(std::vector<double>(8, 1.2 * kMass * kG / 8.0)), ++k;
   ASSERT_TRUE(p.terminated());
-  EXPECT_EQ(p.batch.episode(0).reason(), "position error");
+  EXPECT_STREQ(p.batch.episode(0).reason(), "position error");
   EXPECT_GT(k, 10);
   EXPECT_GT(p.state()[sim::kZ] - 1.5, 1.0);
 }
