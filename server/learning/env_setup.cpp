@@ -63,6 +63,19 @@ std::vector<double> action_high_of(const EnvOptions& o, const config::RunConfig&
   return {};
 }
 
+// What a flight has that an episode does not fly is refused by its field, not left out in silence.
+void refuse_unmodelled(const config::RunConfig& c) {
+  std::vector<config::FieldError> errors;
+  if (c.battery.enabled)
+    errors.push_back({"/battery/enabled", "the environment has no battery: must be false"});
+  if (c.power.split != sim::SplitMode::allocator)
+    errors.push_back({"/power/split", "the environment splits no thrust for power: must be allocator"});
+  if (c.plant.air.coaxial.allocator_prior)
+    errors.push_back({"/plant/aero/coaxial/allocator_prior",
+                      "the environment's allocator has no air prior: must be false"});
+  if (!errors.empty()) throw SetupError{std::move(errors), {}};
+}
+
 }  // namespace
 
 SetupError::SetupError(std::vector<config::FieldError> config_errors,
@@ -83,6 +96,7 @@ EnvSetup::EnvSetup(const json& config_doc, const json& options_doc) {
   config::ParseResult cr = config::parse_run_config(config_doc);
   if (!cr.ok()) throw SetupError{cr.errors, {}};
   base_ = *cr.config;
+  refuse_unmodelled(base_);
   low_ = action_low_of(options_, base_);
   high_ = action_high_of(options_, base_);
   const auto type = base_.controller.type;

@@ -133,6 +133,20 @@ TEST(EnvSetup, BadOptionsAndConfigsNameTheirField) {
                     {{"randomize", {{"/dt_plant", {{"dist", "choice"}, {"values", {0.001}}}}}}}),
       "/randomize/~1dt_plant: dt_plant cannot be drawn: every vehicle steps on one clock, and the seed is "
       "the episode's");
+  json battery = calm_hover(1);
+  battery["battery"] = {{"enabled", true}};
+  EXPECT_EQ(options_error(battery, json::object()),
+            "config /battery/enabled: the environment has no battery: must be false");
+  json split = calm_hover(1);
+  split["power"] = {{"split", "min_power"}};
+  EXPECT_EQ(options_error(split, json::object()),
+            "config /power/split: the environment splits no thrust for power: must be allocator");
+  json prior = calm_hover(1);
+  prior["plant"]["aero"] = {{"coaxial", {{"enabled", true}, {"allocator_prior", true}}}};
+  EXPECT_EQ(
+      options_error(prior, json::object()),
+      "config /plant/aero/coaxial/allocator_prior: the environment's allocator has no air prior: must be "
+      "false");
 }
 
 }  // namespace
