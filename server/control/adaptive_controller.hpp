@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "control/adaptive_subsystem.hpp"
 #include "control/controller.hpp"
 #include "control/controller_config.hpp"
 
@@ -16,5 +17,11 @@ namespace octosim::control {
 /// and θ_g at its lower bound.
 /// @throws std::invalid_argument for another type or an invalid parameter.
 std::unique_ptr<Controller> make_adaptive_controller(const ControllerConfig& config, double dt_control);
+
+/// One subsystem of that cascade, axis a, with the same gains, footprint and initial consequents
+/// (for a loop that flies some of the subsystems on their own, as an environment's attitude level).
+/// @throws std::invalid_argument as make_adaptive_controller.
+std::unique_ptr<AdaptiveSubsystem> make_adaptive_subsystem(const ControllerConfig& config, Axis a,
+                                                           double dt_control);
 
 }  // namespace octosim::control

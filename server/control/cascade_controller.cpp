@@ -19,17 +19,6 @@ const CommandFilterConfig& validated(const CommandFilterConfig& f, double dt) {
   return f;
 }
 
-SubsystemInput tracking(Axis a, const Measurement& m, double pos_d, double vel_d, double acc_d) {
-  SubsystemInput in;
-  in.y = m.pos(a);
-  in.y_dot = m.rate(a);
-  in.e = in.y - pos_d;
-  in.e_dot = in.y_dot - vel_d;
-  in.yd_ddot = acc_d;
-  in.measurement = &m;
-  return in;
-}
-
 }  // namespace
 
 CascadeController::CascadeController(Laws laws, double tilt_max, const CommandFilterConfig& filter,
@@ -61,9 +50,9 @@ ControlOutput CascadeController::compute(double /*t*/, const Measurement& m, con
   };
 
   // Altitude first: its thrust is the gain of the horizontal subsystems, (47).
-  const double u3 = run(Axis::z, tracking(Axis::z, m, r.z.pos, r.z.vel, r.z.acc));
-  SubsystemInput in_x = tracking(Axis::x, m, r.x.pos, r.x.vel, r.x.acc);
-  SubsystemInput in_y = tracking(Axis::y, m, r.y.pos, r.y.vel, r.y.acc);
+  const double u3 = run(Axis::z, tracking_input(Axis::z, m, r.z.pos, r.z.vel, r.z.acc));
+  SubsystemInput in_x = tracking_input(Axis::x, m, r.x.pos, r.x.vel, r.x.acc);
+  SubsystemInput in_y = tracking_input(Axis::y, m, r.y.pos, r.y.vel, r.y.acc);
   in_x.u3 = in_y.u3 = u3;
   const double u1 = run(Axis::x, in_x);
   const double u2 = run(Axis::y, in_y);
@@ -78,11 +67,11 @@ ControlOutput CascadeController::compute(double /*t*/, const Measurement& m, con
   phi_filter_.update(tilt_.phi_d);
   theta_filter_.update(tilt_.theta_d);
 
-  const double u4 =
-      run(Axis::phi, tracking(Axis::phi, m, phi_filter_.value(), phi_filter_.rate(), phi_filter_.accel()));
-  const double u5 = run(Axis::theta, tracking(Axis::theta, m, theta_filter_.value(), theta_filter_.rate(),
-                                              theta_filter_.accel()));
-  SubsystemInput in_psi = tracking(Axis::psi, m, r.psi.pos, r.psi.vel, r.psi.acc);
+  const double u4 = run(
+      Axis::phi, tracking_input(Axis::phi, m, phi_filter_.value(), phi_filter_.rate(), phi_filter_.accel()));
+  const double u5 = run(Axis::theta, tracking_input(Axis::theta, m, theta_filter_.value(),
+                                                    theta_filter_.rate(), theta_filter_.accel()));
+  SubsystemInput in_psi = tracking_input(Axis::psi, m, r.psi.pos, r.psi.vel, r.psi.acc);
   in_psi.e = wrap_pi(in_psi.e);  // the short way round
   const double u6 = run(Axis::psi, in_psi);
 

@@ -19,6 +19,19 @@ struct SubsystemInput {
   double u3 = 0.0;
 };
 
+/// The cascade's tracking input of subsystem a towards the desired pos_d, vel_d, acc_d (ψ's e is
+/// the caller's to wrap).
+inline SubsystemInput tracking_input(Axis a, const Measurement& m, double pos_d, double vel_d, double acc_d) {
+  SubsystemInput in;
+  in.y = m.pos(a);
+  in.y_dot = m.rate(a);
+  in.e = in.y - pos_d;
+  in.e_dot = in.y_dot - vel_d;
+  in.yd_ddot = acc_d;
+  in.measurement = &m;
+  return in;
+}
+
 /// What it commands, with the terms behind the command for telemetry.
 struct SubsystemOutput {
   double u = 0.0;      ///< the subsystem's control (u1 … u6)
