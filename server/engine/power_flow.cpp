@@ -22,6 +22,7 @@ std::optional<sim::CoaxialPairParams> interference_of(const config::RunConfig& c
 PowerFlow::PowerFlow(const config::RunConfig& c)
     : config_(c),
       power_(config::rotor_power_params(c)),
+      mixer_(sim::coaxial_x_effectiveness(c.plant.arm, c.plant.drag / c.plant.lift)),
       pair_(interference_of(c)),
       thrust_limit_(c.plant.thrust_max) {
   if (c.battery.enabled) {
@@ -32,10 +33,11 @@ PowerFlow::PowerFlow(const config::RunConfig& c)
   }
 }
 
-sim::Thrusts PowerFlow::split(const sim::Effectiveness& a, const sim::Thrusts& allocated,
-                              double thrust_max) const {
-  return pair_ ? sim::min_power_split_coaxial(a, allocated, *pair_, thrust_max).thrust
-               : sim::min_power_split(a, allocated, sim::Thrusts::Ones(), thrust_max).thrust;
+sim::Thrusts PowerFlow::split(const sim::Effectiveness& a, const sim::Thrusts& known_lambda,
+                              const sim::Thrusts& allocated, double thrust_max) const {
+  if (pair_) return sim::min_power_split_coaxial(a, known_lambda, allocated, *pair_, thrust_max).thrust;
+  const sim::Effectiveness known = a * known_lambda.asDiagonal();
+  return sim::min_power_split(known, allocated, sim::Thrusts::Ones(), thrust_max).thrust;
 }
 
 double PowerFlow::load(const sim::Thrusts& applied) {
@@ -69,10 +71,20 @@ std::optional<HoverEndurance> PowerFlow::hover_endurance(double mass) const {
   if (!battery_) return std::nullopt;
   const double weight = mass * config_.plant.g;
   sim::Thrusts hover = sim::Thrusts::Constant(weight / sim::kRotors);
+  // The rotors' commands: what the thrust limit bounds (with the interference, more than the thrust).
+  sim::Thrusts command = pair_ ? sim::coaxial_commands(hover, *pair_) : hover;
   if (config_.power.split == sim::SplitMode::min_power) {
-    const sim::Effectiveness a =
-        sim::coaxial_x_effectiveness(config_.plant.arm, config_.plant.drag / config_.plant.lift);
-    hover = split(a, hover, config_.plant.thrust_max);
+    if (pair_) {
+      // Equal thrusts' commands, split; priced as load() prices them, at the thrusts they give.
+      command = split(mixer_, sim::Thrusts::Ones(), command, config_.plant.thrust_max);
+      for (int j = 0; j < sim::kRotors; j += 2) {
+        const sim::PairFactors f = sim::pair_factors({command[j], command[j + 1]}, *pair_);
+        hover[j] = command[j] * f.thrust.upper;
+        hover[j + 1] = command[j + 1] * f.thrust.lower;
+      }
+    } else {
+      hover = command = split(mixer_, sim::Thrusts::Ones(), hover, config_.plant.thrust_max);
+    }
   }
   const sim::Thrusts kappa = pair_ ? sim::coaxial_kappa(hover, *pair_) : sim::Thrusts::Ones();
   HoverEndurance e;
@@ -83,7 +95,7 @@ std::optional<HoverEndurance> PowerFlow::hover_endurance(double mass) const {
     // The hover ends when the thrust limit at the sagging voltage can no longer hold the weight
     // with the rotors' own thrusts (the most loaded rotor at its limit), or the pack is empty.
     if (d.limited || b.soc() <= 0.0 ||
-        config_.plant.thrust_max * b.thrust_scale(d.voltage) < hover.maxCoeff())
+        config_.plant.thrust_max * b.thrust_scale(d.voltage) < command.maxCoeff())
       break;
     b.discharge(d, kEnduranceStep);
     e.time = static_cast<double>(k + 1) * kEnduranceStep;

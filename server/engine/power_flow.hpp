@@ -11,6 +11,7 @@
 #include "engine/telemetry.hpp"
 #include "sim/battery.hpp"
 #include "sim/coaxial_pair.hpp"
+#include "sim/coaxial_x_effectiveness.hpp"
 #include "sim/rotor_power.hpp"
 #include "sim/state.hpp"
 
@@ -34,8 +35,12 @@ class PowerFlow {
   const sim::Thrusts& kappa() const { return kappa_; }
   /// The coaxial pairs' interference model the power follows, null when it is off.
   const sim::CoaxialPairParams* interference() const { return pair_ ? &*pair_ : nullptr; }
-  /// The least-power split of `allocated` (power.split = min_power) within [0, thrust_max].
-  sim::Thrusts split(const sim::Effectiveness& a, const sim::Thrusts& allocated, double thrust_max) const;
+  /// The least-power split of the commands `allocated` (power.split = min_power) within
+  /// [0, thrust_max]: `a` the mixer of (49) before any known effectiveness, `known_lambda` the
+  /// faults the allocator knows of (sim/coaxial_split.hpp; with the coaxial interference on, in
+  /// command space, the wrench the plant produces held).
+  sim::Thrusts split(const sim::Effectiveness& a, const sim::Thrusts& known_lambda,
+                     const sim::Thrusts& allocated, double thrust_max) const;
   const sim::RotorPower& rotor_power() const { return power_; }
 
   /// The electrical power [W] of the applied thrusts at this step, and on a battery the current
@@ -65,6 +70,7 @@ class PowerFlow {
  private:
   config::RunConfig config_;
   sim::RotorPower power_;
+  sim::Effectiveness mixer_;  // A of (49), for the hover's split
   std::optional<sim::Battery> battery_;
   std::optional<sim::CoaxialPairParams> pair_;
   sim::Thrusts kappa_ = sim::Thrusts::Ones();

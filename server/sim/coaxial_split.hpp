@@ -13,7 +13,9 @@
 /// The allocator's own answer is kept when the iteration does not converge (it never has in
 /// the tests) or would cost more, so the wrench the controller asked for is never changed.
 /// With every κ_j equal and no limit active the answer is the allocator's minimum-norm one only
-/// when F_alloc is uniform (a hover); in manoeuvres it differs, by little.
+/// when F_alloc is uniform (a hover); in manoeuvres it differs, by little. This is the split of
+/// isolated rotors, whose thrust is their command; with the coaxial interference on the thrust
+/// is not the command, and min_power_split_coaxial below solves the problem in command space.
 
 #include "sim/coaxial_pair.hpp"
 #include "sim/coaxial_x_effectiveness.hpp"
@@ -40,10 +42,32 @@ double split_cost(const Thrusts& f, const Thrusts& kappa);
 /// 2k lower). Does not allocate.
 Thrusts coaxial_kappa(const Thrusts& t, const CoaxialPairParams& p);
 
-/// The split under the coaxial interference, whose κ depends on the split itself: κ taken at the
-/// current thrusts, the split solved, κ taken again, up to three rounds, each kept only if the
-/// pair model's own power Σ κ_j(F) F_j^{3/2} falls. Does not allocate.
-SplitResult min_power_split_coaxial(const Effectiveness& a, const Thrusts& allocated,
-                                    const CoaxialPairParams& p, double thrust_max);
+/// What commands F give with the coaxial interference (as the plant's rotors do, no fault): the
+/// thrust rows of `a` on the thrusts F_j · (thrust factor of its pair), the yaw row on F (torque
+/// factor 1). Does not allocate.
+Vec4 coaxial_wrench(const Effectiveness& a, const Thrusts& command, const CoaxialPairParams& p);
+
+/// The commands that give each pair the thrusts `thrust` (the inverse of the closure, in closed
+/// form). Does not allocate.
+Thrusts coaxial_commands(const Thrusts& thrust, const CoaxialPairParams& p);
+
+/// The split under the coaxial interference, in command space. A rotor's thrust is its command
+/// times a factor of its pair's command ratio, and (the closure of sim/coaxial_pair.hpp) a
+/// command F takes the induced power of an isolated rotor at F, so the pairs' power is
+/// Σ_j F_j^{3/2} (times rotor_power's coefficient) whatever the split. Each pair's thrust
+/// P_k = T_u + T_l, which the upper and lower rotors give at one point, holds u3..u5; the yaw
+/// u6 = Σ_k b_k (F_u − F_l) couples the pairs. With σ_k = T_l / P_k each pair's commands are closed
+/// forms, F = P_k f(σ_k), so the split is
+///   min Σ_k P_k^{3/2} φ(σ_k)  s.t.  Σ_k b_k P_k ψ(σ_k) = u6,
+/// φ = f_u^{3/2} + f_l^{3/2}, ψ = f_u − f_l: Newton's method on its Lagrangian (the Hessian is
+/// diagonal in σ, bordered by the one constraint: a closed-form solve), from the allocator's
+/// split, derivatives exact (forward-mode second-order jets). The pairs' thrusts and u6 are held
+/// to round-off: the plant produces the wrench the allocator's commands would have produced.
+/// Held as the allocator gives them: a pair with a rotor known faulty (`known_lambda` < 1) or
+/// commanded 0. The allocator's commands are kept (converged false) when the iteration does not
+/// converge, a command would leave [0, thrust_max] or the power would not fall. `a`: the mixer
+/// before any known effectiveness. Does not allocate.
+SplitResult min_power_split_coaxial(const Effectiveness& a, const Thrusts& known_lambda,
+                                    const Thrusts& allocated, const CoaxialPairParams& p, double thrust_max);
 
 }  // namespace octosim::sim

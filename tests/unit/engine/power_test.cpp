@@ -153,29 +153,24 @@ TEST(PowerTest, MinPowerSplitKeepsTheWrenchAndCostsNoMore) {
   EXPECT_NEAR(b.metrics.rmse[sim::kMz], a.metrics.rmse[sim::kMz], 1e-3);
 }
 
-// The coaxial pairs' interference prices the lower rotors higher (sim/coaxial_pair.hpp): over the
-// `paper` flight's commanded thrusts (every 10th step), the least-power split of each gives the same
-// wrench for less power than the allocator's near-equal split.
-TEST(PowerTest, CoaxialSplitSavesPowerOverThePaperFlight) {
-  const config::RunConfig c = parse(json{{"scenario", "paper"}, {"duration", 30.0}, {"record_every", 10}});
-  RowCollector rows;
-  run_headless(c, &rows);
-  const sim::Effectiveness a = sim::coaxial_x_effectiveness(c.plant.arm, c.plant.drag / c.plant.lift);
-  const sim::CoaxialPairParams pair;
-  const int c1 = column(c, "F_cmd1");
-  double equal = 0, split = 0, worst = 0;
-  for (const TelemetryRow& row : rows.rows) {
-    sim::Thrusts f;
-    for (int j = 0; j < 8; ++j) f[j] = row.v[c1 + j];
-    const sim::Thrusts g = sim::min_power_split_coaxial(a, f, pair, c.plant.thrust_max).thrust;
-    worst = std::max(worst, (a * (g - f)).cwiseAbs().maxCoeff());
-    equal += sim::split_cost(f, sim::coaxial_kappa(f, pair));
-    split += sim::split_cost(g, sim::coaxial_kappa(g, pair));
-  }
-  EXPECT_LT(worst, 1e-9);
-  EXPECT_LT(split, equal);
-  std::printf("paper, 30 s, coaxial interference priced: least-power split %.4f of the allocator's power\n",
-              split / equal);
+// With the coaxial interference on (and the allocator's prior), `paper` flown on the allocator's
+// split and on the least-power one: the least-power flight spends less energy, and since the split
+// holds the wrench the plant produces the tracking is the same (to 1e-7 m or rad of RMSE: only the
+// rotors' speeds, in the gyroscopic term Ω̄, follow the split).
+TEST(PowerTest, CoaxialSplitOnThePaperFlightSavesEnergyTrackingUnchanged) {
+  json doc{{"scenario", "paper"},
+           {"plant", {{"aero", {{"coaxial", {{"enabled", true}, {"allocator_prior", true}}}}}}}};
+  const config::RunConfig equal = parse(doc);
+  doc["power"] = {{"split", "min_power"}};
+  const config::RunConfig split = parse(doc);
+  const HeadlessResult a = run_headless(equal, nullptr), b = run_headless(split, nullptr);
+  ASSERT_EQ(a.outcome.status, RunStatus::completed);
+  ASSERT_EQ(b.outcome.status, RunStatus::completed);
+  EXPECT_LT(b.metrics.energy, a.metrics.energy);
+  for (int axis = 0; axis < sim::kMetricAxes; ++axis)
+    EXPECT_NEAR(b.metrics.rmse[axis], a.metrics.rmse[axis], 1e-7) << axis;
+  std::printf("paper, coaxial interference and prior: energy %.1f J allocator's split, %.1f J least-power\n",
+              a.metrics.energy, b.metrics.energy);
 }
 
 }  // namespace
