@@ -24,10 +24,32 @@ std::array<std::optional<sim::StepInfo>, sim::kRefAxes> steps_of(const sim::Refe
   return out;
 }
 
-// A fault the allocator is told of: its effectiveness on top of the coaxial prior (1 without one).
-void tell_allocator(sim::ThrustAllocator& allocator, const sim::Thrusts& air_prior, int rotor_index,
-                    double effectiveness) {
-  allocator.set_known_effectiveness(rotor_index, effectiveness * air_prior[rotor_index]);
+// A fault the allocator is told of, by the config, a live command or the fault detector: its
+// effectiveness λ relative to the air's prior, which the allocator keeps apart (its columns scale
+// by prior ⊙ λ, only λ reweights the partner). The detector estimates the whole effectiveness the
+// allocator believes (it predicts with prior ⊙ λ): `believed` says so, and the prior is divided out.
+void tell_allocator(sim::ThrustAllocator& allocator, int rotor_index, double effectiveness,
+                    bool believed = false) {
+  const double lambda =
+      believed ? effectiveness / allocator.effectiveness_prior()[rotor_index] : effectiveness;
+  allocator.set_known_effectiveness(rotor_index, lambda);
+}
+
+// The air's thrust factor of each rotor at equal commands within its pair (1 without the coaxial
+// interference): the allocator's prior when it is told, the judge's truth always.
+sim::Thrusts air_thrust_factors(const config::RunConfig& c) {
+  sim::Thrusts k = sim::Thrusts::Ones();
+  if (!c.plant.air.coaxial.enabled) return k;
+  // The factors depend on the command ratio only: at equal commands they hold at any thrust.
+  const sim::PairFactors f = sim::pair_factors({1.0, 1.0}, c.plant.air.pair());
+  for (int j = 0; j < sim::kRotors; ++j) k[j] = sim::is_upper_rotor(j) ? f.thrust.upper : f.thrust.lower;
+  return k;
+}
+
+// The judge's wrench capacity is the true plant's: the interference's thrust factors in A.
+sim::Effectiveness judge_effectiveness(const config::RunConfig& c, const sim::OctorotorPlant& plant) {
+  if (!c.plant.air.coaxial.enabled) return plant.effectiveness();
+  return sim::air_effectiveness(plant.effectiveness(), air_thrust_factors(c));
 }
 
 std::array<double, sim::kRefAxes> start_of(const config::RunConfig& c) {
@@ -63,7 +85,7 @@ Simulation::Simulation(const config::RunConfig& config)
       substeps_(config.plant_steps_per_control()),
       total_steps_(config.control_steps()),
       esc_(config.plant.esc_rate_hz),
-      capacity_(plant_.effectiveness(), config.plant.thrust_max),
+      capacity_(judge_effectiveness(config, plant_), config.plant.thrust_max),
       judge_(config.dt_control),
       power_(config) {
   config_.variations = sorted_by_time(config_.variations);
@@ -74,14 +96,8 @@ Simulation::Simulation(const config::RunConfig& config)
   if (config.plant.rotor_model == sim::RotorModel::speed && config.plant.rotor_tau > 0.0)
     state_.tail<sim::kRotors>().setConstant(config.plant.omega_min);
   events_.reserve(config_.variations.size() + config_.faults.size() + 256);
-  if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior) {
-    // The factors depend on the command ratio only: at equal commands they hold at any thrust.
-    const sim::PairFactors f = sim::pair_factors({1.0, 1.0}, config.plant.air.pair());
-    for (int j = 0; j < sim::kRotors; ++j) {
-      air_prior_[j] = sim::is_upper_rotor(j) ? f.thrust.upper : f.thrust.lower;
-      allocator_.set_known_effectiveness(j, air_prior_[j]);
-    }
-  }
+  if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior)
+    allocator_.set_effectiveness_prior(air_thrust_factors(config));
   hover_ = power_.hover_endurance(config.plant.mass);
   if (config.fdi.enabled) {
     if (!nav_.filter()) throw std::invalid_argument("fdi needs estimator ekf (validated at parse time)");
@@ -106,7 +122,7 @@ void Simulation::apply_scheduled(double t) {
     lambda_[f.rotor - 1] = f.effectiveness;
     capacity_.set_lambda(lambda_);
     note_fault(t, f.effectiveness);
-    if (f.known_to_allocator) tell_allocator(allocator_, air_prior_, f.rotor - 1, f.effectiveness);
+    if (f.known_to_allocator) tell_allocator(allocator_, f.rotor - 1, f.effectiveness);
     events_.push_back({t, "fault",
                        "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
                            (f.known_to_allocator ? " (allocator informed)" : " (allocator not informed)")});
@@ -140,7 +156,8 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     if (on_battery && config_.battery.allocator_knows_voltage) allocator_.set_thrust_max(alloc_limit);
     sim::AllocationResult alloc = allocator_.allocate(sim::Vec4(out.u[2], out.u[3], out.u[4], out.u[5]));
     if (config_.power.split == sim::SplitMode::min_power)
-      alloc.thrust = power_.split(allocator_.effectiveness(), alloc.thrust, alloc_limit);
+      alloc.thrust = power_.split(allocator_.nominal_effectiveness(), allocator_.known_effectiveness(),
+                                  alloc.thrust, alloc_limit);
     control::AllocationFeedback fb;
     for (int i = 0; i < 4; ++i) fb.achieved[i] = alloc.achieved[i];
     fb.limited[control::idx(Axis::z)] = alloc.limited[0];
@@ -153,6 +170,7 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     last_ghat_ = out.g_hat;
     if (fdi_) detect_faults(t, alloc.thrust);
 
+    if (on_battery) capacity_.set_thrust_max(power_.thrust_limit());  // the judge knows the sag
     judge(t, ref, alloc);
 
     // What the rotors see: the allocator's command, or the ESC's held one between its ticks; on
@@ -310,16 +328,16 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
   const estimation::ErrorStateKf& kf = *nav_.filter();
   const sim::Vec3 rates =
       estimation::ErrorStateKf::euler_rates(estimation::ErrorStateKf::euler(kf.state().q), kf.rate());
-  const estimation::FdiDecision d = fdi_->step(rates, commanded, allocator_.known_effectiveness());
+  const estimation::FdiDecision d = fdi_->step(rates, commanded, allocator_.believed_effectiveness());
   if (d.kind == estimation::FdiDecision::Kind::none) return;
-  allocator_.set_known_effectiveness(d.rotor, d.lambda_hat);
+  tell_allocator(allocator_, d.rotor, d.lambda_hat, true);
   auto estimate_event = [&](int rotor, double lambda_hat) {
     events_.push_back(
         {t, "fault_estimate",
          "rotor " + std::to_string(rotor + 1) + ": λ̂ = " + fmt(lambda_hat) + " at t = " + fmt(t) + " s"});
   };
   if (d.cleared >= 0) {  // an isolation moved to the partner: the first rotor is given back
-    allocator_.set_known_effectiveness(d.cleared, d.cleared_lambda);
+    tell_allocator(allocator_, d.cleared, d.cleared_lambda, true);
     estimate_event(d.cleared, d.cleared_lambda);
   }
   if (d.kind == estimation::FdiDecision::Kind::detected) {
@@ -357,7 +375,7 @@ void Simulation::command_fault(int rotor, double effectiveness, bool known_to_al
   lambda_[rotor - 1] = effectiveness;
   capacity_.set_lambda(lambda_);
   note_fault(time(), effectiveness);
-  if (known_to_allocator) tell_allocator(allocator_, air_prior_, rotor - 1, effectiveness);
+  if (known_to_allocator) tell_allocator(allocator_, rotor - 1, effectiveness);
   events_.push_back(
       {time(), "fault", "rotor " + std::to_string(rotor) + " effectiveness " + fmt(effectiveness)});
 }

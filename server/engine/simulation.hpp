@@ -74,6 +74,8 @@ class Simulation {
   const sim::PlantState& plant_state() const { return state_; }
   /// The sensors and the estimator the controller flies on.
   const Navigation& navigation() const { return nav_; }
+  /// The allocator, with what it knows of the rotors (faults, the air's prior).
+  const sim::ThrustAllocator& allocator() const { return allocator_; }
   /// The fault detector (fdi.enabled), null otherwise.
   const estimation::FaultDetector* fault_detector() const { return fdi_ ? &*fdi_ : nullptr; }
 
@@ -114,9 +116,6 @@ class Simulation {
   sim::PlantParams params_;  // in force now
   sim::PlantState state_;
   sim::Thrusts lambda_ = sim::Thrusts::Ones();
-  // plant.aero.coaxial.allocator_prior: each rotor's thrust factor at equal commands, which the
-  // allocator's known effectiveness carries (times a known fault's); 1 otherwise.
-  sim::Thrusts air_prior_ = sim::Thrusts::Ones();
   double dt_control_, dt_plant_;
   int substeps_;
   long long step_ = 0;

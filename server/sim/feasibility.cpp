@@ -43,6 +43,18 @@ void WrenchCapacity::set_lambda(const Thrusts& lambda) {
   }
 }
 
+void WrenchCapacity::set_thrust_max(double thrust_max) {
+  if (thrust_max == thrust_max_) return;
+  thrust_max_ = thrust_max;
+  set_lambda(lambda_);  // the same set of working rotors: only the support values change
+}
+
+Effectiveness air_effectiveness(const Effectiveness& a, const Thrusts& thrust_factor) {
+  Effectiveness out = a;
+  out.topRows<3>() = a.topRows<3>() * thrust_factor.asDiagonal();
+  return out;
+}
+
 void WrenchCapacity::rebuild() {
   std::vector<Vec4> planes;
   Eigen::Matrix<double, 4, Eigen::Dynamic> working(4, 0);

@@ -42,6 +42,8 @@ class WrenchCapacity {
   WrenchCapacity(const Effectiveness& a, double thrust_max);
   /// The true effectiveness of every rotor (recomputes the normals only when which work changes).
   void set_lambda(const Thrusts& lambda);
+  /// The rotors' thrust limit in force (a battery's sag lowers it): the same normals, α* ∝ it.
+  void set_thrust_max(double thrust_max);
   Feasibility check(const Vec4& w) const;
 
  private:
@@ -56,6 +58,13 @@ class WrenchCapacity {
   std::vector<Vertex> vertices_;
   std::vector<Vec4> null_;  // directions no working rotor acts along (rank A diag(λ) < 4)
 };
+
+/// The wrenches the plant's rotors give under the coaxial interference at equal commands within each
+/// pair (sim/coaxial_pair.hpp): the thrust rows of A with column j scaled by rotor j's thrust factor,
+/// the yaw row as it is (torque factor 1). Exact for equal commands within a pair; where a pair's
+/// commands differ, its more loaded rotor's factor is higher (a rotor alone is free), so the
+/// capacity it gives is the one the judge can count on [choice].
+Effectiveness air_effectiveness(const Effectiveness& a, const Thrusts& thrust_factor);
 
 /// One-shot form of WrenchCapacity: α* and the margin of w.
 Feasibility check_wrench(const Effectiveness& a, const Thrusts& lambda, double thrust_max, const Vec4& w);

@@ -24,8 +24,13 @@ void ThrustAllocator::set_known_effectiveness(int rotor_index, double lambda) {
   refresh();
 }
 
+void ThrustAllocator::set_effectiveness_prior(const Thrusts& prior) {
+  prior_ = prior;
+  refresh();
+}
+
 void ThrustAllocator::refresh() {
-  a_ = a_nominal_ * lambda_.asDiagonal();
+  a_ = a_nominal_ * prior_.cwiseProduct(lambda_).asDiagonal();
   // Cost weights of the weighted minimum norm: the coaxial partner of a faulty rotor sits at the
   // same point, so it can replace its thrust and moments without disturbing the other arms;
   // making it cheap (down to kPartnerWeight for a lost rotor) steers the lost share onto it.

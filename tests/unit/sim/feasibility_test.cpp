@@ -4,6 +4,8 @@
 
 #include <random>
 
+#include "sim/coaxial_pair.hpp"
+
 namespace octosim::sim {
 namespace {
 
@@ -114,6 +116,30 @@ TEST(FeasibilityTest, NeededWrenchAddsTheReferenceAccelerationAndCancelsTheDistu
   d.wind_is_force = true;  // newtons, not m/s²
   EXPECT_NEAR(needed_wrench(p, Vec3::Zero(), Vec3::Zero(), 0.0, d)[0],
               (p.mass * Vec3(0, 0, p.g) - Vec3(0.3, 0.0, -0.4)).norm(), 1e-12);
+}
+
+TEST(FeasibilityTest, ASaggingBatterysLimitScalesTheCapacity) {
+  WrenchCapacity c(airframe(), kMax);
+  c.set_thrust_max(0.5 * kMax);
+  EXPECT_NEAR(c.check(hover(1.6)).capacity, 24.0 / (1.6 * kG), 1e-12);
+  c.set_thrust_max(kMax);
+  EXPECT_NEAR(c.check(hover(1.6)).capacity, 48.0 / (1.6 * kG), 1e-12);
+}
+
+TEST(FeasibilityTest, TheCoaxialInterferenceTakesItsShareOfTheThrust) {
+  // At equal commands an upper rotor gives k_u, a lower one k_l of its command's thrust: all eight
+  // at 6 N give 4 · 6 (k_u + k_l) with zero torques (the yaw row sees the commands, which cancel): 39.4 N.
+  const PairFactors f = pair_factors({1.0, 1.0}, CoaxialPairParams{});
+  Thrusts k;
+  for (int j = 0; j < kRotors; ++j) k[j] = is_upper_rotor(j) ? f.thrust.upper : f.thrust.lower;
+  const Effectiveness a = air_effectiveness(airframe(), k);
+  EXPECT_EQ(a.row(3), airframe().row(3));
+  const double most = 4 * kMax * (f.thrust.upper + f.thrust.lower);
+  EXPECT_NEAR(most, 39.44, 0.01);
+  EXPECT_NEAR(check_wrench(a, Thrusts::Ones(), kMax, hover(4.2)).capacity, most / (4.2 * kG), 1e-12);
+  // 4.2 kg (41.2 N): the isolated rotors' 48 N would hold it, the pairs' cannot.
+  EXPECT_TRUE(check_wrench(airframe(), Thrusts::Ones(), kMax, hover(4.2)).feasible());
+  EXPECT_FALSE(check_wrench(a, Thrusts::Ones(), kMax, hover(4.2)).feasible());
 }
 
 }  // namespace

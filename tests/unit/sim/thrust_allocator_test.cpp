@@ -111,5 +111,41 @@ TEST_F(ThrustAllocatorTest, PartialEffectivenessIsCompensated) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(got[i], u[i], 1e-9);
 }
 
+// The air's prior scales the mixer's columns and nothing else: the answer is the plain minimum
+// norm of A diag(prior), with no partner made cheaper (that is a fault's reweighting, which a known
+// fault brings on top of the prior).
+TEST_F(ThrustAllocatorTest, EffectivenessPriorScalesTheMixerWithoutReweighting) {
+  Thrusts prior;
+  for (int j = 0; j < kRotors; ++j) prior[j] = j % 2 == 0 ? 0.905 : 0.739;
+  alloc.set_effectiveness_prior(prior);
+  const Effectiveness ap = a * prior.asDiagonal();
+  EXPECT_LT((alloc.effectiveness() - ap).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(alloc.known_effectiveness(), Thrusts::Ones());
+  const Vec4 u(15.7, 0.2, -0.1, 0.01);
+  const AllocationResult r = alloc.allocate(u);
+  const Thrusts min_norm = ap.transpose() * (ap * ap.transpose()).inverse() * u;
+  EXPECT_LT((r.thrust - min_norm).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((ap * r.thrust - u).cwiseAbs().maxCoeff(), 1e-12);
+  // A hover stays within the range the isolated rotors' prior-scaled shares give, the partner of no
+  // rotor cheaper: each pair's commands in the ratio of its columns (0.905 to 0.739).
+  const Thrusts hover = alloc.allocate(Vec4(15.7, 0, 0, 0)).thrust;
+  for (int j = 0; j < kRotors; j += 2) EXPECT_NEAR(hover[j + 1] / hover[j], 0.739 / 0.905, 1e-12);
+
+  // A known fault on top: its column carries both, its partner is made cheaper, the prior stays.
+  ThrustAllocator faulty(a, kMax), reweighted(a, kMax);
+  faulty.set_effectiveness_prior(prior);
+  faulty.set_known_effectiveness(2, 0.5);
+  EXPECT_DOUBLE_EQ(faulty.known_effectiveness()[2], 0.5);
+  EXPECT_DOUBLE_EQ(faulty.believed_effectiveness()[2], 0.5 * prior[2]);
+  EXPECT_EQ(faulty.effectiveness_prior(), prior);
+  EXPECT_LT((faulty.effectiveness().col(2) - a.col(2) * 0.5 * prior[2]).cwiseAbs().maxCoeff(), 1e-15);
+  const AllocationResult rf = faulty.allocate(u);
+  EXPECT_LT((faulty.effectiveness() * rf.thrust - u).cwiseAbs().maxCoeff(), 1e-12);
+  // The partner (rotor 4) takes more of the lost share than the plain minimum norm would give it.
+  const Effectiveness af = faulty.effectiveness();
+  const Thrusts plain = af.transpose() * (af * af.transpose()).inverse() * u;
+  EXPECT_GT(rf.thrust[3], plain[3] + 0.05);
+}
+
 }  // namespace
 }  // namespace octosim::sim
