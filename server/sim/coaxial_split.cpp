@@ -291,8 +291,8 @@ SplitResult min_power_split_coaxial(const Effectiveness& a, const Thrusts& known
     mu += alpha * dmu;
     evaluate();
     out.iterations = it + 1;
-    // Quadratic convergence: after a full step this small what is left (its square) is round-off.
-    if (alpha == 1.0 && largest <= 1e-7 && std::abs(residual) <= 1e-7 * yaw_scale) {
+    // Quadratic convergence: a step this small leaves the next below round-off.
+    if (alpha == 1.0 && largest <= 1e-12 && std::abs(residual) <= 1e-12 * yaw_scale) {
       out.converged = true;
       break;
     }
