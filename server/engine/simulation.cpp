@@ -8,6 +8,7 @@
 
 #include "config/run_config_json.hpp"
 #include "control/controller_factory.hpp"
+#include "engine/flight_schedule.hpp"
 #include "sim/coaxial_pair.hpp"
 
 namespace octosim::engine {
@@ -52,17 +53,6 @@ sim::Effectiveness judge_effectiveness(const config::RunConfig& c, const sim::Oc
   return sim::air_effectiveness(plant.effectiveness(), air_thrust_factors(c));
 }
 
-std::array<double, sim::kRefAxes> start_of(const config::RunConfig& c) {
-  const auto& v = c.initial_state.v;
-  return {v[sim::kX], v[sim::kY], v[sim::kZ], v[sim::kPsi]};
-}
-
-template <class T>
-std::vector<T> sorted_by_time(std::vector<T> v) {
-  std::stable_sort(v.begin(), v.end(), [](const T& a, const T& b) { return a.t < b.t; });
-  return v;
-}
-
 // Event texts quote numbers as error messages do: the shortest text that reads back exactly.
 std::string fmt(double x) {
   return config::shortest(x);
@@ -75,7 +65,7 @@ Simulation::Simulation(const config::RunConfig& config)
       plant_(config.plant),
       allocator_(plant_.effectiveness(), config.plant.thrust_max),
       disturbances_(config.disturbances, config.dt_control / config.plant_steps_per_control(), config.seed),
-      reference_(config.reference, start_of(config)),
+      reference_(config.reference, reference_start(config)),
       nav_(config),
       controller_(control::make_controller(config.controller, config.dt_control)),
       metrics_acc_(config.dt_control, steps_of(reference_)),
@@ -88,8 +78,7 @@ Simulation::Simulation(const config::RunConfig& config)
       capacity_(judge_effectiveness(config, plant_), config.plant.thrust_max),
       judge_(config.dt_control),
       power_(config) {
-  config_.variations = sorted_by_time(config_.variations);
-  config_.faults = sorted_by_time(config_.faults);
+  sort_schedule(config_);
   state_.setZero();
   for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
   // Armed rotors turn at idle: the rotor-speed model's speeds start at omega_min.
@@ -111,10 +100,7 @@ Simulation::~Simulation() = default;
 void Simulation::apply_scheduled(double t) {
   while (next_variation_ < config_.variations.size() && config_.variations[next_variation_].t <= t) {
     const sim::Variation& v = config_.variations[next_variation_++];
-    params_.mass = config_.plant.mass * v.mass_scale;
-    params_.Ix = config_.plant.Ix * v.inertia_scale;
-    params_.Iy = config_.plant.Iy * v.inertia_scale;
-    params_.Iz = config_.plant.Iz * v.inertia_scale;
+    apply_variation(config_.plant, v, params_);
     events_.push_back({t, "variation", "mass x" + fmt(v.mass_scale) + ", inertia x" + fmt(v.inertia_scale)});
   }
   while (next_fault_ < config_.faults.size() && config_.faults[next_fault_].t <= t) {

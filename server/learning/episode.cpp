@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "control/controller_factory.hpp"
+#include "engine/flight_schedule.hpp"
 #include "engine/navigation.hpp"
 #include "learning/attitude_loop.hpp"
 #include "sim/disturbances.hpp"
@@ -17,17 +18,6 @@ namespace {
 
 constexpr double kBoundingBox = 1000.0;  // [m], the engine's
 
-std::array<double, sim::kRefAxes> start_of(const config::RunConfig& c) {
-  const auto& v = c.initial_state.v;
-  return {v[sim::kX], v[sim::kY], v[sim::kZ], v[sim::kPsi]};
-}
-
-template <class T>
-std::vector<T> sorted_by_time(std::vector<T> v) {
-  std::stable_sort(v.begin(), v.end(), [](const T& a, const T& b) { return a.t < b.t; });
-  return v;
-}
-
 }  // namespace
 
 struct Vehicle {
@@ -36,12 +26,11 @@ struct Vehicle {
         plant(config.plant),
         allocator(plant.effectiveness(), config.plant.thrust_max),
         dist(config.disturbances, config.dt_control / config.plant_steps_per_control(), config.seed),
-        reference(config.reference, start_of(config)),
+        reference(config.reference, engine::reference_start(config)),
         esc(config.plant.esc_rate_hz),
         params(config.plant),
         dt_control(config.dt_control) {
-    config.variations = sorted_by_time(config.variations);
-    config.faults = sorted_by_time(config.faults);
+    engine::sort_schedule(config);
     if (o.observation == ObservationSource::estimated || o.action != ActionLevel::thrusts)
       nav.emplace(config);
     if (o.action == ActionLevel::position)
@@ -69,10 +58,7 @@ struct Vehicle {
   void apply_scheduled(double time) {
     while (next_variation < config.variations.size() && config.variations[next_variation].t <= time) {
       const sim::Variation& v = config.variations[next_variation++];
-      params.mass = config.plant.mass * v.mass_scale;
-      params.Ix = config.plant.Ix * v.inertia_scale;
-      params.Iy = config.plant.Iy * v.inertia_scale;
-      params.Iz = config.plant.Iz * v.inertia_scale;
+      engine::apply_variation(config.plant, v, params);
     }
     while (next_fault < config.faults.size() && config.faults[next_fault].t <= time) {
       const sim::Fault& f = config.faults[next_fault++];

@@ -1,0 +1,39 @@
+#pragma once
+/// What a flight (engine::Simulation) and an environment's episode (learning::Episode) start from
+/// and schedule alike: the reference's starting point, the config's faults and variations in
+/// time order, and the parameters a variation puts in force.
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "config/run_config.hpp"
+#include "sim/flight_events.hpp"
+#include "sim/plant_params.hpp"
+#include "sim/reference.hpp"
+
+namespace octosim::engine {
+
+/// x, y, z, ψ of the initial state, where the reference starts.
+inline std::array<double, sim::kRefAxes> reference_start(const config::RunConfig& c) {
+  const auto& v = c.initial_state.v;
+  return {v[sim::kX], v[sim::kY], v[sim::kZ], v[sim::kPsi]};
+}
+
+/// The config's variations and faults in time order (stable: equal times keep the config's order),
+/// so a schedule walks each list once.
+inline void sort_schedule(config::RunConfig& c) {
+  auto by_time = [](const auto& a, const auto& b) { return a.t < b.t; };
+  std::stable_sort(c.variations.begin(), c.variations.end(), by_time);
+  std::stable_sort(c.faults.begin(), c.faults.end(), by_time);
+}
+
+/// The parameters in force from variation v on: the nominal mass and inertias scaled.
+inline void apply_variation(const sim::PlantParams& nominal, const sim::Variation& v, sim::PlantParams& p) {
+  p.mass = nominal.mass * v.mass_scale;
+  p.Ix = nominal.Ix * v.inertia_scale;
+  p.Iy = nominal.Iy * v.inertia_scale;
+  p.Iz = nominal.Iz * v.inertia_scale;
+}
+
+}  // namespace octosim::engine
