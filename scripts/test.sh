@@ -52,7 +52,7 @@ wait_slow() {  # waits for the slow suites (once) and prints their output
 # On an early exit (a sanitizer build or test failing), the slow suites' output is still shown.
 trap 'rc=$?; [ -z "$slow_rc" ] && wait_slow; exit $rc' EXIT
 
-unit_targets="unit_core unit_sim unit_control unit_estimation unit_config unit_engine unit_store unit_service unit_http unit_sweep unit_export"
+unit_targets="unit_core unit_sim unit_control unit_estimation unit_config unit_engine unit_store unit_service unit_http unit_sweep unit_export unit_foxglove unit_identity unit_learning"
 # The sanitizer builds are the longest stages of this script. -O1: about half the compile time of
 # -O2 with both sanitizers on (their checks are inserted all the same; AddressSanitizer's own
 # advice is -O1 or higher). -g1: line tables only, all a sanitizer report prints (file:line of
@@ -68,13 +68,13 @@ stage "sanitizer unit tests"
 
 # No PCH here: with it, GCC 12's -O2 TSan build reports -Warray-bounds and -Wstringop-overread
 # falsely inside std::string's concatenation (engine/command_json.cpp), which it does not without.
-stage "thread-sanitizer build (engine, run service)"
-OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service" \
+stage "thread-sanitizer build (engine, run service, environment)"
+OCTOSIM_BUILD_TYPE=RelWithDebInfo OCTOSIM_TARGETS="unit_engine unit_service unit_learning" \
   "$root/scripts/build.sh" "$root/build-tsan" -DOCTOSIM_TSAN=ON -DOCTOSIM_BENCH=OFF -DOCTOSIM_PCH=OFF \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
-stage "thread-sanitizer engine and run-service tests"
+stage "thread-sanitizer engine, run-service and environment tests"
 (cd "$root/build-tsan" && TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" \
-  ctest --output-on-failure -j "$jobs" -R '^(engine|service)\.' -E 'PaperTargets')
+  ctest --output-on-failure -j "$jobs" -R '^(engine|service|learning)\.' -E 'PaperTargets')
 stage "waiting for the slow suites"
 
 wait_slow
