@@ -4,8 +4,9 @@ Needs nothing but the standard library, NumPy and, for stream(), Debian's python
 """
 
 import asyncio
-import threading
 import json
+import sys
+import threading
 import time
 import urllib.error
 import urllib.parse
@@ -216,6 +217,7 @@ class Stream:
         self._thread.start()
         self._ended = False
         self._ws = None
+        self._close_timeout = client.timeout
 
         async def connect():  # websockets 10 binds a connection to the loop running it
             return await websockets.connect(url, extra_headers=headers, max_size=None, open_timeout=client.timeout)
@@ -226,8 +228,13 @@ class Stream:
             self._stop_loop()
             raise
 
-    def _call(self, coroutine):
-        return asyncio.run_coroutine_threadsafe(coroutine, self._loop).result()
+    def _call(self, coroutine, timeout=None):
+        future = asyncio.run_coroutine_threadsafe(coroutine, self._loop)
+        try:
+            return future.result(timeout)
+        except BaseException:  # interrupted (Ctrl-C, a kernel's interrupt): leave no recv() pending
+            future.cancel()
+            raise
 
     def _stop_loop(self):
         self._loop.call_soon_threadsafe(self._loop.stop)
@@ -258,7 +265,7 @@ class Stream:
             return
         try:
             if self._ws is not None:
-                self._call(self._ws.close())
+                self._call(self._ws.close(), timeout=self._close_timeout)
         finally:
             self._stop_loop()
 
@@ -269,6 +276,10 @@ class Stream:
         self.close()
 
     def __del__(self):
+        # At interpreter exit the loop's daemon thread is frozen: nothing sent could be awaited.
+        thread = getattr(self, "_thread", None)
+        if thread is None or sys.is_finalizing() or not thread.is_alive():
+            return
         try:
             self.close()
         except Exception:

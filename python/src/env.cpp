@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 
 #include "learning/vehicle_batch.hpp"
 
@@ -62,6 +63,7 @@ class EnvCore {
     if (n() != 1 || action.size() != action_size() || action.ndim() != 1)
       throw py::value_error("action: must have shape (" + std::to_string(action_size()) + ",), got " +
                             shape_text(action));
+    const auto lock = hold();
     try {
       batch_->step(action.data());  // one vehicle's few microseconds: not worth the GIL's round trip
     } catch (const learning::SetupError& e) {
@@ -79,16 +81,24 @@ class EnvCore {
   const learning::VehicleBatch& batch() const { return *batch_; }
   const learning::EnvSetup& setup() const { return *setup_; }
 
+  /// Held while the vehicles are stepped, reset or read whole (with the GIL released first where
+  /// the work is long).
+  std::unique_lock<std::mutex> hold() const { return std::unique_lock<std::mutex>(busy_); }
+
   void check(int i) const {
     if (i < 0 || i >= n())
       throw py::index_error("vehicle " + std::to_string(i) + " of " + std::to_string(n()));
   }
 
  private:
+  // One call at a time steps or resets the vehicles: two Python threads may hold one environment.
+  // The lock is taken with the GIL released and let go before it is taken back, so neither waits
+  // for the other while holding both.
   template <class F>
   void guarded(F&& f) {
     try {
       py::gil_scoped_release release;
+      const auto lock = hold();
       f();
     } catch (const learning::SetupError& e) {
       raise(e);
@@ -103,6 +113,7 @@ class EnvCore {
 
   std::shared_ptr<const learning::EnvSetup> setup_;
   std::unique_ptr<learning::VehicleBatch> batch_;
+  mutable std::mutex busy_;
 };
 
 // A read-only view on the batch's array, kept alive by the core.
@@ -161,6 +172,7 @@ void register_env(py::module_& m) {
           "obs_of",
           [](const EnvCore& c, int i) {
             c.check(i);
+            const auto lock = c.hold();
             return c.obs_copy(i);
           },
           py::arg("i"))
@@ -194,6 +206,7 @@ void register_env(py::module_& m) {
           py::arg("i"))
       .def("states",
            [](const EnvCore& c) {  // every vehicle's true state, n × 20, in one array
+             const auto lock = c.hold();
              py::array_t<double> out(
                  {static_cast<py::ssize_t>(c.n()), static_cast<py::ssize_t>(sim::kStates)});
              double* p = out.mutable_data();
@@ -205,6 +218,7 @@ void register_env(py::module_& m) {
           "state",
           [](const EnvCore& c, int i) {
             c.check(i);
+            const auto lock = c.hold();
             const sim::PlantState& s = c.batch().episode(i).state();
             return py::array_t<double>(static_cast<py::ssize_t>(s.size()), s.data());
           },

@@ -73,6 +73,8 @@ void refuse_unmodelled(const config::RunConfig& c) {
   if (c.plant.air.coaxial.allocator_prior)
     errors.push_back({"/plant/aero/coaxial/allocator_prior",
                       "the environment's allocator has no air prior: must be false"});
+  if (c.fdi.enabled)
+    errors.push_back({"/fdi/enabled", "the environment runs no fault detector: must be false"});
   if (!errors.empty()) throw SetupError{std::move(errors), {}};
 }
 
@@ -142,6 +144,7 @@ config::RunConfig EnvSetup::episode_config(std::uint64_t seed) const {
     throw SetupError({}, std::move(errors));
   }
   r.config->seed = seed;
+  refuse_unmodelled(*r.config);  // a draw may turn on what the base config leaves off
   return *r.config;
 }
 

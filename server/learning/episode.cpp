@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "control/controller_factory.hpp"
 #include "engine/flight_schedule.hpp"
@@ -95,6 +96,7 @@ Episode::Episode(Episode&&) noexcept = default;
 Episode& Episode::operator=(Episode&&) noexcept = default;
 
 const sim::PlantState& Episode::state() const {
+  if (!v_) throw std::logic_error("the environment has not been reset: call reset() first");
   return v_->state;
 }
 
@@ -127,6 +129,9 @@ void Episode::control() {
   const double t = v.t();
   v.apply_scheduled(t);
   v.dist.advance_to(t);
+  // The sensors and the estimator run at every control step, as on the vehicle, whether or not
+  // this step's action needs them: they integrate from one reading to the next.
+  if (v.nav) (void)v.measurement();
   const double fmax = v.params.thrust_max;
   const auto& a = v.action;
   // Within the action space already (begin); the thrusts within this episode's own limit too.

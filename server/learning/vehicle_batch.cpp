@@ -74,7 +74,12 @@ void VehicleBatch::step_range(int begin, int end, const double* actions) {
     const auto u = static_cast<std::size_t>(i);
     if (needs_reset_[u]) {
       ++episode_index_[u];
-      reset_vehicle(i);
+      try {
+        reset_vehicle(i);
+      } catch (...) {  // the next call tries this episode again, as a single environment would
+        --episode_index_[u];
+        throw;
+      }
       continue;
     }
     episodes_[u].begin(actions + u * static_cast<std::size_t>(na));

@@ -4,6 +4,7 @@ checker checks it, seeding, VectorEnv against single environments bit for bit, t
 import os
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -227,3 +228,57 @@ def test_with_gymnasium_installed_it_registers_and_uses_its_spaces(tmp_path):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), os.environ.get("PYTHONPATH", "")]))
     r = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+
+
+def test_estimated_rates_follow_the_truth_at_the_thrusts_level():
+    # The sensors and the EKF run at every control step, whatever the action level: the gyro's
+    # rate is a rotation over one control step, not over the ten of an environment step.
+    config = {"scenario": "hover", "initial_state": {"z": 1.5}, "sensors": {"model": "imu_mocap"},
+              "estimator": {"type": "ekf"}}
+    truth, est = OctorotorEnv(config), OctorotorEnv(config, observation="estimated")
+    truth.reset(seed=4)
+    est.reset(seed=4)
+    rng = np.random.default_rng(0)
+    worst, largest = 0.0, 0.0
+    for _ in range(30):
+        a = HOVER * (1 + 0.3 * rng.uniform(-1, 1, 8))
+        o_true, o_est = truth.step(a)[0], est.step(a)[0]
+        rates = [7, 9, 11]  # dphi, dtheta, dpsi [rad/s]
+        worst = max(worst, float(np.max(np.abs(o_est[rates] - o_true[rates]))))
+        largest = max(largest, float(np.max(np.abs(o_true[rates]))))
+    assert largest > 0.05, largest  # the vehicle really turns [rad/s]
+    assert worst < 0.25 * largest, (worst, largest)
+
+
+def test_the_state_before_a_reset_is_an_error_not_a_crash():
+    with pytest.raises(RuntimeError, match="reset"):
+        OctorotorEnv().state
+    with pytest.raises(RuntimeError, match="reset"):
+        VectorEnv(2).states()
+
+
+def test_what_an_episode_does_not_fly_is_refused_also_when_drawn():
+    with pytest.raises(octosim.ConfigError) as e:
+        OctorotorEnv({"scenario": "hover", "fdi": {"enabled": True}})
+    assert e.value.pointer == "/fdi/enabled"
+    with pytest.raises(octosim.ConfigError) as e:  # the first episode's draws are tried at once
+        OctorotorEnv(randomize={"/battery/enabled": {"dist": "choice", "values": [True]}})
+    assert e.value.pointer == "/battery/enabled"
+
+
+def test_two_threads_stepping_one_vector_env_take_turns():
+    n, k = 64, 100
+    config = {"scenario": "hover", "initial_state": {"z": 1.5}}
+    actions = np.full((n, 8), HOVER * 1.01)
+    shared = VectorEnv(n, config, threads=2, termination={"max_episode_steps": 10 * k})
+    alone = VectorEnv(n, config, threads=2, termination={"max_episode_steps": 10 * k})
+    shared.reset(seed=3)
+    alone.reset(seed=3)
+    workers = [threading.Thread(target=lambda: [shared.step(actions) for _ in range(k)]) for _ in range(2)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    for _ in range(2 * k):
+        alone.step(actions)
+    assert np.array_equal(shared.states(), alone.states())
