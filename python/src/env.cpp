@@ -49,8 +49,9 @@ class EnvCore {
   /// Every vehicle one step: `actions` n × action_size (or action_size for n = 1), any real dtype.
   void step(const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
     const auto want = static_cast<py::ssize_t>(n()) * action_size();
+    // (n, a), or (a,) for n = 1: a flat (n·a,) array is refused, since nothing says where a row ends.
     if (actions.size() != want || (actions.ndim() == 2 && actions.shape(1) != action_size()) ||
-        actions.ndim() > 2)
+        actions.ndim() > 2 || (actions.ndim() == 1 && n() > 1))
       throw py::value_error("actions: must have shape (" + std::to_string(n()) + ", " +
                             std::to_string(action_size()) + "), got " + shape_text(actions));
     const double* a = actions.data();

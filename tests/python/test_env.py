@@ -160,6 +160,8 @@ def test_vector_env_seeds_and_views():
     assert np.array_equal(obs, VectorEnv(3).reset(seed=[9, 10, 11])[0])
     with pytest.raises(ValueError, match="actions"):
         venv.step(np.zeros((3, 7)))
+    with pytest.raises(ValueError, match=r"must have shape \(3, 8\), got \(24,\)"):
+        venv.step(np.zeros(24))
 
 
 def test_vector_env_step_releases_the_gil():
