@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 
 #include "learning/vehicle_batch.hpp"
 
@@ -48,8 +49,9 @@ class EnvCore {
   /// Every vehicle one step: `actions` n × action_size (or action_size for n = 1), any real dtype.
   void step(const py::array_t<double, py::array::c_style | py::array::forcecast>& actions) {
     const auto want = static_cast<py::ssize_t>(n()) * action_size();
+    // (n, a), or (a,) for n = 1: a flat (n·a,) array is refused, since nothing says where a row ends.
     if (actions.size() != want || (actions.ndim() == 2 && actions.shape(1) != action_size()) ||
-        actions.ndim() > 2)
+        actions.ndim() > 2 || (actions.ndim() == 1 && n() > 1))
       throw py::value_error("actions: must have shape (" + std::to_string(n()) + ", " +
                             std::to_string(action_size()) + "), got " + shape_text(actions));
     const double* a = actions.data();
@@ -62,6 +64,7 @@ class EnvCore {
     if (n() != 1 || action.size() != action_size() || action.ndim() != 1)
       throw py::value_error("action: must have shape (" + std::to_string(action_size()) + ",), got " +
                             shape_text(action));
+    const auto lock = hold();
     try {
       batch_->step(action.data());  // one vehicle's few microseconds: not worth the GIL's round trip
     } catch (const learning::SetupError& e) {
@@ -79,16 +82,24 @@ class EnvCore {
   const learning::VehicleBatch& batch() const { return *batch_; }
   const learning::EnvSetup& setup() const { return *setup_; }
 
+  /// Held while the vehicles are stepped, reset or read whole (with the GIL released first where
+  /// the work is long).
+  std::unique_lock<std::mutex> hold() const { return std::unique_lock<std::mutex>(busy_); }
+
   void check(int i) const {
     if (i < 0 || i >= n())
       throw py::index_error("vehicle " + std::to_string(i) + " of " + std::to_string(n()));
   }
 
  private:
+  // One call at a time steps or resets the vehicles: two Python threads may hold one environment.
+  // The lock is taken with the GIL released and let go before it is taken back, so neither waits
+  // for the other while holding both.
   template <class F>
   void guarded(F&& f) {
     try {
       py::gil_scoped_release release;
+      const auto lock = hold();
       f();
     } catch (const learning::SetupError& e) {
       raise(e);
@@ -103,6 +114,7 @@ class EnvCore {
 
   std::shared_ptr<const learning::EnvSetup> setup_;
   std::unique_ptr<learning::VehicleBatch> batch_;
+  mutable std::mutex busy_;
 };
 
 // A read-only view on the batch's array, kept alive by the core.
@@ -161,6 +173,7 @@ void register_env(py::module_& m) {
           "obs_of",
           [](const EnvCore& c, int i) {
             c.check(i);
+            const auto lock = c.hold();
             return c.obs_copy(i);
           },
           py::arg("i"))
@@ -194,6 +207,7 @@ void register_env(py::module_& m) {
           py::arg("i"))
       .def("states",
            [](const EnvCore& c) {  // every vehicle's true state, n × 20, in one array
+             const auto lock = c.hold();
              py::array_t<double> out(
                  {static_cast<py::ssize_t>(c.n()), static_cast<py::ssize_t>(sim::kStates)});
              double* p = out.mutable_data();
@@ -205,6 +219,7 @@ void register_env(py::module_& m) {
           "state",
           [](const EnvCore& c, int i) {
             c.check(i);
+            const auto lock = c.hold();
             const sim::PlantState& s = c.batch().episode(i).state();
             return py::array_t<double>(static_cast<py::ssize_t>(s.size()), s.data());
           },
