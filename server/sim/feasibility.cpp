@@ -21,7 +21,8 @@ Vec4 needed_wrench(const PlantParams& p, const Vec3& ref_vel, const Vec3& ref_ac
   return {force.norm(), -p.Ix * d.torque[0], -p.Iy * d.torque[1], p.Iz * (yaw_acc - d.torque[2])};
 }
 
-WrenchCapacity::WrenchCapacity(const Effectiveness& a, double thrust_max) : a_(a), thrust_max_(thrust_max) {
+WrenchCapacity::WrenchCapacity(const Effectiveness& a, double thrust_max)
+    : a_(a), thrust_max_(thrust_max), support_limit_(thrust_max) {
   rebuild();
 }
 
@@ -37,16 +38,14 @@ void WrenchCapacity::set_lambda(const Thrusts& lambda) {
   for (Vertex& v : vertices_) {  // the same planes, other weights
     v.up = v.down = 0.0;
     for (int j = 0; j < kRotors; ++j) {
-      const double s = lambda_[j] * thrust_max_ * a_.col(j).dot(v.n);
+      const double s = lambda_[j] * support_limit_ * a_.col(j).dot(v.n);
       (s > 0 ? v.up : v.down) += std::abs(s);
     }
   }
 }
 
 void WrenchCapacity::set_thrust_max(double thrust_max) {
-  if (thrust_max == thrust_max_) return;
-  thrust_max_ = thrust_max;
-  set_lambda(lambda_);  // the same set of working rotors: only the support values change
+  thrust_max_ = thrust_max;  // the supports scale with it: check() applies the ratio
 }
 
 Effectiveness air_effectiveness(const Effectiveness& a, const Thrusts& thrust_factor) {
@@ -107,7 +106,8 @@ Feasibility WrenchCapacity::check(const Vec4& w) const {
     if (std::abs(s) <= kParallel * w.norm()) continue;
     best = std::min(best, s > 0 ? v.up / s : v.down / -s);
   }
-  f.capacity = best;
+  // Exactly best while the limit is the one the supports were computed at (1.0 times).
+  f.capacity = best * (thrust_max_ / support_limit_);
   return f;
 }
 

@@ -42,18 +42,20 @@ class WrenchCapacity {
   WrenchCapacity(const Effectiveness& a, double thrust_max);
   /// The true effectiveness of every rotor (recomputes the normals only when which work changes).
   void set_lambda(const Thrusts& lambda);
-  /// The rotors' thrust limit in force (a battery's sag lowers it): the same normals, α* ∝ it.
+  /// The rotors' thrust limit in force (a battery's sag lowers it, at every step): the same
+  /// normals and supports, α* ∝ it, so it costs nothing to change.
   void set_thrust_max(double thrust_max);
   Feasibility check(const Vec4& w) const;
 
  private:
   struct Vertex {
     Vec4 n;           // unit normal of three planes a_j·d = 0 (or of null directions)
-    double up, down;  // h(n), h(−n)
+    double up, down;  // h(n), h(−n) at support_limit_
   };
   void rebuild();
   Effectiveness a_;
   double thrust_max_;
+  double support_limit_;  // the thrust limit up and down are computed at (the constructor's)
   Thrusts lambda_ = Thrusts::Ones();
   std::vector<Vertex> vertices_;
   std::vector<Vec4> null_;  // directions no working rotor acts along (rank A diag(λ) < 4)
