@@ -77,11 +77,7 @@ std::optional<HoverEndurance> PowerFlow::hover_endurance(double mass) const {
     if (pair_) {
       // Equal thrusts' commands, split; priced as load() prices them, at the thrusts they give.
       command = split(mixer_, sim::Thrusts::Ones(), command, config_.plant.thrust_max);
-      for (int j = 0; j < sim::kRotors; j += 2) {
-        const sim::PairFactors f = sim::pair_factors({command[j], command[j + 1]}, *pair_);
-        hover[j] = command[j] * f.thrust.upper;
-        hover[j + 1] = command[j + 1] * f.thrust.lower;
-      }
+      hover = sim::coaxial_thrusts(command, *pair_);
     } else {
       hover = command = split(mixer_, sim::Thrusts::Ones(), hover, config_.plant.thrust_max);
     }

@@ -124,14 +124,18 @@ Thrusts coaxial_kappa(const Thrusts& t, const CoaxialPairParams& p) {
   return k;
 }
 
-Vec4 coaxial_wrench(const Effectiveness& a, const Thrusts& command, const CoaxialPairParams& p) {
+Thrusts coaxial_thrusts(const Thrusts& command, const CoaxialPairParams& p) {
   Thrusts t = command;
   for (int j = 0; j < kRotors; j += 2) {
     const PairFactors f = pair_factors({command[j], command[j + 1]}, p);
     t[j] *= f.thrust.upper;
     t[j + 1] *= f.thrust.lower;
   }
-  Vec4 u = a * t;
+  return t;
+}
+
+Vec4 coaxial_wrench(const Effectiveness& a, const Thrusts& command, const CoaxialPairParams& p) {
+  Vec4 u = a * coaxial_thrusts(command, p);
   u[3] = a.row(3).dot(command);
   return u;
 }

@@ -42,6 +42,10 @@ double split_cost(const Thrusts& f, const Thrusts& kappa);
 /// 2k lower). Does not allocate.
 Thrusts coaxial_kappa(const Thrusts& t, const CoaxialPairParams& p);
 
+/// The thrusts the commands F give with the coaxial interference (as the plant's rotors do, no
+/// fault): each F_j times its pair's thrust factor at the pair's commands. Does not allocate.
+Thrusts coaxial_thrusts(const Thrusts& command, const CoaxialPairParams& p);
+
 /// What commands F give with the coaxial interference (as the plant's rotors do, no fault): the
 /// thrust rows of `a` on the thrusts F_j · (thrust factor of its pair), the yaw row on F (torque
 /// factor 1). Does not allocate.
