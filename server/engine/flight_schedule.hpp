@@ -1,7 +1,7 @@
 #pragma once
 /// What a flight (engine::Simulation) and an environment's episode (learning::Episode) start from
-/// and schedule alike: the reference's starting point, the config's faults and variations in
-/// time order, and the parameters a variation puts in force.
+/// and schedule alike: the plant's and the reference's starting points, the config's faults and
+/// variations in time order, and the parameters a variation puts in force.
 
 #include <algorithm>
 #include <array>
@@ -11,6 +11,7 @@
 #include "sim/flight_events.hpp"
 #include "sim/plant_params.hpp"
 #include "sim/reference.hpp"
+#include "sim/state.hpp"
 
 namespace octosim::engine {
 
@@ -18,6 +19,16 @@ namespace octosim::engine {
 inline std::array<double, sim::kRefAxes> reference_start(const config::RunConfig& c) {
   const auto& v = c.initial_state.v;
   return {v[sim::kX], v[sim::kY], v[sim::kZ], v[sim::kPsi]};
+}
+
+/// The plant's state at t = 0: the config's initial state, and in the rotor-speed model with a
+/// lag the armed rotors turning at idle (omega_min).
+inline sim::PlantState initial_plant_state(const config::RunConfig& c) {
+  sim::PlantState s = sim::PlantState::Zero();
+  for (int i = 0; i < sim::kRigidBodyStates; ++i) s[i] = c.initial_state.v[i];
+  if (c.plant.rotor_model == sim::RotorModel::speed && c.plant.rotor_tau > 0.0)
+    s.tail<sim::kRotors>().setConstant(c.plant.omega_min);
+  return s;
 }
 
 /// The config's variations and faults in time order (stable: equal times keep the config's order),

@@ -8,14 +8,15 @@
 
 #include "config/run_config_json.hpp"
 #include "control/controller_factory.hpp"
+#include "engine/allocation_feedback.hpp"
 #include "engine/flight_schedule.hpp"
+#include "engine/ground_contact.hpp"
 #include "sim/coaxial_pair.hpp"
 
 namespace octosim::engine {
 
 namespace {
 
-constexpr double kBoundingBox = 1000.0;                       // [m] (§8)
 constexpr double kMaxTilt = 80.0 * std::numbers::pi / 180.0;  // [rad] (§8)
 constexpr double kCrashSpeed = 2.0;                           // [m/s] (§3 ground)
 
@@ -79,11 +80,7 @@ Simulation::Simulation(const config::RunConfig& config)
       judge_(config.dt_control),
       power_(config) {
   sort_schedule(config_);
-  state_.setZero();
-  for (int i = 0; i < sim::kRigidBodyStates; ++i) state_[i] = config.initial_state.v[i];
-  // Armed rotors turn at idle: the rotor-speed model's speeds start at omega_min.
-  if (config.plant.rotor_model == sim::RotorModel::speed && config.plant.rotor_tau > 0.0)
-    state_.tail<sim::kRotors>().setConstant(config.plant.omega_min);
+  state_ = initial_plant_state(config);
   events_.reserve(config_.variations.size() + config_.faults.size() + 256);
   if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior)
     allocator_.set_effectiveness_prior(air_thrust_factors(config));
@@ -116,7 +113,6 @@ void Simulation::apply_scheduled(double t) {
 }
 
 const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) {
-  using control::Axis;
   const long long end = std::min(total_steps_, step_ + max_steps);
   control::Measurement meas;
   control::Reference cref;
@@ -144,15 +140,7 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     if (config_.power.split == sim::SplitMode::min_power)
       alloc.thrust = power_.split(allocator_.nominal_effectiveness(), allocator_.known_effectiveness(),
                                   alloc.thrust, alloc_limit);
-    control::AllocationFeedback fb;
-    for (int i = 0; i < 4; ++i) fb.achieved[i] = alloc.achieved[i];
-    fb.limited[control::idx(Axis::z)] = alloc.limited[0];
-    fb.limited[control::idx(Axis::x)] = alloc.limited[0];
-    fb.limited[control::idx(Axis::y)] = alloc.limited[0];
-    fb.limited[control::idx(Axis::phi)] = alloc.limited[1];
-    fb.limited[control::idx(Axis::theta)] = alloc.limited[2];
-    fb.limited[control::idx(Axis::psi)] = alloc.limited[3];
-    controller_->adapt(fb);
+    controller_->adapt(allocation_feedback(alloc));
     last_ghat_ = out.g_hat;
     if (fdi_) detect_faults(t, alloc.thrust);
 
@@ -208,17 +196,11 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
 
 bool Simulation::check_divergence(double t) {
   // Ground plane z = 0 (§3): contact holds the vehicle; a fast touchdown is a crash.
-  if (state_[sim::kZ] < 0.0) {
-    if (state_[sim::kDz] < -kCrashSpeed) {
-      outcome_ = {RunStatus::diverged, t,
-                  "crashed: touched the ground at " + fmt(-state_[sim::kDz]) + " m/s"};
-      return true;
-    }
-    state_[sim::kZ] = 0.0;
-    state_[sim::kDz] = std::max(state_[sim::kDz], 0.0);
-    state_[sim::kDx] = 0.0;  // friction while resting
-    state_[sim::kDy] = 0.0;
+  if (state_[sim::kZ] < 0.0 && state_[sim::kDz] < -kCrashSpeed) {
+    outcome_ = {RunStatus::diverged, t, "crashed: touched the ground at " + fmt(-state_[sim::kDz]) + " m/s"};
+    return true;
   }
+  hold_on_ground(state_);
   for (int i = 0; i < sim::kStates; ++i)
     if (!std::isfinite(state_[i])) {
       outcome_ = {RunStatus::diverged, t,

@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include "control/controller_factory.hpp"
+#include "engine/allocation_feedback.hpp"
 #include "engine/flight_schedule.hpp"
+#include "engine/ground_contact.hpp"
 #include "engine/navigation.hpp"
 #include "learning/attitude_loop.hpp"
 #include "sim/disturbances.hpp"
@@ -14,12 +16,6 @@
 #include "sim/thrust_allocator.hpp"
 
 namespace octosim::learning {
-
-namespace {
-
-constexpr double kBoundingBox = 1000.0;  // [m], the engine's
-
-}  // namespace
 
 struct Vehicle {
   explicit Vehicle(config::RunConfig c, const EnvOptions& o)
@@ -37,10 +33,7 @@ struct Vehicle {
     if (o.action == ActionLevel::position)
       controller = control::make_controller(config.controller, config.dt_control);
     if (o.action == ActionLevel::attitude) attitude.emplace(config.controller, config.dt_control);
-    state.setZero();
-    for (int i = 0; i < sim::kRigidBodyStates; ++i) state[i] = config.initial_state.v[i];
-    if (config.plant.rotor_model == sim::RotorModel::speed && config.plant.rotor_tau > 0.0)
-      state.tail<sim::kRotors>().setConstant(config.plant.omega_min);
+    state = engine::initial_plant_state(config);
   }
 
   double t() const { return static_cast<double>(step) * dt_control; }
@@ -124,7 +117,6 @@ void Episode::begin(const double* action) {
 }
 
 void Episode::control() {
-  using control::Axis;
   Vehicle& v = *v_;
   const double t = v.t();
   v.apply_scheduled(t);
@@ -157,13 +149,7 @@ void Episode::control() {
       ref.psi.pos = a[3];
       const control::ControlOutput out = v.controller->compute(t, v.measurement(), ref);
       const sim::AllocationResult r = v.allocator.allocate(sim::Vec4(out.u[2], out.u[3], out.u[4], out.u[5]));
-      control::AllocationFeedback fb;  // as the engine hands it back (Simulation::advance)
-      for (int i = 0; i < 4; ++i) fb.achieved[static_cast<std::size_t>(i)] = r.achieved[i];
-      for (Axis ax : {Axis::x, Axis::y, Axis::z}) fb.limited[control::idx(ax)] = r.limited[0];
-      fb.limited[control::idx(Axis::phi)] = r.limited[1];
-      fb.limited[control::idx(Axis::theta)] = r.limited[2];
-      fb.limited[control::idx(Axis::psi)] = r.limited[3];
-      v.controller->adapt(fb);
+      v.controller->adapt(engine::allocation_feedback(r));
       v.to_rotors = r.thrust;
       break;
     }
@@ -180,16 +166,10 @@ PlantStepItem Episode::substep_item(int substep) {
 
 void Episode::after_substep() {
   sim::PlantState& s = v_->state;
-  if (s[sim::kZ] < 0.0) {  // the ground holds the vehicle (the engine's contact)
-    s[sim::kZ] = 0.0;
-    s[sim::kDz] = std::max(s[sim::kDz], 0.0);
-    s[sim::kDx] = 0.0;
-    s[sim::kDy] = 0.0;
-    if (setup_->options().termination.ground) return end("ground");
-  }
+  if (engine::hold_on_ground(s) && setup_->options().termination.ground) return end("ground");
   if (!s.allFinite()) return end("non-finite state");
   for (int i : {sim::kX, sim::kY, sim::kZ})
-    if (std::abs(s[i]) > kBoundingBox) return end("left the bounding box");
+    if (std::abs(s[i]) > engine::kBoundingBox) return end("left the bounding box");
 }
 
 void Episode::end_control() {
