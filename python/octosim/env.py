@@ -53,6 +53,11 @@ def _core(config, options, n, threads):
     return _octosim._EnvCore(DEFAULT_CONFIG if config is None else config, options, n, threads)
 
 
+def _single_spaces(core):
+    """One vehicle's action and observation spaces, from the core's bounds."""
+    return (make_box(core.action_low, core.action_high), make_box(-np.inf, np.inf, shape=(core.obs_size,)))
+
+
 def _check_reset_options(options):
     if options:
         raise ValueError(f"options: reset takes no options here (the environment's are given when it is made), "
@@ -79,8 +84,7 @@ class OctorotorEnv(_Base):
         self.dt = self._core.dt
         self.metadata = dict(self.metadata, render_fps=1.0 / self.dt)
         self.options = self._core.options
-        self.action_space = make_box(self._core.action_low, self._core.action_high)
-        self.observation_space = make_box(-np.inf, np.inf, shape=(self._core.obs_size,))
+        self.action_space, self.observation_space = _single_spaces(self._core)
         self._seed = seed
         self._started = False
         self._needs_reset = True
@@ -180,8 +184,7 @@ class VectorEnv:
         self.render_mode = None
         self.dt = self._core.dt
         self.options = self._core.options
-        self.single_action_space = make_box(self._core.action_low, self._core.action_high)
-        self.single_observation_space = make_box(-np.inf, np.inf, shape=(self._core.obs_size,))
+        self.single_action_space, self.single_observation_space = _single_spaces(self._core)
         a = self.single_action_space
         self.action_space = make_box(np.broadcast_to(a.low, (self.num_envs,) + a.shape),
                                      np.broadcast_to(a.high, (self.num_envs,) + a.shape))
