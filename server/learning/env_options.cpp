@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <set>
+#include <utility>
 
 namespace octosim::learning {
 
@@ -12,20 +13,41 @@ using config::FieldError;
 using config::shortest;
 using nlohmann::json;
 
-const char* to_string(ActionLevel a) {
-  switch (a) {
-    case ActionLevel::thrusts:
-      return "thrusts";
-    case ActionLevel::attitude:
-      return "attitude";
-    case ActionLevel::position:
-      return "position";
-  }
+namespace {
+
+// Each enum's names and each reward weight's key, once for the parser and for to_json.
+constexpr std::pair<const char*, ActionLevel> kActionNames[] = {{"thrusts", ActionLevel::thrusts},
+                                                                {"attitude", ActionLevel::attitude},
+                                                                {"position", ActionLevel::position}};
+constexpr std::pair<const char*, ObservationSource> kObservationNames[] = {
+    {"true", ObservationSource::truth}, {"estimated", ObservationSource::estimated}};
+// Every weight is ≥ 0 but alive, a reward per step that may be negative.
+constexpr std::pair<const char*, double RewardWeights::*> kRewardWeights[] = {
+    {"alive", &RewardWeights::alive},
+    {"position", &RewardWeights::position},
+    {"velocity", &RewardWeights::velocity},
+    {"attitude", &RewardWeights::attitude},
+    {"yaw", &RewardWeights::yaw},
+    {"rates", &RewardWeights::rates},
+    {"effort", &RewardWeights::effort},
+    {"change", &RewardWeights::change},
+    {"terminated", &RewardWeights::terminated}};
+
+template <class E, std::size_t N>
+const char* name_of(const std::pair<const char*, E> (&names)[N], E value) {
+  for (const auto& [n, v] : names)
+    if (v == value) return n;
   return "?";
 }
 
+}  // namespace
+
+const char* to_string(ActionLevel a) {
+  return name_of(kActionNames, a);
+}
+
 const char* to_string(ObservationSource o) {
-  return o == ObservationSource::truth ? "true" : "estimated";
+  return name_of(kObservationNames, o);
 }
 
 namespace {
@@ -79,9 +101,8 @@ class Reader {
     out = it->get<bool>();
   }
 
-  template <class E>
-  void choice(const json& j, const char* key, E& out,
-              std::initializer_list<std::pair<const char*, E>> names) {
+  template <class E, std::size_t N>
+  void choice(const json& j, const char* key, E& out, const std::pair<const char*, E> (&names)[N]) {
     auto it = j.find(key);
     if (it == j.end()) return;
     std::string list;
@@ -114,31 +135,17 @@ OptionsParse parse_env_options(const json& doc) {
     r.errors = rd.errors;
     return r;
   }
-  rd.choice(doc, "action", o.action,
-            {{"thrusts", ActionLevel::thrusts},
-             {"attitude", ActionLevel::attitude},
-             {"position", ActionLevel::position}});
-  rd.choice(doc, "observation", o.observation,
-            {{"true", ObservationSource::truth}, {"estimated", ObservationSource::estimated}});
+  rd.choice(doc, "action", o.action, kActionNames);
+  rd.choice(doc, "observation", o.observation, kObservationNames);
   long long steps = o.control_steps;
   rd.integer(doc, "control_steps", "", steps, 1, 100000);
   o.control_steps = static_cast<int>(steps);
   if (auto it = doc.find("reward"); it != doc.end()) {
-    const std::set<std::string> keys{"alive", "position", "velocity", "attitude",  "yaw",
-                                     "rates", "effort",   "change",   "terminated"};
-    if (rd.object(*it, "/reward", keys)) {
-      RewardWeights& w = o.reward;
-      rd.number(*it, "alive", "/reward", w.alive, -1e9, 1e9, "");
-      for (auto [k, v] : {std::pair{"position", &w.position},
-                          {"velocity", &w.velocity},
-                          {"attitude", &w.attitude},
-                          {"yaw", &w.yaw},
-                          {"rates", &w.rates},
-                          {"effort", &w.effort},
-                          {"change", &w.change},
-                          {"terminated", &w.terminated}})
-        rd.number(*it, k, "/reward", *v, 0.0, 1e9, "");
-    }
+    std::set<std::string> keys;
+    for (const auto& [k, m] : kRewardWeights) keys.insert(k);
+    if (rd.object(*it, "/reward", keys))
+      for (const auto& [k, m] : kRewardWeights)
+        rd.number(*it, k, "/reward", o.reward.*m, m == &RewardWeights::alive ? -1e9 : 0.0, 1e9, "");
   }
   if (auto it = doc.find("termination"); it != doc.end()) {
     if (rd.object(*it, "/termination", {"max_tilt", "max_position_error", "ground", "max_episode_steps"})) {
@@ -165,21 +172,13 @@ OptionsParse parse_env_options(const json& doc) {
 }
 
 json to_json(const EnvOptions& o) {
-  const RewardWeights& w = o.reward;
+  json reward = json::object();
+  for (const auto& [k, m] : kRewardWeights) reward[k] = o.reward.*m;
   const Termination& t = o.termination;
   return {{"action", to_string(o.action)},
           {"observation", to_string(o.observation)},
           {"control_steps", o.control_steps},
-          {"reward",
-           {{"alive", w.alive},
-            {"position", w.position},
-            {"velocity", w.velocity},
-            {"attitude", w.attitude},
-            {"yaw", w.yaw},
-            {"rates", w.rates},
-            {"effort", w.effort},
-            {"change", w.change},
-            {"terminated", w.terminated}}},
+          {"reward", reward},
           {"termination",
            {{"max_tilt", t.max_tilt},
             {"max_position_error", t.max_position_error},
