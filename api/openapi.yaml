@@ -2367,6 +2367,20 @@
                     "minItems": 6,
                     "type": "array"
                   },
+                  "disturbance_cutoff": {
+                    "default": 0.0,
+                    "description": "low-pass of the disturbance observer: the measured acceleration less what the thrust and attitude explain, fed forward to the x, y and z laws; 0: off [Hz]",
+                    "maximum": 10000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
+                  "disturbance_limit": {
+                    "default": 4.9,
+                    "description": "bound on each axis of the disturbance observer's estimate [m/s^2]",
+                    "maximum": 1000.0,
+                    "minimum": 0.0,
+                    "type": "number"
+                  },
                   "dterm_cutoff": {
                     "default": 0.0,
                     "description": "second low-pass on the rates the law's derivative terms use (PX4 IMU_DGYRO_CUTOFF); 0: off [Hz]",

@@ -339,6 +339,15 @@ int cmd_compare(const CompareOptions& opts) {
   return code;
 }
 
+std::string preset_names() {
+  std::string names;
+  for (const auto& p : config::preset_list()) {
+    if (!names.empty()) names += ", ";
+    names += p.name;
+  }
+  return names;
+}
+
 int cmd_scenarios() {
   json out = json::array();
   for (const auto& p : config::preset_list())

@@ -41,6 +41,9 @@ struct CompareOptions {
 /// "PATH: cannot read: <the system's reason>", an I/O failure (exit 1 through main).
 std::string read_text_file(const std::string& path);
 
+/// The preset names, comma-separated, for the help texts (from the one list of presets).
+std::string preset_names();
+
 int cmd_run(const RunOptions& opts);
 int cmd_compare(const CompareOptions& opts);
 int cmd_scenarios();

@@ -19,8 +19,7 @@ int main(int argc, char** argv) {
   octosim::app::RunOptions run_opts;
   auto* run = app.add_subcommand("run", "fly one run headless and print its metrics (JSON)");
   run->add_option("config", run_opts.config_path, "run config JSON file (fields: docs/config-reference.md)");
-  run->add_option("--scenario", run_opts.scenario,
-                  "preset: hover, paper_nominal, paper, helix, figure8, rotor_failure, sensor_fusion");
+  run->add_option("--scenario", run_opts.scenario, "preset: " + octosim::app::preset_names());
   run->add_option("--controller", run_opts.controller, "it2_adaptive, t1_adaptive, smc or pid");
   run->add_option("--set", run_opts.sets, "override a field: key.path=value (value as JSON, else string)");
   run->add_option("--csv", run_opts.csv_path, "write the recorded telemetry as CSV");
@@ -45,7 +44,7 @@ int main(int argc, char** argv) {
   auto* cmp = app.add_subcommand("compare", "fly one scenario with several controllers and compare metrics");
   cmp->add_option("config", cmp_opts.run.config_path,
                   "run config JSON file (fields: docs/config-reference.md)");
-  cmp->add_option("--scenario", cmp_opts.run.scenario, "preset name")->required();
+  cmp->add_option("--scenario", cmp_opts.run.scenario, "preset: " + octosim::app::preset_names())->required();
   cmp->add_option("--controllers", cmp_opts.controllers, "comma-separated controller types")
       ->required()
       ->delimiter(',');

@@ -125,6 +125,11 @@ void describe_controller(V& v, control::ControllerConfig& c) {
                  "a further low-pass on the yaw rate alone (Betaflight yaw_lowpass_hz); 0: off");
         w.number("velocity_cutoff", f.velocity_cutoff, Range::non_negative(1e4), "Hz",
                  "2nd-order Butterworth low-pass on the velocities; 0: off");
+        w.number("disturbance_cutoff", f.disturbance_cutoff, Range::non_negative(1e4), "Hz",
+                 "low-pass of the disturbance observer: the measured acceleration less what the thrust "
+                 "and attitude explain, fed forward to the x, y and z laws; 0: off");
+        w.number("disturbance_limit", f.disturbance_limit, Range::non_negative(1e3), "m/s^2",
+                 "bound on each axis of the disturbance observer's estimate");
         w.numbers(
             "boundary_scale", f.boundary_scale, Range::positive(1e6), "x, y, z, φ, θ, ψ",
             "boundary layer Φ = scale × β of each axis's hitting term; smc's sign(s) flies as sat(s/Φ)");

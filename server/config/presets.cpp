@@ -110,7 +110,7 @@ void realistic_flight_stack(RunConfig& c) {
   estimated_flight_stack(c);
   // The motors' lag prefers the stack's default roll and pitch boundary layers and τ 0.75 s on the
   // velocity corrections: with estimated_flight_stack's 4 and 0.3 s the applied chattering of
-  // realistic_paper rises from 8.0e-4 to 9.0e-4 N.
+  // realistic_paper rises from 6.9e-4 to 7.6e-4 N.
   c.controller.stack.boundary_scale[3] = c.controller.stack.boundary_scale[4] = 2.5;
   c.estimator.output.velocity = 0.75;
   c.controller.stack.gyro_cutoff = 40.0;
@@ -142,14 +142,25 @@ void estimated_flight_stack(RunConfig& c) {
   // chattering on motion capture, seeds 1-3, with no position RMSE worse (docs/model.md §11).
   c.controller.stack.boundary_scale[3] = c.controller.stack.boundary_scale[4] = 4.0;
   c.estimator.output = {0.75, 0.3, 0.5};
+  // A softer yaw surface (c 2 instead of 8). A yaw torque is made by thrust differences through
+  // the drag-to-lift ratio, so the yaw loop's rate gain (c + η/Φ) turns gyro noise into about 20
+  // times the rotor motion roll's does: −24 % commanded chattering on motion capture, seeds 1-3,
+  // at the same position RMSE (docs/model.md §11). Real flight controllers keep yaw soft for the
+  // same reason (PX4: MC_YAW_P 2.8 against MC_ROLL_P 6.5).
+  c.controller.adaptive.axes[control::idx(control::Axis::psi)].c = 2.0;
+  // The disturbance observer at 2 Hz rejects the wind of (88) by what the accelerometer shows
+  // instead of by the adaptive F̂'s integral: x RMSE 1.72 → 1.06 mm, max error 18.0 → 11.7 mm on
+  // motion capture, seed 1, at 4.9e-4 N (docs/model.md §11).
+  c.controller.stack.disturbance_cutoff = 2.0;
   if (c.sensors.model == sim::SensorSuiteModel::imu_gnss) {
     // RTK's 10 Hz fixes leave the estimate 4 mm off and step it at each: a slower position loop
-    // (c 6 on x and y) turns less of that into thrust, which leaves room to let the position
-    // corrections through quicker (τ 0.5 s): 5.22e-4 N commanded at about the x RMSE of the
-    // motion-capture settings (6.98 against 6.89 mm), which command 5.71e-4 N (docs/model.md §11).
+    // (c 6 on x and y) and a slower observer (1.5 Hz) turn less of that into thrust, which leaves
+    // room to let the position corrections through quicker (τ 0.3 s): 4.8-5.3e-4 N commanded on
+    // seeds 1-5 at x RMSE 6.2-7.2 mm (docs/model.md §11).
     c.controller.adaptive.axes[control::idx(control::Axis::x)].c = 6.0;
     c.controller.adaptive.axes[control::idx(control::Axis::y)].c = 6.0;
-    c.estimator.output.position = 0.5;
+    c.controller.stack.disturbance_cutoff = 1.5;
+    c.estimator.output.position = 0.3;
   }
 }
 

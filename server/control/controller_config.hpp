@@ -120,6 +120,9 @@ struct FlightStackConfig {
                                        // (PX4 IMU_DGYRO_CUTOFF, Betaflight dterm_lpf1)
   double yaw_cutoff = 5.0;             // [Hz] a further low-pass on ψ̇ alone (Betaflight yaw_lowpass_hz)
   double velocity_cutoff = 10.0;       // [Hz] 2nd-order Butterworth on ẋ, ẏ, ż
+  /// [Hz] the translational disturbance observer's low-pass (docs/model.md §11); 0: off.
+  double disturbance_cutoff = 0.0;
+  double disturbance_limit = 4.9;  // [m/s²] bound on each axis of its estimate
   /// Φ = scale × β of each axis's hitting term (x, y, z, φ, θ, ψ); smc's sign(s) flies as sat(s/Φ).
   std::array<double, kAxes> boundary_scale = {1.0, 1.0, 1.0, 2.5, 2.5, 4.0};
 };

@@ -28,7 +28,8 @@ std::unique_ptr<Controller> make_law(const ControllerConfig& config, double dt_c
 
 std::unique_ptr<Controller> make_controller(const ControllerConfig& config, double dt_control) {
   // Off, the law is built from the config as given and flies the measurement untouched.
-  return with_flight_stack(make_law(with_boundary_layer(config), dt_control), config.stack, dt_control);
+  return with_flight_stack(make_law(with_boundary_layer(config), dt_control), config.stack, dt_control,
+                           config.prior);
 }
 
 }  // namespace octosim::control

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -132,6 +135,113 @@ TEST(FlightStackTest, RejectsAFilterAboveNyquistNamingTheField) {
   bad.stack.enabled = true;
   bad.stack.boundary_scale[5] = 0.0;
   EXPECT_THROW(make_controller(bad, kDt), std::invalid_argument);
+}
+
+/// A law that only keeps what it was asked for.
+class RecordingLaw final : public Controller {
+ public:
+  ControlOutput compute(double, const Measurement&, const Reference& r) override {
+    seen = r;
+    return {};
+  }
+  Reference seen;
+};
+
+struct ObserverRig {
+  RecordingLaw* law = nullptr;
+  std::unique_ptr<FlightStack> stack;
+};
+
+ObserverRig observer_rig(double cutoff, double limit = 4.9) {
+  FlightStackConfig c;
+  c.enabled = true;
+  c.gyro_cutoff = c.velocity_cutoff = c.yaw_cutoff = 0.0;
+  c.disturbance_cutoff = cutoff;
+  c.disturbance_limit = limit;
+  auto law = std::make_unique<RecordingLaw>();
+  ObserverRig rig;
+  rig.law = law.get();
+  rig.stack = std::make_unique<FlightStack>(std::move(law), c, kDt, Prior{});
+  return rig;
+}
+
+/// Flies the observer on a vehicle at a fixed attitude whose velocity changes by `accel` [m/s²]
+/// each step while the allocator reports `thrust` [N]; returns the last reference the law saw.
+Reference observe(FlightStack& stack, RecordingLaw& law, double phi, double theta, double psi,
+                  const std::array<double, 3>& accel, double thrust, int steps) {
+  Measurement m;
+  m.v[6] = phi;
+  m.v[8] = theta;
+  m.v[10] = psi;
+  m.v[4] = 1.5;
+  AllocationFeedback fb;
+  fb.achieved[0] = thrust;
+  for (int k = 0; k < steps; ++k) {
+    stack.compute(k * kDt, m, hover());
+    stack.adapt(fb);
+    for (int i = 0; i < 3; ++i) m.v[2 * i + 1] += accel[i] * kDt;
+  }
+  return law.seen;
+}
+
+// Level, a side wind of 0.3 m/s² and a vehicle 20 % heavier than the prior believes: the thrust
+// that holds it, 1.2 m̂ g, leaves (0 + g) − 1.2 g = −0.2 g unexplained vertically.
+TEST(FlightStackObserverTest, LevelWindAndAHeavierVehicleAreWhatTheThrustDoesNotExplain) {
+  ObserverRig rig = observer_rig(2.0);
+  const Prior p;
+  const Reference r = observe(*rig.stack, *rig.law, 0.0, 0.0, 0.0, {0.3, 0.0, 0.0}, 1.2 * p.mass * p.g, 4000);
+  EXPECT_NEAR(r.x.acc, -0.3, 1e-9);
+  EXPECT_NEAR(r.y.acc, 0.0, 1e-9);
+  EXPECT_NEAR(r.z.acc, 0.2 * p.g, 1e-9);
+}
+
+// Tilted and accelerating exactly along its thrust axis with a specific thrust (11 m/s²) the prior
+// mass does not give: nothing horizontal is unexplained, whatever the mass; vertically the
+// difference between 11 m/s² and T/m̂ along the axis is.
+TEST(FlightStackObserverTest, TheHorizontalEstimateOwesNothingToThePriorMass) {
+  const double phi = 0.1, theta = -0.15, psi = 0.7, spec = 11.0;
+  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta);
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  const std::array<double, 3> b3 = {cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct};
+  const Prior p;
+  const std::array<double, 3> a = {spec * b3[0], spec * b3[1], spec * b3[2] - p.g};
+  ObserverRig rig = observer_rig(2.0);
+  const double thrust = 9.0 * p.mass;
+  const Reference r = observe(*rig.stack, *rig.law, phi, theta, psi, a, thrust, 4000);
+  EXPECT_NEAR(r.x.acc, 0.0, 1e-9);
+  EXPECT_NEAR(r.y.acc, 0.0, 1e-9);
+  EXPECT_NEAR(r.z.acc, -(spec - thrust / p.mass) * b3[2], 1e-9);
+}
+
+// The estimate passes the low-pass: after one step of a constant input it is the biquad's first
+// output, and it never leaves ±disturbance_limit.
+TEST(FlightStackObserverTest, TheEstimateIsTheLowPassOfTheUnexplainedForceWithinItsLimit) {
+  ObserverRig rig = observer_rig(2.0, 1.0);
+  Biquad lp = Biquad::lowpass(2.0, 1.0 / kDt);
+  Measurement m;
+  m.v[4] = 1.5;
+  AllocationFeedback fb;
+  const Prior p;
+  fb.achieved[0] = p.mass * p.g;  // level hover: only the wind is unexplained
+  double expected = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    rig.stack->compute(k * kDt, m, hover());
+    if (k >= 1) expected = std::clamp(lp.apply(2.5), -1.0, 1.0);  // from the second step on
+    ASSERT_NEAR(rig.law->seen.x.acc, -expected, 1e-9) << k;
+    rig.stack->adapt(fb);
+    m.v[1] += 2.5 * kDt;
+  }
+  EXPECT_EQ(rig.law->seen.x.acc, -1.0);  // 2.5 m/s² of wind held at the 1 m/s² limit
+}
+
+TEST(FlightStackObserverTest, RejectsACutoffAboveNyquistNamingTheField) {
+  try {
+    observer_rig(600.0);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.stack.disturbance_cutoff"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(FlightStackTest, BoundaryScaleWidensEveryHittingTermAndSmcSwitchesToSat) {
