@@ -26,8 +26,9 @@ class FlightStack final : public Controller {
  public:
   /// @throws std::invalid_argument on a missing law, a non-positive dt, or a cutoff or notch
   /// centre (when not 0) outside (0, Nyquist) of the control rate.
+  /// `prior` is the controller's own (its mass and g are the observer's model of the thrust).
   FlightStack(std::unique_ptr<Controller> law, const FlightStackConfig& config, double dt_control,
-              const Prior& prior = {});
+              const Prior& prior);
 
   ControlOutput compute(double t, const Measurement& m, const Reference& r) override;
   void adapt(const AllocationFeedback& feedback) override;
@@ -63,7 +64,7 @@ class FlightStack final : public Controller {
 /// Wraps `law` in a FlightStack when config.enabled, else returns it unchanged.
 std::unique_ptr<Controller> with_flight_stack(std::unique_ptr<Controller> law,
                                               const FlightStackConfig& config, double dt_control,
-                                              const Prior& prior = {});
+                                              const Prior& prior);
 
 /// The law's config as the stack flies it: every hitting term's width β scaled by
 /// boundary_scale, and smc's sign(s) replaced by sat(s/Φ). Unchanged when the stack is off.

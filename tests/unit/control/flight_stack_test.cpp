@@ -100,7 +100,7 @@ TEST(FlightStackTest, TheLawSeesTheFilteredRatesAndTheRawStates) {
   c.gyro_cutoff = 60.0;
   c.dterm_cutoff = 25.0;
   c.velocity_cutoff = 15.0;
-  FlightStack stack(make_controller(ControllerConfig{}, kDt), c, kDt);
+  FlightStack stack(make_controller(ControllerConfig{}, kDt), c, kDt, Prior{});
   Biquad notch = Biquad::notch(120.0, 40.0, 1e3), gyro = Biquad::lowpass(60.0, 1e3),
          dterm = Biquad::lowpass(25.0, 1e3), vel = Biquad::lowpass(15.0, 1e3);
   std::mt19937_64 rng(5);
@@ -123,14 +123,14 @@ TEST(FlightStackTest, RejectsAFilterAboveNyquistNamingTheField) {
   c.enabled = true;
   c.dterm_cutoff = 800.0;
   try {
-    FlightStack stack(make_controller(ControllerConfig{}, kDt), c, kDt);
+    FlightStack stack(make_controller(ControllerConfig{}, kDt), c, kDt, Prior{});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("controller.stack.dterm_cutoff"), std::string::npos) << e.what();
   }
   c.dterm_cutoff = 0.0;
   c.yaw_cutoff = 500.0;
-  EXPECT_THROW(FlightStack(make_controller(ControllerConfig{}, kDt), c, kDt), std::invalid_argument);
+  EXPECT_THROW(FlightStack(make_controller(ControllerConfig{}, kDt), c, kDt, Prior{}), std::invalid_argument);
   ControllerConfig bad;
   bad.stack.enabled = true;
   bad.stack.boundary_scale[5] = 0.0;
