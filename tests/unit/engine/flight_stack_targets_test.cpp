@@ -1,9 +1,9 @@
 // What the flight stack achieves on `paper` (docs/model.md §11), asserted on the deterministic
 // metrics of whole runs. At its defaults (the first two tests) the aim, 10 × the
 // true-state figure (5.4e-4 N), is not reached; with the profile config::estimated_flight_stack
-// (the output predictor and retuned cutoffs) it is on motion capture and RTK GNSS (there at a
-// position RMSE 17 % over the unfiltered law's), and the realistic presets fly their motors' lag
-// with the stack on.
+// (the output predictor, retuned cutoffs, a softer yaw surface and the disturbance observer) it is
+// on motion capture and RTK GNSS (there at a position RMSE 12 % over the unfiltered law's), and the
+// realistic presets fly their motors' lag with the stack on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
