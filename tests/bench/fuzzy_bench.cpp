@@ -110,13 +110,15 @@ void BM_FlsFire(benchmark::State& state) {
 BENCHMARK(BM_FlsFire);
 
 /// One control step of the paper's controller: compute (six FLS firings, 24 type reductions,
-/// the cascade) and adapt (the laws (32)-(35) on 6 × 4 × 49 consequents); with `stack`, wrapped in
-/// the flight stack at its defaults (docs/model.md §11: six biquads more a step).
+/// the cascade) and adapt (the laws (32)-(35) on 6 × 4 × 49 consequents); with `stack` 1, wrapped in
+/// the flight stack at its defaults (docs/model.md §11: six biquads more a step); with 2, also its
+/// disturbance observer at 2 Hz (three biquads and one attitude's sines more).
 void BM_It2AdaptiveStep(benchmark::State& state) {
   ControllerConfig config;
   config.type = ControllerType::it2_adaptive;
   config.adaptive.type_reduction = state.range(0) == 0 ? TypeReduction::fast : TypeReduction::km;
   config.stack.enabled = state.range(1) != 0;
+  if (state.range(1) == 2) config.stack.disturbance_cutoff = 2.0;
   auto controller = make_controller(config, 1e-3);
   int n = 0;
   for (auto _ : state) {
@@ -136,6 +138,6 @@ void BM_It2AdaptiveStep(benchmark::State& state) {
     n = (n + 1) % 100000;
   }
 }
-BENCHMARK(BM_It2AdaptiveStep)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"km", "stack"});
+BENCHMARK(BM_It2AdaptiveStep)->ArgsProduct({{0, 1}, {0, 1, 2}})->ArgNames({"km", "stack"});
 
 }  // namespace
