@@ -14,14 +14,18 @@ double sample_rate(double dt) {
   return 1.0 / dt;
 }
 
-/// A filter whose frequency is 0 is off: it adds no stage, so it costs nothing and changes no bit.
-void add_lowpass(std::array<Biquad, 4>& stages, int& n, const char* field, double cutoff, double fs) {
-  if (cutoff == 0.0) return;
+/// The low-pass of one config field, its error naming that field.
+Biquad field_lowpass(const char* field, double cutoff, double fs) {
   try {
-    stages[n++] = Biquad::lowpass(cutoff, fs);
+    return Biquad::lowpass(cutoff, fs);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("controller.stack.") + field + ": " + e.what());
   }
+}
+
+/// A filter whose frequency is 0 is off: it adds no stage, so it costs nothing and changes no bit.
+void add_lowpass(std::array<Biquad, 4>& stages, int& n, const char* field, double cutoff, double fs) {
+  if (cutoff != 0.0) stages[n++] = field_lowpass(field, cutoff, fs);
 }
 
 }  // namespace
@@ -57,10 +61,7 @@ FlightStack::FlightStack(std::unique_ptr<Controller> law, const FlightStackConfi
   for (Axis a : {Axis::phi, Axis::theta}) chains_[idx(a)] = gyro;
   chains_[idx(Axis::psi)] = yaw;
   if (c.disturbance_cutoff != 0.0) {
-    std::array<Biquad, 4> one{};
-    int n = 0;
-    add_lowpass(one, n, "disturbance_cutoff", c.disturbance_cutoff, fs);
-    dist_filter_.fill(one[0]);
+    dist_filter_.fill(field_lowpass("disturbance_cutoff", c.disturbance_cutoff, fs));
     observer_ = true;
     dt_ = dt_control;
     mass_ = prior.mass;
