@@ -3384,7 +3384,7 @@
                     "properties": {
                       "allocator_prior": {
                         "default": false,
-                        "description": "the allocator knows each rotor's thrust factor at equal commands (a prior)",
+                        "description": "the allocator knows each rotor's thrust factor at equal commands (a prior), and the fault detector the pairs' interference it comes from",
                         "type": "boolean"
                       },
                       "enabled": {

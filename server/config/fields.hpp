@@ -158,7 +158,8 @@ void describe_air(V& v, sim::AirParams& a) {
     w.number("spacing", a.coaxial.spacing, Range::non_negative(10), "m",
              "axial distance h between the disks of a pair; the lower disk is h below the upper");
     w.boolean("allocator_prior", a.coaxial.allocator_prior,
-              "the allocator knows each rotor's thrust factor at equal commands (a prior)");
+              "the allocator knows each rotor's thrust factor at equal commands (a prior), and the fault "
+              "detector the pairs' interference it comes from");
   });
   v.object("drag", "rotor drag and induced drag, ∝ rotor speed × the hub's airspeed (RotorPy)", [&](V& w) {
     w.boolean("enabled", a.drag.enabled, "add the rotors' drag force and moment");

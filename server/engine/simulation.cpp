@@ -48,6 +48,21 @@ sim::Thrusts air_thrust_factors(const config::RunConfig& c) {
   return k;
 }
 
+// The flight controller's model of its coaxial pairs for the fault detector: the same closure the
+// allocator's prior comes from (sim/coaxial_pair.hpp), at the pair's actual free-air thrusts.
+class CoaxialAirModel final : public estimation::RotorAirModel {
+ public:
+  explicit CoaxialAirModel(const sim::CoaxialPairParams& pair) : pair_(pair) {}
+  void pair_factors(double upper, double lower, double& upper_factor, double& lower_factor) const override {
+    const sim::PairFactors f = sim::pair_factors({upper, lower}, pair_);
+    upper_factor = f.thrust.upper;
+    lower_factor = f.thrust.lower;
+  }
+
+ private:
+  sim::CoaxialPairParams pair_;
+};
+
 // The judge's wrench capacity is the true plant's: the interference's thrust factors in A.
 sim::Effectiveness judge_effectiveness(const config::RunConfig& c, const sim::OctorotorPlant& plant) {
   if (!c.plant.air.coaxial.enabled) return plant.effectiveness();
@@ -88,7 +103,10 @@ Simulation::Simulation(const config::RunConfig& config)
   if (config.fdi.enabled) {
     if (!nav_.filter()) throw std::invalid_argument("fdi needs estimator ekf (validated at parse time)");
     const control::Prior& p = config.controller.prior;  // the controller's priors, never the plant's
-    fdi_.emplace(config.fdi, allocator_.nominal_effectiveness(), sim::Vec3(p.Ix, p.Iy, p.Iz), dt_control_);
+    if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior)
+      fdi_air_ = std::make_unique<CoaxialAirModel>(config.plant.air.pair());
+    fdi_.emplace(config.fdi, allocator_.nominal_effectiveness(), sim::Vec3(p.Ix, p.Iy, p.Iz), dt_control_,
+                 fdi_air_.get());
   }
 }
 
@@ -296,16 +314,20 @@ void Simulation::detect_faults(double t, const sim::Thrusts& commanded) {
   const estimation::ErrorStateKf& kf = *nav_.filter();
   const sim::Vec3 rates =
       estimation::ErrorStateKf::euler_rates(estimation::ErrorStateKf::euler(kf.state().q), kf.rate());
-  const estimation::FdiDecision d = fdi_->step(rates, commanded, allocator_.believed_effectiveness());
+  // With its model of the air the detector's λ̂ is the rotors' own; without, the allocator's
+  // whole belief (its prior of the air, 1 without one, times λ̂).
+  const bool air = static_cast<bool>(fdi_air_);
+  const estimation::FdiDecision d = fdi_->step(
+      rates, commanded, air ? allocator_.known_effectiveness() : allocator_.believed_effectiveness());
   if (d.kind == estimation::FdiDecision::Kind::none) return;
-  tell_allocator(allocator_, d.rotor, d.lambda_hat, true);
+  tell_allocator(allocator_, d.rotor, d.lambda_hat, !air);
   auto estimate_event = [&](int rotor, double lambda_hat) {
     events_.push_back(
         {t, "fault_estimate",
          "rotor " + std::to_string(rotor + 1) + ": λ̂ = " + fmt(lambda_hat) + " at t = " + fmt(t) + " s"});
   };
   if (d.cleared >= 0) {  // an isolation moved to the partner: the first rotor is given back
-    tell_allocator(allocator_, d.cleared, d.cleared_lambda, true);
+    tell_allocator(allocator_, d.cleared, d.cleared_lambda, !air);
     estimate_event(d.cleared, d.cleared_lambda);
   }
   if (d.kind == estimation::FdiDecision::Kind::detected) {

@@ -126,6 +126,9 @@ class Simulation {
   std::vector<FlightEvent> events_;
   std::array<double, control::kAxes> last_ghat_{};
   TelemetryRow row_;
+  // The detector's model of the coaxial air, when the allocator is told the interference; before
+  // fdi_, which refers to it.
+  std::unique_ptr<estimation::RotorAirModel> fdi_air_;
   std::optional<estimation::FaultDetector> fdi_;  // fdi.enabled
   sim::FdiMetrics fdi_metrics_;
   std::optional<double> first_fault_t_;  // when a rotor first lost effectiveness

@@ -17,8 +17,8 @@ constexpr double kRatioMin = -1.0, kRatioMax = 0.9;  // J/J_true in [0.1, 2]
 }  // namespace
 
 FaultDetector::FaultDetector(const FdiConfig& config, const Mixer& mixer, const Eigen::Vector3d& inertia,
-                             double dt)
-    : config_(config), dt_(dt), k_dt_(config.bandwidth * dt) {
+                             double dt, const RotorAirModel* air)
+    : config_(config), dt_(dt), k_dt_(config.bandwidth * dt), air_(air) {
   if (!(dt > 0.0)) throw std::invalid_argument("FaultDetector: dt must be > 0");
   if (!(inertia.minCoeff() > 0.0)) throw std::invalid_argument("FaultDetector: inertias must be > 0");
   if (!(k_dt_ > 0.0 && k_dt_ < 1.0))
@@ -55,6 +55,29 @@ const RotorVector& FaultDetector::thrust_over_last_period() {
   return mean_thrust_;
 }
 
+Eigen::Vector3d FaultDetector::pair_acceleration(int p, double upper, double lower) const {
+  const int u = 2 * p, l = u + 1;
+  double fu = 1.0, fl = 1.0;
+  air_->pair_factors(upper, lower, fu, fl);
+  Eigen::Vector3d a = b_.col(u) * (upper * fu) + b_.col(l) * (lower * fl);
+  a[2] = b_(2, u) * upper + b_(2, l) * lower;  // the motors' torque: the free-air thrusts'
+  return a;
+}
+
+Eigen::Vector3d FaultDetector::through_air(const RotorVector& thrust, Signatures& signatures) const {
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();
+  for (int p = 0; p < kFdiRotors / 2; ++p) {
+    const int u = 2 * p, l = u + 1;
+    const double tu = lambda_[u] * thrust[u], tl = lambda_[l] * thrust[l];
+    torque += pair_acceleration(p, tu, tl);
+    // The secant of a whole loss at this command, the partner as it is: exact for a rotor lost
+    // whole however the partner's thrust bends with it, the chord for a partial loss.
+    signatures.col(u) = pair_acceleration(p, thrust[u], tl) - pair_acceleration(p, 0.0, tl);
+    signatures.col(l) = pair_acceleration(p, tu, thrust[l]) - pair_acceleration(p, tu, 0.0);
+  }
+  return torque;
+}
+
 FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector& commanded,
                                 const RotorVector& known_lambda) {
   if (!started_) {
@@ -68,7 +91,8 @@ FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector&
   const Eigen::Vector3d& w = prev_rates_;
   const Eigen::Vector3d c(coupling_[0] * w[1] * w[2], coupling_[1] * w[0] * w[2], coupling_[2] * w[0] * w[1]);
   const RotorVector& thrust = thrust_over_last_period();
-  const Eigen::Vector3d torque = b_ * lambda_.cwiseProduct(thrust);
+  const Eigen::Vector3d torque =
+      air_ ? through_air(thrust, air_signatures_) : Eigen::Vector3d(b_ * lambda_.cwiseProduct(thrust));
   // Momentum observer, forward Euler: r1 ← r1 + K (Δη̇ − (a_pred + r1) dt), and its second stage.
   const double gain = config_.bandwidth;
   r1_ += gain * (rates - prev_rates_ - (torque + c + r1_) * dt_);
@@ -76,7 +100,10 @@ FdiDecision FaultDetector::step(const Eigen::Vector3d& rates, const RotorVector&
   // The same two filters on what the rotors were predicted to do, all together and each alone.
   q1_ += k_dt_ * (torque - q1_);
   q2_ += k_dt_ * (q1_ - q2_);
-  s1_ += k_dt_ * (b_ * thrust.asDiagonal() - s1_);
+  if (air_)
+    s1_ += k_dt_ * (air_signatures_ - s1_);
+  else
+    s1_ += k_dt_ * (b_ * thrust.asDiagonal() - s1_);
   s2_ += k_dt_ * (s1_ - s2_);
   prev_rates_ = rates;
   prev_cmd_ = commanded;

@@ -77,6 +77,17 @@
 /// τ̂ = 0 predicts from the command itself, bit for bit as without the lag model.
 /// A fault the allocator is told of by other means (the run's config, a live command) enters
 /// a_pred from the step it is known, as it enters the plant, and leaves no residual.
+/// The air between the rotors: with a RotorAirModel (the flight controller's model of its
+/// airframe's coaxial interference, given when the allocator is told it) the roll and pitch rows
+/// of a_pred take each rotor's thrust as the air leaves it of its free-air thrust λ̂_j F̄_j, pair
+/// by pair, and the yaw row the free-air thrust (the interference changes a rotor's thrust, not
+/// the torque its motor turns it with: sim/coaxial_pair.hpp). λ̂ is then the rotors' own
+/// effectiveness, without the air's factors. A rotor lost whole frees its partner from its wake,
+/// and the partner gives more thrust: so the signature of rotor k is what its pair gives with k
+/// at its command less what the pair gives with k stopped (the partner as it is), the secant of
+/// a whole loss, not b_k F̄_k alone: exact for a rotor lost whole, the chord for a partial loss
+/// (whose estimate then errs towards the larger loss, the partner's gain being steepest as the
+/// rotor nears 0: on sensor_fusion, λ 0.25 is estimated 0.0-0.17). Without the model, bit for bit as before.
 
 #include <Eigen/Core>
 
@@ -100,12 +111,24 @@ struct FdiDecision {
   double cleared_lambda = 1.0;
 };
 
+/// What the air leaves of each rotor's free-air thrust, pair by pair: rotors 2p (upper) and
+/// 2p + 1 (lower) of arm p. Implemented where the airframe's model lives (the engine), so this
+/// layer knows no aerodynamics.
+class RotorAirModel {
+ public:
+  virtual ~RotorAirModel() = default;
+  /// The thrust factors T/F of a pair's upper and lower rotor at their free-air thrusts [N].
+  virtual void pair_factors(double upper, double lower, double& upper_factor, double& lower_factor) const = 0;
+};
+
 class FaultDetector {
  public:
   /// `inertia` the prior (Ix, Iy, Iz), `dt` the control period. Throws std::invalid_argument on a
   /// non-positive inertia or dt, or a bandwidth with bandwidth · dt ≥ 1 (the discrete filters
   /// would ring).
-  FaultDetector(const FdiConfig& config, const Mixer& mixer, const Eigen::Vector3d& inertia, double dt);
+  /// `air`, when not null, must outlive the detector.
+  FaultDetector(const FdiConfig& config, const Mixer& mixer, const Eigen::Vector3d& inertia, double dt,
+                const RotorAirModel* air = nullptr);
 
   /// One control step: `rates` the Euler angle rates measured now, `commanded` the thrusts the
   /// allocator just output for the coming period, `known_lambda` the effectiveness it used for
@@ -134,6 +157,10 @@ class FaultDetector {
   /// The thrusts the rotors are predicted to have given over the last period: the command, or
   /// with a motor_tau_prior the command through that lag (advances the lag's state).
   const RotorVector& thrust_over_last_period();
+  /// The angular acceleration pair p gives at the free-air thrusts (upper, lower), through the air.
+  Eigen::Vector3d pair_acceleration(int p, double upper, double lower) const;
+  /// a_pred's torque term and each rotor's signature through the air (air_ set).
+  Eigen::Vector3d through_air(const RotorVector& thrust, Signatures& signatures) const;
 
   FdiConfig config_;
   double dt_, k_dt_;
@@ -161,6 +188,8 @@ class FaultDetector {
   double lag_mean_ = 1.0;       // τ/dt (1 − e^(−dt/τ)): the share of the gap left on average
   RotorVector rotor_ = RotorVector::Zero();  // the predicted rotor thrusts (from rest)
   RotorVector mean_thrust_ = RotorVector::Zero();
+  const RotorAirModel* air_ = nullptr;
+  Signatures air_signatures_ = Signatures::Zero();
 };
 
 }  // namespace octosim::estimation

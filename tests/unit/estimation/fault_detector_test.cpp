@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -33,9 +34,10 @@ Mixer mixer() {
 /// stepped by forward Euler, a disturbance d(t) [rad/s²] and an optional gyro noise; the detector's
 /// decisions are passed to the "allocator" (its known λ̂), as the engine does.
 struct Flight {
-  explicit Flight(FdiConfig c = {}) : config(c) {}
+  explicit Flight(FdiConfig c = {}, const RotorAirModel* air_model = nullptr) : config(c), air(air_model) {}
   FdiConfig config;
-  FaultDetector fdi{config, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt};
+  const RotorAirModel* air;  // the plant's and the detector's, when not null
+  FaultDetector fdi{config, mixer(), Eigen::Vector3d(kIx, kIy, kIz), kDt, air};
   Mixer a = mixer();
   RotorVector lambda = RotorVector::Ones();  // the true effectiveness
   RotorVector known = RotorVector::Ones();   // what the allocator believes
@@ -74,7 +76,17 @@ struct Flight {
       // (47): the true plant's accelerations over the coming period, from the applied thrusts.
       const double ix = kIx * inertia_scale, iy = kIy * inertia_scale, iz = kIz * inertia_scale;
       const auto acc = [&](const RotorVector& applied) {
-        const Eigen::Vector4d u = a * lambda.cwiseProduct(applied);
+        RotorVector free_air = lambda.cwiseProduct(applied), thrust_in_air = free_air;
+        if (air) {
+          for (int j = 0; j < kFdiRotors; j += 2) {
+            double fu = 1.0, fl = 1.0;
+            air->pair_factors(free_air[j], free_air[j + 1], fu, fl);
+            thrust_in_air[j] *= fu;
+            thrust_in_air[j + 1] *= fl;
+          }
+        }
+        Eigen::Vector4d u = a * thrust_in_air;
+        u[3] = a.row(3).dot(free_air);  // the motors' torque follows the free-air thrust
         return Eigen::Vector3d((iy - iz) / ix * rates[1] * rates[2] + u[1] / ix + d[0],
                                (iz - ix) / iy * rates[0] * rates[2] + u[2] / iy + d[1],
                                (ix - iy) / iz * rates[0] * rates[1] + u[3] / iz + d[2]);
@@ -233,6 +245,71 @@ TEST(FaultDetectorTest, ALostRotorBehindAMotorLagIsIsolatedForEachRotor) {
     EXPECT_EQ(f.refinements, 1) << what;
     EXPECT_NEAR(f.known[rotor], 0.0, 0.05) << what;
   }
+}
+
+/// A made-up coaxial air, not sim's closure (this layer does not see it), with its shape: the
+/// lower rotor loses up to 26 % in the upper's wake, whose speed goes as the square root of the
+/// upper's thrust, so most of it at the first part of the upper's thrust; the upper loses up to
+/// 10 % to the lower's suction, the same way.
+struct ToyCoaxialAir final : RotorAirModel {
+  void pair_factors(double upper, double lower, double& upper_factor, double& lower_factor) const override {
+    const auto share = [](double a, double b) {
+      return b > 0.0 ? std::sqrt(std::clamp(a / b, 0.0, 1.0)) : 1.0;
+    };
+    lower_factor = 1.0 - 0.26 * share(upper, lower);
+    upper_factor = 1.0 - 0.10 * share(lower, upper);
+  }
+};
+
+TEST(FaultDetectorTest, UnderTheCoaxialAirALostRotorIsIsolatedOnceWithTheAirsModel) {
+  const ToyCoaxialAir air;
+  for (double lambda : {0.0, 0.5}) {
+    for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
+      Flight f({}, &air);
+      f.noise = kGyroNoise;
+      f.fly(1.5, [&](double t, Eigen::Vector3d&) {
+        if (t >= 1.0) f.lambda[rotor] = lambda;
+      });
+      const std::string what = "rotor " + std::to_string(rotor + 1) + ", λ = " + std::to_string(lambda);
+      EXPECT_EQ(f.detections, 1) << what;
+      EXPECT_EQ(f.first_rotor, rotor) << what;
+      EXPECT_GT(f.first_t, 1.0) << what;
+      EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+      // 0.1 for a whole loss: with the wake's square root, an upper rotor left at λ 0.1 gives
+      // about the roll and pitch its partner loses to that rotor's wake (0.09 against 0.08 of a
+      // hover thrust), so the pair's wrench hardly tells 0.1 from 0 (engine/fault_detection_air_test
+      // holds sim's own closure to 0.05).
+      EXPECT_NEAR(f.known[rotor], lambda, lambda == 0.0 ? 0.1 : 0.05) << what;
+      for (int j = 0; j < kFdiRotors; ++j) {
+        if (j != rotor) {
+          EXPECT_EQ(f.known[j], 1.0) << what;
+        }
+      }
+      // The prediction through the air now holds the loss and the partner's gain: nothing left.
+      EXPECT_LT(f.fdi.residual().norm(), 0.3) << what;
+    }
+  }
+}
+
+TEST(FaultDetectorTest, UnderTheCoaxialAirWithoutItsModelAWholeLossIsMisjudged) {
+  // The same plant, the detector predicting each rotor alone (the prior's factors folded into
+  // `known`, as the allocator's belief gives them at equal commands): a rotor lost whole frees
+  // its partner from the wake, which the detector takes for a smaller loss, or for another.
+  const ToyCoaxialAir air;
+  double fu = 1.0, fl = 1.0;
+  air.pair_factors(kHover, kHover, fu, fl);
+  int misjudged = 0;
+  for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
+    Flight blind;      // its detector built without the air's model
+    blind.air = &air;  // its plant with the air
+    blind.noise = kGyroNoise;
+    for (int j = 0; j < kFdiRotors; ++j) blind.known[j] = j % 2 == 0 ? fu : fl;
+    blind.fly(1.5, [&](double t, Eigen::Vector3d&) {
+      if (t >= 1.0) blind.lambda[rotor] = 0.0;
+    });
+    if (blind.detections != 1 || blind.first_rotor != rotor || blind.known[rotor] > 0.05) ++misjudged;
+  }
+  EXPECT_GT(misjudged, 0);
 }
 
 TEST(FaultDetectorTest, ImpossibleParametersThrow) {
