@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace octosim::estimation {
 namespace {
@@ -118,26 +119,42 @@ TEST(FaultDetectorTest, AHealthyVehicleNeverDetectsEvenWithGyroNoise) {
   EXPECT_LT(f.fdi.residual().norm(), 0.5);
 }
 
+/// A flight with the gyro's noise whose rotor `rotor` falls to `lambda` at 1 s, flown to 1.5 s.
+Flight lose_rotor_at_one_second(int rotor, double lambda, const RotorAirModel* air = nullptr) {
+  Flight f({}, air);
+  f.noise = kGyroNoise;
+  f.fly(1.5, [&](double t, Eigen::Vector3d&) {
+    if (t >= 1.0) f.lambda[rotor] = lambda;
+  });
+  return f;
+}
+
+/// One detection, of `rotor`, within a quarter second of its loss at 1 s.
+void expect_isolated_once(const Flight& f, int rotor, const std::string& what) {
+  EXPECT_EQ(f.detections, 1) << what;
+  EXPECT_EQ(f.first_rotor, rotor) << what;
+  EXPECT_GT(f.first_t, 1.0) << what;
+  EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+}
+
+/// Every rotor but `rotor` still believed whole.
+void expect_others_whole(const Flight& f, int rotor, const std::string& what) {
+  for (int j = 0; j < kFdiRotors; ++j) {
+    if (j != rotor) {
+      EXPECT_EQ(f.known[j], 1.0) << what;
+    }
+  }
+}
+
 TEST(FaultDetectorTest, ALostRotorIsIsolatedAndItsLossEstimatedForEachRotor) {
   for (double lambda : {0.0, 0.5}) {
     for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
-      Flight f;
-      f.noise = kGyroNoise;
-      f.fly(1.5, [&](double t, Eigen::Vector3d&) {
-        if (t >= 1.0) f.lambda[rotor] = lambda;
-      });
+      const Flight f = lose_rotor_at_one_second(rotor, lambda);
       const std::string what = "rotor " + std::to_string(rotor + 1) + ", λ = " + std::to_string(lambda);
-      EXPECT_EQ(f.detections, 1) << what;
-      EXPECT_EQ(f.first_rotor, rotor) << what;
-      EXPECT_GT(f.first_t, 1.0) << what;
-      EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+      expect_isolated_once(f, rotor, what);
       EXPECT_EQ(f.refinements, 1) << what;
       EXPECT_NEAR(f.known[rotor], lambda, 0.05) << what;
-      for (int j = 0; j < kFdiRotors; ++j) {
-        if (j != rotor) {
-          EXPECT_EQ(f.known[j], 1.0) << what;
-        }
-      }
+      expect_others_whole(f, rotor, what);
     }
   }
 }
@@ -238,10 +255,7 @@ TEST(FaultDetectorTest, ALostRotorBehindAMotorLagIsIsolatedForEachRotor) {
       if (t >= 1.0) f.lambda[rotor] = 0.0;
     });
     const std::string what = "rotor " + std::to_string(rotor + 1);
-    EXPECT_EQ(f.detections, 1) << what;
-    EXPECT_EQ(f.first_rotor, rotor) << what;
-    EXPECT_GT(f.first_t, 1.0) << what;
-    EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+    expect_isolated_once(f, rotor, what);
     EXPECT_EQ(f.refinements, 1) << what;
     EXPECT_NEAR(f.known[rotor], 0.0, 0.05) << what;
   }
@@ -265,26 +279,15 @@ TEST(FaultDetectorTest, UnderTheCoaxialAirALostRotorIsIsolatedOnceWithTheAirsMod
   const ToyCoaxialAir air;
   for (double lambda : {0.0, 0.5}) {
     for (int rotor = 0; rotor < kFdiRotors; ++rotor) {
-      Flight f({}, &air);
-      f.noise = kGyroNoise;
-      f.fly(1.5, [&](double t, Eigen::Vector3d&) {
-        if (t >= 1.0) f.lambda[rotor] = lambda;
-      });
+      const Flight f = lose_rotor_at_one_second(rotor, lambda, &air);
       const std::string what = "rotor " + std::to_string(rotor + 1) + ", λ = " + std::to_string(lambda);
-      EXPECT_EQ(f.detections, 1) << what;
-      EXPECT_EQ(f.first_rotor, rotor) << what;
-      EXPECT_GT(f.first_t, 1.0) << what;
-      EXPECT_LT(f.first_t, 1.0 + 0.25) << what;
+      expect_isolated_once(f, rotor, what);
       // 0.1 for a whole loss: with the wake's square root, an upper rotor left at λ 0.1 gives
       // about the roll and pitch its partner loses to that rotor's wake (0.09 against 0.08 of a
       // hover thrust), so the pair's wrench hardly tells 0.1 from 0 (engine/fault_detection_air_test
       // holds sim's own closure to 0.05).
       EXPECT_NEAR(f.known[rotor], lambda, lambda == 0.0 ? 0.1 : 0.05) << what;
-      for (int j = 0; j < kFdiRotors; ++j) {
-        if (j != rotor) {
-          EXPECT_EQ(f.known[j], 1.0) << what;
-        }
-      }
+      expect_others_whole(f, rotor, what);
       // The prediction through the air now holds the loss and the partner's gain: nothing left.
       EXPECT_LT(f.fdi.residual().norm(), 0.3) << what;
     }
