@@ -69,11 +69,15 @@ Eigen::Vector3d FaultDetector::through_air(const RotorVector& thrust, Signatures
   for (int p = 0; p < kFdiRotors / 2; ++p) {
     const int u = 2 * p, l = u + 1;
     const double tu = lambda_[u] * thrust[u], tl = lambda_[l] * thrust[l];
-    torque += pair_acceleration(p, tu, tl);
+    const Eigen::Vector3d both = pair_acceleration(p, tu, tl);
+    torque += both;
     // The secant of a whole loss at this command, the partner as it is: exact for a rotor lost
-    // whole however the partner's thrust bends with it, the chord for a partial loss.
-    signatures.col(u) = pair_acceleration(p, thrust[u], tl) - pair_acceleration(p, 0.0, tl);
-    signatures.col(l) = pair_acceleration(p, tu, thrust[l]) - pair_acceleration(p, tu, 0.0);
+    // whole however the partner's thrust bends with it, the chord for a partial loss. A rotor
+    // believed whole is at its command already (each evaluation is a Newton solve of the pair).
+    const Eigen::Vector3d u_whole = lambda_[u] == 1.0 ? both : pair_acceleration(p, thrust[u], tl);
+    const Eigen::Vector3d l_whole = lambda_[l] == 1.0 ? both : pair_acceleration(p, tu, thrust[l]);
+    signatures.col(u) = u_whole - pair_acceleration(p, 0.0, tl);
+    signatures.col(l) = l_whole - pair_acceleration(p, tu, 0.0);
   }
   return torque;
 }
