@@ -1,6 +1,7 @@
 #include "engine/navigation.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 namespace octosim::engine {
@@ -15,13 +16,27 @@ using estimation::kP;
 using estimation::kTheta;
 using estimation::kV;
 
+// The least noise the filter assumes of each sensor, whatever its datasheet says. A filter told
+// that a sensor is perfect (a student's "what if the GNSS had no noise?") takes its covariance to
+// zero and then below it in rounding, and flies into the ground on a non-positive P; PX4's EKF2
+// bounds its noise parameters from below for the same reason. Every floor is under the figures
+// of the suites' defaults, so flights on those are untouched.
+constexpr double kMinGyroNoise = 1e-5;      // [rad/s/√Hz]
+constexpr double kMinAccelNoise = 1e-4;     // [m/s²/√Hz]
+constexpr double kMinGyroBiasWalk = 1e-8;   // [rad/s/√s]
+constexpr double kMinAccelBiasWalk = 1e-6;  // [m/s²/√s]
+constexpr double kMinBaroDrift = 1e-5;      // [m/√s]
+constexpr double kMinPositionStd = 1e-4;    // [m]
+constexpr double kMinVelocityStd = 1e-4;    // [m/s]
+constexpr double kMinHeadingStd = 1e-4;     // [rad]
+
 estimation::EskfNoise filter_noise(const config::RunConfig& c, int max_delay) {
   estimation::EskfNoise n;
-  n.gyro_noise_density = c.sensors.imu.gyro_noise_density;
-  n.accel_noise_density = c.sensors.imu.accel_noise_density;
-  n.gyro_bias_walk = c.sensors.imu.gyro_bias_walk;
-  n.accel_bias_walk = c.sensors.imu.accel_bias_walk;
-  n.baro_drift = c.sensors.baro.drift;
+  n.gyro_noise_density = std::max(c.sensors.imu.gyro_noise_density, kMinGyroNoise);
+  n.accel_noise_density = std::max(c.sensors.imu.accel_noise_density, kMinAccelNoise);
+  n.gyro_bias_walk = std::max(c.sensors.imu.gyro_bias_walk, kMinGyroBiasWalk);
+  n.accel_bias_walk = std::max(c.sensors.imu.accel_bias_walk, kMinAccelBiasWalk);
+  n.baro_drift = std::max(c.sensors.baro.drift, kMinBaroDrift);
   n.g = c.plant.g;  // the local gravity, which a flight controller is given
   n.max_delay_steps = max_delay;
   return n;
@@ -40,6 +55,10 @@ Navigation::Navigation(const config::RunConfig& c)
     : dt_(c.dt_control), ideal_(c.sensors, c.dt_control, c.seed), sensors_(c.sensors), g_(c.plant.g) {
   if (c.estimator.type == estimation::EstimatorType::none) return;
   suite_.emplace(c.sensors, c.dt_control, c.plant.g, c.seed);
+  position_std_ = suite_->position_std().cwiseMax(kMinPositionStd);
+  velocity_std_ = std::max(suite_->velocity_std(), kMinVelocityStd);
+  baro_std_ = std::max(c.sensors.baro.noise_std, kMinPositionStd);
+  heading_std_ = std::max(c.sensors.mag.heading_std, kMinHeadingStd);
   kf_ = std::make_unique<ErrorStateKf>(filter_noise(c, suite_->position_latency_steps()));
   nees_every_ = std::max<long long>(1, std::llround(1.0 / c.dt_control));
   const estimation::OutputTaus& o = c.estimator.output;
@@ -54,7 +73,7 @@ void Navigation::initialize(const sim::SensorReadings& r) {
   x0.q = sim::SensorSuite::attitude(phi, theta, sensors_.mag.enabled ? r.heading : 0.0);
   x0.p = suite_->first_fix();
   estimation::Covariance p0 = estimation::Covariance::Zero();
-  const sim::Vec3 ps = suite_->position_std();
+  const sim::Vec3 ps = position_std_;
   for (int i = 0; i < 3; ++i) p0(kP + i, kP + i) = ps[i] * ps[i];
   for (int i = 0; i < 3; ++i) p0(kV + i, kV + i) = 1e-4;  // at rest: (1 cm/s)²
   const double sb2 = imu.accel_turn_on_bias * imu.accel_turn_on_bias;
@@ -63,7 +82,7 @@ void Navigation::initialize(const sim::SensorReadings& r) {
   p0(kTheta, kTheta) = p0(kTheta + 1, kTheta + 1) = (sb2 + sn2) / (g_ * g_);
   p0(kTheta, kBa + 1) = p0(kBa + 1, kTheta) = -sb2 / g_;
   p0(kTheta + 1, kBa) = p0(kBa, kTheta + 1) = sb2 / g_;
-  const double sh = sensors_.mag.heading_std;
+  const double sh = heading_std_;
   p0(kTheta + 2, kTheta + 2) = sh * sh;
   for (int i = 0; i < 3; ++i) {
     p0(kBg + i, kBg + i) = imu.gyro_turn_on_bias * imu.gyro_turn_on_bias;
@@ -87,12 +106,10 @@ void Navigation::measure(long long step, const sim::RigidState& truth, control::
   else
     kf_->predict(r.gyro, r.accel, dt_);
   if (output_) output_->before_corrections(kf_->state());
-  if (r.position_new)
-    kf_->update_position(r.position, suite_->position_std(), suite_->position_latency_steps());
-  if (r.velocity_new)
-    kf_->update_velocity(r.velocity, suite_->velocity_std(), suite_->position_latency_steps());
-  if (r.baro_new) kf_->update_baro(r.baro, sensors_.baro.noise_std);
-  if (r.mag_new) kf_->update_heading(r.heading, sensors_.mag.heading_std);
+  if (r.position_new) kf_->update_position(r.position, position_std_, suite_->position_latency_steps());
+  if (r.velocity_new) kf_->update_velocity(r.velocity, velocity_std_, suite_->position_latency_steps());
+  if (r.baro_new) kf_->update_baro(r.baro, baro_std_);
+  if (r.mag_new) kf_->update_heading(r.heading, heading_std_);
 
   const estimation::NavState& x = kf_->state();
   if (output_) output_->after_corrections(x);

@@ -55,6 +55,9 @@ class Navigation {
   std::optional<estimation::OutputPredictor> output_;  // when any of its τ is not 0
   sim::SensorConfig sensors_;
   double g_;
+  // The measurement noise the filter assumes (the suite's, bounded below).
+  sim::Vec3 position_std_ = sim::Vec3::Zero();
+  double velocity_std_ = 0.0, baro_std_ = 0.0, heading_std_ = 0.0;
   sim::RigidState last_out_ = sim::RigidState::Zero();
   double last_nees_ = 0.0;
   // Accumulators of the estimation metrics.

@@ -59,7 +59,8 @@ struct NavState {
 };
 
 /// The filter's model of its sensors (a real flight controller is configured with its sensors'
-/// datasheet figures; the engine fills this from the sensor config).
+/// datasheet figures; the engine fills this from the sensor config, bounded below so that a
+/// sensor said to be noise-free cannot make P singular).
 struct EskfNoise {
   double gyro_noise_density = 0.0;   // [rad/s/√Hz]
   double accel_noise_density = 0.0;  // [m/s²/√Hz]

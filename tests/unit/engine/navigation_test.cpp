@@ -55,6 +55,36 @@ TEST(NavigationTest, PaperOnRtkGnssHasAConsistentFilter) {
   EXPECT_LT(r.metrics.rmse[sim::kMx], 0.01);
 }
 
+// A filter told its sensors are perfect must not trust them into a singular covariance (it did:
+// tilt past 80° at 0.67 s on noise-free RTK). With every noise, bias and drift at 0 the estimate
+// is the truth, so the flight is the true state's to within rounding.
+TEST(NavigationTest, NoiseFreeSensorsFlyAsTheTrueState) {
+  config::RunConfig truth = *config::preset("paper");
+  truth.duration = 30.0;
+  const HeadlessResult ideal = run_headless(truth, nullptr);
+  ASSERT_EQ(ideal.outcome.status, RunStatus::completed) << ideal.outcome.reason;
+  for (const sim::SensorSuiteModel model :
+       {sim::SensorSuiteModel::imu_gnss, sim::SensorSuiteModel::imu_mocap}) {
+    config::RunConfig c = paper_with(model);
+    c.duration = truth.duration;
+    sim::ImuConfig& imu = c.sensors.imu;
+    imu.gyro_noise_density = imu.accel_noise_density = 0.0;
+    imu.gyro_bias_walk = imu.accel_bias_walk = 0.0;
+    imu.gyro_turn_on_bias = imu.accel_turn_on_bias = 0.0;
+    c.sensors.gnss.horizontal_std = c.sensors.gnss.vertical_std = c.sensors.gnss.velocity_std = 0.0;
+    c.sensors.mocap.position_std = 0.0;
+    c.sensors.baro.noise_std = c.sensors.baro.drift = 0.0;
+    c.sensors.mag.heading_std = 0.0;
+    const HeadlessResult r = run_headless(c, nullptr);
+    ASSERT_EQ(r.outcome.status, RunStatus::completed) << r.outcome.reason;
+    ASSERT_TRUE(r.metrics.estimation);
+    EXPECT_LT(r.metrics.estimation->position_rmse_3d, 1e-6);
+    EXPECT_LT(r.metrics.estimation->attitude_rmse, 1e-6);
+    for (const int axis : {sim::kMx, sim::kMy, sim::kMz})
+      EXPECT_NEAR(r.metrics.rmse[axis], ideal.metrics.rmse[axis], 0.01 * ideal.metrics.rmse[axis]);
+  }
+}
+
 TEST(NavigationTest, RowsCarryTheNavigationColumns) {
   struct Count final : TelemetrySink {
     int size = 0;
