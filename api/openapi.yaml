@@ -3281,7 +3281,7 @@
                 "default": 0.0,
                 "description": "initial value [SI]",
                 "maximum": 1000.0,
-                "minimum": -1000.0,
+                "minimum": 0.0,
                 "type": "number"
               }
             },
@@ -3295,7 +3295,7 @@
           },
           "pace": {
             "default": 0.0,
-            "description": "0: as fast as possible [× real time]",
+            "description": "a served run's speed (0: as fast as possible); the CLI and sweeps always fly as fast as possible [× real time]",
             "maximum": 1000.0,
             "minimum": 0.0,
             "type": "number"
@@ -3935,8 +3935,8 @@
                   "rate": {
                     "default": 50.0,
                     "description": "1/rate a multiple of dt_control [Hz]",
-                    "exclusiveMinimum": 0.0,
                     "maximum": 1000.0,
+                    "minimum": 0.01,
                     "type": "number"
                   }
                 },
@@ -4064,8 +4064,8 @@
                   "rate": {
                     "default": 10.0,
                     "description": "fix rate; 1/rate a multiple of dt_control [Hz]",
-                    "exclusiveMinimum": 0.0,
                     "maximum": 1000.0,
+                    "minimum": 0.01,
                     "type": "number"
                   },
                   "velocity_std": {
@@ -4182,8 +4182,8 @@
                   "rate": {
                     "default": 50.0,
                     "description": "1/rate a multiple of dt_control [Hz]",
-                    "exclusiveMinimum": 0.0,
                     "maximum": 1000.0,
+                    "minimum": 0.01,
                     "type": "number"
                   }
                 },
@@ -4210,8 +4210,8 @@
                   "rate": {
                     "default": 100.0,
                     "description": "frame rate; 1/rate a multiple of dt_control [Hz]",
-                    "exclusiveMinimum": 0.0,
                     "maximum": 1000.0,
+                    "minimum": 0.01,
                     "type": "number"
                   }
                 },

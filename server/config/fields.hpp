@@ -363,7 +363,8 @@ void describe_sensor_suite(V& v, sim::SensorConfig& s) {
     w.number("accel_range", s.imu.accel_range, Range::positive(1e4), "m/s^2", "accelerometer saturation");
   });
   v.object("gnss", "GNSS position and velocity, for imu_gnss (u-blox ZED-F9P)", [&](V& w) {
-    w.number("rate", s.gnss.rate, Range::positive(1e3), "Hz", "fix rate; 1/rate a multiple of dt_control");
+    w.number("rate", s.gnss.rate, Range::closed(0.01, 1e3), "Hz",
+             "fix rate; 1/rate a multiple of dt_control");
     w.number("latency", s.gnss.latency, Range::closed(0, 1.0), "s", "age of a fix when it arrives");
     w.optional_number("horizontal_std", s.gnss.horizontal_std, noise, "m",
                       "σ of x and y; null: the grade's (RTK 0.0085, standard 1.27)");
@@ -372,19 +373,20 @@ void describe_sensor_suite(V& v, sim::SensorConfig& s) {
     w.optional_number("velocity_std", s.gnss.velocity_std, noise, "m/s", "σ per axis; null: 0.05");
   });
   v.object("mocap", "motion-capture position, for imu_mocap (OptiTrack / Vicon)", [&](V& w) {
-    w.number("rate", s.mocap.rate, Range::positive(1e3), "Hz", "frame rate; 1/rate a multiple of dt_control");
+    w.number("rate", s.mocap.rate, Range::closed(0.01, 1e3), "Hz",
+             "frame rate; 1/rate a multiple of dt_control");
     w.number("latency", s.mocap.latency, Range::closed(0, 1.0), "s", "age of a frame when it arrives");
     w.number("position_std", s.mocap.position_std, noise, "m", "σ per axis");
   });
   v.object("baro", "barometric height (Bosch BMP388)", [&](V& w) {
     w.boolean("enabled", s.baro.enabled, "fly with a barometer");
-    w.number("rate", s.baro.rate, Range::positive(1e3), "Hz", "1/rate a multiple of dt_control");
+    w.number("rate", s.baro.rate, Range::closed(0.01, 1e3), "Hz", "1/rate a multiple of dt_control");
     w.number("noise_std", s.baro.noise_std, noise, "m", "white noise");
     w.number("drift", s.baro.drift, noise, "m/sqrt(s)", "random walk of the offset");
   });
   v.object("mag", "magnetic heading (Bosch BMM150)", [&](V& w) {
     w.boolean("enabled", s.mag.enabled, "fly with a magnetometer (the ekf needs it)");
-    w.number("rate", s.mag.rate, Range::positive(1e3), "Hz", "1/rate a multiple of dt_control");
+    w.number("rate", s.mag.rate, Range::closed(0.01, 1e3), "Hz", "1/rate a multiple of dt_control");
     w.number("heading_std", s.mag.heading_std, noise, "rad", "σ of the heading");
   });
 }
@@ -425,7 +427,11 @@ void describe_run(V& v, RunConfig& c) {
            "control period, a multiple of dt_plant");
   v.integer("seed", c.seed, 0, 9007199254740991.0, "seed of every random element");
   v.object("initial_state", "where the vehicle starts (on the ground at rest by default)", [&](V& w) {
-    describe_state_map(w, c.initial_state.v, Range::symmetric(kMaxPosition), "initial value");
+    // z is height above the ground plane z = 0: a start below it is not a place to be.
+    for (int i = 0; i < sim::kRigidBodyStates; ++i)
+      w.number(sim::kStateNames[i], c.initial_state.v[i],
+               i == sim::kZ ? Range::closed(0, kMaxPosition) : Range::symmetric(kMaxPosition), "SI",
+               "initial value");
   });
   v.object("controller", "the controller and its gains", [&](V& w) { describe_controller(w, c.controller); });
   v.object("plant", "the true plant (§3, Table 2)", [&](V& w) { describe_plant(w, c.plant); });
@@ -492,7 +498,9 @@ void describe_run(V& v, RunConfig& c) {
            [&](V& w) { describe_power(w, c.power); });
   v.object("battery", "a battery pack of series cells supplying that power; off: an endless supply",
            [&](V& w) { describe_battery(w, c.battery); });
-  v.number("pace", c.pace, Range::closed(0, 1000), "× real time", "0: as fast as possible");
+  v.number(
+      "pace", c.pace, Range::closed(0, 1000), "× real time",
+      "a served run's speed (0: as fast as possible); the CLI and sweeps always fly as fast as possible");
   v.integer("record_every", c.record_every, 1, 1e6, "keep one telemetry row every N control steps");
   v.number("stream_hz", c.stream_hz, Range{0.0, 240.0, true, false}, "Hz", "WebSocket frame rate");
 }

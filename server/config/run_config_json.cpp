@@ -8,6 +8,7 @@
 #include "config/fields.hpp"
 #include "config/presets.hpp"
 #include "config/validate_power.hpp"
+#include "control/adaptive_controller.hpp"
 
 namespace octosim::config {
 
@@ -406,7 +407,8 @@ void validate_stack(const RunConfig& c, std::vector<FieldError>& errors) {
   for (const auto& [key, hz] :
        {std::pair{"gyro_cutoff", f.gyro_cutoff}, std::pair{"gyro_notch_freq", f.gyro_notch_freq},
         std::pair{"dterm_cutoff", f.dterm_cutoff}, std::pair{"yaw_cutoff", f.yaw_cutoff},
-        std::pair{"velocity_cutoff", f.velocity_cutoff}})
+        std::pair{"velocity_cutoff", f.velocity_cutoff},
+        std::pair{"disturbance_cutoff", f.disturbance_cutoff}})
     if (!(hz < nyquist))
       errors.push_back({std::string("/controller/stack/") + key,
                         "must be below the control rate's Nyquist frequency (" + shortest(nyquist) +
@@ -430,6 +432,13 @@ std::vector<FieldError> validate(const RunConfig& c) {
     errors.push_back({"/duration", "duration / dt_plant must be <= " + shortest(kMaxPlantSteps) +
                                        " plant steps, got " + shortest(c.duration / c.dt_plant) + " (" +
                                        shortest(c.duration) + " s / " + shortest(c.dt_plant) + " s)"});
+  // RK4 on the lag's ẋ = (u − x)/τ is stable only for dt_plant < 2.79 τ; one plant step is
+  // also the shortest lag the step can resolve.
+  if (c.plant.motor_tau > 0.0 && c.plant.motor_tau < c.dt_plant)
+    errors.push_back({"/plant/motor_tau", "must be 0 (no lag) or at least dt_plant (" + shortest(c.dt_plant) +
+                                              " s): a shorter lag is not resolved by the plant's step "
+                                              "(lower dt_plant to model it), got " +
+                                              shortest(c.plant.motor_tau) + " s"});
   for (std::size_t i = 0; i < control::kAxes; ++i) {
     const auto& a = c.controller.adaptive.axes[i];
     const std::string p = std::string("/controller/") + control::kAxisNames[i];
@@ -440,6 +449,25 @@ std::vector<FieldError> validate(const RunConfig& c) {
     if (a.theta_g_init && (*a.theta_g_init < a.theta_g_bounds[0] || *a.theta_g_init > a.theta_g_bounds[1]))
       errors.push_back(
           {p + "/theta_g_init", "must lie within theta_g_bounds, got " + shortest(*a.theta_g_init)});
+    // θ_g starts from the prior unless told otherwise: a prior whose hover gain lies outside
+    // the bounds would start the projection outside its own set.
+    const bool adaptive = c.controller.type == control::ControllerType::it2_adaptive ||
+                          c.controller.type == control::ControllerType::t1_adaptive;
+    const double g0 = control::prior_theta_g(static_cast<control::Axis>(i), c.controller.prior);
+    if (adaptive && !c.controller.adaptive.cold_start && !a.theta_g_init &&
+        a.theta_g_bounds[0] < a.theta_g_bounds[1] && (g0 < a.theta_g_bounds[0] || g0 > a.theta_g_bounds[1])) {
+      static constexpr std::array<const char*, control::kAxes> kPriorField{"", "", "mass", "Ix", "Iy", "Iz"};
+      static constexpr std::array<const char*, control::kAxes> kImplied{"g",    "g",    "1/mass",
+                                                                        "1/Ix", "1/Iy", "1/Iz"};
+      const std::string axis = std::string("controller.") + control::kAxisNames[i];
+      const std::string field =
+          kPriorField[i][0] ? std::string("/controller/prior/") + kPriorField[i] : p + "/theta_g_bounds";
+      errors.push_back({field, std::string("the prior's ") + kImplied[i] + " = " + shortest(g0) +
+                                   " is θ_g's initial value and must lie within " + axis +
+                                   ".theta_g_bounds [" + shortest(a.theta_g_bounds[0]) + ", " +
+                                   shortest(a.theta_g_bounds[1]) + "]: change it, widen the bounds or set " +
+                                   axis + ".theta_g_init"});
+    }
     if (std::abs(a.theta_f_init) > a.theta_f_bound)
       errors.push_back({p + "/theta_f_init", "must satisfy |theta_f_init| <= theta_f_bound (" +
                                                  shortest(a.theta_f_bound) + "), got " +

@@ -7,10 +7,7 @@
 
 namespace octosim::control {
 
-namespace {
-
-/// θ_g's initial value from the prior: the g of (47) at hover.
-double prior_gain(Axis a, const Prior& p) {
+double prior_theta_g(Axis a, const Prior& p) {
   switch (a) {
     case Axis::x:
     case Axis::y:
@@ -27,8 +24,6 @@ double prior_gain(Axis a, const Prior& p) {
   return 1.0;
 }
 
-}  // namespace
-
 std::unique_ptr<AdaptiveSubsystem> make_adaptive_subsystem(const ControllerConfig& config, Axis a,
                                                            double dt_control) {
   if (config.type != ControllerType::it2_adaptive && config.type != ControllerType::t1_adaptive) {
@@ -39,7 +34,7 @@ std::unique_ptr<AdaptiveSubsystem> make_adaptive_subsystem(const ControllerConfi
   const AdaptiveAxisConfig& axis = ac.axes[idx(a)];
   const double theta_f = ac.cold_start ? 0.0 : axis.theta_f_init;
   const double theta_g =
-      ac.cold_start ? axis.theta_g_bounds[0] : axis.theta_g_init.value_or(prior_gain(a, config.prior));
+      ac.cold_start ? axis.theta_g_bounds[0] : axis.theta_g_init.value_or(prior_theta_g(a, config.prior));
   return std::make_unique<AdaptiveSubsystem>(axis, footprint, ac.type_reduction, theta_f, theta_g,
                                              dt_control);
 }

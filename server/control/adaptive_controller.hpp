@@ -10,6 +10,10 @@
 
 namespace octosim::control {
 
+/// θ_g's initial value on axis a from the prior, the g of (47) at hover: g for x, y (u3/m at
+/// hover), 1/m for z, 1/Ix, 1/Iy, 1/Iz for φ, θ, ψ.
+double prior_theta_g(Axis a, const Prior& p);
+
 /// Builds the adaptive cascade config.type names (it2_adaptive: the footprint of
 /// config.adaptive.fou; t1_adaptive: type-1 Gaussians, lower = upper). Initial consequents:
 /// θ_F = theta_f_init and θ_g = theta_g_init, or when theta_g_init is empty the prior's value:

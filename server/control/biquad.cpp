@@ -52,7 +52,9 @@ Biquad Biquad::notch(double centre_hz, double bandwidth_hz, double sample_hz) {
 }
 
 void Biquad::reset(double x) {
-  const double y = x * (b0_ + b1_ + b2_) / (1.0 + a1_ + a2_);
+  // Both kinds pass DC with gain 1. (b0 + b1 + b2) / (1 + a1 + a2) says so too, but as 4k²/4k²
+  // out of terms near 2 and 1: for a cutoff far below the sample rate it cancels to 0/0.
+  const double y = x;
   z2_ = b2_ * x - a2_ * y;
   z1_ = b1_ * x - a1_ * y + z2_;
 }

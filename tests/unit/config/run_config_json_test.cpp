@@ -231,5 +231,44 @@ TEST(RunConfigJsonTest, DrydenErrorsNameThePointer) {
             "/disturbances/wind_scale: must be in [0, 100], got -1");
 }
 
+// Values inside their fields' ranges that the flight still cannot use: each refused here with
+// its field named, where before they failed inside the engine (exit 1, a REST run "failed"
+// after 201) or flew into a wrong answer.
+TEST(RunConfigJsonTest, ValuesTheFlightCannotUseAreRefusedAtTheEdge) {
+  EXPECT_EQ(
+      only_error(json{{"controller", {{"prior", {{"mass", 0.4}}}}}}),
+      "/controller/prior/mass: the prior's 1/mass = 2.5 is θ_g's initial value and must lie within "
+      "controller.z.theta_g_bounds [0.2, 2]: change it, widen the bounds or set controller.z.theta_g_init");
+  EXPECT_EQ(only_error(json{{"controller", {{"prior", {{"Ix", 0.001}}}}}}),
+            "/controller/prior/Ix: the prior's 1/Ix = 1000 is θ_g's initial value and must lie within "
+            "controller.phi.theta_g_bounds [5, 100]: change it, widen the bounds or set "
+            "controller.phi.theta_g_init");
+  EXPECT_EQ(
+      only_error(json{{"controller", {{"x", {{"theta_g_bounds", {20, 30}}}}}}}),
+      "/controller/x/theta_g_bounds: the prior's g = 9.81 is θ_g's initial value and must lie within "
+      "controller.x.theta_g_bounds [20, 30]: change it, widen the bounds or set controller.x.theta_g_init");
+  // The prior only sets θ_g's start when nothing else does, and only the adaptive laws have one.
+  EXPECT_TRUE(
+      parse_run_config(json{{"controller", {{"prior", {{"mass", 0.4}}}, {"z", {{"theta_g_init", 1.0}}}}}})
+          .ok());
+  EXPECT_TRUE(
+      parse_run_config(json{{"controller", {{"prior", {{"mass", 0.4}}}, {"cold_start", true}}}}).ok());
+  EXPECT_TRUE(parse_run_config(json{{"controller", {{"prior", {{"mass", 0.4}}}, {"type", "pid"}}}}).ok());
+
+  EXPECT_EQ(only_error(json{{"plant", {{"motor_tau", 1e-4}}}}),
+            "/plant/motor_tau: must be 0 (no lag) or at least dt_plant (0.001 s): a shorter lag is not "
+            "resolved by the plant's step (lower dt_plant to model it), got 0.0001 s");
+  EXPECT_TRUE(parse_run_config(json{{"plant", {{"motor_tau", 1e-4}}}, {"dt_plant", 1e-4}}).ok());
+  EXPECT_EQ(
+      only_error(json{{"controller", {{"stack", {{"enabled", true}, {"disturbance_cutoff", 500}}}}}}),
+      "/controller/stack/disturbance_cutoff: must be below the control rate's Nyquist frequency (500 Hz, "
+      "dt_control 0.001 s), got 500 Hz");
+  EXPECT_EQ(only_error(json{{"sensors", {{"mocap", {{"rate", 1e-9}}}}}}),
+            "/sensors/mocap/rate: must be in [0.01, 1000] Hz, got 1e-9 Hz");
+  EXPECT_EQ(only_error(json{{"initial_state", {{"z", -1}}}}),
+            "/initial_state/z: must be in [0, 1000] SI, got -1 SI");
+  EXPECT_TRUE(parse_run_config(json{{"initial_state", {{"x", -1}}}}).ok());
+}
+
 }  // namespace
 }  // namespace octosim::config

@@ -98,6 +98,21 @@ TEST(BiquadTest, ResetStartsAtSteadyState) {
   }
 }
 
+// A cutoff far below the sample rate: the DC gain computed from the coefficients is 0/0 there
+// (it once made the first output NaN), the filter itself is only very slow.
+TEST(BiquadTest, ResetHoldsSteadyStateForACutoffFarBelowTheRate) {
+  for (const double fc : {1e-9, 1e-6, 1e-3}) {
+    Biquad f = Biquad::lowpass(fc, kFs);
+    f.reset(2.0);
+    for (int k = 0; k < 1000; ++k) ASSERT_NEAR(f.apply(2.0), 2.0, 1e-9) << fc << " Hz, step " << k;
+    // And a step from there barely moves it in a second.
+    double y = 0.0;
+    for (int k = 0; k < 1000; ++k) y = f.apply(3.0);
+    EXPECT_TRUE(std::isfinite(y));
+    EXPECT_LT(y - 2.0, 0.01) << fc << " Hz";
+  }
+}
+
 TEST(BiquadTest, DefaultIsPassThrough) {
   Biquad f;
   for (double x : {0.0, 1.0, -3.5, 1e-300, 7.25e10}) EXPECT_EQ(f.apply(x), x);
