@@ -17,6 +17,9 @@ Battery::Battery(const BatteryConfig& c)
       full_voltage_(c.cells * cell_open_circuit_voltage(1.0)) {}
 
 double Battery::open_circuit_voltage() const {
+  // A pack whose charge is spent gives nothing: past the curve's knee its voltage collapses and
+  // the ESCs cut out. Without this an empty pack would go on delivering power from no charge.
+  if (soc_ <= 0.0) return 0.0;
   return config_.cells * cell_open_circuit_voltage(soc_);
 }
 
@@ -40,8 +43,15 @@ BatteryDraw Battery::draw(double power) const {
 }
 
 void Battery::discharge(const BatteryDraw& d, double dt) {
-  soc_ = std::max(0.0, soc_ - d.current * dt / (3600.0 * config_.capacity));
-  energy_ += d.voltage * d.current * dt;
+  // The last step of a pack draws only the charge that is left [C], not a whole step's.
+  const double left = soc_ * 3600.0 * config_.capacity;
+  if (d.current * dt <= left) {
+    soc_ = std::max(0.0, soc_ - d.current * dt / (3600.0 * config_.capacity));
+    energy_ += d.voltage * d.current * dt;
+  } else {
+    soc_ = 0.0;
+    energy_ += d.voltage * left;
+  }
 }
 
 double Battery::thrust_scale(double voltage) const {

@@ -10,6 +10,7 @@
 ///   I = (OCV − √(OCV² − 4 R P)) / (2R),
 /// the smaller root (the other is the far side of the pack's maximum power OCV² / 4R, which a
 /// larger load is clamped to). The charge falls by I dt: ds/dt = −I / (3600 C).
+/// At s = 0 the charge is spent and the pack gives no voltage, so no power and no thrust.
 ///
 /// The rotors' thrust limit follows the voltage: a rotor's top speed is proportional to the
 /// voltage its ESC can apply (the motor's speed constant K_v, losses neglected) and its thrust to

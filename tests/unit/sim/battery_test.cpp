@@ -43,6 +43,26 @@ TEST(BatteryTest, LoadSolvesTheCircuit) {
   EXPECT_DOUBLE_EQ(b.thrust_scale(2 * ocv), 1.0);
 }
 
+// The charge is all there is: the step that empties the pack draws only what is left, and an
+// empty pack gives no voltage, so no power (it once went on delivering from nothing).
+TEST(BatteryTest, AnEmptyPackGivesNothing) {
+  Battery b(BatteryConfig{true, 4, 1e-6, 0.005, 1.0, true});  // 3.6e-3 C
+  const BatteryDraw d = b.draw(200.0);
+  ASSERT_GT(d.current * 1.0, 3.6e-3);  // a whole 1 s step would draw far more than it holds
+  b.discharge(d, 1.0);
+  EXPECT_EQ(b.soc(), 0.0);
+  EXPECT_NEAR(b.energy_delivered(), d.voltage * 3.6e-3, 1e-12);
+  EXPECT_EQ(b.open_circuit_voltage(), 0.0);
+  const BatteryDraw empty = b.draw(200.0);
+  EXPECT_EQ(empty.current, 0.0);
+  EXPECT_EQ(empty.voltage, 0.0);
+  EXPECT_TRUE(empty.limited);
+  EXPECT_EQ(b.thrust_scale(empty.voltage), 0.0);
+  const double before = b.energy_delivered();
+  b.discharge(empty, 1.0);
+  EXPECT_EQ(b.energy_delivered(), before);
+}
+
 // A constant-current discharge walks down the curve: after t seconds at I amperes the state of
 // charge is s0 − I t / (3600 C), the terminal voltage OCV(s) − I R, the energy ∫ V I dt.
 TEST(BatteryTest, ConstantCurrentDischargeFollowsTheCurve) {
@@ -58,7 +78,7 @@ TEST(BatteryTest, ConstantCurrentDischargeFollowsTheCurve) {
     b.discharge(d, dt);
     const double expected = std::max(0.0, 1.0 - current * k * dt / (3600 * 2.0));
     ASSERT_NEAR(b.soc(), expected, 1e-12) << "at t = " << k * dt << " s";
-    ASSERT_NEAR(b.open_circuit_voltage(), cell_open_circuit_voltage(expected), 1e-9);
+    ASSERT_NEAR(b.open_circuit_voltage(), expected > 0.0 ? cell_open_circuit_voltage(expected) : 0.0, 1e-9);
   }
   EXPECT_DOUBLE_EQ(b.soc(), 0.0);
   EXPECT_NEAR(b.energy_delivered(), energy, 1e-6);
