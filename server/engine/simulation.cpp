@@ -12,6 +12,7 @@
 #include "engine/flight_schedule.hpp"
 #include "engine/ground_contact.hpp"
 #include "sim/coaxial_pair.hpp"
+#include "sim/rotor_speed.hpp"
 
 namespace octosim::engine {
 
@@ -74,6 +75,11 @@ std::string fmt(double x) {
   return config::shortest(x);
 }
 
+std::string gust_detail(const sim::Gust& g) {
+  return "[" + fmt(g.accel[0]) + ", " + fmt(g.accel[1]) + ", " + fmt(g.accel[2]) + "] m/s^2 for " +
+         fmt(g.duration) + " s";
+}
+
 }  // namespace
 
 Simulation::Simulation(const config::RunConfig& config)
@@ -91,12 +97,15 @@ Simulation::Simulation(const config::RunConfig& config)
       substeps_(config.plant_steps_per_control()),
       total_steps_(config.control_steps()),
       esc_(config.plant.esc_rate_hz),
-      capacity_(judge_effectiveness(config, plant_), config.plant.thrust_max),
+      capacity_(judge_effectiveness(config, plant_), sim::rotor_thrust_limit(config.plant)),
       judge_(config.dt_control),
       power_(config) {
   sort_schedule(config_);
   state_ = initial_plant_state(config);
-  events_.reserve(config_.variations.size() + config_.faults.size() + 256);
+  scheduled_gusts_ = config_.disturbances.gusts;
+  std::stable_sort(scheduled_gusts_.begin(), scheduled_gusts_.end(),
+                   [](const sim::Gust& a, const sim::Gust& b) { return a.t < b.t; });
+  events_.reserve(config_.variations.size() + config_.faults.size() + scheduled_gusts_.size() + 256);
   if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior)
     allocator_.set_effectiveness_prior(air_thrust_factors(config));
   hover_ = power_.hover_endurance(config.plant.mass);
@@ -128,6 +137,9 @@ void Simulation::apply_scheduled(double t) {
                        "rotor " + std::to_string(f.rotor) + " effectiveness " + fmt(f.effectiveness) +
                            (f.known_to_allocator ? " (allocator informed)" : " (allocator not informed)")});
   }
+  // The config's gusts act through the disturbances already; the event says when each starts.
+  while (next_gust_ < scheduled_gusts_.size() && scheduled_gusts_[next_gust_].t <= t)
+    events_.push_back({t, "gust", gust_detail(scheduled_gusts_[next_gust_++]) + " (in the config)"});
 }
 
 const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) {
@@ -162,7 +174,8 @@ const RunOutcome& Simulation::advance(long long max_steps, TelemetrySink* sink) 
     last_ghat_ = out.g_hat;
     if (fdi_) detect_faults(t, alloc.thrust);
 
-    if (on_battery) capacity_.set_thrust_max(power_.thrust_limit());  // the judge knows the sag
+    if (on_battery)  // the judge knows the sag
+      capacity_.set_thrust_max(std::min(power_.thrust_limit(), sim::rotor_thrust_limit(params_)));
     judge(t, ref, alloc);
 
     // What the rotors see: the allocator's command, or the ESC's held one between its ticks; on
@@ -355,10 +368,9 @@ void Simulation::command_setpoint(const std::array<double, 4>& target, double bl
 }
 
 void Simulation::command_gust(const std::array<double, 3>& accel, double duration) {
-  disturbances_.add_gust({time(), duration, accel});
-  events_.push_back({time(), "gust",
-                     "[" + fmt(accel[0]) + ", " + fmt(accel[1]) + ", " + fmt(accel[2]) + "] m/s^2 for " +
-                         fmt(duration) + " s"});
+  const sim::Gust g{time(), duration, accel};
+  disturbances_.add_gust(g);
+  events_.push_back({time(), "gust", gust_detail(g)});
 }
 
 void Simulation::command_fault(int rotor, double effectiveness, bool known_to_allocator) {

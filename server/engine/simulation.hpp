@@ -121,7 +121,8 @@ class Simulation {
   long long step_ = 0;
   long long total_steps_;
   sim::Esc esc_;  // plant.esc_rate_hz: holds the command between its ticks
-  std::size_t next_variation_ = 0, next_fault_ = 0;
+  std::size_t next_variation_ = 0, next_fault_ = 0, next_gust_ = 0;
+  std::vector<sim::Gust> scheduled_gusts_;  // the config's, by start time: each an event when it starts
   RunOutcome outcome_;
   std::vector<FlightEvent> events_;
   std::array<double, control::kAxes> last_ghat_{};

@@ -11,6 +11,7 @@
 /// normals depend only on A and which rotors work, so they are computed once per fault and a
 /// check is 8 choose 3 = 56 dot products, cheap enough for every control step.
 
+#include <limits>
 #include <vector>
 
 #include "sim/coaxial_x_effectiveness.hpp"
@@ -32,7 +33,10 @@ struct Feasibility {
   double needed = 0.0;    ///< its thrust w[0] [N]
   /// Thrust margin along w [N]: (α* − 1) w[0], negative when infeasible (40 kg on eight 6 N
   /// rotors: 48 − 392.4 = −344.4 N).
-  double margin() const { return (capacity - 1.0) * needed; }
+  /// With nothing needed (w = 0, α* = ∞) the margin is unbounded, not ∞ × 0.
+  double margin() const {
+    return capacity == std::numeric_limits<double>::infinity() ? capacity : (capacity - 1.0) * needed;
+  }
   bool feasible() const { return capacity >= 1.0; }
 };
 

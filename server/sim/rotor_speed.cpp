@@ -10,6 +10,11 @@ double speed_for_thrust(double thrust, const PlantParams& p) {
   return std::sqrt(std::max(thrust, 0.0) / p.lift);
 }
 
+double rotor_thrust_limit(const PlantParams& p) {
+  if (p.rotor_model != RotorModel::speed || !(p.omega_max > 0.0)) return p.thrust_max;
+  return std::min(p.thrust_max, p.lift * p.omega_max * p.omega_max);
+}
+
 Thrusts speed_command(const Thrusts& commanded, const PlantParams& p) {
   const double hi = p.omega_max > 0.0 ? p.omega_max : std::numeric_limits<double>::infinity();
   Thrusts w;

@@ -24,6 +24,10 @@ Thrusts speed_derivative(const Thrusts& omega, const Thrusts& omega_c, const Pla
 /// b Ω² of each rotor [N].
 Thrusts speed_thrust(const Thrusts& omega, const PlantParams& p);
 
+/// The most thrust a rotor gives [N]: thrust_max, or b Ω_max² when the speed model's Ω_max caps
+/// it lower (what the judge's feasibility counts on).
+double rotor_thrust_limit(const PlantParams& p);
+
 /// The speed each rotor needs for `thrust` [N] (no clamp): the hover equilibrium's.
 double speed_for_thrust(double thrust, const PlantParams& p);
 

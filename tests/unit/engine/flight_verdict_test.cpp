@@ -37,9 +37,7 @@ TEST(FlightVerdictTest, FortyKilogramsOnEightSixNewtonRotorsIsGroundedAndInfeasi
   ASSERT_FALSE(r.events.empty());
   EXPECT_EQ(r.events[0].kind, "infeasible");
   EXPECT_EQ(r.events[0].t, 0.0);
-  EXPECT_NE(r.events[0].detail.find("thrust margin " + config::shortest(*v.margin_at_infeasible) + " N of " +
-                                    config::shortest(40.0 * 9.81) + " N needed"),
-            std::string::npos)
+  EXPECT_NE(r.events[0].detail.find("thrust margin -344.4 N of 392.4 N needed"), std::string::npos)
       << r.events[0].detail;
   EXPECT_NE(r.outcome.reason.find("resting on the ground"), std::string::npos) << r.outcome.reason;
   EXPECT_NE(r.outcome.reason.find("; infeasible: from t = 0 s"), std::string::npos) << r.outcome.reason;
@@ -140,6 +138,36 @@ TEST(FlightVerdictTest, ANominalHoverCompletesWithNoCause) {
   EXPECT_EQ(verdict(r).cause, sim::VerdictCause::none);
   EXPECT_GT(verdict(r).min_margin, 30.0);
   EXPECT_EQ(metrics_to_json(r.metrics)["verdict"]["cause"], nullptr);
+}
+
+// The speed model's top speed caps the thrust below thrust_max: the judge counts the cap (it
+// once judged 200 rad/s rotors by their 6 N rating and called the flight merely saturated).
+TEST(FlightVerdictTest, ATopSpeedTooLowToHoverIsInfeasibleFromTheStart) {
+  const HeadlessResult r = run_headless(
+      parse(json{{"scenario", "realistic_hover"}, {"plant", {{"omega_max", 200.0}}}, {"duration", 3.0}}),
+      nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::infeasible);
+  ASSERT_TRUE(v.infeasible_at);
+  EXPECT_EQ(*v.infeasible_at, 0.0);
+  // By hand: eight rotors at b Ω_max² = 2.9842e-5 × 200² = 1.194 N against 1.6 kg × 9.81 m/s².
+  EXPECT_NEAR(*v.capacity_at_infeasible, 8.0 * 2.9842e-5 * 200.0 * 200.0 / (1.6 * 9.81), 1e-3);
+}
+
+// A pack with its charge spent gives no power: an empty battery cannot hold a hover (it once
+// delivered 650 J from the 5e-5 J a 1e-9 Ah pack holds).
+TEST(FlightVerdictTest, AnEmptyBatteryGroundsTheFlightAndDeliversWhatItHeld) {
+  const HeadlessResult r = run_headless(
+      parse(json{
+          {"scenario", "hover"}, {"battery", {{"enabled", true}, {"capacity", 1e-9}}}, {"duration", 3.0}}),
+      nullptr);
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  EXPECT_EQ(verdict(r).cause, sim::VerdictCause::infeasible);
+  ASSERT_TRUE(r.metrics.battery);
+  EXPECT_EQ(r.metrics.battery->soc_end, 0.0);
+  // 4 cells × at most 4.2 V × 1e-9 Ah × 3600 s/h.
+  EXPECT_LT(r.metrics.battery->energy_delivered, 4 * 4.2 * 1e-9 * 3600.0 * 1.0001);
 }
 
 }  // namespace

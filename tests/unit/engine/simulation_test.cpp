@@ -384,6 +384,28 @@ TEST(SimulationTest, PidMeetsTheBaselineTargetOnThePaperScenario) {
   for (int a : {sim::kMx, sim::kMy, sim::kMz}) EXPECT_LE(r.metrics.rmse[a], 0.01) << sim::kMetricAxisNames[a];
 }
 
+// A gust in the config is an event when it starts, as a commanded one is, so the plots mark it.
+TEST(SimulationTest, ConfiguredGustsAreEventsInStartOrder) {
+  const HeadlessResult r =
+      run_headless(parse(json{{"scenario", "hover"},
+                              {"controller", {{"type", "pid"}}},
+                              {"duration", 4.0},
+                              {"disturbances",
+                               {{"gusts",
+                                 {{{"t", 3.0}, {"duration", 0.5}, {"accel", {0, 1, 0}}},
+                                  {{"t", 1.5}, {"duration", 0.25}, {"accel", {2, 0, 0}}},
+                                  {{"t", 9.0}, {"duration", 1.0}, {"accel", {0, 0, 1}}}}}}}}),
+                   nullptr);
+  ASSERT_EQ(r.outcome.status, RunStatus::completed) << r.outcome.reason;
+  ASSERT_EQ(r.events.size(), 2u);  // the third starts after the flight
+  EXPECT_EQ(r.events[0].kind, "gust");
+  EXPECT_DOUBLE_EQ(r.events[0].t, 1.5);
+  // Marked as the config's: a re-flight of the config reproduces it, unlike a commanded gust.
+  EXPECT_EQ(r.events[0].detail, "[2, 0, 0] m/s^2 for 0.25 s (in the config)");
+  EXPECT_EQ(r.events[1].kind, "gust");
+  EXPECT_DOUBLE_EQ(r.events[1].t, 3.0);
+}
+
 TEST(SimulationTest, RotorFailureIsFlownOnThePartner) {
   const config::RunConfig c =
       parse(json{{"scenario", "rotor_failure"}, {"controller", {{"type", "pid"}}}, {"record_every", 100}});

@@ -13,12 +13,14 @@ const kDebounceMs = 120;
  * The first live command that changed the flight (a setpoint, gust, mass change or commanded
  * fault; pace and pause change nothing the controller sees), or null. A re-flight replays the
  * stored config only, so from that command on the server answers 409: the panel says so without
- * asking. Scheduled faults are the config's ("(allocator informed)" or "not informed").
+ * asking. Scheduled faults are the config's ("(allocator informed)" or "not informed"), and so
+ * are gusts "(in the config)".
  */
 export function firstLiveChange(events) {
   let first = null;
   for (const e of events ?? []) {
-    const live = e.kind === 'setpoint' || e.kind === 'gust' || e.kind === 'mass' ||
+    const live = e.kind === 'setpoint' || e.kind === 'mass' ||
+      (e.kind === 'gust' && !/\(in the config\)/.test(e.detail ?? '')) ||
       (e.kind === 'fault' && !/allocator/.test(e.detail ?? ''));
     if (live && Number.isFinite(e.t) && (!first || e.t < first.t)) first = e;
   }
