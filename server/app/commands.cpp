@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -330,7 +331,13 @@ int cmd_compare(const CompareOptions& opts) {
   std::printf("\n");
   for (const Row& row : rows) {
     std::printf("%-24s", row.label);
-    for (const auto& [cfg, r] : results) std::printf(" %14.6g", row.get(r.metrics));
+    for (const auto& [cfg, r] : results) {
+      const double v = row.get(r.metrics);
+      if (std::isnan(v))
+        std::printf(" %14s", "-");  // a window the run ended before
+      else
+        std::printf(" %14.6g", v);
+    }
     std::printf("\n");
   }
   for (std::size_t i = 0; i < results.size(); ++i)

@@ -192,7 +192,8 @@ void RunService::compare(std::vector<std::string> ids, Reply<std::vector<store::
           std::optional<store::RunRecord> r;
           if (store::is_valid_run_id(ids[i])) r = repo.get_run(ids[i]);
           if (!r)
-            missing.push_back({"", "ids[" + std::to_string(i) + "]: no run with this id"});
+            missing.push_back(config::FieldError::of_parameter(
+                "ids", "ids[" + std::to_string(i) + "]: no run with this id"));
           else
             records.push_back(std::move(*r));
         }

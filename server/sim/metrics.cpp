@@ -8,8 +8,6 @@ namespace octosim::sim {
 
 namespace {
 constexpr double kSettlingBand = 0.02;
-constexpr double kMaxErrorFrom = 5.0;      // max_abs_error over t >= 5 s
-constexpr double kThrustWindowFrom = 1.0;  // min/max thrust over t >= 1 s
 
 double wrap(double a) {
   constexpr double kPi = std::numbers::pi;
@@ -34,6 +32,7 @@ void MetricsAccumulator::add(const StepSample& s) {
     sum_abs_[i] += ae * dt_;
     sum_t_abs_[i] += s.t * ae * dt_;
     if (s.t >= kMaxErrorFrom) max_abs_[i] = std::max(max_abs_[i], ae);
+    have_error_window_ = have_error_window_ || s.t >= kMaxErrorFrom;
   }
   for (int i = 0; i < kRefAxes; ++i) {
     if (!steps_[i] || s.t < steps_[i]->t_start) continue;
@@ -82,7 +81,7 @@ Metrics MetricsAccumulator::finish() const {
     m.iae[i] = sum_abs_[i];
     m.ise[i] = sum_sq_[i] * dt_;
     m.itae[i] = sum_t_abs_[i];
-    m.max_abs_error[i] = max_abs_[i];
+    m.max_abs_error[i] = have_error_window_ ? max_abs_[i] : kNotMeasured;
   }
   for (int i = 0; i < kRefAxes; ++i) {
     if (!steps_[i] || !reached_[i]) continue;
@@ -93,8 +92,8 @@ Metrics MetricsAccumulator::finish() const {
     m.overshoot[mi] = std::max(0.0, peak_[i]) / std::abs(st.to - st.from);
   }
   m.max_tilt = std::acos(std::clamp(min_cos_tilt_, -1.0, 1.0));
-  m.min_thrust = min_thrust_;
-  m.max_thrust = max_thrust_;
+  m.min_thrust = have_thrust_window_ ? min_thrust_ : kNotMeasured;
+  m.max_thrust = have_thrust_window_ ? max_thrust_ : kNotMeasured;
   m.chattering = chatter_n_ > 0 ? chatter_sum_ / static_cast<double>(chatter_n_) : 0.0;
   m.chattering_applied = m.chattering;
   m.chattering_commanded = chatter_n_ > 0 ? chatter_cmd_sum_ / static_cast<double>(chatter_n_) : 0.0;

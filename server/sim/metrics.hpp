@@ -2,6 +2,7 @@
 /// Run metrics accumulated over every control step (docs/model.md §10).
 
 #include <array>
+#include <limits>
 #include <optional>
 
 #include "sim/flight_verdict.hpp"
@@ -55,6 +56,13 @@ struct BatteryMetrics {
   double min_voltage = 0.0;       // lowest terminal voltage [V]
   double max_current = 0.0;       // highest current [A]
 };
+
+/// The windows that leave the take-off transient out of some figures.
+inline constexpr double kMaxErrorFrom = 5.0;      // [s]: max_abs_error over t >= 5 s
+inline constexpr double kThrustWindowFrom = 1.0;  // [s]: min/max thrust over t >= 1 s
+/// A figure whose window the run ended before (NaN: null in JSON, "-" in tables, and never a
+/// pass of a threshold).
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
 struct Metrics {
   std::array<double, kMetricAxes> rmse{}, iae{}, ise{}, itae{}, max_abs_error{};
@@ -114,7 +122,7 @@ class MetricsAccumulator {
   std::array<double, kRefAxes> peak_{};          // largest excursion past the final value
   std::array<bool, kRefAxes> reached_{}, inside_{};
   double min_cos_tilt_ = 1.0, min_thrust_ = 0.0, max_thrust_ = 0.0;
-  bool have_thrust_window_ = false;
+  bool have_thrust_window_ = false, have_error_window_ = false;
   double chatter_sum_ = 0.0, chatter_cmd_sum_ = 0.0;
   long long chatter_n_ = 0;
   double thrust_sum_ = 0.0, hover_dev_sq_ = 0.0;

@@ -1,6 +1,7 @@
 #include "sweep/sweep_flight.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "config/run_config_json.hpp"
@@ -28,7 +29,8 @@ class RowBuffer final : public engine::TelemetrySink {
 bool success_of(const SuccessRule& rule, const sim::Metrics& m) {
   for (int i = 0; i < sim::kMetricAxes; ++i)
     if (const auto& t = rule.max_abs_error[static_cast<std::size_t>(i)])
-      if (!(m.max_abs_error[static_cast<std::size_t>(i)] <= *t)) return false;
+      if (const double e = m.max_abs_error[static_cast<std::size_t>(i)]; !std::isnan(e) && !(e <= *t))
+        return false;  // NaN: a flight shorter than the window, judged on completion
   return true;
 }
 

@@ -354,7 +354,10 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
     if (const auto& t = plan.spec().success.max_abs_error[static_cast<std::size_t>(i)])
       rule +=
           std::string(rule.empty() ? "" : ", ") + sim::kMetricAxisNames[i] + " <= " + config::shortest(*t);
-  out += "success: completed" + (rule.empty() ? std::string() : " and max |error| over t >= 5 s: " + rule) +
+  out += "success: completed" +
+         (rule.empty()
+              ? std::string()
+              : " and max |error| over t >= 5 s: " + rule + " (flights of 5 s or less: completed alone)") +
          "\n";
   std::size_t w = 8;
   for (const auto& m : a.metrics) w = std::max(w, m.size() + 2);

@@ -1,6 +1,7 @@
 #include "sweep/sweep_spec.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <system_error>
 
 #include "engine/run_report.hpp"
@@ -96,7 +97,8 @@ std::optional<double> metric_value(const json& metrics, std::string_view path) {
     if (slash == std::string_view::npos) break;
     start = slash + 1;
   }
-  if (!node->is_number()) return std::nullopt;
+  // A figure not measured is null in JSON text, but NaN in a document not yet written out.
+  if (!node->is_number() || !std::isfinite(node->get<double>())) return std::nullopt;
   return node->get<double>();
 }
 

@@ -86,6 +86,8 @@ struct TelemetryPolicy {
 
 /// A flight is a success when it completed and, for each axis given, its max |error| over
 /// t ≥ 5 s (the metric max_abs_error) is at most the threshold [m, or rad for psi, phi, theta].
+/// A flight succeeds when it completes and each threshold holds. max_abs_error is measured over
+/// t >= 5 s: a flight that ends earlier has none, and is judged on its completion alone.
 struct SuccessRule {
   std::array<std::optional<double>, sim::kMetricAxes> max_abs_error{};
 };

@@ -40,6 +40,27 @@ TEST(MetricsAccumulatorTest, ConstantErrorGivesClosedForms) {
   EXPECT_FALSE(m.settling_time[kMx].has_value());
 }
 
+// A run that ends before a figure's window opens has no such figure: NaN (null in JSON), never
+// a 0 that passes every threshold (a 5 s sweep once counted every flight a success).
+TEST(MetricsAccumulatorTest, FiguresOfWindowsTheRunEndedBeforeAreNotMeasured) {
+  const double dt = 0.01;
+  for (const double duration : {0.5, 3.0, 5.0, 5.01}) {
+    MetricsAccumulator acc(dt, {});
+    const Thrusts f = Thrusts::Constant(2.0);
+    for (int k = 0; k * dt < duration - 1e-9; ++k)
+      acc.add({k * dt, {0.1, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}, 1.0, &f, false, nullptr, 0.0, 0.0});
+    const Metrics m = acc.finish();
+    EXPECT_NEAR(m.rmse[kMx], 0.1, 1e-12) << duration;
+    const bool error_window = duration > kMaxErrorFrom, thrust_window = duration > kThrustWindowFrom;
+    EXPECT_EQ(std::isnan(m.max_abs_error[kMx]), !error_window) << duration;
+    if (error_window) {
+      EXPECT_NEAR(m.max_abs_error[kMx], 0.1, 1e-15);
+    }
+    EXPECT_EQ(std::isnan(m.min_thrust), !thrust_window) << duration;
+    EXPECT_EQ(std::isnan(m.max_thrust), !thrust_window) << duration;
+  }
+}
+
 TEST(MetricsAccumulatorTest, PsiErrorIsWrapped) {
   MetricsAccumulator acc(0.01, {});
   const Thrusts f = Thrusts::Constant(2.0);
