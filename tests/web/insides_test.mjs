@@ -55,6 +55,25 @@ await step('finding 10: numbers readable: no e-notation, ≥ 12.5 px', async () 
   await page.getByTestId('internals').screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/insides-panel-1280.png` });
 });
 
+await step('on a phone (390 × 844): the sets, the rule grid and the laws keep a readable width', async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.getByTestId('internals').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(600);
+  const m = await page.$eval('[data-testid="internals"]', (p) => {
+    const w = (sel) => Math.min(...[...p.querySelectorAll(sel)].filter((e) => e.getClientRects().length).map((e) => e.getBoundingClientRect().width));
+    return { body: p.getBoundingClientRect().width, sets: w('.in-set-plot'), cell: w('.rg-cell'), num: w('.in-num'),
+      height: p.closest('.panel').getBoundingClientRect().height };
+  });
+  info(JSON.stringify(m));
+  check(m.sets > 0.8 * m.body, `a set's chart spans the panel (${Math.round(m.sets)} of ${Math.round(m.body)} px)`);
+  check(m.cell >= 20, `the rule grid's cells are ≥ 20 px (${m.cell.toFixed(1)} px)`);
+  check(m.num >= 200, `the laws' numbers have a line of their own (${Math.round(m.num)} px wide)`);
+  check(m.height < 4000, `the panel is a few screens tall, not ten thousand pixels (${Math.round(m.height)} px)`);
+  await page.getByTestId('internals').screenshot({ path: `${process.argv[3] ?? '.'}/build/screenshots/insides-panel-390.png` });
+  await page.setViewportSize({ width: 1280, height: 720 });
+  await page.waitForTimeout(300);
+});
+
 await step('finding 10: "compare footprints & T1" says what differs, in numbers; a compact band legend', async () => {
   await page.getByTestId('internals-fou-compare').click();
   const ids = await until('the four launched', async () => {
