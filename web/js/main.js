@@ -33,6 +33,9 @@ import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
 
+/** The views an address names by themselves (#class …); a run's is #run=…, none is Live. */
+const kAddressed = new Set(['class', 'lessons', 'sweeps', 'compare']);
+
 /** 1 → "1st", 2 → "2nd", 11 → "11th", 23 → "23rd": a queued run's place in line. */
 function ordinal(n) {
   const tens = n % 100, ones = n % 10;
@@ -82,7 +85,7 @@ class App {
     this.compare = new Compare($('#compare-result'), this.report);
     this.classView = new ClassView($('#class-view'), { open: (run) => this.open(run), report: this.report });
     this.lessons = new LessonsView($('#lessons-view'), { open: (run) => this.open(run), report: this.report,
-      launched: () => this.runs.refresh(), back: (id) => { this.#setView('lessons'); this.lessons.select(id); } });
+      launched: () => this.runs.refresh(), back: (id) => { this.#address('lessons'); this.#setView('lessons'); this.lessons.select(id); } });
     this.lessons.mountBar(this.panelsEl);
     this.identity = new IdentityBox($('#identity'), { changed: () => this.#identityChanged(), report: this.report });
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
@@ -100,7 +103,11 @@ class App {
       report: this.report,
       compare: (ids) => this.showCompare(ids),
     });
-    $('#compare-result').addEventListener('compare-close', () => this.#setView(this.mode === 'replay' ? 'replay' : 'live'));
+    $('#compare-result').addEventListener('compare-close', () => {
+      const view = this.mode === 'replay' ? 'replay' : 'live';
+      this.#address(view);
+      this.#setView(view);
+    });
     for (const mode of ['orbit', 'follow']) {
       $(`#cam-${mode}`).addEventListener('click', () => {
         this.view.setCamera(mode);
@@ -168,22 +175,55 @@ class App {
       }
     }
     this.report('ready · keys: space pause/play, g gust, ←/→ step the playhead, End live, p presentation, s sidebar');
-    const m = /run=([\w-]+)/.exec(location.hash);
+    await this.#route(true);
+    // The address bar and Back/Forward switch the view: it follows the address (#run=…, #class,
+    // #lessons, #sweeps, #sweep=…, #compare; none is Live). Both events may come for one step.
+    let pending = false;
+    const follow = () => {
+      if (pending) return;
+      pending = true;
+      setTimeout(() => { pending = false; this.#route(false); }, 0);
+    };
+    window.addEventListener('hashchange', follow);
+    window.addEventListener('popstate', follow);
+  }
+
+  /** Shows what the address names; at start an address naming nothing leaves Live as it is. */
+  async #route(first) {
+    const h = location.hash;
+    const m = /run=([\w-]+)/.exec(h);
+    const sw = /sweep=([\w-]+)/.exec(h);
     if (m) {
+      if (m[1] === this.runId && this.mode !== 'idle') { this.#setView(this.mode === 'replay' ? 'replay' : 'live'); return; }
       try { this.open(await api.run(m[1])); } catch { /* an old link */ }
-    }
-    if (location.hash === '#class' || location.hash === '#lessons') this.#setView(location.hash.slice(1));
-    const sw = /sweep=([\w-]+)/.exec(location.hash);
-    if (sw) {
+    } else if (sw) {
       this.#setView('sweeps');
       this.sweeps.select(sw[1]);
+    } else if (kAddressed.has(h.slice(1))) {
+      this.#setView(h.slice(1));
+    } else if (!first) {
+      this.#show('live');
     }
+  }
+
+  /** A run's address; from a view of its own (a class tile, a lesson) a new entry, so Back returns there. */
+  #runAddress(id) {
+    if (kAddressed.has(location.hash.slice(1))) history.pushState(null, '', `#run=${id}`);
+    else history.replaceState(null, '', `#run=${id}`);
+  }
+
+  /** A tab's address, a new history entry (so Back returns to the view before). */
+  #address(view) {
+    const hash = kAddressed.has(view) ? `#${view}`
+      : (view === 'live' || view === 'replay') && this.runId && view === this.mode ? `#run=${this.runId}` : '';
+    if (location.hash === hash) return;
+    history.pushState(null, '', hash || location.pathname + location.search);
   }
 
   /** Shows a run: live over its stream while it runs, else replayed from stored telemetry. */
   open(summary) {
     if (!summary?.id) return;
-    history.replaceState(null, '', `#run=${summary.id}`);
+    this.#runAddress(summary.id);
     if (this.runs.selected !== summary.id) this.runs.select(summary.id, false);
     if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start').then(() => this.#reveal());
     else this.watch(summary.id);
@@ -222,6 +262,7 @@ class App {
   }
 
   async showCompare(ids) {
+    this.#address('compare');
     this.#setView('compare');
     // The results open where one looks: the top of the main area, not below the run list.
     this.#reveal();
@@ -248,10 +289,14 @@ class App {
   // The tabs: Live goes to the run flying (the one shown, else the newest running one), Replay to
   // the run shown if finished (else the newest finished one), Compare to the last comparison,
   // Sweeps to the sweeps (the run shown stays as it is, behind).
-  async #tab(view) {
+  #tab(view) {
+    this.#address(view);
+    return this.#show(view);
+  }
+
+  async #show(view) {
     if (view === 'compare' || view === 'class' || view === 'lessons') {
       this.#setView(view);
-      if (view === 'class' || view === 'lessons') history.replaceState(null, '', `#${view}`);
       return;
     }
     if (view === 'sweeps') {
@@ -299,7 +344,7 @@ class App {
   #launched(run) {
     this.runs.refresh();
     this.runs.select(run.id, false);
-    history.replaceState(null, '', `#run=${run.id}`);
+    this.#runAddress(run.id);
     this.watch(run.id);
     // Keyboard users land on the live commands; phone users see the run, not the form.
     this.#reveal();
