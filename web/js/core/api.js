@@ -1,13 +1,29 @@
 // REST client for octosim's API (api/openapi.yaml). Errors are problem+json (RFC 9457):
 // an ApiError carries the status, the problem's detail and its errors [{pointer, detail}].
 
+/** What a lab class says to a student who has not named themself yet (for people, not the API's words). */
+export const kNameFirst = 'Type your name in the "your name" box at the top right and press Join first: then you can launch runs of your own.';
+
 export class ApiError extends Error {
   constructor(status, problem, message) {
     super(message ?? problem?.detail ?? `HTTP ${status}`);
     this.status = status;          // 0: the server could not be reached
     this.problem = problem ?? null;
     this.errors = Array.isArray(problem?.errors) ? problem.errors : [];
+    // A lab class's 401 "POST /api/session with {"name": …} first": the name box asks for it.
+    this.needsName = status === 401 && /\/api\/session/.test(problem?.detail ?? '');
+    if (this.needsName) this.message = kNameFirst;
   }
+}
+
+/** Puts the cursor in the header's name box (a lab class's student not named yet). */
+export function askName() {
+  const box = document.querySelector('[data-testid="student-name"]');
+  if (!box) return false;
+  box.focus();
+  box.classList.add('wanted');
+  setTimeout(() => box.classList.remove('wanted'), 2500);
+  return true;
 }
 
 // A server started with --token only lets a bearer of it create, change or delete. The teacher

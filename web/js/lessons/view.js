@@ -3,7 +3,7 @@
 // lab class they are the student's own), lets the student change its knobs first, outlines the
 // panels to watch when one of its runs is opened in Live or Replay, and fills its three answers
 // from the student's newest runs of it once they have finished.
-import { ApiError, request } from '../core/api.js';
+import { ApiError, askName, request } from '../core/api.js';
 import { session } from '../core/session.js';
 import { el } from '../core/format.js';
 import { launchRun, setPointer } from './launch.js';
@@ -215,6 +215,7 @@ export class LessonsView {
     } catch (e) {
       const detail = e instanceof ApiError && e.errors.length ? `${e.message}: ${e.errors.map((x) => `${x.pointer} ${x.detail}`).join('; ')}` : e.message;
       this.launchMsg.textContent = `not launched: ${detail}`;
+      if (e.needsName) askName();
       this.hooks.report(`lesson: ${detail}`, 'bad');
     } finally {
       this.launchBtn.disabled = false;

@@ -2,7 +2,8 @@
 // main settings (duration, pace, plant mass and inertia, a mass/inertia variation, disturbances
 // on/off, a rotor fault, the fuzzy FOU). Only what differs from the chosen preset is sent; the
 // server validates, and each error [{pointer, detail}] is shown next to the field it names.
-import { api, ApiError } from '../core/api.js';
+import { api, ApiError, askName, kNameFirst } from '../core/api.js';
+import { session } from '../core/session.js';
 import { fillPaceSelect } from '../core/pace.js';
 
 const close = (a, b) => Math.abs(Number(a) - Number(b)) <= 1e-12 * Math.max(1, Math.abs(Number(b)));
@@ -133,6 +134,13 @@ export class Launcher {
 
   async launch() {
     this.clearErrors();
+    if (session.mode === 'students' && !session.identity) {
+      // A lab class flies a student's runs under their name: ask for it, not the server.
+      const e = new ApiError(401, null, kNameFirst);
+      e.needsName = true;
+      this.showErrors(e);
+      return;
+    }
     const cfg = this.config();
     const btn = this.form.querySelector('[data-testid="launch"]');
     btn.disabled = true;
@@ -164,11 +172,30 @@ export class Launcher {
       slot.textContent = slot.textContent ? `${slot.textContent}; ${text}` : text;
       this.form.querySelector(`[data-pointer="${slot.dataset.for}"]`)?.classList.add('invalid');
     }
+    if (e.needsName) askName();
+    this.unreachable = e.status === 0;
     const n = errs.length;
-    this.report(e.status === 400 ? `the server refused the config (${n} field${n > 1 ? 's' : ''})` : `launch failed: ${e.message}`, 'bad');
+    // The fields refused may be far above Launch: the first gets the focus (and the view), and a
+    // summary stays beside the button.
+    const first = [...this.form.querySelectorAll('[data-pointer].invalid')].find((f) => f.dataset.pointer !== '' && f.offsetParent !== null);
+    if (first) {
+      const beside = slots.find((s) => s.dataset.for === '');
+      const marked = this.form.querySelectorAll('[data-pointer].invalid').length;
+      const summary = `${marked} field${marked > 1 ? 's' : ''} to fix above (marked in red)`;
+      if (beside && !beside.textContent.includes(summary)) beside.textContent = beside.textContent ? `${summary}; ${beside.textContent}` : summary;
+      first.scrollIntoView({ block: 'center' });
+      first.focus({ preventScroll: true });
+    }
+    this.report(e.needsName ? e.message : e.status === 400 ? `the server refused the config (${n} field${n > 1 ? 's' : ''})` : `launch failed: ${e.message}`, 'bad');
+  }
+
+  /** The server answers again: a "cannot be reached" left beside Launch no longer holds. */
+  serverBack() {
+    if (this.unreachable) this.clearErrors();
   }
 
   clearErrors() {
+    this.unreachable = false;
     for (const s of this.form.querySelectorAll('[data-testid="error"]')) s.textContent = '';
     for (const el of this.form.querySelectorAll('.invalid')) el.classList.remove('invalid');
   }

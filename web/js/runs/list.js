@@ -88,7 +88,7 @@ export class RunList {
     clearTimeout(this.timer);
     try {
       const list = await api.listRuns(this.limit, this.mine ? { owner: 'me' } : {});
-      if (this.failing) { this.failing = false; this.on.report('server reachable again'); }
+      if (this.failing) { this.failing = false; this.on.report('server reachable again'); this.on.reachable?.(); }
       this.#render(list.runs ?? []);
       // Older runs exist past this page: offer them (up to the most one request returns).
       this.more.hidden = !list.next_cursor || this.limit >= kMaxListed;
