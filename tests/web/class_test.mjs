@@ -17,6 +17,11 @@ const students = {};
 async function student(name) {
   const b = await openBrowser(srv, { viewport: projector, webgl: false });
   await loadDashboard(b.page, srv);
+  // Launch before the name: a plain instruction beside Launch, the cursor in the name box.
+  await b.page.click('[data-testid="launch"]');
+  const said = await until('the launch form\'s answer', async () => b.page.textContent('[data-testid="error"][data-for=""]'), 5000);
+  check(/your name.*top right/i.test(said) && !/POST|api\/session|\{/.test(said), `${name}: Launch unnamed says what to do (${said})`);
+  check(await b.page.evaluate(() => document.activeElement?.dataset.testid) === 'student-name', `${name}: the name box has the focus`);
   await b.page.getByTestId('student-name').fill(name);
   await b.page.getByTestId('student-join').click();
   await until(`${name}'s identity`, async () => (await b.page.getByTestId('student-identity').textContent()).includes(name));
@@ -64,6 +69,14 @@ await step('each student sees their own run under "my runs", not the other\'s', 
       (await page.getByTestId('view3d').getAttribute('data-run')) === other && await page.locator('[data-testid="cmd-gust"]').isDisabled()
         && /not yours|'s:/.test(await page.locator('#commands').getAttribute('title') ?? '') && await page.locator('#commands').getAttribute('title'));
     check(await page.locator('[data-testid="cmd-gust"]').isDisabled(), `${name}'s live commands are off for the other's run (${why})`);
+    const said = await page.evaluate(() => ({
+      panel: document.querySelector('[data-testid="cmd-offline"]').textContent,
+      titles: ['cmd-gust', 'cmd-fault', 'cmd-mass', 'cmd-setpoint', 'cmd-pause'].map((t) => document.querySelector(`[data-testid="${t}"]`).title),
+    }));
+    const otherName = Object.keys(students).find((n) => n !== name);
+    check(said.panel.includes(`this run is ${otherName}'s`) && /only they \(or the teacher\)/.test(said.panel),
+      `${name}'s commands panel says whose run it is (${said.panel})`);
+    check(said.titles.every((t) => t === said.panel), `the disabled buttons' titles say why (${said.titles[0]})`);
     await page.evaluate(() => window.scrollTo(0, 0));
     await page.screenshot({ path: join(shots, `class_student_${name}.png`) });
   }

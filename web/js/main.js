@@ -102,6 +102,7 @@ class App {
       deleted: (id) => { if (id === this.runId) this.#clear(); },
       report: this.report,
       compare: (ids) => this.showCompare(ids),
+      reachable: () => this.launcher.serverBack(),
     });
     $('#compare-result').addEventListener('compare-close', () => {
       const view = this.mode === 'replay' ? 'replay' : 'live';
@@ -245,7 +246,7 @@ class App {
     if (!run) { try { run = await api.run(id); } catch { return; } }
     if (this.runId !== id) return;
     const ok = mayChange(run);
-    this.commands.setEnabled(ok);
+    this.commands.setEnabled(ok, ok ? '' : whyNot(run));
     $('#commands').title = ok ? '' : whyNot(run);
   }
 
@@ -427,8 +428,10 @@ class App {
     const mode = this.mode === 'live' && !ended ? (this.playhead.follow ? 'live' : 'review') : 'replay';
     node.dataset.mode = mode;
     const name = s.name || s.scenario || 'custom';
-    const head = ended ? 'ENDED' : { live: 'LIVE', review: 'LIVE · reviewing (End: back to live)', replay: 'REPLAY' }[mode];
-    const status = s.paused && s.status === 'running' ? 'paused'
+    const lost = this.mode === 'live' && !ended && this.linkLost;
+    if (lost) node.dataset.mode = 'lost';
+    const head = ended ? 'ENDED' : lost ? 'LIVE · connection lost' : { live: 'LIVE', review: 'LIVE · reviewing (End: back to live)', replay: 'REPLAY' }[mode];
+    const status = lost ? 'reconnecting' : s.paused && s.status === 'running' ? 'paused'
       : s.status === 'queued' && s.queuePosition ? `queued — ${ordinal(s.queuePosition)} in line` : s.status;
     // Called on every playhead move: the DOM is touched only when the text changes.
     const text = `${head} · ${name} · ${s.controller ?? ''} · ${status}`;
@@ -441,6 +444,7 @@ class App {
     this.#stop();
     this.mode = 'live';
     this.runId = id;
+    this.linkLost = false;
     this.summary = { name: '', scenario: '', controller: '', status: 'queued', paused: false };
     $('#view3d').dataset.run = id;
     this.#setView('live');
@@ -450,6 +454,7 @@ class App {
     this.stream = new RunStream(id, {
       hello: (m) => {
         const t0 = performance.now();
+        this.linkLost = false;
         const trace = new Trace(m.columns, Math.max(4096, 2 * m.history.length));
         trace.append(m.history);
         const st = m.run?.status ?? 'queued';
@@ -499,6 +504,13 @@ class App {
         const text = { connecting: 'stream connecting', open: 'stream open', reconnecting: `stream lost, reconnecting (${detail})`,
           ended: 'stream ended', closed: detail ? `stream closed: ${detail}` : '' }[s];
         this.status.set('conn', text ?? s);
+        // The link lost: the header says so and the commands wait for it (hello enables them again).
+        const lost = s === 'reconnecting';
+        if (lost !== this.linkLost) {
+          this.linkLost = lost;
+          if (lost) this.commands.setEnabled(false, 'connection lost: the server cannot be reached; the commands come back with it');
+          this.#renderState();
+        }
       },
     }).open();
   }

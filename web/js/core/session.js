@@ -46,7 +46,8 @@ export function mayChange(run) {
 export function whyNot(run) {
   if (session.mode === 'token') return 'only the teacher (with the token) may change runs on this server';
   if (!session.identity) return 'type your name first (top right) to fly runs of your own';
-  return `this run is ${run?.owner?.name ? `${run.owner.name}'s` : 'not yours'}: you may watch it, not change it`;
+  return run?.owner?.name ? `this run is ${run.owner.name}'s: only they (or the teacher) can command or change it; you may watch it`
+    : 'this run is not yours: only its owner (or the teacher) can command or change it; you may watch it';
 }
 
 export function myId() {

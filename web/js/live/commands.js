@@ -15,6 +15,7 @@ import { fillPaceSelect } from '../core/pace.js';
 //   pace      value in [0, 1000] (0: as fast as possible)
 // The gust is sent along one axis, so its strength is |a| along it: [0, 100]. ψ is entered in
 // degrees, [-180, 180]°, and sent in radians.
+const kNoRun = 'Commands act on a live run: launch one or open a running one.';
 const kMaxAccel = 100;
 const kMaxPosition = 1000;
 const kDefaultBlend = 2;
@@ -117,10 +118,16 @@ export class Commands {
 
   // ---- public API --------------------------------------------------------------------------
 
-  /** Commands only make sense for a run that is live (queued or running). */
-  setEnabled(on) {
+  /**
+   * Commands only make sense for a run that is live (queued or running) and this browser's to
+   * change; why: what the panel and the disabled buttons' titles say when it is not (another
+   * student's run, the link lost), else the default line.
+   */
+  setEnabled(on, why = '') {
     this.enabled = !!on;
+    this.why = this.enabled ? '' : why;
     this.root.dataset.enabled = this.enabled ? 'yes' : 'no';
+    this.offline.textContent = this.why || kNoRun;
     this.offline.hidden = this.enabled;
     for (const b of this.root.querySelectorAll('.cmd-act')) b.disabled = !this.enabled;
     this.#render();
@@ -241,7 +248,7 @@ export class Commands {
       el('div', { class: 'cmd-toggle', role: 'group', 'aria-label': 'pause or resume' }, this.pauseBtn, this.resumeBtn), paceField);
 
     this.result = el('p', { id: 'cmd-result', class: 'cmd-result', 'data-testid': 'cmd-result', role: 'status', 'aria-live': 'polite' });
-    this.offline = el('p', { class: 'cmd-offline', text: 'Commands act on a live run: launch one or open a running one.' });
+    this.offline = el('p', { class: 'cmd-offline', 'data-testid': 'cmd-offline', text: kNoRun });
 
     // Presets: one click, a known command.
     const preset = (testid, text, title, make) => {
@@ -323,6 +330,17 @@ export class Commands {
     const r = this.reference;
     this.stepBtn.title = r ? `move to x ${fmt(r.x + 1)} m, y ${fmt(r.y)} m, z ${fmt(r.z)} m (the reference + 1 m in x)`
       : 'move to the current reference + 1 m in x (the reference is not known yet)';
+    // A disabled button says why (its own title back once enabled).
+    for (const b of this.root.querySelectorAll('.cmd-act')) {
+      if (b === this.stepBtn) b.dataset.tip = b.title;
+      if (this.why && b.disabled) {
+        b.dataset.tip ??= b.title;
+        b.title = this.why;
+      } else if (b.dataset.tip !== undefined) {
+        b.title = b.dataset.tip;
+        delete b.dataset.tip;
+      }
+    }
     for (const fn of this.watchers) fn();
   }
 
