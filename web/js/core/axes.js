@@ -65,19 +65,28 @@ export function rangeAtLeast(minSpan, symmetric = false) {
 }
 
 /**
+ * The y ticks' least spacing: uPlot's 30 px, less on a short chart (presentation mode's, a
+ * phone's) so that it still gets three ticks, never closer than a label's height.
+ */
+function ySpace(px) {
+  return (u, axisIdx, min, max, dim) => Math.max(px + 3, Math.min(30, dim / 3.2));
+}
+
+/**
  * Axis options shared by the run plots and the comparison; unit2 adds a right-hand axis on the
  * scale 'y2' (the tracking errors' ψ in degrees beside x, y, z in mm).
  */
 export function axesFor(unit, px = 12, unit2 = null) {
   const font = `${px}px system-ui, "DejaVu Sans", sans-serif`;
   const labelFont = `bold ${font}`;
+  const space = ySpace(px);
   const axes = [
     { label: 't [s]', labelSize: px + 4, size: px + 16, font, labelFont, values: tickValues },
-    { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, font, labelFont, values: tickValues },
+    { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, space, font, labelFont, values: tickValues },
   ];
   if (unit2) {
     axes.push({ scale: 'y2', side: 1, grid: { show: false }, label: `[${unit2}]`, labelSize: px + 4, size: fitAxisSize,
-      font, labelFont, values: tickValues });
+      space, font, labelFont, values: tickValues });
   }
   return axes;
 }
