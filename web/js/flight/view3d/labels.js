@@ -9,14 +9,28 @@ import * as THREE from 'three';
  * texture is redrawn only when a text changes.
  */
 export class LabelSet {
+  // A label the view's edge cuts (not one out of view) slides back inside it, and one under the
+  // caption (a box kept clear, "t = 1.23 s" at the top left) moves down below it.
   static vertex = `
     uniform vec2 viewport;
+    uniform vec4 reserve;
     attribute vec2 corner;
+    attribute vec4 box;
     varying vec2 vUv;
     void main() {
       vUv = uv;
       vec4 clip = projectionMatrix * modelViewMatrix * vec4(position, 1.0);
-      clip.xy += corner * 2.0 / viewport * clip.w;
+      vec2 shift = vec2(0.0);
+      if (clip.w > 0.0) {
+        vec2 p = (clip.xy / clip.w * 0.5 + 0.5) * viewport;
+        float l = p.x + box.x, r = p.x + box.y, b = p.y + box.z, t = p.y + box.w;
+        if (r > 0.0 && l < viewport.x) shift.x = max(0.0, 2.0 - l) - max(0.0, r - viewport.x + 2.0);
+        if (t > 0.0 && b < viewport.y) shift.y = max(0.0, 2.0 - b) - max(0.0, t - viewport.y + 2.0);
+        l += shift.x; r += shift.x; b += shift.y; t += shift.y;
+        float below = viewport.y - reserve.w, above = viewport.y - reserve.y;
+        if (r > reserve.x && l < reserve.z && t > below && b < above) shift.y += below - t;
+      }
+      clip.xy += (corner + shift) * 2.0 / viewport * clip.w;
       gl_Position = clip;
     }`;
 
@@ -28,8 +42,11 @@ export class LabelSet {
       if (gl_FragColor.a < 0.01) discard;
     }`;
 
-  /** viewport: a shared uniform {value: Vector2(css width, css height)}. */
-  constructor(viewport) {
+  /**
+   * viewport: a shared uniform {value: Vector2(css width, css height)}; reserve: one of a box the
+   * labels keep clear of, {value: Vector4(left, top, right, bottom)} in css px from the top left.
+   */
+  constructor(viewport, reserve = { value: new THREE.Vector4(0, 0, 0, 0) }) {
     this.items = [];
     this.canvas = document.createElement('canvas');
     this.ctx = this.canvas.getContext('2d');
@@ -37,7 +54,7 @@ export class LabelSet {
     this.texture.generateMipmaps = false;
     this.texture.minFilter = THREE.LinearFilter;
     this.material = new THREE.ShaderMaterial({
-      uniforms: { viewport, map: { value: this.texture } },
+      uniforms: { viewport, reserve, map: { value: this.texture } },
       vertexShader: LabelSet.vertex, fragmentShader: LabelSet.fragment,
       transparent: true, depthTest: false, depthWrite: false,
     });
@@ -100,7 +117,7 @@ export class LabelSet {
       this.canvas.height = H * S;
     }
     ctx.clearRect(0, 0, W * S, H * S);
-    const pos = [], corner = [], uv = [], index = [];
+    const pos = [], corner = [], box = [], uv = [], index = [];
     for (const it of shown) {
       const bw = it.border ? 2 : 0;
       const x0 = it.ax * S, y0 = it.ay * S, w = it.w * S, h = it.h * S;
@@ -126,6 +143,7 @@ export class LabelSet {
       for (const [ox, oy, u, v] of [[l, b, u0, v0], [r, b, u1, v0], [r, t, u1, v1], [l, t, u0, v1]]) {
         pos.push(...it.anchor);
         corner.push(ox, oy);
+        box.push(l, r, b, t);
         uv.push(u, v);
       }
       index.push(n, n + 1, n + 2, n, n + 2, n + 3);
@@ -135,6 +153,7 @@ export class LabelSet {
     const geo = new THREE.BufferGeometry();
     geo.setAttribute('position', new THREE.Float32BufferAttribute(pos, 3));
     geo.setAttribute('corner', new THREE.Float32BufferAttribute(corner, 2));
+    geo.setAttribute('box', new THREE.Float32BufferAttribute(box, 4));
     geo.setAttribute('uv', new THREE.Float32BufferAttribute(uv, 2));
     geo.setIndex(index);
     this.mesh.geometry.dispose();
@@ -150,7 +169,7 @@ export class LabelSet {
 
 /** A new label set of view v under parent (a group or the scene), updated with the view's others. */
 export function labelsIn(v, parent) {
-  const set = new LabelSet(v.viewport);
+  const set = new LabelSet(v.viewport, v.reserve);
   parent.add(set.mesh);
   v.labelSets.push(set);
   return set;

@@ -30,6 +30,7 @@ export function buildScene(v) {
   v.controls.enableDamping = true;
   v.controls.update();
   v.viewport = { value: new THREE.Vector2(1, 1) };
+  v.reserve = { value: new THREE.Vector4(0, 0, 0, 0) };  // the caption's box (resize() measures it)
   v.labelSets = [];
 
   scene.add(new THREE.HemisphereLight(0xdde8ff, 0x334455, 2.2));

@@ -412,7 +412,21 @@ export class View3D {
     else this.camera.clearViewOffset();
     this.camera.updateProjectionMatrix();
     this.viewport.value.set(w, h);
+    this.#reserveCaption();
     if (this.cameraMode === 'orbit' && !this.userMoved) this.#frameCraft();
+  }
+
+  /**
+   * The caption over the view's top left ("no run selected", "t = 1.23 s"): the labels keep out
+   * of its box, as wide as its widest text ("t = 123.45 s" or the idle line) and a margin.
+   */
+  #reserveCaption() {
+    const cap = this.el.parentElement?.querySelector('.view-overlay');
+    if (!cap || !this.reserve) return;
+    const at = this.el.getBoundingClientRect(), r = cap.getBoundingClientRect();
+    const px = parseFloat(getComputedStyle(cap).fontSize) || 16;
+    const w = Math.max(r.width, 7.5 * px);
+    this.reserve.value.set(r.left - at.left - 4, r.top - at.top - 2, r.left - at.left + w + 6, r.bottom - at.top + 4);
   }
 
   dispose() {
