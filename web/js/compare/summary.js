@@ -26,10 +26,11 @@ export function numbersSummary(cmp, runs) {
   for (const k of kHeadline) {
     const s = spread(cmp.metrics?.[k] ?? []);
     if (!s) continue;
-    const pct = Number.isFinite(s.apart) ? `${fmt(100 * s.apart, 2)} %` : '∞';
+    // From a lowest of 0 a ratio says nothing ("∞ apart"): the difference does.
+    const apart = Number.isFinite(s.apart) ? `${fmt(100 * s.apart, 2)} % apart` : `${fmtMetric(k, s.max - s.min)} apart`;
     const text = s.apart < 0.005
       ? `${metricLabel(k)}: the same to 0.5 % (${fmtMetric(k, s.min)})`
-      : `${metricLabel(k)}: lowest ${fmtMetric(k, s.min)} (${name(s.lo)}), highest ${fmtMetric(k, s.max)} (${name(s.hi)}): ${pct} apart`;
+      : `${metricLabel(k)}: lowest ${fmtMetric(k, s.min)} (${name(s.lo)}), highest ${fmtMetric(k, s.max)} (${name(s.hi)}): ${apart}`;
     items.push(el('li', { 'data-metric': k, 'data-min': String(s.min), 'data-max': String(s.max), 'data-apart': String(s.apart) }, text));
   }
   if (!items.length) return null;

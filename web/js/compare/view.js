@@ -109,6 +109,16 @@ export function configDiff(configs) {
     .filter((d) => new Set(d.values.map((v) => (v === undefined ? '\u0000absent' : JSON.stringify(v)))).size > 1);
 }
 
+/** A setup field as the comparison's warning names it: a section for the reference, the initial state, the sensors. */
+function setupName(pointer) {
+  const top = pointer.split('/')[1];
+  if (top === 'reference') return 'the reference (its setpoints and steps)';
+  if (top === 'initial_state') return 'the initial state';
+  if (top === 'sensors') return 'the sensors';
+  if (top === 'duration') return 'the duration';
+  return fieldLabel(pointer);
+}
+
 // A field's value in its shown unit (an angle in degrees, 6 digits: 0.5236 rad reads 30, not 29.999999999999996).
 const shownField = (path, v, config) => {
   if (Array.isArray(v)) return v.every((x) => typeof x !== 'number') ? v : `[${v.map((x, i) => showValue(shownField(`${path}/${i}`, x, config))).join(', ')}]`;
@@ -260,8 +270,10 @@ export class Compare {
     const other = configDiff(runs.map((r) => r.run.config))
       .map((d) => d.path)
       .filter((p) => /^\/(plant|reference|initial_state|sensors|duration|dt_plant|dt_control|seed)(\/|$)/.test(p));
-    if (other.length) {
-      lines.push(`Their setups differ too: ${other.slice(0, 4).map(fieldLabel).join(', ')}${other.length > 4 ? ` and ${other.length - 4} more` : ''} (see "what differs").`);
+    // Named by what a person set: one name for a section's many fields (a reference's steps).
+    const names = [...new Set(other.map(setupName))];
+    if (names.length) {
+      lines.push(`Their setups differ too: ${names.slice(0, 4).join(', ')}${names.length > 4 ? ` and ${names.length - 4} more` : ''} (see "what differs").`);
     }
     if (!lines.length) return el('p', { class: 'compare-same hint', 'data-testid': 'compare-warning', 'data-level': 'ok' },
       'Same events and disturbance settings in every run.');
@@ -276,8 +288,8 @@ export class Compare {
     const err = (a) => (tr) => {
       const m = tr.column(a), d = tr.column(`${a}_d`);
       const out = new Float64Array(tr.length);
-      // ψ's in degrees (the API's radians converted here), as everywhere in the dashboard.
-      for (let i = 0; i < tr.length; i++) out[i] = a === 'psi' ? kDegPerRad * wrapAngle(m[i] - d[i]) : m[i] - d[i];
+      // ψ's in degrees (the API's radians converted here), x, y, z's in mm, as Live and Replay show them.
+      for (let i = 0; i < tr.length; i++) out[i] = a === 'psi' ? kDegPerRad * wrapAngle(m[i] - d[i]) : 1000 * (m[i] - d[i]);
       return out;
     };
     const thrust = (which) => (tr) => {
@@ -306,8 +318,8 @@ export class Compare {
       this.charts.push({ u, div });
       return u;
     };
-    for (const [a, sym, unit] of [['x', 'x', 'm'], ['y', 'y', 'm'], ['z', 'z', 'm'], ['psi', 'ψ', '°']]) {
-      mk(`error-${a}`, `tracking error ${sym} − ${sym}_d`, `${sym} − ${sym}_d [${unit}]`, series(err(a)), rangeAtLeast(a === 'psi' ? 1e-4 : 1e-6));
+    for (const [a, sym, unit] of [['x', 'x', 'mm'], ['y', 'y', 'mm'], ['z', 'z', 'mm'], ['psi', 'ψ', '°']]) {
+      mk(`error-${a}`, `tracking error ${sym} − ${sym}_d`, `${sym} − ${sym}_d [${unit}]`, series(err(a)), rangeAtLeast(a === 'psi' ? 1e-4 : 1e-3));
     }
     const tu = mk('thrust', 'thrust Σ F', 'Σ F [N]', series(thrust(0)), (u, min, max) => uPlot.rangeNum(Math.min(0, min), max, 0.1, true));
     const band = bandSection(container, {
