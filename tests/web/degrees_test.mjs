@@ -112,6 +112,8 @@ await step('Compare: the metric table, the config diff and the ψ error plot in 
     const c = window.octosim.compare.charts.find((x) => x.div?.dataset.plot === 'error-psi');
     return c && { label: c.u.axes[1].label, t: Array.from(c.u.data[0]), runs: c.u.data.slice(1).map((d) => Array.from(d)) };
   });
+  const xLabel = await page.evaluate(() => window.octosim.compare.charts.find((x) => x.div?.dataset.plot === 'error-x')?.u.axes[1].label);
+  check(xLabel === 'x − x_d [mm]', `Compare's x error is in mm, as Live's and Replay's (${xLabel})`);
   if (check(psi !== null, 'Compare has a ψ error plot')) {
     check(psi.label === 'ψ − ψ_d [°]', `its axis is in ° (${psi.label})`);
     const tel = await api.telemetry(a.id);
