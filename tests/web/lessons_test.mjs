@@ -142,6 +142,14 @@ for (const lesson of lessons) {
         `${lesson.id}/${r.key}: run ${ids[i]} flew ${run.scenario} with ${run.controller} (${run.status})`);
     }
     first[lesson.id] = await checkAnswers(page, lesson, lesson.id);
+    const answers = await page.locator('[data-testid="lesson-answer"]').allTextContents();
+    const lower = answers.filter((a) => /^[a-z]|[.!?] [a-z]/.test(a.replace(/\d\.\d/g, '')));
+    check(lower.length === 0, `${lesson.id}: every sentence of the answers starts with a capital (${lower[0] ?? ''})`);
+    const names = await page.locator('[data-testid="lesson-watch"] li').allTextContents();
+    check(new Set(names.map((n) => n.toLowerCase())).size === names.length && !names.some((n, i) => names.some((m, j) => i !== j && m.toLowerCase().includes(n.toLowerCase()))),
+      `${lesson.id}: the panels to watch read as different panels (${names.join(' | ')})`);
+    const knobRuns = lesson.knobs.map((k) => lesson.runs.findIndex((r) => r.key === k.run));
+    check(knobRuns.every((v, i) => i === 0 || v >= knobRuns[i - 1]), `${lesson.id}: the knobs in the order of the runs (${lesson.knobs.map((k) => k.run)})`);
   });
 }
 

@@ -10,6 +10,9 @@ import { launchRun, setPointer } from './launch.js';
 import { render } from './template.js';
 import { fieldShown, labelsReady } from '../runs/labels.js';
 
+// The panels whose titles read alike (the thrust bars and the thrusts' plot), told apart.
+const kPanelNames = { thrusts: 'Rotor thrusts now (the bars)', 'plot-thrusts': 'Rotor thrusts over time (the plot)' };
+
 /** A knob's API value in the unit it is shown in (k: the factor): an angle's 0.5236 rad reads "30". */
 const knobText = (v, k) => (k === 1 ? String(v) : String(Number((v * k).toPrecision(12))));
 
@@ -117,7 +120,7 @@ export class LessonsView {
 
   #renderDetail() {
     const l = this.lesson;
-    const panelName = (p) => document.querySelector(`.panel[data-panel="${p}"] h2`)?.textContent ?? p;
+    const panelName = (p) => kPanelNames[p] ?? document.querySelector(`.panel[data-panel="${p}"] h2`)?.textContent ?? p;
     this.knobInputs = [];
     const knobs = l.knobs.map((k, i) => {
       // The factor to the unit shown, fixed with the field: what it shows and what it sends agree.
