@@ -392,6 +392,7 @@ class App {
     this.plots.setup(trace, config);
     this.plots.setEvents(this.eventsList);
     this.events.set(this.eventsList);
+    this.events.setOver(this.mode !== 'live');
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
     this.internals.setRun(id, config, this.mode, trace);
     this.lessons.highlight(id);
@@ -491,6 +492,7 @@ class App {
       },
       end: (m) => {
         this.summary.status = m.status;
+        this.events.setOver(true);
         this.commands.setEnabled(false);
         this.#setPaused(false);
         this.playhead.ended();

@@ -58,6 +58,9 @@ export class EventList {
 
   clear() { this.set([]); }
 
+  /** Whether the run is over: a finished run has "no events", a live one "no events yet". */
+  setOver(over) { this.empty.textContent = over ? 'no events' : 'no events yet'; }
+
   #render() {
     const kinds = [...new Set(this.events.map((e) => e.kind))];
     this.chips.replaceChildren(...kinds.map((k) => {
