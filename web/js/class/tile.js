@@ -3,10 +3,14 @@
 // where it is now as a dot) and its tracking error now. No WebGL: a browser keeps only about
 // 16 WebGL contexts, and a class has more runs than that.
 import { el, fmtUnit, shortId } from '../core/format.js';
+import { session } from '../core/session.js';
 
-/** The tile's words for a run: who flies it (its owner, else its name, else its id). */
+/**
+ * The tile's words for a run: who flies it (its owner, else its name, else its id). On a class
+ * server a run without an owner is the teacher's (the token's runs have none).
+ */
 export function tileOwner(run) {
-  return run.owner?.name ?? '';
+  return run.owner?.name ?? (!run.owner && session.mode !== 'open' ? 'teacher' : '');
 }
 
 /** A distance read from the back of a room: millimetres below a metre, no powers of ten. */
