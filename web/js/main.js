@@ -477,6 +477,7 @@ class App {
         if (m.queue_position != null) { this.summary.queuePosition = m.queue_position; this.#renderState(); return; }
         this.trace.append(m.rows);
         this.playhead.extend(this.trace.lastTime);
+        this.runs.streamedTo(id, this.trace.lastTime);
         this.viewDirty = this.plotDirty = true;
         if (this.summary.status === 'queued') { this.summary.status = 'running'; this.#renderState(); }
         this.perf.messages += performance.now() - t0;

@@ -388,13 +388,24 @@ export class RunList {
     if (p?.id === 'run-details' && p !== this.details) p.dataset.run = id;
   }
 
+  /** The newest time streamed of the live run shown: its details' "t = …" follows it between polls. */
+  streamedTo(id, t) {
+    if (!Number.isFinite(t)) return;
+    this.streamed = { id, t };
+    if (this.details.dataset.run !== id) return;
+    const n = this.details.querySelector('.sim-time');
+    const text = fmtSeconds(t);
+    if (n && n.textContent !== text) n.textContent = text;
+  }
+
   /** The selected run's summary changed (poll): update its live parts, rebuild when its status changed. */
   #liveDetails(s, old) {
     const d = this.details;
     if (d.dataset.run !== s.id) return;
     if (old.status !== s.status || (!old.metrics && s.metrics)) { this.showDetails(s.id); return; }
     const t = d.querySelector('.sim-time');
-    if (t) t.textContent = fmtSeconds(s.sim_time);
+    const streamed = this.streamed?.id === s.id && !kFinished.has(s.status) ? this.streamed.t : -Infinity;
+    if (t) t.textContent = fmtSeconds(Math.max(s.sim_time ?? 0, streamed));
     const st = d.querySelector('.run-sub .st');
     if (st) st.textContent = statusText(s);
     const p = d.querySelector('.run-sub .st-paused');
