@@ -8,7 +8,8 @@ import { kMinus } from './format.js';
 function tickDecimals(incr) {
   for (let d = 0; d < 15; d++) {
     const s = incr * 10 ** d;
-    if (Math.abs(s - Math.round(s)) < 1e-6 * Math.max(1, Math.abs(s))) return d;
+    // Whole, and not by rounding to 0 (5e-7 is not "0 decimals").
+    if (Math.round(s) !== 0 && Math.abs(s - Math.round(s)) < 1e-6 * Math.max(1, Math.abs(s))) return d;
   }
   return 15;
 }

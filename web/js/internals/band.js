@@ -198,14 +198,16 @@ export class BandCharts {
     // Fixed axis sizes: measuring the tick labels on every redraw (10 a second) costs more than the
     // rest of the panel.
     const axes = axesFor(c.w === 'F' ? 'F̂' : 'ĝ', 11);
-    axes[1].size = 54;
+    axes[1].size = 62;
     const dots = () => this.real[c.w];
     const opts = {
       width: Math.max(160, c.box.clientWidth),
       height: Math.max(80, c.box.clientHeight),
       legend: { show: false },
       cursor: { drag: { x: false, y: false, setScale: false }, points: { show: false } },
-      scales: { x: { time: false }, y: { range: rangeAtLeast(1e-6) } },
+      // At least a 1 % span about a steady value (ĝ = 9.81), 1e-4 about 0: the ticks then need
+      // few decimals ("9.8", not "9.810000", which the fixed axis width cuts).
+      scales: { x: { time: false }, y: { range: (u, min, max) => rangeAtLeast(Math.max(1e-4, 0.01 * Math.max(Math.abs(min), Math.abs(max))))(u, min, max) } },
       axes,
       series: [
         {},
