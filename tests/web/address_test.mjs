@@ -32,6 +32,8 @@ await step('setting the address on a loaded page switches the view', async () =>
   await page.evaluate((id) => { location.hash = `#run=${id}`; }, run.id);
   await until('the run replayed', async () => /REPLAY/.test(await page.textContent('[data-testid="run-state"]')), 15000);
   check((await showing('replay')).hash === `#run=${run.id}`, '#run=… opens the run in Replay');
+  const none = await page.textContent('[data-testid="events"] .hint');
+  check(none === 'no events', `the events panel of the finished run without events says "${none}"`);
 });
 
 await step('Back and Forward follow the tabs', async () => {

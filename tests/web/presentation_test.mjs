@@ -105,6 +105,10 @@ await step('presentation at 1280 × 720: a command strip, every control acting; 
   check(fit.out.length === 0, `the strip, its controls and every panel inside the window (${fit.out.join(', ') || 'all'})`);
   check(fit.scroll <= 720, `the page does not scroll (${fit.scroll} px high)`);
   await screenshot(page, 'presentation-strip-1280x720.png');
+  // The short plots still tick their y axes: more than a lone "0".
+  const ticks = await page.evaluate(() => window.octosim.plots.charts.filter((c) => ['plot-position', 'plot-error', 'plot-attitude'].includes(c.spec.id))
+    .map((c) => ({ id: c.spec.id, ticks: (c.u.axes[1]._values ?? []).filter(Boolean) })));
+  check(ticks.length === 3 && ticks.every((c) => c.ticks.length >= 2), `the y axes have ticks (${ticks.map((c) => `${c.id}: ${c.ticks.join(' ')}`).join('; ')})`);
 
   const n = { gust: (await events('gust')).length };
   await page.getByTestId('strip-pause').click();
