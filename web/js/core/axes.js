@@ -67,10 +67,11 @@ export function rangeAtLeast(minSpan, symmetric = false) {
 
 /**
  * The y ticks' least spacing: uPlot's 30 px, less on a short chart (presentation mode's, a
- * phone's) so that it still gets three ticks, never closer than a label's height.
+ * phone's) so that it still gets two or three ticks, never closer than a label's digits are
+ * tall (about 0.75 of the font size; 0.85 leaves a gap).
  */
 function ySpace(px) {
-  return (u, axisIdx, min, max, dim) => Math.max(px + 3, Math.min(30, dim / 3.2));
+  return (u, axisIdx, min, max, dim) => Math.max(Math.ceil(0.85 * px), Math.min(30, dim / 3));
 }
 
 /**
