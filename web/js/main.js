@@ -33,6 +33,9 @@ import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
 
+/** The views an address names by themselves (#class …); a run's is #run=…, none is Live. */
+const kAddressed = new Set(['class', 'lessons', 'sweeps', 'compare']);
+
 /** 1 → "1st", 2 → "2nd", 11 → "11th", 23 → "23rd": a queued run's place in line. */
 function ordinal(n) {
   const tens = n % 100, ones = n % 10;
@@ -82,7 +85,7 @@ class App {
     this.compare = new Compare($('#compare-result'), this.report);
     this.classView = new ClassView($('#class-view'), { open: (run) => this.open(run), report: this.report });
     this.lessons = new LessonsView($('#lessons-view'), { open: (run) => this.open(run), report: this.report,
-      launched: () => this.runs.refresh(), back: (id) => { this.#setView('lessons'); this.lessons.select(id); } });
+      launched: () => this.runs.refresh(), back: (id) => { this.#address('lessons'); this.#setView('lessons'); this.lessons.select(id); } });
     this.lessons.mountBar(this.panelsEl);
     this.identity = new IdentityBox($('#identity'), { changed: () => this.#identityChanged(), report: this.report });
     this.sweeps = new Sweeps(bodyOf, { launched: (run) => this.#launched(run), report: this.report });
@@ -99,8 +102,13 @@ class App {
       deleted: (id) => { if (id === this.runId) this.#clear(); },
       report: this.report,
       compare: (ids) => this.showCompare(ids),
+      reachable: () => this.launcher.serverBack(),
     });
-    $('#compare-result').addEventListener('compare-close', () => this.#setView(this.mode === 'replay' ? 'replay' : 'live'));
+    $('#compare-result').addEventListener('compare-close', () => {
+      const view = this.mode === 'replay' ? 'replay' : 'live';
+      this.#address(view);
+      this.#setView(view);
+    });
     for (const mode of ['orbit', 'follow']) {
       $(`#cam-${mode}`).addEventListener('click', () => {
         this.view.setCamera(mode);
@@ -168,22 +176,55 @@ class App {
       }
     }
     this.report('ready · keys: space pause/play, g gust, ←/→ step the playhead, End live, p presentation, s sidebar');
-    const m = /run=([\w-]+)/.exec(location.hash);
+    await this.#route(true);
+    // The address bar and Back/Forward switch the view: it follows the address (#run=…, #class,
+    // #lessons, #sweeps, #sweep=…, #compare; none is Live). Both events may come for one step.
+    let pending = false;
+    const follow = () => {
+      if (pending) return;
+      pending = true;
+      setTimeout(() => { pending = false; this.#route(false); }, 0);
+    };
+    window.addEventListener('hashchange', follow);
+    window.addEventListener('popstate', follow);
+  }
+
+  /** Shows what the address names; at start an address naming nothing leaves Live as it is. */
+  async #route(first) {
+    const h = location.hash;
+    const m = /run=([\w-]+)/.exec(h);
+    const sw = /sweep=([\w-]+)/.exec(h);
     if (m) {
+      if (m[1] === this.runId && this.mode !== 'idle') { this.#setView(this.mode === 'replay' ? 'replay' : 'live'); return; }
       try { this.open(await api.run(m[1])); } catch { /* an old link */ }
-    }
-    if (location.hash === '#class' || location.hash === '#lessons') this.#setView(location.hash.slice(1));
-    const sw = /sweep=([\w-]+)/.exec(location.hash);
-    if (sw) {
+    } else if (sw) {
       this.#setView('sweeps');
       this.sweeps.select(sw[1]);
+    } else if (kAddressed.has(h.slice(1))) {
+      this.#setView(h.slice(1));
+    } else if (!first) {
+      this.#show('live');
     }
+  }
+
+  /** A run's address; from a view of its own (a class tile, a lesson) a new entry, so Back returns there. */
+  #runAddress(id) {
+    if (kAddressed.has(location.hash.slice(1))) history.pushState(null, '', `#run=${id}`);
+    else history.replaceState(null, '', `#run=${id}`);
+  }
+
+  /** A tab's address, a new history entry (so Back returns to the view before). */
+  #address(view) {
+    const hash = kAddressed.has(view) ? `#${view}`
+      : (view === 'live' || view === 'replay') && this.runId && view === this.mode ? `#run=${this.runId}` : '';
+    if (location.hash === hash) return;
+    history.pushState(null, '', hash || location.pathname + location.search);
   }
 
   /** Shows a run: live over its stream while it runs, else replayed from stored telemetry. */
   open(summary) {
     if (!summary?.id) return;
-    history.replaceState(null, '', `#run=${summary.id}`);
+    this.#runAddress(summary.id);
     if (this.runs.selected !== summary.id) this.runs.select(summary.id, false);
     if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start').then(() => this.#reveal());
     else this.watch(summary.id);
@@ -205,7 +246,7 @@ class App {
     if (!run) { try { run = await api.run(id); } catch { return; } }
     if (this.runId !== id) return;
     const ok = mayChange(run);
-    this.commands.setEnabled(ok);
+    this.commands.setEnabled(ok, ok ? '' : whyNot(run));
     $('#commands').title = ok ? '' : whyNot(run);
   }
 
@@ -222,6 +263,7 @@ class App {
   }
 
   async showCompare(ids) {
+    this.#address('compare');
     this.#setView('compare');
     // The results open where one looks: the top of the main area, not below the run list.
     this.#reveal();
@@ -248,10 +290,14 @@ class App {
   // The tabs: Live goes to the run flying (the one shown, else the newest running one), Replay to
   // the run shown if finished (else the newest finished one), Compare to the last comparison,
   // Sweeps to the sweeps (the run shown stays as it is, behind).
-  async #tab(view) {
+  #tab(view) {
+    this.#address(view);
+    return this.#show(view);
+  }
+
+  async #show(view) {
     if (view === 'compare' || view === 'class' || view === 'lessons') {
       this.#setView(view);
-      if (view === 'class' || view === 'lessons') history.replaceState(null, '', `#${view}`);
       return;
     }
     if (view === 'sweeps') {
@@ -299,7 +345,7 @@ class App {
   #launched(run) {
     this.runs.refresh();
     this.runs.select(run.id, false);
-    history.replaceState(null, '', `#run=${run.id}`);
+    this.#runAddress(run.id);
     this.watch(run.id);
     // Keyboard users land on the live commands; phone users see the run, not the form.
     this.#reveal();
@@ -346,6 +392,7 @@ class App {
     this.plots.setup(trace, config);
     this.plots.setEvents(this.eventsList);
     this.events.set(this.eventsList);
+    this.events.setOver(this.mode !== 'live');
     this.thrusts.setLimit(config?.plant?.thrust_max ?? 6);
     this.internals.setRun(id, config, this.mode, trace);
     this.lessons.highlight(id);
@@ -382,8 +429,10 @@ class App {
     const mode = this.mode === 'live' && !ended ? (this.playhead.follow ? 'live' : 'review') : 'replay';
     node.dataset.mode = mode;
     const name = s.name || s.scenario || 'custom';
-    const head = ended ? 'ENDED' : { live: 'LIVE', review: 'LIVE · reviewing (End: back to live)', replay: 'REPLAY' }[mode];
-    const status = s.paused && s.status === 'running' ? 'paused'
+    const lost = this.mode === 'live' && !ended && this.linkLost;
+    if (lost) node.dataset.mode = 'lost';
+    const head = ended ? 'ENDED' : lost ? 'LIVE · connection lost' : { live: 'LIVE', review: 'LIVE · reviewing (End: back to live)', replay: 'REPLAY' }[mode];
+    const status = lost ? 'reconnecting' : s.paused && s.status === 'running' ? 'paused'
       : s.status === 'queued' && s.queuePosition ? `queued — ${ordinal(s.queuePosition)} in line` : s.status;
     // Called on every playhead move: the DOM is touched only when the text changes.
     const text = `${head} · ${name} · ${s.controller ?? ''} · ${status}`;
@@ -396,6 +445,7 @@ class App {
     this.#stop();
     this.mode = 'live';
     this.runId = id;
+    this.linkLost = false;
     this.summary = { name: '', scenario: '', controller: '', status: 'queued', paused: false };
     $('#view3d').dataset.run = id;
     this.#setView('live');
@@ -405,6 +455,7 @@ class App {
     this.stream = new RunStream(id, {
       hello: (m) => {
         const t0 = performance.now();
+        this.linkLost = false;
         const trace = new Trace(m.columns, Math.max(4096, 2 * m.history.length));
         trace.append(m.history);
         const st = m.run?.status ?? 'queued';
@@ -426,6 +477,7 @@ class App {
         if (m.queue_position != null) { this.summary.queuePosition = m.queue_position; this.#renderState(); return; }
         this.trace.append(m.rows);
         this.playhead.extend(this.trace.lastTime);
+        this.runs.streamedTo(id, this.trace.lastTime);
         this.viewDirty = this.plotDirty = true;
         if (this.summary.status === 'queued') { this.summary.status = 'running'; this.#renderState(); }
         this.perf.messages += performance.now() - t0;
@@ -441,6 +493,7 @@ class App {
       },
       end: (m) => {
         this.summary.status = m.status;
+        this.events.setOver(true);
         this.commands.setEnabled(false);
         this.#setPaused(false);
         this.playhead.ended();
@@ -454,6 +507,13 @@ class App {
         const text = { connecting: 'stream connecting', open: 'stream open', reconnecting: `stream lost, reconnecting (${detail})`,
           ended: 'stream ended', closed: detail ? `stream closed: ${detail}` : '' }[s];
         this.status.set('conn', text ?? s);
+        // The link lost: the header says so and the commands wait for it (hello enables them again).
+        const lost = s === 'reconnecting';
+        if (lost !== this.linkLost) {
+          this.linkLost = lost;
+          if (lost) this.commands.setEnabled(false, 'connection lost: the server cannot be reached; the commands come back with it');
+          this.#renderState();
+        }
       },
     }).open();
   }

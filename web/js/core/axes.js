@@ -8,7 +8,8 @@ import { kMinus } from './format.js';
 function tickDecimals(incr) {
   for (let d = 0; d < 15; d++) {
     const s = incr * 10 ** d;
-    if (Math.abs(s - Math.round(s)) < 1e-6 * Math.max(1, Math.abs(s))) return d;
+    // Whole, and not by rounding to 0 (5e-7 is not "0 decimals").
+    if (Math.round(s) !== 0 && Math.abs(s - Math.round(s)) < 1e-6 * Math.max(1, Math.abs(s))) return d;
   }
   return 15;
 }
@@ -65,19 +66,29 @@ export function rangeAtLeast(minSpan, symmetric = false) {
 }
 
 /**
+ * The y ticks' least spacing: uPlot's 30 px, less on a short chart (presentation mode's, a
+ * phone's) so that it still gets two or three ticks, never closer than a label's digits are
+ * tall (about 0.75 of the font size; 0.85 leaves a gap).
+ */
+function ySpace(px) {
+  return (u, axisIdx, min, max, dim) => Math.max(Math.ceil(0.85 * px), Math.min(30, dim / 3));
+}
+
+/**
  * Axis options shared by the run plots and the comparison; unit2 adds a right-hand axis on the
  * scale 'y2' (the tracking errors' ψ in degrees beside x, y, z in mm).
  */
 export function axesFor(unit, px = 12, unit2 = null) {
   const font = `${px}px system-ui, "DejaVu Sans", sans-serif`;
   const labelFont = `bold ${font}`;
+  const space = ySpace(px);
   const axes = [
     { label: 't [s]', labelSize: px + 4, size: px + 16, font, labelFont, values: tickValues },
-    { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, font, labelFont, values: tickValues },
+    { label: unit ? `[${unit}]` : null, labelSize: unit ? px + 4 : 0, size: fitAxisSize, space, font, labelFont, values: tickValues },
   ];
   if (unit2) {
     axes.push({ scale: 'y2', side: 1, grid: { show: false }, label: `[${unit2}]`, labelSize: px + 4, size: fitAxisSize,
-      font, labelFont, values: tickValues });
+      space, font, labelFont, values: tickValues });
   }
   return axes;
 }
