@@ -47,7 +47,9 @@ await step('the server down: "connection lost" in the header, the commands off a
 
 await step('the server back: the "cannot be reached" beside Launch is gone', async () => {
   await srv.restart();
-  await until('the status bar to say the server is back', async () => /reachable again/.test(await page.textContent('[data-testid="status"]')), 20000);
+  // The status bar says "server reachable again" for a moment only (the stream's news follows):
+  // wait for what stays, the message beside Launch gone.
+  await until('the message beside Launch gone', async () => !/cannot be reached/.test(await summary()), 30000);
   check(!/cannot be reached/.test(await summary()), `beside Launch: "${await summary()}"`);
   const mode = await page.getAttribute('[data-testid="run-state"]', 'data-mode');
   check(mode !== 'lost', `the header no longer says the link is lost (${mode})`);

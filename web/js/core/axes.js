@@ -48,12 +48,23 @@ export function fitAxisSize(u, values, axisIdx, cycleNum) {
  * that is zero but for rounding), and would throw while drawing. symmetric: centred on 0, so two
  * scales of signed errors (mm on the left, ° on the right) share their zero line.
  */
+/** The least 1, 2 or 5 × 10^k at or above x > 0. */
+export function niceAbove(x) {
+  const p = 10 ** Math.floor(Math.log10(x));
+  for (const m of [1, 2, 5, 10]) if (m * p >= x * (1 - 1e-12)) return m * p;
+  return 10 * p;
+}
+
 export function rangeAtLeast(minSpan, symmetric = false) {
   return (u, min, max) => {
     if (!Number.isFinite(min) || !Number.isFinite(max)) return [-minSpan, minSpan];
     if (symmetric) {
       const m = Math.max(Math.abs(min), Math.abs(max), minSpan / 2);
-      const [, hi] = uPlot.rangeNum(-m, m, 0.1, true);
+      let [, hi] = uPlot.rangeNum(-m, m, 0.1, true);
+      // A short chart (presentation mode's, a phone's) has room for one increment each side of
+      // 0: end the range on a 1-2-5 number, itself an increment, so ±hi are ticks and "0" is
+      // never the only one.
+      if (u?.bbox && u.bbox.height / (devicePixelRatio || 1) < 90) hi = niceAbove(hi);
       return [-hi, hi];
     }
     if (max - min < minSpan) {

@@ -3,10 +3,12 @@
 // (kSaturatedColor) or failed (the fault event's colour).
 export const kRotorColors = ['#718096', '#dd6b20', '#d69e2e', '#38a169', '#319795', '#3182ce', '#805ad5', '#d53f8c'];
 export const kAxisColors = { x: '#e53e3e', y: '#38a169', z: '#3182ce', psi: '#805ad5', phi: '#dd6b20', theta: '#319795' };
+// Event colours are also the text of the event chips, on white: each is dark enough for WCAG's
+// 4.5:1 contrast of small text.
 export const kEventColors = {
-  gust: '#38a169', fault: '#e53e3e', mass: '#805ad5', variation: '#805ad5', setpoint: '#3182ce',
-  pause: '#718096', resume: '#718096', pace: '#a0aec0',
-  fault_detected: '#dd6b20', fault_estimate: '#dd6b20', battery: '#b7791f',
+  gust: '#276749', fault: '#c53030', mass: '#6b46c1', variation: '#6b46c1', setpoint: '#2b6cb0',
+  pause: '#4a5568', resume: '#4a5568', pace: '#2d3748',
+  fault_detected: '#9c4221', fault_estimate: '#9c4221', battery: '#975a16', infeasible: '#9b2c2c',
 };
 export const kSaturatedColor = '#c53030';
 export const kAxisSymbols = { x: 'x', y: 'y', z: 'z', phi: 'φ', theta: 'θ', psi: 'ψ' };

@@ -98,8 +98,10 @@ export class EventList {
       const d = document.createElement('span');
       d.className = 'ev-d';
       d.textContent = degreesInText(e.detail);
-      b.append(t, k, d);
-      b.setAttribute('aria-label', `${e.kind} at ${e.t.toFixed(2)} seconds${e.detail ? `: ${degreesInText(e.detail)}` : ''}; show the moment just after it`);
+      b.append(t, ' ', k, ' ', d);
+      // The accessible name is the visible text (WCAG 2.5.3: a voice user says what they see);
+      // what a click does is the title.
+      b.title = 'show the moment just after it';
       b.addEventListener('click', () => this.on.jump?.(justAfter(this.on.trace?.(), e.t)));
       li.appendChild(b);
       return li;

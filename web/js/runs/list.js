@@ -88,7 +88,9 @@ export class RunList {
     clearTimeout(this.timer);
     try {
       const list = await api.listRuns(this.limit, this.mine ? { owner: 'me' } : {});
-      if (this.failing) { this.failing = false; this.on.report('server reachable again'); this.on.reachable?.(); }
+      if (this.failing) { this.failing = false; this.on.report('server reachable again'); }
+      // Every answer says the server is there, also when the outage fell between two polls.
+      this.on.reachable?.();
       this.#render(list.runs ?? []);
       // Older runs exist past this page: offer them (up to the most one request returns).
       this.more.hidden = !list.next_cursor || this.limit >= kMaxListed;
