@@ -439,6 +439,11 @@ std::vector<FieldError> validate(const RunConfig& c) {
                                               " s): a shorter lag is not resolved by the plant's step "
                                               "(lower dt_plant to model it), got " +
                                               shortest(c.plant.motor_tau) + " s"});
+  // θ_g starts from the prior unless told otherwise: a prior whose hover gain lies outside
+  // the bounds would start the projection outside its own set.
+  const bool theta_g_from_prior = (c.controller.type == control::ControllerType::it2_adaptive ||
+                                   c.controller.type == control::ControllerType::t1_adaptive) &&
+                                  !c.controller.adaptive.cold_start;
   for (std::size_t i = 0; i < control::kAxes; ++i) {
     const auto& a = c.controller.adaptive.axes[i];
     const std::string p = std::string("/controller/") + control::kAxisNames[i];
@@ -449,13 +454,9 @@ std::vector<FieldError> validate(const RunConfig& c) {
     if (a.theta_g_init && (*a.theta_g_init < a.theta_g_bounds[0] || *a.theta_g_init > a.theta_g_bounds[1]))
       errors.push_back(
           {p + "/theta_g_init", "must lie within theta_g_bounds, got " + shortest(*a.theta_g_init)});
-    // θ_g starts from the prior unless told otherwise: a prior whose hover gain lies outside
-    // the bounds would start the projection outside its own set.
-    const bool adaptive = c.controller.type == control::ControllerType::it2_adaptive ||
-                          c.controller.type == control::ControllerType::t1_adaptive;
     const double g0 = control::prior_theta_g(static_cast<control::Axis>(i), c.controller.prior);
-    if (adaptive && !c.controller.adaptive.cold_start && !a.theta_g_init &&
-        a.theta_g_bounds[0] < a.theta_g_bounds[1] && (g0 < a.theta_g_bounds[0] || g0 > a.theta_g_bounds[1])) {
+    if (theta_g_from_prior && !a.theta_g_init && a.theta_g_bounds[0] < a.theta_g_bounds[1] &&
+        (g0 < a.theta_g_bounds[0] || g0 > a.theta_g_bounds[1])) {
       static constexpr std::array<const char*, control::kAxes> kPriorField{"", "", "mass", "Ix", "Iy", "Iz"};
       static constexpr std::array<const char*, control::kAxes> kImplied{"g",    "g",    "1/mass",
                                                                         "1/Ix", "1/Iy", "1/Iz"};

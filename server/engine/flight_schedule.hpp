@@ -31,12 +31,17 @@ inline sim::PlantState initial_plant_state(const config::RunConfig& c) {
   return s;
 }
 
-/// The config's variations and faults in time order (stable: equal times keep the config's order),
-/// so a schedule walks each list once.
+/// A scheduled list (variations, faults, gusts) in time order (stable: equal times keep the
+/// config's order), so a schedule walks it once.
+template <class Scheduled>
+void sort_by_time(std::vector<Scheduled>& v) {
+  std::stable_sort(v.begin(), v.end(), [](const Scheduled& a, const Scheduled& b) { return a.t < b.t; });
+}
+
+/// The config's variations and faults in time order.
 inline void sort_schedule(config::RunConfig& c) {
-  auto by_time = [](const auto& a, const auto& b) { return a.t < b.t; };
-  std::stable_sort(c.variations.begin(), c.variations.end(), by_time);
-  std::stable_sort(c.faults.begin(), c.faults.end(), by_time);
+  sort_by_time(c.variations);
+  sort_by_time(c.faults);
 }
 
 /// The parameters in force from variation v on: the nominal mass and inertias scaled.

@@ -103,8 +103,7 @@ Simulation::Simulation(const config::RunConfig& config)
   sort_schedule(config_);
   state_ = initial_plant_state(config);
   scheduled_gusts_ = config_.disturbances.gusts;
-  std::stable_sort(scheduled_gusts_.begin(), scheduled_gusts_.end(),
-                   [](const sim::Gust& a, const sim::Gust& b) { return a.t < b.t; });
+  sort_by_time(scheduled_gusts_);
   events_.reserve(config_.variations.size() + config_.faults.size() + scheduled_gusts_.size() + 256);
   if (config.plant.air.coaxial.enabled && config.plant.air.coaxial.allocator_prior)
     allocator_.set_effectiveness_prior(air_thrust_factors(config));

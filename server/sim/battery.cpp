@@ -44,9 +44,9 @@ BatteryDraw Battery::draw(double power) const {
 
 void Battery::discharge(const BatteryDraw& d, double dt) {
   // The last step of a pack draws only the charge that is left [C], not a whole step's.
-  const double left = soc_ * 3600.0 * config_.capacity;
-  if (d.current * dt <= left) {
-    soc_ = std::max(0.0, soc_ - d.current * dt / (3600.0 * config_.capacity));
+  const double charge = 3600.0 * config_.capacity, drawn = d.current * dt, left = soc_ * charge;
+  if (drawn <= left) {
+    soc_ = std::max(0.0, soc_ - drawn / charge);
     energy_ += d.voltage * d.current * dt;
   } else {
     soc_ = 0.0;

@@ -24,6 +24,7 @@ MetricsAccumulator::MetricsAccumulator(double dt_control,
 }
 
 void MetricsAccumulator::add(const StepSample& s) {
+  if (s.t >= kMaxErrorFrom) have_error_window_ = true;
   for (int i = 0; i < kMetricAxes; ++i) {
     double e = s.measured[i] - s.desired[i];
     if (i == kMpsi) e = wrap(e);
@@ -32,7 +33,6 @@ void MetricsAccumulator::add(const StepSample& s) {
     sum_abs_[i] += ae * dt_;
     sum_t_abs_[i] += s.t * ae * dt_;
     if (s.t >= kMaxErrorFrom) max_abs_[i] = std::max(max_abs_[i], ae);
-    have_error_window_ = have_error_window_ || s.t >= kMaxErrorFrom;
   }
   for (int i = 0; i < kRefAxes; ++i) {
     if (!steps_[i] || s.t < steps_[i]->t_start) continue;

@@ -7,6 +7,7 @@
 
 #include "config/run_config_json.hpp"
 #include "sim/flight_verdict.hpp"
+#include "sim/metrics.hpp"
 
 namespace octosim::sweep {
 
@@ -357,7 +358,8 @@ std::string format_report(const SweepRecord& sweep, const SweepPlan& plan, const
   out += "success: completed" +
          (rule.empty()
               ? std::string()
-              : " and max |error| over t >= 5 s: " + rule + " (flights of 5 s or less: completed alone)") +
+              : " and max |error| over t >= " + config::shortest(sim::kMaxErrorFrom) + " s: " + rule +
+                    " (flights of " + config::shortest(sim::kMaxErrorFrom) + " s or less: completed alone)") +
          "\n";
   std::size_t w = 8;
   for (const auto& m : a.metrics) w = std::max(w, m.size() + 2);
