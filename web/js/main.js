@@ -6,6 +6,7 @@
 // Replay alike; the run list (runs/) opens runs in either. One animation loop draws; data arrive
 // on their own and only mark the views dirty; plots are redrawn at most at the run's stream rate.
 // Column positions always come from the server (hello `columns` or the telemetry JSON's `columns`).
+import { addressed, addressRun, addressView } from './core/address.js';
 import { api, kFinished } from './core/api.js';
 import { FrameStats } from './core/frame_stats.js';
 import { PanelLayout } from './core/layout.js';
@@ -32,9 +33,6 @@ import { bindKeys } from './keys.js';
 import { loadReplay, replayTrace } from './replay/load.js';
 import { RunList } from './runs/list.js';
 import { Sweeps } from './sweeps/view.js';
-
-/** The views an address names by themselves (#class …); a run's is #run=…, none is Live. */
-const kAddressed = new Set(['class', 'lessons', 'sweeps', 'compare']);
 
 /** 1 → "1st", 2 → "2nd", 11 → "11th", 23 → "23rd": a queued run's place in line. */
 function ordinal(n) {
@@ -191,40 +189,27 @@ class App {
 
   /** Shows what the address names; at start an address naming nothing leaves Live as it is. */
   async #route(first) {
-    const h = location.hash;
-    const m = /run=([\w-]+)/.exec(h);
-    const sw = /sweep=([\w-]+)/.exec(h);
-    if (m) {
-      if (m[1] === this.runId && this.mode !== 'idle') { this.#setView(this.mode === 'replay' ? 'replay' : 'live'); return; }
-      try { this.open(await api.run(m[1])); } catch { /* an old link */ }
-    } else if (sw) {
+    const a = addressed();
+    if (a?.run) {
+      if (a.run === this.runId && this.mode !== 'idle') { this.#setView(this.mode === 'replay' ? 'replay' : 'live'); return; }
+      try { this.open(await api.run(a.run)); } catch { /* an old link */ }
+    } else if (a?.sweep) {
       this.#setView('sweeps');
-      this.sweeps.select(sw[1]);
-    } else if (kAddressed.has(h.slice(1))) {
-      this.#setView(h.slice(1));
+      this.sweeps.select(a.sweep);
+    } else if (a?.view) {
+      this.#setView(a.view);
     } else if (!first) {
       this.#show('live');
     }
   }
 
-  /** A run's address; from a view of its own (a class tile, a lesson) a new entry, so Back returns there. */
-  #runAddress(id) {
-    if (kAddressed.has(location.hash.slice(1))) history.pushState(null, '', `#run=${id}`);
-    else history.replaceState(null, '', `#run=${id}`);
-  }
-
-  /** A tab's address, a new history entry (so Back returns to the view before). */
-  #address(view) {
-    const hash = kAddressed.has(view) ? `#${view}`
-      : (view === 'live' || view === 'replay') && this.runId && view === this.mode ? `#run=${this.runId}` : '';
-    if (location.hash === hash) return;
-    history.pushState(null, '', hash || location.pathname + location.search);
-  }
+  /** A tab's address (core/address.js). */
+  #address(view) { addressView(view, this.runId, this.mode); }
 
   /** Shows a run: live over its stream while it runs, else replayed from stored telemetry. */
   open(summary) {
     if (!summary?.id) return;
-    this.#runAddress(summary.id);
+    addressRun(summary.id);
     if (this.runs.selected !== summary.id) this.runs.select(summary.id, false);
     if (kFinished.has(summary.status)) this.replayRun(summary.id, 'start').then(() => this.#reveal());
     else this.watch(summary.id);
@@ -345,7 +330,7 @@ class App {
   #launched(run) {
     this.runs.refresh();
     this.runs.select(run.id, false);
-    this.#runAddress(run.id);
+    addressRun(run.id);
     this.watch(run.id);
     // Keyboard users land on the live commands; phone users see the run, not the form.
     this.#reveal();
