@@ -19,17 +19,23 @@ const sim::VerdictMetrics& verdict(const HeadlessResult& r) {
   return *r.metrics.verdict;
 }
 
+/// A flight that could never hold its reference: grounded, infeasible at t = 0.
+void expect_grounded_infeasible_from_the_start(const HeadlessResult& r) {
+  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  const sim::VerdictMetrics& v = verdict(r);
+  EXPECT_EQ(v.cause, sim::VerdictCause::infeasible);
+  ASSERT_TRUE(v.infeasible_at);
+  EXPECT_EQ(*v.infeasible_at, 0.0);
+}
+
 TEST(FlightVerdictTest, FortyKilogramsOnEightSixNewtonRotorsIsGroundedAndInfeasibleFromTheStart) {
   const HeadlessResult r = run_headless(parse(json{{"scenario", "hover"},
                                                    {"controller", {{"type", "pid"}}},
                                                    {"plant", {{"mass", 40.0}}},
                                                    {"duration", 3.0}}),
                                         nullptr);
-  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  ASSERT_NO_FATAL_FAILURE(expect_grounded_infeasible_from_the_start(r));
   const sim::VerdictMetrics& v = verdict(r);
-  EXPECT_EQ(v.cause, sim::VerdictCause::infeasible);
-  ASSERT_TRUE(v.infeasible_at);
-  EXPECT_EQ(*v.infeasible_at, 0.0);
   // By hand: at t = 0 the reference is at rest (a quintic climb) and no wind blows yet, so the
   // need is 40 kg × 9.81 m/s² = 392.4 N, and all eight rotors at 6 N give 48 N with no torque.
   EXPECT_NEAR(*v.margin_at_infeasible, 48.0 - 392.4, 1e-9);
@@ -146,11 +152,8 @@ TEST(FlightVerdictTest, ATopSpeedTooLowToHoverIsInfeasibleFromTheStart) {
   const HeadlessResult r = run_headless(
       parse(json{{"scenario", "realistic_hover"}, {"plant", {{"omega_max", 200.0}}}, {"duration", 3.0}}),
       nullptr);
-  EXPECT_EQ(r.outcome.status, RunStatus::grounded) << r.outcome.reason;
+  ASSERT_NO_FATAL_FAILURE(expect_grounded_infeasible_from_the_start(r));
   const sim::VerdictMetrics& v = verdict(r);
-  EXPECT_EQ(v.cause, sim::VerdictCause::infeasible);
-  ASSERT_TRUE(v.infeasible_at);
-  EXPECT_EQ(*v.infeasible_at, 0.0);
   // By hand: eight rotors at b Ω_max² = 2.9842e-5 × 200² = 1.194 N against 1.6 kg × 9.81 m/s².
   EXPECT_NEAR(*v.capacity_at_infeasible, 8.0 * 2.9842e-5 * 200.0 * 200.0 / (1.6 * 9.81), 1e-3);
 }
